@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(Vesalius VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(VES_STRICT "Treat warnings as errors" OFF)
+option(VES_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(VES_BUILD_TESTS "Build the test suite" ON)
+
+add_library(ves_warnings INTERFACE)
+target_compile_options(ves_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
+  -Wcast-align -Woverloaded-virtual $<$<BOOL:${VES_STRICT}>:-Werror>)
+
+if(VES_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
+find_package(glm REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(Freetype REQUIRED)
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOImage IOXML)
+find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Test)
+
+include(cmake/Embed.cmake)
+
+add_subdirectory(src/core)
+add_subdirectory(src/render)
+add_subdirectory(src/tools)
+add_subdirectory(src/app)
+
+if(VES_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,10 @@
+#version 450 core
+// One triangle covering the viewport; no vertex buffer needed.
+out vec2 v_ndc;
+
+void main()
+{
+    vec2 p = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2) * 2.0 - 1.0;
+    v_ndc = p;
+    gl_Position = vec4(p, 0.0, 1.0);
+}

@@ -1,0 +1,64 @@
+// vesalius: the anatomy application. Opens the embedded phantom, or the data named on the
+// command line: vesalius [CT] [--labels PATH] [--anatomy FILE] [--classes FILE] [--tf FILE].
+#include <clocale>
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QMessageBox>
+#include <QSurfaceFormat>
+
+#include "app/MainWindow.hpp"
+
+int main(int argc, char** argv)
+{
+    QSurfaceFormat format;
+    format.setVersion(4, 5);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    QSurfaceFormat::setDefaultFormat(format);
+    QApplication app(argc, argv);
+    // VTK 9.1 parses numbers with the C library: keep them locale-independent (IO-HAZARDS.md).
+    std::setlocale(LC_NUMERIC, "C");
+    QApplication::setApplicationName("Vesalius");
+    QApplication::setOrganizationName("Vesalius");
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription("Illustrative anatomy from segmented CT");
+    parser.addHelpOption();
+    parser.addPositionalArgument("ct", "CT file or DICOM folder (default: the embedded torso phantom)");
+    const QCommandLineOption labels("labels", "Label map file or folder of masks.", "path");
+    const QCommandLineOption anatomy("anatomy", "Anatomy description XML.", "file");
+    const QCommandLineOption classes("classes", "TotalSegmentator class list.", "file");
+    const QCommandLineOption tf("tf", "Transfer function JSON for an unsegmented CT.", "file");
+    parser.addOptions({labels, anatomy, classes, tf});
+    parser.process(app);
+
+    ves::DatasetSpec spec;
+    const QStringList positional = parser.positionalArguments();
+    spec.phantom = positional.isEmpty();
+    if (!positional.isEmpty())
+        spec.ct = positional.first().toStdString();
+    spec.labels = parser.value(labels).toStdString();
+    spec.anatomy = parser.value(anatomy).toStdString();
+    spec.classes = parser.value(classes).toStdString();
+    spec.tf = parser.value(tf).toStdString();
+
+    ves::MainWindow window;
+    ves::Diagnostics diagnostics;
+    try {
+        window.showDataset(ves::loadDataset(spec, diagnostics));
+    } catch (const std::exception& e) {
+        QMessageBox::critical(nullptr, QObject::tr("Could not open the data"),
+                              QString::fromStdString(e.what()) + QObject::tr("\n\nShowing the torso phantom instead."));
+        ves::DatasetSpec phantom;
+        phantom.phantom = true;
+        window.showDataset(ves::loadDataset(phantom, diagnostics));
+    }
+    if (!diagnostics.warnings.empty()) {
+        QString text;
+        for (const std::string& w : diagnostics.warnings)
+            text += QString::fromStdString(w) + "\n";
+        QMessageBox::warning(&window, QObject::tr("Warnings while loading"), text);
+    }
+    window.show();
+    return app.exec();
+}

@@ -1,0 +1,82 @@
+#pragma once
+// The anatomy description (feature D1): a tree of groups (body systems) and labels (structures).
+// XML format of the thesis, extended with optional colour, opacity, synonyms and localized text:
+//   <group><name>Digestive system</name><name lang="la">Systema digestorium</name><info>...</info>
+//     <label><id>5</id><caption>Liver</caption><caption lang="la">Hepar</caption>
+//       <info>...</info><color>#a0522d</color><opacity>0.8</opacity><synonym>Hepar</synonym>
+//       <state>visible</state>
+//     </label>
+// <state> (visible, ghosted or hidden) is the state the structure starts in; default visible.
+//   </group>
+// A caption or name without `lang` is the default (English) text.
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace ves {
+
+// Text in several languages; the entry with key "" is the default (English).
+using LocalizedText = std::map<std::string, std::string>;
+std::string localized(const LocalizedText& text, const std::string& language);
+
+struct AnatomyLabel {
+    std::int64_t id = 0;
+    LocalizedText caption;
+    LocalizedText info;
+    std::optional<glm::vec3> color; // linear 0..1 RGB
+    std::optional<float> opacity;   // 0..1
+    std::vector<std::string> synonyms;
+    std::string initialState; // "", "visible", "ghosted" or "hidden"
+    bool generated = false;   // created for a label value the description lacked
+    bool empty = false;       // described, but absent from the label map
+    int sourceLine = 0;
+
+    const std::string& defaultCaption() const;
+};
+
+struct AnatomyGroup {
+    LocalizedText name;
+    LocalizedText info;
+    std::vector<AnatomyGroup> groups;
+    std::vector<AnatomyLabel> labels;
+    int sourceLine = 0;
+
+    const std::string& defaultName() const;
+};
+
+struct Anatomy {
+    AnatomyGroup root;
+
+    const AnatomyLabel* findLabel(std::int64_t id) const;
+    AnatomyLabel* findLabel(std::int64_t id);
+    // Visits every label depth-first, in document order.
+    void forEachLabel(const std::function<void(const AnatomyLabel&)>& visit) const;
+    void forEachLabel(const std::function<void(AnatomyLabel&)>& visit);
+    std::size_t labelCount() const;
+    // Languages that occur in any caption (always contains "" for the default).
+    std::vector<std::string> languages() const;
+};
+
+// Parses the XML text. `sourceName` is used in error messages ("FILE:LINE: problem").
+// Throws LoadError for malformed XML, duplicate ids, missing captions and non-integer ids.
+Anatomy parseAnatomyXml(std::string_view xml, const std::string& sourceName);
+Anatomy readAnatomyFile(const std::filesystem::path& path);
+std::string writeAnatomyXml(const Anatomy& anatomy);
+
+struct LabelMap;
+// Reconciles a description with a label map: label values missing from the description get
+// generated entries (in a group "Unnamed structures"), described labels absent from the map are
+// kept and marked empty.
+void reconcileAnatomyWithLabels(Anatomy& anatomy, const LabelMap& labels);
+
+// Distinct, readable colour for the n-th generated structure (golden-angle hue walk).
+glm::vec3 distinctColor(std::size_t n);
+
+} // namespace ves

@@ -1,0 +1,113 @@
+#include "Scene.hpp"
+
+namespace ves {
+
+std::string toString(SegmentVisibility visibility)
+{
+    switch (visibility) {
+    case SegmentVisibility::Visible:
+        return "visible";
+    case SegmentVisibility::Ghosted:
+        return "ghosted";
+    case SegmentVisibility::Hidden:
+        return "hidden";
+    }
+    return "visible";
+}
+
+std::optional<SegmentVisibility> segmentVisibilityFromString(const std::string& name)
+{
+    for (SegmentVisibility v : {SegmentVisibility::Visible, SegmentVisibility::Ghosted, SegmentVisibility::Hidden})
+        if (toString(v) == name)
+            return v;
+    return std::nullopt;
+}
+
+std::string toString(ShadingMode mode)
+{
+    switch (mode) {
+    case ShadingMode::None:
+        return "none";
+    case ShadingMode::BlinnPhong:
+        return "blinn-phong";
+    case ShadingMode::Tone:
+        return "tone";
+    }
+    return "blinn-phong";
+}
+
+std::optional<ShadingMode> shadingModeFromString(const std::string& name)
+{
+    for (ShadingMode m : {ShadingMode::None, ShadingMode::BlinnPhong, ShadingMode::Tone})
+        if (toString(m) == name)
+            return m;
+    return std::nullopt;
+}
+
+double SegmentState::effectiveOpacityPerMm() const
+{
+    switch (visibility) {
+    case SegmentVisibility::Visible:
+        return opacityPerMm;
+    case SegmentVisibility::Ghosted:
+        return opacityPerMm * kGhostOpacityFactor;
+    case SegmentVisibility::Hidden:
+        return 0.0;
+    }
+    return 0.0;
+}
+
+Scene Scene::forData(const LabelMap* labels, const Anatomy& anatomy)
+{
+    Scene scene;
+    if (!labels) {
+        scene.segments.resize(1);
+        return scene;
+    }
+    scene.segmented = true;
+    scene.segments.resize(labels->segmentCount());
+    // Unlabelled tissue: faint skin-coloured context, so the body outline stays visible.
+    SegmentState& context = scene.segments[0];
+    context.labelValue = 0;
+    context.visibility = SegmentVisibility::Ghosted;
+    context.color = {0.93f, 0.78f, 0.67f};
+    context.opacityPerMm = 0.5; // ghosted: 0.5 * kGhostOpacityFactor per mm
+    context.importance = 0.0;
+    for (std::size_t s = 1; s < labels->segmentCount(); ++s) {
+        SegmentState& state = scene.segments[s];
+        state.labelValue = labels->labelValues[s];
+        if (const AnatomyLabel* label = anatomy.findLabel(state.labelValue)) {
+            state.color = label->color.value_or(distinctColor(s));
+            state.opacityPerMm = label->opacity.value_or(0.5);
+            state.visibility = segmentVisibilityFromString(label->initialState).value_or(SegmentVisibility::Visible);
+        } else {
+            state.color = distinctColor(s);
+        }
+    }
+    return scene;
+}
+
+int Scene::segmentOfLabel(std::int64_t labelValue) const
+{
+    for (std::size_t s = 0; s < segments.size(); ++s)
+        if (segments[s].labelValue == labelValue)
+            return static_cast<int>(s);
+    return -1;
+}
+
+TransferFunction Scene::segmentTf(std::size_t segment) const
+{
+    if (!segmented)
+        return globalTf;
+    const SegmentState& state = segments.at(segment);
+    if (segment == 0) {
+        // Context: soft tissue and bone of unlabelled voxels; air and fat stay clear.
+        TransferFunction tf;
+        tf.color = {{-1024.0, state.color}, {200.0, state.color}, {600.0, {0.95f, 0.93f, 0.85f}}};
+        tf.opacity = {{-300.0, 0.0}, {-150.0, state.effectiveOpacityPerMm()}};
+        return tf;
+    }
+    return segmentTransferFunction(state.color, state.effectiveOpacityPerMm());
+}
+
+} // namespace ves

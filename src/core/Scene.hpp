@@ -1,0 +1,81 @@
+#pragma once
+// The scene state: the one model shared by the UI, the renderer, the CLI and the tests.
+// Per-segment state, selection, render settings, focus lens and camera. Plain data; whoever
+// changes it bumps `revision` (or a finer counter) so observers know what to redo.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "Anatomy.hpp"
+#include "Camera.hpp"
+#include "TransferFunction.hpp"
+#include "Volume.hpp"
+
+namespace ves {
+
+enum class SegmentVisibility { Visible, Ghosted, Hidden };
+std::string toString(SegmentVisibility visibility);
+std::optional<SegmentVisibility> segmentVisibilityFromString(const std::string& name);
+
+// A ghosted segment keeps this fraction of its opacity per mm: with 0.5 per mm it lets through
+// about half the light over 30 cm of body, enough to read as context without hiding organs.
+inline constexpr double kGhostOpacityFactor = 0.005;
+
+struct SegmentState {
+    std::int64_t labelValue = 0; // value in the label map (0 = unlabelled tissue)
+    SegmentVisibility visibility = SegmentVisibility::Visible;
+    double importance = 1.0;   // >= 0, used by importance-aware composition
+    glm::vec3 color{0.8f};     // linear RGB 0..1
+    double opacityPerMm = 0.5; // TF opacity scale, per mm of path
+
+    // Opacity scale actually used: 0 when hidden, a faint fraction when ghosted.
+    double effectiveOpacityPerMm() const;
+};
+
+enum class ShadingMode { None, BlinnPhong, Tone };
+std::string toString(ShadingMode mode);
+std::optional<ShadingMode> shadingModeFromString(const std::string& name);
+
+struct RenderSettings {
+    ShadingMode shading = ShadingMode::BlinnPhong;
+    double samplesPerVoxel = 1.0; // ray steps per voxel of the smallest spacing
+    double ertThreshold = 0.99;   // stop a ray once its accumulated opacity reaches this
+    bool jitter = true;           // jittered ray starts against wood-grain artefacts
+    glm::vec3 background{0.12f, 0.13f, 0.16f};
+    double ambient = 0.3, diffuse = 0.7, specular = 0.25, shininess = 24.0;
+    glm::vec3 warmColor{1.0f, 0.6f, 0.2f}, coolColor{0.1f, 0.2f, 0.6f};
+    double warmFactor = 0.8, coolFactor = 0.3;
+};
+
+struct FocusLens {
+    bool enabled = false;
+    glm::dvec2 centre{0.5, 0.5}; // normalized viewport coordinates, (0, 0) bottom left
+    double radius = 0.2;         // relative to min(width, height)
+    double softWidth = 0.02;     // soft edge, relative to min(width, height)
+};
+
+struct Scene {
+    // Indexed by dense segment index of the label map; [0] is unlabelled tissue. A scene without a
+    // label map has one entry and uses `globalTf`.
+    std::vector<SegmentState> segments;
+    bool segmented = false;
+    TransferFunction globalTf = defaultCtTransferFunction();
+    int selectedSegment = -1;
+    RenderSettings settings;
+    FocusLens lens;
+    Camera camera;
+    // Counters observers compare to decide what to recompute.
+    std::uint64_t revision = 0;
+
+    void touch() { ++revision; }
+    // Default state for a data set: colours and opacities from the description.
+    static Scene forData(const LabelMap* labels, const Anatomy& anatomy);
+    int segmentOfLabel(std::int64_t labelValue) const;
+    // TF of a segment with its state applied (hidden: all zero opacity).
+    TransferFunction segmentTf(std::size_t segment) const;
+};
+
+} // namespace ves

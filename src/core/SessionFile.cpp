@@ -1,0 +1,287 @@
+#include "SessionFile.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "AtomicFile.hpp"
+
+namespace ves {
+
+using nlohmann::json;
+
+namespace {
+
+constexpr int kVersion = 1;
+
+json vec(const glm::dvec3& v)
+{
+    return {v.x, v.y, v.z};
+}
+json vec(const glm::vec3& v)
+{
+    return {v.x, v.y, v.z};
+}
+
+// Reads values out of one JSON object, reporting "SOURCE: key PATH: problem".
+class Reader {
+public:
+    Reader(const std::string& source, Diagnostics& diagnostics) : m_source(source), m_diagnostics(diagnostics) {}
+
+    [[noreturn]] void fail(const std::string& path, const std::string& problem) const
+    {
+        throw LoadError(m_source + ": \"" + path + "\" " + problem);
+    }
+
+    void checkKeys(const json& object, const std::string& path, const std::set<std::string>& known) const
+    {
+        if (!object.is_object())
+            fail(path, "must be an object");
+        for (const auto& [key, value] : object.items())
+            if (!known.count(key))
+                m_diagnostics.warn(m_source + ": unknown key \"" + (path.empty() ? key : path + "." + key) +
+                                   "\" ignored");
+    }
+
+    double number(const json& object, const std::string& key, const std::string& path, double lo, double hi,
+                  double fallback) const
+    {
+        if (!object.contains(key))
+            return fallback;
+        const json& v = object[key];
+        if (!v.is_number())
+            fail(path + key, "must be a number, got " + std::string(v.type_name()));
+        const double d = v.get<double>();
+        if (!std::isfinite(d) || d < lo || d > hi)
+            fail(path + key, "is " + v.dump() + ", outside " + std::to_string(lo) + ".." + std::to_string(hi));
+        return d;
+    }
+
+    bool boolean(const json& object, const std::string& key, const std::string& path, bool fallback) const
+    {
+        if (!object.contains(key))
+            return fallback;
+        if (!object[key].is_boolean())
+            fail(path + key, "must be true or false");
+        return object[key].get<bool>();
+    }
+
+    std::string string(const json& object, const std::string& key, const std::string& path,
+                       const std::string& fallback) const
+    {
+        if (!object.contains(key))
+            return fallback;
+        if (!object[key].is_string())
+            fail(path + key, "must be a string");
+        return object[key].get<std::string>();
+    }
+
+    glm::dvec3 vector3(const json& object, const std::string& key, const std::string& path, const glm::dvec3& fallback,
+                       double lo = -1e9, double hi = 1e9) const
+    {
+        if (!object.contains(key))
+            return fallback;
+        const json& v = object[key];
+        if (!v.is_array() || v.size() != 3)
+            fail(path + key, "must be an array of three numbers");
+        glm::dvec3 out;
+        for (int i = 0; i < 3; ++i) {
+            if (!v[static_cast<std::size_t>(i)].is_number())
+                fail(path + key, "must be an array of three numbers");
+            out[i] = v[static_cast<std::size_t>(i)].get<double>();
+            if (!std::isfinite(out[i]) || out[i] < lo || out[i] > hi)
+                fail(path + key, "holds " + v.dump() + ", outside " + std::to_string(lo) + ".." + std::to_string(hi));
+        }
+        return out;
+    }
+
+    Diagnostics& diagnostics() const { return m_diagnostics; }
+    const std::string& source() const { return m_source; }
+
+private:
+    std::string m_source;
+    Diagnostics& m_diagnostics;
+};
+
+} // namespace
+
+std::string writeSessionJson(const Scene& scene)
+{
+    json j;
+    j["version"] = kVersion;
+    const Camera& c = scene.camera;
+    j["camera"] = {{"target_mm", vec(c.targetMm)},
+                   {"distance_mm", c.distanceMm},
+                   {"orientation_wxyz", {c.orientation.w, c.orientation.x, c.orientation.y, c.orientation.z}},
+                   {"fov_y_degrees", c.fovYDegrees}};
+    const RenderSettings& s = scene.settings;
+    j["settings"] = {{"shading", toString(s.shading)},
+                     {"samples_per_voxel", s.samplesPerVoxel},
+                     {"ert_threshold", s.ertThreshold},
+                     {"jitter", s.jitter},
+                     {"background", vec(s.background)},
+                     {"ambient", s.ambient},
+                     {"diffuse", s.diffuse},
+                     {"specular", s.specular},
+                     {"shininess", s.shininess},
+                     {"warm_color", vec(s.warmColor)},
+                     {"cool_color", vec(s.coolColor)},
+                     {"warm_factor", s.warmFactor},
+                     {"cool_factor", s.coolFactor}};
+    j["lens"] = {{"enabled", scene.lens.enabled},
+                 {"centre", {scene.lens.centre.x, scene.lens.centre.y}},
+                 {"radius", scene.lens.radius},
+                 {"soft_width", scene.lens.softWidth}};
+    j["selected_label"] =
+        (scene.selectedSegment >= 0 && scene.selectedSegment < static_cast<int>(scene.segments.size()))
+            ? json(scene.segments[static_cast<std::size_t>(scene.selectedSegment)].labelValue)
+            : json(nullptr);
+    j["segments"] = json::array();
+    for (const SegmentState& seg : scene.segments)
+        j["segments"].push_back({{"label", seg.labelValue},
+                                 {"visibility", toString(seg.visibility)},
+                                 {"importance", seg.importance},
+                                 {"color", vec(seg.color)},
+                                 {"opacity_per_mm", seg.opacityPerMm}});
+    return j.dump(2) + "\n";
+}
+
+void applySessionJson(Scene& scene, std::string_view text, const std::string& sourceName, Diagnostics& diagnostics)
+{
+    json j;
+    try {
+        j = json::parse(text);
+    } catch (const json::parse_error& e) {
+        throw LoadError(sourceName + ": not a valid session file (malformed JSON: " + std::string(e.what()) + ")");
+    }
+    Diagnostics local;
+    const Reader r(sourceName, local);
+    r.checkKeys(j, "", {"version", "camera", "settings", "lens", "selected_label", "segments"});
+    if (!j.contains("version") || !j["version"].is_number_integer())
+        r.fail("version", "is missing or not an integer; not a Vesalius session file");
+    if (j["version"].get<long long>() > kVersion)
+        r.fail("version", "is " + j["version"].dump() + "; this Vesalius reads sessions up to version " +
+                              std::to_string(kVersion) + " (update Vesalius)");
+    Scene next = scene; // validated copy; assigned only when everything is read
+    if (j.contains("camera")) {
+        const json& c = j["camera"];
+        r.checkKeys(c, "camera", {"target_mm", "distance_mm", "orientation_wxyz", "fov_y_degrees"});
+        next.camera.targetMm = r.vector3(c, "target_mm", "camera.", scene.camera.targetMm);
+        next.camera.distanceMm = r.number(c, "distance_mm", "camera.", 1e-3, 1e7, scene.camera.distanceMm);
+        next.camera.fovYDegrees = r.number(c, "fov_y_degrees", "camera.", 1.0, 170.0, scene.camera.fovYDegrees);
+        if (c.contains("orientation_wxyz")) {
+            const json& q = c["orientation_wxyz"];
+            if (!q.is_array() || q.size() != 4 ||
+                !std::all_of(q.begin(), q.end(), [](const json& v) { return v.is_number(); }))
+                r.fail("camera.orientation_wxyz", "must be an array of four numbers");
+            const glm::dquat quat(q[0].get<double>(), q[1].get<double>(), q[2].get<double>(), q[3].get<double>());
+            const double len = glm::length(quat);
+            if (!std::isfinite(len) || len < 1e-6)
+                r.fail("camera.orientation_wxyz", "is not a rotation (zero or non-finite quaternion)");
+            next.camera.orientation = glm::normalize(quat);
+        }
+    }
+    if (j.contains("settings")) {
+        const json& s = j["settings"];
+        RenderSettings& o = next.settings;
+        r.checkKeys(s, "settings",
+                    {"shading", "samples_per_voxel", "ert_threshold", "jitter", "background", "ambient", "diffuse",
+                     "specular", "shininess", "warm_color", "cool_color", "warm_factor", "cool_factor"});
+        const std::string shading = r.string(s, "shading", "settings.", toString(o.shading));
+        const auto mode = shadingModeFromString(shading);
+        if (!mode)
+            r.fail("settings.shading", "is \"" + shading + "\"; expected none, blinn-phong or tone");
+        o.shading = *mode;
+        o.samplesPerVoxel = r.number(s, "samples_per_voxel", "settings.", 0.05, 64.0, o.samplesPerVoxel);
+        o.ertThreshold = r.number(s, "ert_threshold", "settings.", 0.0, 1.0, o.ertThreshold);
+        o.jitter = r.boolean(s, "jitter", "settings.", o.jitter);
+        o.background = glm::vec3(r.vector3(s, "background", "settings.", glm::dvec3(o.background), 0.0, 1.0));
+        o.ambient = r.number(s, "ambient", "settings.", 0.0, 10.0, o.ambient);
+        o.diffuse = r.number(s, "diffuse", "settings.", 0.0, 10.0, o.diffuse);
+        o.specular = r.number(s, "specular", "settings.", 0.0, 10.0, o.specular);
+        o.shininess = r.number(s, "shininess", "settings.", 0.0, 1000.0, o.shininess);
+        o.warmColor = glm::vec3(r.vector3(s, "warm_color", "settings.", glm::dvec3(o.warmColor), 0.0, 1.0));
+        o.coolColor = glm::vec3(r.vector3(s, "cool_color", "settings.", glm::dvec3(o.coolColor), 0.0, 1.0));
+        o.warmFactor = r.number(s, "warm_factor", "settings.", 0.0, 1.0, o.warmFactor);
+        o.coolFactor = r.number(s, "cool_factor", "settings.", 0.0, 1.0, o.coolFactor);
+    }
+    if (j.contains("lens")) {
+        const json& l = j["lens"];
+        r.checkKeys(l, "lens", {"enabled", "centre", "radius", "soft_width"});
+        next.lens.enabled = r.boolean(l, "enabled", "lens.", next.lens.enabled);
+        if (l.contains("centre")) {
+            const json& c = l["centre"];
+            if (!c.is_array() || c.size() != 2 || !c[0].is_number() || !c[1].is_number())
+                r.fail("lens.centre", "must be an array of two numbers");
+            next.lens.centre = {c[0].get<double>(), c[1].get<double>()};
+            if (!std::isfinite(next.lens.centre.x) || !std::isfinite(next.lens.centre.y) ||
+                std::abs(next.lens.centre.x) > 10 || std::abs(next.lens.centre.y) > 10)
+                r.fail("lens.centre", "is outside -10..10");
+        }
+        next.lens.radius = r.number(l, "radius", "lens.", 0.0, 10.0, next.lens.radius);
+        next.lens.softWidth = r.number(l, "soft_width", "lens.", 0.0, 1.0, next.lens.softWidth);
+    }
+    if (j.contains("segments")) {
+        const json& segs = j["segments"];
+        if (!segs.is_array())
+            r.fail("segments", "must be an array");
+        if (segs.size() > 1'000'000)
+            r.fail("segments", "holds " + std::to_string(segs.size()) + " entries; at most 1000000 are allowed");
+        std::size_t index = 0;
+        for (const json& s : segs) {
+            const std::string path = "segments[" + std::to_string(index++) + "].";
+            r.checkKeys(s, path.substr(0, path.size() - 1),
+                        {"label", "visibility", "importance", "color", "opacity_per_mm"});
+            if (!s.contains("label") || !s["label"].is_number_integer())
+                r.fail(path + "label", "is missing or not an integer");
+            const int segment = next.segmentOfLabel(s["label"].get<std::int64_t>());
+            if (segment < 0) {
+                local.warn(sourceName + ": label " + s["label"].dump() +
+                           " is not in the loaded data; its state is ignored");
+                continue;
+            }
+            SegmentState& state = next.segments[static_cast<std::size_t>(segment)];
+            const std::string vis = r.string(s, "visibility", path, toString(state.visibility));
+            const auto v = segmentVisibilityFromString(vis);
+            if (!v)
+                r.fail(path + "visibility", "is \"" + vis + "\"; expected visible, ghosted or hidden");
+            state.visibility = *v;
+            state.importance = r.number(s, "importance", path, 0.0, 1e6, state.importance);
+            state.color = glm::vec3(r.vector3(s, "color", path, glm::dvec3(state.color), 0.0, 1.0));
+            state.opacityPerMm = r.number(s, "opacity_per_mm", path, 0.0, 1.0, state.opacityPerMm);
+        }
+    }
+    if (j.contains("selected_label")) {
+        const json& sel = j["selected_label"];
+        if (sel.is_null())
+            next.selectedSegment = -1;
+        else if (!sel.is_number_integer())
+            r.fail("selected_label", "must be an integer label value or null");
+        else
+            next.selectedSegment = next.segmentOfLabel(sel.get<std::int64_t>());
+    }
+    next.touch();
+    scene = std::move(next);
+    for (std::string& w : local.warnings)
+        diagnostics.warn(std::move(w));
+}
+
+void saveSessionFile(const Scene& scene, const std::filesystem::path& path)
+{
+    writeFileAtomically(path, writeSessionJson(scene));
+}
+
+void loadSessionFile(Scene& scene, const std::filesystem::path& path, Diagnostics& diagnostics)
+{
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+        throw LoadError(path.string() + ": cannot open the session file (missing or unreadable)");
+    std::ostringstream content;
+    content << in.rdbuf();
+    applySessionJson(scene, content.str(), path.string(), diagnostics);
+}
+
+} // namespace ves

@@ -1,0 +1,82 @@
+#include "GlObjects.hpp"
+
+#include <stdexcept>
+
+namespace ves::gl {
+
+Texture createTexture(GLenum target)
+{
+    GLuint id = 0;
+    glCreateTextures(target, 1, &id);
+    return Texture(id);
+}
+
+Framebuffer createFramebuffer()
+{
+    GLuint id = 0;
+    glCreateFramebuffers(1, &id);
+    return Framebuffer(id);
+}
+
+Buffer createBuffer()
+{
+    GLuint id = 0;
+    glCreateBuffers(1, &id);
+    return Buffer(id);
+}
+
+VertexArray createVertexArray()
+{
+    GLuint id = 0;
+    glCreateVertexArrays(1, &id);
+    return VertexArray(id);
+}
+
+void checkGlError(const std::string& what)
+{
+    GLenum error = glGetError();
+    if (error == GL_NO_ERROR)
+        return;
+    while (glGetError() != GL_NO_ERROR) {
+    }
+    if (error == GL_OUT_OF_MEMORY)
+        throw std::runtime_error(what +
+                                 ": the GPU is out of memory (GL_OUT_OF_MEMORY); load a smaller volume or lower the "
+                                 "GPU memory budget");
+    throw std::runtime_error(what + ": OpenGL error 0x" + [&] {
+        char buf[16];
+        std::snprintf(buf, sizeof buf, "%04x", error);
+        return std::string(buf);
+    }());
+}
+
+StateGuard::StateGuard()
+{
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &m_framebuffer);
+    glGetIntegerv(GL_CURRENT_PROGRAM, &m_program);
+    glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &m_vertexArray);
+    glGetIntegerv(GL_ACTIVE_TEXTURE, &m_activeTexture);
+    glGetIntegerv(GL_VIEWPORT, m_viewport);
+    glGetIntegerv(GL_CULL_FACE_MODE, &m_cullFaceMode);
+    m_depthTest = glIsEnabled(GL_DEPTH_TEST);
+    m_cullFace = glIsEnabled(GL_CULL_FACE);
+    m_blend = glIsEnabled(GL_BLEND);
+    m_scissor = glIsEnabled(GL_SCISSOR_TEST);
+}
+
+StateGuard::~StateGuard()
+{
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(m_framebuffer));
+    glUseProgram(static_cast<GLuint>(m_program));
+    glBindVertexArray(static_cast<GLuint>(m_vertexArray));
+    glActiveTexture(static_cast<GLenum>(m_activeTexture));
+    glViewport(m_viewport[0], m_viewport[1], m_viewport[2], m_viewport[3]);
+    glCullFace(static_cast<GLenum>(m_cullFaceMode));
+    const auto set = [](GLenum cap, GLboolean on) { on ? glEnable(cap) : glDisable(cap); };
+    set(GL_DEPTH_TEST, m_depthTest);
+    set(GL_CULL_FACE, m_cullFace);
+    set(GL_BLEND, m_blend);
+    set(GL_SCISSOR_TEST, m_scissor);
+}
+
+} // namespace ves::gl

@@ -1,0 +1,120 @@
+#include "ShaderProgram.hpp"
+
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+#include <string_view>
+
+namespace ves {
+
+std::string_view shaderResource(std::string_view name);
+
+namespace {
+
+void expand(const std::string& name, std::vector<std::string>& fileNames, std::ostringstream& out, int depth)
+{
+    if (depth > 16)
+        throw std::runtime_error("shader include depth exceeded at " + name);
+    const std::string_view source = shaderResource(name);
+    if (source.empty())
+        throw std::runtime_error("shader file '" + name + "' is not embedded (add it to shaders/CMakeLists)");
+    const int fileIndex = static_cast<int>(fileNames.size());
+    fileNames.push_back(name);
+    std::istringstream in{std::string(source)};
+    std::string line;
+    int lineNo = 0;
+    static const std::regex includeLine(R"(^\s*#include\s+"([^"]+)\"\s*$)");
+    std::smatch match;
+    while (std::getline(in, line)) {
+        ++lineNo;
+        if (std::regex_match(line, match, includeLine)) {
+            expand(match[1].str(), fileNames, out, depth + 1);
+            out << "#line " << lineNo + 1 << " " << fileIndex << "\n";
+        } else {
+            out << line << "\n";
+            if (line.rfind("#version", 0) == 0)
+                out << "#pragma VES_DEFINES\n#line " << lineNo + 1 << " " << fileIndex << "\n";
+        }
+    }
+}
+
+GLuint compile(GLenum stage, const std::string& file, const std::vector<std::string>& defines)
+{
+    std::vector<std::string> fileNames;
+    std::ostringstream expanded;
+    expand(file, fileNames, expanded, 0);
+    std::string source = expanded.str();
+    std::string defineBlock;
+    for (const std::string& d : defines)
+        defineBlock += "#define " + d + "\n";
+    const auto marker = source.find("#pragma VES_DEFINES\n");
+    if (marker == std::string::npos)
+        throw std::runtime_error("shader " + file + " has no #version line");
+    source.replace(marker, std::string("#pragma VES_DEFINES\n").size(), defineBlock);
+    const GLuint shader = glCreateShader(stage);
+    const char* text = source.c_str();
+    glShaderSource(shader, 1, &text, nullptr);
+    glCompileShader(shader);
+    GLint ok = 0;
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (ok)
+        return shader;
+    GLint length = 0;
+    glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+    std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
+    glGetShaderInfoLog(shader, length, nullptr, log.data());
+    glDeleteShader(shader);
+    // Mesa reports "SOURCE:LINE(COL): error: ..."; name the file instead of the source number.
+    std::smatch m;
+    std::string where;
+    static const std::regex location(R"((\d+):(\d+)\((\d+)\))");
+    if (std::regex_search(log, m, location)) {
+        const auto index = static_cast<std::size_t>(std::stoi(m[1].str()));
+        where = (index < fileNames.size() ? fileNames[index] : file) + ":" + m[2].str() + ": ";
+    }
+    std::string variant;
+    for (const std::string& d : defines)
+        variant += (variant.empty() ? "" : " ") + d;
+    throw std::runtime_error("shader compile failed in " + where +
+                             "(variant: " + (variant.empty() ? "default" : variant) + ")\n" + log);
+}
+
+} // namespace
+
+std::string expandShaderSource(const std::string& name, std::vector<std::string>& fileNames)
+{
+    std::ostringstream out;
+    expand(name, fileNames, out, 0);
+    return out.str();
+}
+
+gl::Program buildProgram(const std::string& vertexFile, const std::string& fragmentFile,
+                         const std::vector<std::string>& defines)
+{
+    const GLuint vs = compile(GL_VERTEX_SHADER, vertexFile, defines);
+    GLuint fs = 0;
+    try {
+        fs = compile(GL_FRAGMENT_SHADER, fragmentFile, defines);
+    } catch (...) {
+        glDeleteShader(vs);
+        throw;
+    }
+    gl::Program program(glCreateProgram());
+    glAttachShader(program.id(), vs);
+    glAttachShader(program.id(), fs);
+    glLinkProgram(program.id());
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    GLint ok = 0;
+    glGetProgramiv(program.id(), GL_LINK_STATUS, &ok);
+    if (!ok) {
+        GLint length = 0;
+        glGetProgramiv(program.id(), GL_INFO_LOG_LENGTH, &length);
+        std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
+        glGetProgramInfoLog(program.id(), length, nullptr, log.data());
+        throw std::runtime_error("shader link failed for " + vertexFile + " + " + fragmentFile + ":\n" + log);
+    }
+    return program;
+}
+
+} // namespace ves

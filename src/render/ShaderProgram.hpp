@@ -1,0 +1,21 @@
+#pragma once
+// GLSL programs from the files in shaders/ (embedded at build time). `#include "file"` lines are
+// expanded with `#line` directives, so a compile error is reported with the file and line it is in,
+// together with the variant's defines.
+#include <string>
+#include <vector>
+
+#include "GlObjects.hpp"
+
+namespace ves {
+
+// Source of shaders/<name> with includes expanded; `fileNames` receives the file of each GLSL
+// source-string number used in the #line directives. Throws std::runtime_error for unknown files.
+std::string expandShaderSource(const std::string& name, std::vector<std::string>& fileNames);
+
+// Compiles and links a vertex + fragment program with `defines` ("NAME" or "NAME VALUE") put
+// first. Throws std::runtime_error with the variant, file and line of the first error.
+gl::Program buildProgram(const std::string& vertexFile, const std::string& fragmentFile,
+                         const std::vector<std::string>& defines);
+
+} // namespace ves

@@ -1,0 +1,317 @@
+#include "render/VolumeRenderer.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "render/ShaderProgram.hpp"
+
+namespace ves {
+
+namespace {
+
+std::uint16_t normalizedHu(float hu)
+{
+    const double t = std::clamp((static_cast<double>(hu) - kTfMinHu) / (kTfMaxHu - kTfMinHu), 0.0, 1.0);
+    return static_cast<std::uint16_t>(std::lround(t * 65535.0));
+}
+
+glm::mat4 toFloat(const glm::dmat4& m)
+{
+    return glm::mat4(m);
+}
+
+void setUniform(GLuint program, const char* name, float v)
+{
+    glProgramUniform1f(program, glGetUniformLocation(program, name), v);
+}
+void setUniform(GLuint program, const char* name, int v)
+{
+    glProgramUniform1i(program, glGetUniformLocation(program, name), v);
+}
+void setUniform(GLuint program, const char* name, const glm::vec3& v)
+{
+    glProgramUniform3fv(program, glGetUniformLocation(program, name), 1, glm::value_ptr(v));
+}
+void setUniform(GLuint program, const char* name, const glm::ivec3& v)
+{
+    glProgramUniform3iv(program, glGetUniformLocation(program, name), 1, glm::value_ptr(v));
+}
+void setUniform(GLuint program, const char* name, const glm::mat3& m)
+{
+    glProgramUniformMatrix3fv(program, glGetUniformLocation(program, name), 1, GL_FALSE, glm::value_ptr(m));
+}
+void setUniform(GLuint program, const char* name, const glm::mat4& m)
+{
+    glProgramUniformMatrix4fv(program, glGetUniformLocation(program, name), 1, GL_FALSE, glm::value_ptr(m));
+}
+
+} // namespace
+
+std::vector<float> buildTfTexels(const Scene& scene, double stepMm)
+{
+    const std::size_t rows = std::max<std::size_t>(1, scene.segments.size());
+    std::vector<float> texels(rows * kTfWidth * 4);
+    for (std::size_t row = 0; row < rows; ++row) {
+        const TransferFunction tf = scene.segmentTf(row);
+        for (int x = 0; x < kTfWidth; ++x) {
+            const double hu = kTfMinHu + (kTfMaxHu - kTfMinHu) * x / (kTfWidth - 1);
+            const glm::vec3 c = tf.colorAt(hu);
+            float* t = &texels[(row * kTfWidth + static_cast<std::size_t>(x)) * 4];
+            t[0] = c.r;
+            t[1] = c.g;
+            t[2] = c.b;
+            t[3] = static_cast<float>(correctedOpacity(tf.opacityAt(hu), stepMm));
+        }
+    }
+    return texels;
+}
+
+VolumeRenderer::VolumeRenderer()
+{
+    static const std::array<float, 24> corners = {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0,
+                                                  0, 0, 1, 1, 0, 1, 0, 1, 1, 1, 1, 1};
+    // Counter-clockwise seen from outside the unit cube.
+    static const std::array<std::uint16_t, 36> indices = {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
+                                                          2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5};
+    m_boxVertices = gl::createBuffer();
+    glNamedBufferStorage(m_boxVertices.id(), sizeof corners, corners.data(), 0);
+    m_boxIndices = gl::createBuffer();
+    glNamedBufferStorage(m_boxIndices.id(), sizeof indices, indices.data(), 0);
+    m_boxVao = gl::createVertexArray();
+    glVertexArrayVertexBuffer(m_boxVao.id(), 0, m_boxVertices.id(), 0, 3 * sizeof(float));
+    glVertexArrayElementBuffer(m_boxVao.id(), m_boxIndices.id());
+    glEnableVertexArrayAttrib(m_boxVao.id(), 0);
+    glVertexArrayAttribFormat(m_boxVao.id(), 0, 3, GL_FLOAT, GL_FALSE, 0);
+    glVertexArrayAttribBinding(m_boxVao.id(), 0, 0);
+    m_emptyVao = gl::createVertexArray();
+    m_proxyProgram = buildProgram("proxy.vert", "proxy.frag", {});
+    m_entryExitFbo = gl::createFramebuffer();
+    gl::checkGlError("creating the renderer");
+}
+
+VolumeRenderer::~VolumeRenderer() = default;
+
+void VolumeRenderer::setData(const Volume& ct, const LabelMap* labels, const Limits& limits)
+{
+    if (ct.grid.voxelCount() == 0 || ct.values.size() != ct.grid.voxelCount())
+        throw std::runtime_error("cannot render an empty volume");
+    if (labels && !labels->grid.sameGridAs(ct.grid))
+        throw std::runtime_error("the label map is not on the CT's grid");
+    GLint max3d = 256;
+    glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max3d);
+    const glm::ivec3 full = ct.grid.dims;
+    const std::uint64_t bytesPerVoxel = labels ? 4 : 2;
+    int f = 1;
+    const auto fits = [&](int factor) {
+        const glm::ivec3 d = (full + factor - 1) / factor;
+        const std::uint64_t bytes = std::uint64_t(d.x) * std::uint64_t(d.y) * std::uint64_t(d.z) * bytesPerVoxel;
+        return d.x <= max3d && d.y <= max3d && d.z <= max3d && bytes <= limits.gpuBudgetBytes;
+    };
+    while (!fits(f))
+        ++f;
+    const glm::ivec3 dims = (full + f - 1) / f;
+    std::vector<std::uint16_t> intensity(static_cast<std::size_t>(dims.x) * dims.y * dims.z);
+    std::vector<std::uint16_t> segments(labels ? intensity.size() : 0);
+    for (int z = 0; z < dims.z; ++z)
+        for (int y = 0; y < dims.y; ++y)
+            for (int x = 0; x < dims.x; ++x) {
+                const std::size_t out = static_cast<std::size_t>(x) +
+                                        static_cast<std::size_t>(dims.x) * (y + static_cast<std::size_t>(dims.y) * z);
+                if (f == 1) {
+                    intensity[out] = normalizedHu(ct.values[out]);
+                    if (labels)
+                        segments[out] = labels->segmentIndex[out];
+                    continue;
+                }
+                double sum = 0.0;
+                int n = 0;
+                for (int dz = 0; dz < f; ++dz)
+                    for (int dy = 0; dy < f; ++dy)
+                        for (int dx = 0; dx < f; ++dx) {
+                            const int i = x * f + dx, j = y * f + dy, k = z * f + dz;
+                            if (i < full.x && j < full.y && k < full.z) {
+                                sum += ct.at(i, j, k);
+                                ++n;
+                            }
+                        }
+                intensity[out] = normalizedHu(static_cast<float>(sum / n));
+                if (labels)
+                    segments[out] = labels->at(std::min(x * f + f / 2, full.x - 1), std::min(y * f + f / 2, full.y - 1),
+                                               std::min(z * f + f / 2, full.z - 1));
+            }
+    while (glGetError() != GL_NO_ERROR) {
+    }
+    m_intensity = gl::createTexture(GL_TEXTURE_3D);
+    glTextureStorage3D(m_intensity.id(), 1, GL_R16, dims.x, dims.y, dims.z);
+    gl::checkGlError("allocating the CT texture");
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTextureSubImage3D(m_intensity.id(), 0, 0, 0, 0, dims.x, dims.y, dims.z, GL_RED, GL_UNSIGNED_SHORT,
+                        intensity.data());
+    glTextureParameteri(m_intensity.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(m_intensity.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+        glTextureParameteri(m_intensity.id(), wrap, GL_CLAMP_TO_EDGE);
+    gl::checkGlError("uploading the CT texture");
+    m_segmented = labels != nullptr;
+    if (labels) {
+        m_labels = gl::createTexture(GL_TEXTURE_3D);
+        glTextureStorage3D(m_labels.id(), 1, GL_R16UI, dims.x, dims.y, dims.z);
+        glTextureSubImage3D(m_labels.id(), 0, 0, 0, 0, dims.x, dims.y, dims.z, GL_RED_INTEGER, GL_UNSIGNED_SHORT,
+                            segments.data());
+        glTextureParameteri(m_labels.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTextureParameteri(m_labels.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        gl::checkGlError("uploading the label texture");
+    } else {
+        m_labels.reset();
+    }
+    m_dims = dims;
+    m_downsample = f;
+    // Downsampled voxel I covers full voxels f*I .. f*I + f - 1, centred at f*I + (f - 1) / 2.
+    const glm::dmat4 voxelToWorld = ct.grid.voxelToWorld * glm::translate(glm::dmat4(1.0), glm::dvec3((f - 1) * 0.5)) *
+                                    glm::scale(glm::dmat4(1.0), glm::dvec3(f));
+    m_textureToWorld = voxelToWorld * glm::translate(glm::dmat4(1.0), glm::dvec3(-0.5)) *
+                       glm::scale(glm::dmat4(1.0), glm::dvec3(dims));
+    m_minSpacingMm = ct.grid.minSpacingMm() * f;
+    m_centreMm = glm::dvec3(m_textureToWorld * glm::dvec4(0.5, 0.5, 0.5, 1.0));
+    m_radiusMm = 0.5 * glm::length(glm::dmat3(m_textureToWorld) * glm::dvec3(1.0));
+    m_tfRevision = ~std::uint64_t(0);
+    m_tfStepMm = -1.0;
+}
+
+void VolumeRenderer::ensureTargets(int width, int height)
+{
+    if (width == m_targetWidth && height == m_targetHeight && m_entry)
+        return;
+    for (gl::Texture* t : {&m_entry, &m_exit}) {
+        *t = gl::createTexture(GL_TEXTURE_2D);
+        glTextureStorage2D(t->id(), 1, GL_RGBA32F, width, height);
+        glTextureParameteri(t->id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTextureParameteri(t->id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    }
+    m_targetWidth = width;
+    m_targetHeight = height;
+    gl::checkGlError("allocating entry/exit textures");
+}
+
+void VolumeRenderer::updateTf(const Scene& scene, double stepMm)
+{
+    std::vector<float> texels = buildTfTexels(scene, stepMm);
+    const int rows = static_cast<int>(texels.size() / (kTfWidth * 4));
+    if (texels == m_tfTexels && rows == m_tfRows && m_tf)
+        return;
+    if (rows != m_tfRows || !m_tf) {
+        m_tf = gl::createTexture(GL_TEXTURE_2D);
+        glTextureStorage2D(m_tf.id(), 1, GL_RGBA32F, kTfWidth, rows);
+        glTextureParameteri(m_tf.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTextureParameteri(m_tf.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTextureParameteri(m_tf.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTextureParameteri(m_tf.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        m_tfRows = rows;
+    }
+    glTextureSubImage2D(m_tf.id(), 0, 0, 0, kTfWidth, rows, GL_RGBA, GL_FLOAT, texels.data());
+    m_tfTexels = std::move(texels);
+    gl::checkGlError("uploading the transfer functions");
+}
+
+gl::Program& VolumeRenderer::program(const Scene& scene)
+{
+    std::vector<std::string> defines;
+    if (m_segmented)
+        defines.emplace_back("SEGMENTED");
+    if (scene.settings.shading == ShadingMode::BlinnPhong)
+        defines.emplace_back("SHADING_BLINN_PHONG");
+    else if (scene.settings.shading == ShadingMode::Tone)
+        defines.emplace_back("SHADING_TONE");
+    std::string key;
+    for (const std::string& d : defines)
+        key += d + ";";
+    auto it = m_programs.find(key);
+    if (it == m_programs.end())
+        it = m_programs.emplace(key, buildProgram("fullscreen.vert", "raycast.frag", defines)).first;
+    return it->second;
+}
+
+void VolumeRenderer::render(const Scene& scene, const RenderTarget& target)
+{
+    if (target.width <= 0 || target.height <= 0)
+        return;
+    const gl::StateGuard guard;
+    const glm::vec3 bg = scene.settings.background;
+    if (!hasData()) {
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer);
+        glViewport(0, 0, target.width, target.height);
+        glClearColor(bg.r, bg.g, bg.b, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        return;
+    }
+    ensureTargets(target.width, target.height);
+    const double stepMm = m_minSpacingMm / std::max(scene.settings.samplesPerVoxel, 1e-3);
+    updateTf(scene, stepMm);
+
+    const double aspect = static_cast<double>(target.width) / target.height;
+    const glm::dmat4 worldToClip = scene.camera.projectionMatrix(aspect, m_radiusMm) * scene.camera.viewMatrix();
+    const glm::dmat4 textureToClip = worldToClip * m_textureToWorld;
+
+    // Entry/exit pass: back faces into the exit texture, front faces into the entry texture.
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m_entryExitFbo.id());
+    glViewport(0, 0, target.width, target.height);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    glDisable(GL_SCISSOR_TEST);
+    glEnable(GL_CULL_FACE);
+    glUseProgram(m_proxyProgram.id());
+    setUniform(m_proxyProgram.id(), "u_textureToClip", toFloat(textureToClip));
+    glBindVertexArray(m_boxVao.id());
+    const float clearZero[4] = {0, 0, 0, 0};
+    for (const auto& [texture, culled] : {std::pair{m_exit.id(), GL_FRONT}, std::pair{m_entry.id(), GL_BACK}}) {
+        glNamedFramebufferTexture(m_entryExitFbo.id(), GL_COLOR_ATTACHMENT0, texture, 0);
+        glClearNamedFramebufferfv(m_entryExitFbo.id(), GL_COLOR, 0, clearZero);
+        glCullFace(culled);
+        glDrawElements(GL_TRIANGLES, 36, GL_UNSIGNED_SHORT, nullptr);
+    }
+    glDisable(GL_CULL_FACE);
+
+    // Ray-casting pass.
+    gl::Program& prog = program(scene);
+    const GLuint p = prog.id();
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer);
+    glViewport(0, 0, target.width, target.height);
+    glUseProgram(p);
+    const glm::dmat3 texToWorldDir(m_textureToWorld);
+    setUniform(p, "u_clipToTexture", toFloat(glm::inverse(textureToClip)));
+    setUniform(p, "u_textureToWorldDir", glm::mat3(texToWorldDir));
+    setUniform(p, "u_gradientToWorld", glm::mat3(glm::transpose(glm::inverse(texToWorldDir))));
+    setUniform(p, "u_dims", m_dims);
+    setUniform(p, "u_stepMm", static_cast<float>(stepMm));
+    setUniform(p, "u_ertThreshold", static_cast<float>(scene.settings.ertThreshold));
+    setUniform(p, "u_jitter", scene.settings.jitter ? 1 : 0);
+    setUniform(p, "u_tfRows", m_tfRows);
+    setUniform(p, "u_tfWidth", kTfWidth);
+    setUniform(p, "u_background", bg);
+    setUniform(p, "u_lighting.ambient", static_cast<float>(scene.settings.ambient));
+    setUniform(p, "u_lighting.diffuse", static_cast<float>(scene.settings.diffuse));
+    setUniform(p, "u_lighting.specular", static_cast<float>(scene.settings.specular));
+    setUniform(p, "u_lighting.shininess", static_cast<float>(scene.settings.shininess));
+    setUniform(p, "u_tone.warm", scene.settings.warmColor);
+    setUniform(p, "u_tone.cool", scene.settings.coolColor);
+    setUniform(p, "u_tone.warmFactor", static_cast<float>(scene.settings.warmFactor));
+    setUniform(p, "u_tone.coolFactor", static_cast<float>(scene.settings.coolFactor));
+    glBindTextureUnit(0, m_entry.id());
+    glBindTextureUnit(1, m_exit.id());
+    glBindTextureUnit(2, m_intensity.id());
+    glBindTextureUnit(3, m_tf.id());
+    if (m_segmented)
+        glBindTextureUnit(4, m_labels.id());
+    glBindVertexArray(m_emptyVao.id());
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    for (GLuint unit = 0; unit <= 4; ++unit)
+        glBindTextureUnit(unit, 0);
+    gl::checkGlError("ray casting");
+}
+
+} // namespace ves

@@ -1,0 +1,84 @@
+#pragma once
+// Draws a scene into a framebuffer the caller provides (with a current GL 4.5 context):
+// entry/exit pass from the volume's box, then single-pass ray casting (R1, R2, R5).
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/Scene.hpp"
+#include "core/Volume.hpp"
+#include "render/GlObjects.hpp"
+
+namespace ves {
+
+struct RenderTarget {
+    GLuint framebuffer = 0; // 0 = default framebuffer
+    int width = 0;
+    int height = 0;
+};
+
+// CT values are stored on the GPU normalized over this HU range (also the TF domain).
+inline constexpr double kTfMinHu = -1024.0;
+inline constexpr double kTfMaxHu = 3071.0;
+inline constexpr int kTfWidth = 1024;
+
+class VolumeRenderer {
+public:
+    struct Limits {
+        std::uint64_t gpuBudgetBytes = std::uint64_t(1536) << 20; // volume textures together
+    };
+
+    VolumeRenderer();
+    ~VolumeRenderer();
+    VolumeRenderer(const VolumeRenderer&) = delete;
+    VolumeRenderer& operator=(const VolumeRenderer&) = delete;
+
+    // Uploads the data (downsampled when it exceeds the 3D texture limit or the budget).
+    // Throws std::runtime_error for GPU failures (out of memory included).
+    void setData(const Volume& ct, const LabelMap* labels, const Limits& limits);
+    void setData(const Volume& ct, const LabelMap* labels) { setData(ct, labels, Limits{}); }
+    bool hasData() const { return m_dims.x > 0; }
+    // Factor by which the upload was downsampled per axis (1 = full resolution).
+    int downsampleFactor() const { return m_downsample; }
+
+    void render(const Scene& scene, const RenderTarget& target);
+
+    // World-space bounding sphere of the volume (for cameras and standard views).
+    glm::dvec3 centreMm() const { return m_centreMm; }
+    double radiusMm() const { return m_radiusMm; }
+    // Texture space [0,1]^3 to world mm.
+    const glm::dmat4& textureToWorld() const { return m_textureToWorld; }
+
+private:
+    struct Variant;
+    gl::Program& program(const Scene& scene);
+    void ensureTargets(int width, int height);
+    void updateTf(const Scene& scene, double stepMm);
+
+    glm::ivec3 m_dims{0};
+    int m_downsample = 1;
+    double m_minSpacingMm = 1.0;
+    glm::dmat4 m_textureToWorld{1.0};
+    glm::dvec3 m_centreMm{0.0};
+    double m_radiusMm = 1.0;
+    bool m_segmented = false;
+
+    gl::Texture m_intensity, m_labels, m_tf, m_entry, m_exit;
+    gl::Framebuffer m_entryExitFbo;
+    gl::Buffer m_boxVertices, m_boxIndices;
+    gl::VertexArray m_boxVao, m_emptyVao;
+    gl::Program m_proxyProgram;
+    std::map<std::string, gl::Program> m_programs;
+    int m_targetWidth = 0, m_targetHeight = 0;
+    int m_tfRows = 0;
+    std::uint64_t m_tfRevision = ~std::uint64_t(0);
+    double m_tfStepMm = -1.0;
+    std::vector<float> m_tfTexels;
+};
+
+// Bytes of RGBA32F per segment row of the TF texture, opacity-corrected for `stepMm` in double.
+std::vector<float> buildTfTexels(const Scene& scene, double stepMm);
+
+} // namespace ves

@@ -1,0 +1,6 @@
+# src/tools: headless tools on an EGL context.
+add_library(ves_headless STATIC EglContext.cpp OffscreenTarget.cpp)
+target_link_libraries(ves_headless PUBLIC ves_render PkgConfig::EPOXY PRIVATE ves_warnings PkgConfig::PNG)
+
+add_executable(vesalius-render RenderMain.cpp)
+target_link_libraries(vesalius-render PRIVATE ves_headless ves_core ves_warnings)

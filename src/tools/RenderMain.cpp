@@ -1,0 +1,201 @@
+// vesalius-render (T1): the renderer without a window, through EGL. Renders a data set and a
+// session to PNG; with --frames N it orbits the camera and prints the median frame time.
+#include <algorithm>
+#include <chrono>
+#include <clocale>
+#include <cstdio>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/Dataset.hpp"
+#include "core/SessionFile.hpp"
+#include "render/VolumeRenderer.hpp"
+#include "tools/EglContext.hpp"
+#include "tools/OffscreenTarget.hpp"
+
+namespace {
+
+const char* kUsage = R"(usage: vesalius-render [data] [options]
+data (one of):
+  --phantom                 the embedded torso phantom (default when no --ct is given)
+  --phantom-voxel-mm X      phantom voxel size in mm (default 2)
+  --ct PATH                 CT file (.nii, .nii.gz, .mha, .mhd, .nrrd, .nhdr, .vti) or DICOM folder
+  --labels PATH             label map file or folder of one-structure masks
+  --anatomy PATH            anatomy description XML
+  --classes PATH            TotalSegmentator class list (id and name per line)
+  --tf FILE                 transfer function JSON for an unsegmented CT
+options:
+  --session FILE            apply a saved session (camera, states, settings)
+  --size WxH                image size in pixels (default 512x512)
+  --view NAME               anterior|posterior|left|right|superior|inferior (default anterior)
+  --samples-per-voxel X     ray steps per voxel (default 1)
+  --shading MODE            none|blinn-phong|tone
+  --out FILE.png            output image (default vesalius.png)
+  --frames N                render N frames orbiting the camera; prints ms_per_frame_median
+  --help                    this text
+)";
+
+struct Options {
+    ves::DatasetSpec data;
+    std::string session;
+    int width = 512, height = 512;
+    std::optional<ves::StandardView> view;
+    std::optional<double> samplesPerVoxel;
+    std::optional<ves::ShadingMode> shading;
+    std::string out = "vesalius.png";
+    int frames = 0;
+};
+
+[[noreturn]] void usageError(const std::string& message)
+{
+    std::cerr << "vesalius-render: " << message << "\n\n" << kUsage;
+    std::exit(2);
+}
+
+double parseNumber(const std::string& option, const std::string& text)
+{
+    std::istringstream in(text);
+    in.imbue(std::locale::classic());
+    double v = 0;
+    if (!(in >> v) || !in.eof())
+        usageError(option + " needs a number, got '" + text + "'");
+    return v;
+}
+
+Options parse(int argc, char** argv)
+{
+    Options o;
+    bool explicitPhantom = false;
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        const auto value = [&]() -> std::string {
+            if (i + 1 >= argc)
+                usageError(arg + " needs a value");
+            return argv[++i];
+        };
+        if (arg == "--help" || arg == "-h") {
+            std::cout << kUsage;
+            std::exit(0);
+        } else if (arg == "--phantom") {
+            explicitPhantom = true;
+        } else if (arg == "--phantom-voxel-mm") {
+            o.data.phantomVoxelMm = parseNumber(arg, value());
+        } else if (arg == "--ct") {
+            o.data.ct = value();
+        } else if (arg == "--labels") {
+            o.data.labels = value();
+        } else if (arg == "--anatomy") {
+            o.data.anatomy = value();
+        } else if (arg == "--classes") {
+            o.data.classes = value();
+        } else if (arg == "--tf") {
+            o.data.tf = value();
+        } else if (arg == "--session") {
+            o.session = value();
+        } else if (arg == "--size") {
+            const std::string s = value();
+            int w = 0, h = 0;
+            char x = 0;
+            std::istringstream in(s);
+            if (!(in >> w >> x >> h) || x != 'x' || w < 1 || h < 1 || w > 16384 || h > 16384)
+                usageError("--size needs WxH with 1..16384 pixels, got '" + s + "'");
+            o.width = w;
+            o.height = h;
+        } else if (arg == "--view") {
+            const std::string v = value();
+            o.view = ves::standardViewFromString(v);
+            if (!o.view)
+                usageError("unknown view '" + v + "'");
+        } else if (arg == "--samples-per-voxel") {
+            o.samplesPerVoxel = parseNumber(arg, value());
+            if (!(*o.samplesPerVoxel >= 0.05 && *o.samplesPerVoxel <= 64))
+                usageError("--samples-per-voxel must be in 0.05..64");
+        } else if (arg == "--shading") {
+            const std::string v = value();
+            o.shading = ves::shadingModeFromString(v);
+            if (!o.shading)
+                usageError("unknown shading mode '" + v + "'");
+        } else if (arg == "--out") {
+            o.out = value();
+        } else if (arg == "--frames") {
+            o.frames = static_cast<int>(parseNumber(arg, value()));
+            if (o.frames < 1 || o.frames > 100000)
+                usageError("--frames must be in 1..100000");
+        } else {
+            usageError("unknown argument '" + arg + "'");
+        }
+    }
+    if (explicitPhantom && !o.data.ct.empty())
+        usageError("give either --phantom or --ct, not both");
+    o.data.phantom = o.data.ct.empty();
+    if (o.data.phantom && (!o.data.labels.empty() || !o.data.anatomy.empty() || !o.data.classes.empty()))
+        usageError("--labels, --anatomy and --classes need --ct");
+    return o;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    std::setlocale(LC_NUMERIC, "C");
+    const Options options = parse(argc, argv);
+    try {
+        ves::Diagnostics diagnostics;
+        const ves::Dataset data = ves::loadDataset(options.data, diagnostics);
+        ves::Scene scene = ves::makeInitialScene(data);
+        if (!options.session.empty())
+            ves::loadSessionFile(scene, options.session, diagnostics);
+        for (const std::string& w : diagnostics.warnings)
+            std::cerr << "warning: " << w << "\n";
+        if (options.samplesPerVoxel)
+            scene.settings.samplesPerVoxel = *options.samplesPerVoxel;
+        if (options.shading)
+            scene.settings.shading = *options.shading;
+        glm::dvec3 centre;
+        double radius = 1;
+        ves::boundingSphere(data.ct.grid, centre, radius);
+        if (options.view)
+            scene.camera = ves::standardViewCamera(*options.view, centre, radius, scene.camera.fovYDegrees);
+
+        const ves::EglContext context;
+        ves::VolumeRenderer renderer;
+        renderer.setData(data.ct, data.labels ? &*data.labels : nullptr);
+        if (renderer.downsampleFactor() > 1)
+            std::cerr << "warning: the volume was downsampled by " << renderer.downsampleFactor()
+                      << " to fit the GPU limits\n";
+        ves::OffscreenTarget target(options.width, options.height);
+        if (options.frames > 0) {
+            std::vector<double> ms;
+            const ves::Camera start = scene.camera;
+            for (int f = 0; f < options.frames + 2; ++f) {
+                scene.camera = start;
+                scene.camera.orbit({0, 0, 1}, 360.0 * f / std::max(options.frames, 1));
+                glFinish();
+                const auto t0 = std::chrono::steady_clock::now();
+                renderer.render(scene, target.target());
+                glFinish();
+                const auto t1 = std::chrono::steady_clock::now();
+                if (f >= 2) // the first two frames compile shaders and warm caches
+                    ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+            }
+            scene.camera = start;
+            renderer.render(scene, target.target());
+            std::sort(ms.begin(), ms.end());
+            ves::writePng(options.out, options.width, options.height, target.readPixels());
+            std::cout << "renderer: " << context.rendererName() << "\n";
+            std::printf("ms_per_frame_median: %.3f\n", ms[ms.size() / 2]);
+            return 0;
+        }
+        renderer.render(scene, target.target());
+        ves::writePng(options.out, options.width, options.height, target.readPixels());
+        std::cout << "wrote " << options.out << " (" << options.width << "x" << options.height << ", "
+                  << context.rendererName() << ")\n";
+        return 0;
+    } catch (const std::exception& e) {
+        std::cerr << "vesalius-render: " << e.what() << "\n";
+        return 1;
+    }
+}

@@ -1,0 +1,17 @@
+# GPU tests: need an OpenGL 4.5 context, created through EGL (Mesa llvmpipe on CI).
+file(GLOB VES_GPU_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(ves_gpu_tests ${VES_GPU_TESTS})
+target_link_libraries(ves_gpu_tests PRIVATE ves_headless ves_render ves_core ves_warnings GTest::gtest_main)
+target_compile_definitions(ves_gpu_tests PRIVATE VES_TEST_DATA_DIR="${VES_TEST_DATA_DIR}")
+gtest_discover_tests(ves_gpu_tests PROPERTIES LABELS gpu DISCOVERY_TIMEOUT 60)
+
+# The CLI as a user runs it.
+add_test(NAME cli.renders_phantom COMMAND vesalius-render --phantom --phantom-voxel-mm 4 --size 96x96
+         --out ${CMAKE_CURRENT_BINARY_DIR}/cli-phantom.png)
+add_test(NAME cli.frames_prints_median COMMAND vesalius-render --phantom --phantom-voxel-mm 4 --size 64x64 --frames 3
+         --out ${CMAKE_CURRENT_BINARY_DIR}/cli-frames.png)
+set_tests_properties(cli.frames_prints_median PROPERTIES PASS_REGULAR_EXPRESSION "ms_per_frame_median: [0-9.]+\n$")
+add_test(NAME cli.bad_input_fails_with_message COMMAND vesalius-render --ct ${CMAKE_CURRENT_BINARY_DIR}/missing.nii)
+set_tests_properties(cli.bad_input_fails_with_message PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.bad_input_message COMMAND sh -c "$<TARGET_FILE:vesalius-render> --ct /nonexistent/ct.nii 2>&1 | grep -q 'ct.nii: file or folder not found'")
+set_tests_properties(cli.renders_phantom cli.frames_prints_median PROPERTIES LABELS gpu)

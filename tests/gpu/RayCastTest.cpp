@@ -1,0 +1,162 @@
+// The ray caster on a small synthetic scene, against values computed independently on the CPU.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "core/Dataset.hpp"
+#include "core/TransferFunction.hpp"
+#include "render/VolumeRenderer.hpp"
+#include "tools/EglContext.hpp"
+#include "tools/OffscreenTarget.hpp"
+
+using namespace ves;
+
+namespace {
+
+EglContext& context()
+{
+    static EglContext instance;
+    return instance;
+}
+
+struct Synthetic {
+    Volume ct;
+    LabelMap labels;
+};
+
+// A 16 x 10 x 12 box of uniform 100 HU, 2 x 3 x 1.5 mm voxels; labels: segment 1 everywhere.
+Synthetic uniformBox(std::int64_t label = 1)
+{
+    Synthetic s;
+    s.ct.grid.dims = {16, 10, 12};
+    s.ct.grid.voxelToWorld = glm::dmat4(1.0);
+    s.ct.grid.voxelToWorld[0][0] = 2.0;
+    s.ct.grid.voxelToWorld[1][1] = 3.0;
+    s.ct.grid.voxelToWorld[2][2] = 1.5;
+    s.ct.grid.voxelToWorld[3] = glm::dvec4(-15, -13.5, -8.25, 1);
+    s.ct.values.assign(s.ct.grid.voxelCount(), 100.0f);
+    s.labels =
+        makeLabelMap(s.ct.grid, ScalarType::UInt8, std::vector<std::int64_t>(s.ct.grid.voxelCount(), label), "box");
+    return s;
+}
+
+std::array<double, 3> pixel(const std::vector<std::uint8_t>& rgba, int width, int x, int y)
+{
+    const std::size_t i = (static_cast<std::size_t>(y) * width + x) * 4;
+    return {rgba[i] / 255.0, rgba[i + 1] / 255.0, rgba[i + 2] / 255.0};
+}
+
+} // namespace
+
+TEST(RayCast, CentralRayMatchesCpuFrontToBackComposition)
+{
+    context();
+    const Synthetic box = uniformBox();
+    Anatomy anatomy;
+    Scene scene = Scene::forData(&box.labels, anatomy);
+    scene.segments[1].color = {0.9f, 0.5f, 0.2f};
+    scene.segments[1].opacityPerMm = 0.05;
+    scene.settings.shading = ShadingMode::None;
+    scene.settings.jitter = false;
+    scene.settings.ertThreshold = 1.0;
+    scene.settings.samplesPerVoxel = 1.0;
+    scene.settings.background = {0.1f, 0.2f, 0.3f};
+    glm::dvec3 centre;
+    double radius;
+    boundingSphere(box.ct.grid, centre, radius);
+    scene.camera = standardViewCamera(StandardView::Anterior, centre, radius);
+
+    VolumeRenderer renderer;
+    renderer.setData(box.ct, &box.labels);
+    OffscreenTarget target(64, 64);
+    renderer.render(scene, target.target());
+    const auto rgba = target.readPixels();
+
+    // CPU: the anterior central ray crosses the box along y: 10 voxels x 3 mm = 30 mm. Samples at
+    // (k + 0.5) * step for step = min spacing 1.5 mm, while inside: k = 0..19.
+    const double stepMm = 1.5, lengthMm = 30.0;
+    const double a = correctedOpacity(0.05, stepMm);
+    double transmittance = 1.0;
+    for (double t = 0.5 * stepMm; t < lengthMm; t += stepMm)
+        transmittance *= 1.0 - a;
+    const std::array<double, 3> color{0.9, 0.5, 0.2}, bg{0.1, 0.2, 0.3};
+    // Pixel (32, 32) has its centre half a pixel off the axis; the ray still crosses y fully.
+    const auto centrePixel = pixel(rgba, 64, 32, 32);
+    for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(centrePixel[static_cast<std::size_t>(c)],
+                    color[static_cast<std::size_t>(c)] * (1.0 - transmittance) +
+                        bg[static_cast<std::size_t>(c)] * transmittance,
+                    2.5 / 255.0)
+            << "channel " << c << " (tolerance: 8-bit output rounding plus float texture error)";
+    // A corner pixel misses the box: exactly the background.
+    const auto corner = pixel(rgba, 64, 0, 0);
+    for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(corner[static_cast<std::size_t>(c)], bg[static_cast<std::size_t>(c)], 0.6 / 255.0);
+}
+
+TEST(RayCast, HiddenSegmentShowsBackgroundAndOpaqueStopsAtFirstSample)
+{
+    context();
+    const Synthetic box = uniformBox();
+    Anatomy anatomy;
+    Scene scene = Scene::forData(&box.labels, anatomy);
+    scene.settings.shading = ShadingMode::None;
+    scene.settings.background = {0.0f, 0.0f, 0.0f};
+    glm::dvec3 centre;
+    double radius;
+    boundingSphere(box.ct.grid, centre, radius);
+    scene.camera = standardViewCamera(StandardView::Left, centre, radius);
+    VolumeRenderer renderer;
+    renderer.setData(box.ct, &box.labels);
+    OffscreenTarget target(32, 32);
+
+    scene.segments[1].visibility = SegmentVisibility::Hidden;
+    renderer.render(scene, target.target());
+    auto p = pixel(target.readPixels(), 32, 16, 16);
+    EXPECT_EQ(p[0] + p[1] + p[2], 0.0);
+
+    scene.segments[1].visibility = SegmentVisibility::Visible;
+    scene.segments[1].opacityPerMm = 1.0; // exact 1: fully opaque at the first sample
+    scene.segments[1].color = {0.25f, 0.5f, 1.0f};
+    renderer.render(scene, target.target());
+    p = pixel(target.readPixels(), 32, 16, 16);
+    EXPECT_NEAR(p[0], 0.25, 1.0 / 255);
+    EXPECT_NEAR(p[1], 0.5, 1.0 / 255);
+    EXPECT_NEAR(p[2], 1.0, 1.0 / 255);
+}
+
+TEST(RayCast, CameraInsideTheVolumeStillRenders)
+{
+    context();
+    const Synthetic box = uniformBox();
+    Anatomy anatomy;
+    Scene scene = Scene::forData(&box.labels, anatomy);
+    scene.settings.shading = ShadingMode::None;
+    scene.settings.background = {0.0f, 0.0f, 0.0f};
+    scene.segments[1].opacityPerMm = 0.05;
+    scene.segments[1].color = {1.0f, 1.0f, 1.0f};
+    glm::dvec3 centre;
+    double radius;
+    boundingSphere(box.ct.grid, centre, radius);
+    scene.camera = standardViewCamera(StandardView::Anterior, centre, radius);
+    scene.camera.distanceMm = 5.0; // inside the 30 mm deep box
+    VolumeRenderer renderer;
+    renderer.setData(box.ct, &box.labels);
+    OffscreenTarget target(32, 32);
+    renderer.render(scene, target.target());
+    const auto p = pixel(target.readPixels(), 32, 16, 16);
+    // From 5 mm in front of the centre to the back face: about 20 mm of material.
+    const double expected = 1.0 - std::pow(1.0 - 0.05, 20.0);
+    EXPECT_NEAR(p[0], expected, 0.05);
+}
+
+TEST(RayCast, GpuOutOfBudgetVolumesAreDownsampled)
+{
+    context();
+    const Synthetic box = uniformBox();
+    VolumeRenderer renderer;
+    VolumeRenderer::Limits limits;
+    limits.gpuBudgetBytes = 1000; // 16x10x12 x 4 bytes = 7680 > 1000
+    renderer.setData(box.ct, &box.labels, limits);
+    EXPECT_GE(renderer.downsampleFactor(), 2);
+}

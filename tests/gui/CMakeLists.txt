@@ -1,0 +1,6 @@
+# GUI tests: QTest driving the real window; run under xvfb-run (xcb platform, GL on llvmpipe).
+set(CMAKE_AUTOMOC ON)
+add_executable(ves_gui_tests MainWindowTest.cpp)
+target_link_libraries(ves_gui_tests PRIVATE ves_app Qt6::Test ves_warnings)
+add_test(NAME gui.main_window COMMAND ves_gui_tests -platform xcb)
+set_tests_properties(gui.main_window PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb")

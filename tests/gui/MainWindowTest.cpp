@@ -1,0 +1,101 @@
+// Drives the real main window on the phantom: the tree is built from the description, and
+// unchecking an organ hides it in the scene and changes the rendered pixels.
+#include <clocale>
+
+#include <QImage>
+#include <QSurfaceFormat>
+#include <QTreeView>
+#include <QtTest>
+
+#include "app/AnatomyTree.hpp"
+#include "app/MainWindow.hpp"
+#include "app/SceneCanvas.hpp"
+
+using namespace ves;
+
+class MainWindowTest : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase()
+    {
+        std::setlocale(LC_NUMERIC, "C");
+        DatasetSpec spec;
+        spec.phantom = true;
+        spec.phantomVoxelMm = 4.0;
+        Diagnostics d;
+        m_window = std::make_unique<MainWindow>();
+        m_window->showDataset(loadDataset(spec, d));
+        m_window->resize(900, 600);
+        m_window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+        QTRY_VERIFY_WITH_TIMEOUT(m_window->canvas()->frameCount() > 0, 20000);
+        QVERIFY2(m_window->canvas()->lastError().isEmpty(), qPrintable(m_window->canvas()->lastError()));
+    }
+
+    void treeShowsSystemsAndOrgans()
+    {
+        AnatomyTreeModel* model = m_window->treeModel();
+        QVERIFY(model->invisibleRootItem()->rowCount() >= 6);
+        QVERIFY(findLabelItem("Liver") != nullptr);
+    }
+
+    void uncheckingAnOrganHidesItAndChangesThePixels()
+    {
+        QStandardItem* liver = findLabelItem("Liver");
+        QVERIFY(liver);
+        const auto labelValue = liver->data(AnatomyTreeModel::kLabelRole).toLongLong();
+        const int segment = m_window->scene().segmentOfLabel(labelValue);
+        QVERIFY(segment > 0);
+        // Hide what covers the liver from the front so that it is visible before we hide it.
+        hideByCaption({"Skin", "Subcutaneous fat", "Abdominal wall muscles", "Chest wall muscles", "Right ribs",
+                       "Left ribs", "Costal cartilages", "Diaphragm"});
+        const QImage before = renderNow();
+        liver->setCheckState(Qt::Unchecked);
+        QVERIFY(m_window->scene().segments[static_cast<std::size_t>(segment)].visibility == SegmentVisibility::Hidden);
+        const QImage after = renderNow();
+        QCOMPARE(before.size(), after.size());
+        int changed = 0;
+        for (int y = 0; y < before.height(); ++y)
+            for (int x = 0; x < before.width(); ++x) {
+                const QColor a = before.pixelColor(x, y), b = after.pixelColor(x, y);
+                changed +=
+                    std::abs(a.red() - b.red()) + std::abs(a.green() - b.green()) + std::abs(a.blue() - b.blue()) > 30;
+            }
+        QVERIFY2(changed > 200, qPrintable(QString("only %1 pixels changed").arg(changed)));
+        liver->setCheckState(Qt::Checked);
+        QVERIFY(m_window->scene().segments[static_cast<std::size_t>(segment)].visibility == SegmentVisibility::Visible);
+    }
+
+    void cleanupTestCase() { m_window.reset(); }
+
+private:
+    QStandardItem* findLabelItem(const QString& caption) const
+    {
+        const QModelIndexList hits = m_window->treeModel()->match(m_window->treeModel()->index(0, 0), Qt::DisplayRole,
+                                                                  caption, 1, Qt::MatchExactly | Qt::MatchRecursive);
+        return hits.isEmpty() ? nullptr : m_window->treeModel()->itemFromIndex(hits.first());
+    }
+
+    void hideByCaption(const QStringList& captions)
+    {
+        for (const QString& c : captions)
+            if (QStandardItem* item = findLabelItem(c))
+                item->setCheckState(Qt::Unchecked);
+    }
+
+    QImage renderNow() { return m_window->canvas()->grabFramebuffer(); }
+
+    std::unique_ptr<MainWindow> m_window;
+};
+
+int main(int argc, char** argv)
+{
+    QSurfaceFormat format;
+    format.setVersion(4, 5);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    QSurfaceFormat::setDefaultFormat(format);
+    QApplication app(argc, argv);
+    MainWindowTest test;
+    return QTest::qExec(&test, argc, argv);
+}
+#include "MainWindowTest.moc"
