@@ -22,6 +22,7 @@
       <opacity>0.15</opacity>
       <synonym>Integument</synonym>
       <synonym>Cutis</synonym>
+      <state>ghosted</state>
     </label>
     <label>
       <id>2</id>
@@ -33,6 +34,7 @@
       <opacity>0.1</opacity>
       <synonym>Hypodermis</synonym>
       <synonym>Subcutis</synonym>
+      <state>hidden</state>
     </label>
   </group>
 
@@ -51,6 +53,7 @@
       <opacity>0.4</opacity>
       <synonym>Pectoral muscles</synonym>
       <synonym>Intercostal muscles</synonym>
+      <state>ghosted</state>
     </label>
     <label>
       <id>4</id>
@@ -62,6 +65,7 @@
       <opacity>0.4</opacity>
       <synonym>Rectus abdominis</synonym>
       <synonym>Oblique muscles</synonym>
+      <state>ghosted</state>
     </label>
     <label>
       <id>5</id>
@@ -104,6 +108,7 @@
       <color>#d46a4c</color>
       <synonym>Mellangärdet</synonym>
       <synonym>Thoracic diaphragm</synonym>
+      <state>ghosted</state>
     </label>
   </group>
 
@@ -359,6 +364,7 @@
       <opacity>0.5</opacity>
       <synonym>Pericardial sac</synonym>
       <synonym>Perikard</synonym>
+      <state>ghosted</state>
     </label>
     <label>
       <id>30</id>

@@ -6,8 +6,10 @@
 #include <QCommandLineParser>
 #include <QMessageBox>
 #include <QSurfaceFormat>
+#include <QTimer>
 
 #include "app/MainWindow.hpp"
+#include "app/SceneCanvas.hpp"
 
 int main(int argc, char** argv)
 {
@@ -29,7 +31,9 @@ int main(int argc, char** argv)
     const QCommandLineOption anatomy("anatomy", "Anatomy description XML.", "file");
     const QCommandLineOption classes("classes", "TotalSegmentator class list.", "file");
     const QCommandLineOption tf("tf", "Transfer function JSON for an unsegmented CT.", "file");
-    parser.addOptions({labels, anatomy, classes, tf});
+    const QCommandLineOption screenshot("screenshot", "Save a screenshot of the window once it has drawn, then quit.",
+                                        "file.png");
+    parser.addOptions({labels, anatomy, classes, tf, screenshot});
     parser.process(app);
 
     ves::DatasetSpec spec;
@@ -60,5 +64,19 @@ int main(int argc, char** argv)
         QMessageBox::warning(&window, QObject::tr("Warnings while loading"), text);
     }
     window.show();
+    if (parser.isSet(screenshot)) {
+        // For documentation: wait until the canvas has painted, then grab the whole window.
+        auto* poll = new QTimer(&window);
+        QObject::connect(poll, &QTimer::timeout, &window, [&window, &parser, &screenshot, poll] {
+            if (window.canvas()->frameCount() < 2) {
+                window.canvas()->update();
+                return;
+            }
+            poll->stop();
+            const bool saved = window.grab().save(parser.value(screenshot));
+            QApplication::exit(saved ? 0 : 1);
+        });
+        poll->start(200);
+    }
     return app.exec();
 }

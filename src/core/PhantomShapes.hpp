@@ -1,8 +1,8 @@
 #pragma once
-// Implicit shapes for the procedural torso phantom (Phantom.cpp). All lengths are millimetres in
-// world (RAS) space; signed distances are negative inside. Most distances are first-order
-// approximations that are exact on the surface, which is all the partial-volume blend (about one
-// voxel wide) needs.
+// Implicit shapes and the slab painter of the procedural torso phantom (Phantom.cpp). All lengths
+// are millimetres in world (RAS) space; signed distances are negative inside. Most distances are
+// first-order approximations that are exact on the surface, which is all the partial-volume blend
+// (about one voxel wide) needs.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -12,6 +12,8 @@
 #include <glm/glm.hpp>
 
 namespace ves::phantom {
+
+constexpr float kPi = 3.14159265f;
 
 using Vec2 = glm::vec2;
 using Vec3 = glm::vec3;
@@ -245,5 +247,161 @@ inline float normalNoise(std::uint64_t index)
     }
     return (sum - 2.0f) * 1.7320508f; // variance of the sum of 4 uniforms is 1/3
 }
+
+// Voxel grid: dims, voxel size and the world position of voxel (0, 0, 0).
+struct Grid {
+    int nx = 0, ny = 0, nz = 0;
+    float voxelMm = 1;
+    Vec3 originMm{0.0f};
+};
+
+struct IndexBox {
+    int i0 = 0, i1 = 0, j0 = 0, j1 = 0, k0 = 0, k1 = 0;
+    bool empty() const { return i0 >= i1 || j0 >= j1 || k0 >= k1; }
+};
+
+// Paints structures onto the z slab [k0, k1) of the output (one per thread). `Slice` holds what
+// the shapes need about one axial slice; shapes are called as sdf(p, slice) and hu(p, d).
+template <class Slice> class SlabCanvas {
+public:
+    SlabCanvas(const Grid& grid, const std::vector<Slice>& slices, int k0, int k1, float* values, std::uint8_t* labels)
+        : m_grid(grid), m_slices(slices), m_k0(k0), m_k1(k1), m_values(values), m_labels(labels),
+          m_halfBlendMm(0.5f * grid.voxelMm)
+    {
+    }
+
+    float halfBlendMm() const { return m_halfBlendMm; }
+    Vec3 world(int i, int j, int k) const { return m_grid.originMm + m_grid.voxelMm * Vec3(i, j, k); }
+    std::size_t index(int i, int j, int k) const
+    {
+        return static_cast<std::size_t>(i) +
+               static_cast<std::size_t>(m_grid.nx) *
+                   (static_cast<std::size_t>(j) + static_cast<std::size_t>(m_grid.ny) * static_cast<std::size_t>(k));
+    }
+    float& value(std::size_t idx) { return m_values[idx]; }
+    std::uint8_t& label(std::size_t idx) { return m_labels[idx]; }
+    const Slice& slice(int k) const { return m_slices[static_cast<std::size_t>(k)]; }
+
+    // Voxels whose centres lie within the box grown by the blend width, clipped to the slab.
+    IndexBox indexBox(const Box& box) const
+    {
+        const auto lo = [&](float w, float o, int n) {
+            return std::clamp(static_cast<int>(std::ceil((w - m_halfBlendMm - o) / m_grid.voxelMm)), 0, n);
+        };
+        const auto hi = [&](float w, float o, int n) {
+            return std::clamp(static_cast<int>(std::floor((w + m_halfBlendMm - o) / m_grid.voxelMm)) + 1, 0, n);
+        };
+        IndexBox b{lo(box.lo.x, m_grid.originMm.x, m_grid.nx), hi(box.hi.x, m_grid.originMm.x, m_grid.nx),
+                   lo(box.lo.y, m_grid.originMm.y, m_grid.ny), hi(box.hi.y, m_grid.originMm.y, m_grid.ny),
+                   lo(box.lo.z, m_grid.originMm.z, m_grid.nz), hi(box.hi.z, m_grid.originMm.z, m_grid.nz)};
+        b.k0 = std::max(b.k0, m_k0);
+        b.k1 = std::min(b.k1, m_k1);
+        return b;
+    }
+
+    IndexBox slabBox() const { return {0, m_grid.nx, 0, m_grid.ny, m_k0, m_k1}; }
+
+    // visit(index, world position, slice) for every voxel of the box.
+    template <class Visit> void forEachVoxel(const IndexBox& b, Visit&& visit)
+    {
+        for (int k = b.k0; k < b.k1; ++k) {
+            const Slice& s = slice(k);
+            for (int j = b.j0; j < b.j1; ++j) {
+                std::size_t idx = index(b.i0, j, k);
+                for (int i = b.i0; i < b.i1; ++i, ++idx)
+                    visit(idx, world(i, j, k), s);
+            }
+        }
+    }
+
+    // Blends one voxel towards `valueHu` by the coverage at signed distance d; labels its centre.
+    void blend(std::size_t idx, std::uint8_t labelValue, float d, float valueHu)
+    {
+        m_values[idx] += (valueHu - m_values[idx]) * coverage(d, m_halfBlendMm);
+        if (d < 0.0f)
+            m_labels[idx] = labelValue;
+    }
+
+    // A structure given by sdf(p, slice) and huOf(p, d), evaluated inside `box` only.
+    template <class Sdf, class Hu> void paint(std::uint8_t labelValue, const Box& box, Sdf&& sdf, Hu&& huOf)
+    {
+        forEachVoxel(indexBox(box), [&](std::size_t idx, const Vec3& p, const Slice& s) {
+            const float d = sdf(p, s);
+            if (d < m_halfBlendMm)
+                blend(idx, labelValue, d, huOf(p, d));
+        });
+    }
+
+    // The union of tubes: distances are rasterized segment by segment into a scratch buffer over
+    // the tubes' bounding box, then intersected with clip(p, slice) and painted.
+    template <class Clip, class Hu>
+    void paintTubes(std::uint8_t labelValue, const std::vector<Tube>& tubes, Clip&& clip, Hu&& huOf)
+    {
+        Box box;
+        for (const Tube& t : tubes)
+            for (const TubeNode& n : t.nodes)
+                box.include(n.p, n.radiusMm * (1.0f + t.bulgeAmplitude));
+        const IndexBox b = indexBox(box);
+        if (b.empty())
+            return;
+        const int sx = b.i1 - b.i0, sy = b.j1 - b.j0;
+        m_scratch.assign(
+            static_cast<std::size_t>(sx) * static_cast<std::size_t>(sy) * static_cast<std::size_t>(b.k1 - b.k0), 1e30f);
+        const auto scratchIndex = [&](int i, int j, int k) {
+            return static_cast<std::size_t>(i - b.i0) +
+                   static_cast<std::size_t>(sx) * (static_cast<std::size_t>(j - b.j0) +
+                                                   static_cast<std::size_t>(sy) * static_cast<std::size_t>(k - b.k0));
+        };
+        for (const Tube& t : tubes) {
+            float arcMm = 0.0f;
+            for (std::size_t n = 0; n + 1 < t.nodes.size(); ++n) {
+                const TubeNode& a = t.nodes[n];
+                const TubeNode& c = t.nodes[n + 1];
+                const float lengthMm = glm::length(c.p - a.p);
+                Box segment;
+                segment.include(a.p, a.radiusMm * (1.0f + t.bulgeAmplitude));
+                segment.include(c.p, c.radiusMm * (1.0f + t.bulgeAmplitude));
+                IndexBox sb = indexBox(segment);
+                sb = {std::max(sb.i0, b.i0), std::min(sb.i1, b.i1), std::max(sb.j0, b.j0),
+                      std::min(sb.j1, b.j1), std::max(sb.k0, b.k0), std::min(sb.k1, b.k1)};
+                for (int k = sb.k0; k < sb.k1; ++k)
+                    for (int j = sb.j0; j < sb.j1; ++j)
+                        for (int i = sb.i0; i < sb.i1; ++i) {
+                            float u = 0.0f;
+                            const float dist = segmentDistance(world(i, j, k), a.p, c.p, u);
+                            float r = mix(a.radiusMm, c.radiusMm, u);
+                            if (t.bulgeAmplitude > 0.0f)
+                                r *= 1.0f +
+                                     t.bulgeAmplitude * std::sin(2.0f * kPi * (arcMm + u * lengthMm) / t.bulgePeriodMm);
+                            float& best = m_scratch[scratchIndex(i, j, k)];
+                            best = std::min(best, dist - r);
+                        }
+                arcMm += lengthMm;
+            }
+        }
+        for (int k = b.k0; k < b.k1; ++k) {
+            const Slice& s = slice(k);
+            for (int j = b.j0; j < b.j1; ++j)
+                for (int i = b.i0; i < b.i1; ++i) {
+                    float d = m_scratch[scratchIndex(i, j, k)];
+                    if (d >= m_halfBlendMm)
+                        continue;
+                    const Vec3 p = world(i, j, k);
+                    d = std::max(d, clip(p, s));
+                    if (d < m_halfBlendMm)
+                        blend(index(i, j, k), labelValue, d, huOf(p, d));
+                }
+        }
+    }
+
+private:
+    const Grid& m_grid;
+    const std::vector<Slice>& m_slices;
+    int m_k0, m_k1;
+    float* m_values;
+    std::uint8_t* m_labels;
+    float m_halfBlendMm;
+    std::vector<float> m_scratch;
+};
 
 } // namespace ves::phantom

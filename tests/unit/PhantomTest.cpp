@@ -146,9 +146,15 @@ TEST(Phantom, DescriptionHasSystemsLabelsAndTranslations)
     EXPECT_EQ(localized(oesophagus->caption, "sv"), "Matstrupe");
 }
 
-TEST(Phantom, GridAndLabelsAt4mm) { expectGridAndLabels(4.0, {90, 65, 120}); }
+TEST(Phantom, GridAndLabelsAt4mm)
+{
+    expectGridAndLabels(4.0, {90, 65, 120});
+}
 
-TEST(Phantom, GridAndLabelsAt2mm) { expectGridAndLabels(2.0, {180, 130, 240}); }
+TEST(Phantom, GridAndLabelsAt2mm)
+{
+    expectGridAndLabels(2.0, {180, 130, 240});
+}
 
 TEST(Phantom, VoxelSizeIsValidatedAndClamped)
 {
@@ -172,9 +178,9 @@ TEST(Phantom, ValuesAreCtLike)
     EXPECT_EQ(data.labels.at(0, 0, 0), 0u);
 
     EXPECT_LT(region(data, {"Right lung", "Left lung"}).medianHu, -600.0);
-    const Region bones = region(data, {"Thoracic vertebrae", "Lumbar vertebrae", "Sacrum and coccyx", "Right ribs", "Left ribs",
-                                       "Sternum", "Right clavicle", "Left clavicle", "Right scapula", "Left scapula",
-                                       "Right hip bone", "Left hip bone", "Right femur", "Left femur"});
+    const Region bones = region(data, {"Thoracic vertebrae", "Lumbar vertebrae", "Sacrum and coccyx", "Right ribs",
+                                       "Left ribs", "Sternum", "Right clavicle", "Left clavicle", "Right scapula",
+                                       "Left scapula", "Right hip bone", "Left hip bone", "Right femur", "Left femur"});
     EXPECT_GT(bones.medianHu, 200.0);
     const Region liver = region(data, {"Liver"});
     EXPECT_GE(liver.medianHu, 40.0);
@@ -217,7 +223,7 @@ TEST(Phantom, AnatomyIsOnTheRightSides)
 
     const double bladderZ = centroid("Urinary bladder").z;
     for (const char* organ : {"Liver", "Spleen", "Stomach", "Right kidney", "Left kidney", "Heart", "Right lung",
-                                    "Left lung", "Pancreas", "Gallbladder", "Small intestine"})
+                              "Left lung", "Pancreas", "Gallbladder", "Small intestine"})
         EXPECT_LT(bladderZ, centroid(organ).z) << organ;
 }
 
