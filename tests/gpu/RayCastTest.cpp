@@ -160,3 +160,26 @@ TEST(RayCast, GpuOutOfBudgetVolumesAreDownsampled)
     renderer.setData(box.ct, &box.labels, limits);
     EXPECT_GE(renderer.downsampleFactor(), 2);
 }
+
+TEST(RayCast, UnsegmentedCtUsesTheGlobalTransferFunction)
+{
+    context();
+    Synthetic box = uniformBox();
+    Anatomy anatomy;
+    Scene scene = Scene::forData(nullptr, anatomy);
+    scene.globalTf.color = {{-1024.0, {0.0f, 1.0f, 0.0f}}, {3071.0, {0.0f, 1.0f, 0.0f}}};
+    scene.globalTf.opacity = {{-1024.0, 1.0}, {3071.0, 1.0}};
+    scene.settings.shading = ShadingMode::None;
+    scene.settings.background = {0.0f, 0.0f, 0.0f};
+    glm::dvec3 centre;
+    double radius;
+    boundingSphere(box.ct.grid, centre, radius);
+    scene.camera = standardViewCamera(StandardView::Superior, centre, radius);
+    VolumeRenderer renderer;
+    renderer.setData(box.ct, nullptr);
+    OffscreenTarget target(32, 32);
+    renderer.render(scene, target.target());
+    const auto p = pixel(target.readPixels(), 32, 16, 16);
+    EXPECT_NEAR(p[0], 0.0, 1.0 / 255);
+    EXPECT_NEAR(p[1], 1.0, 1.0 / 255);
+}
