@@ -7,7 +7,7 @@ PACKAGES=(
   cmake ninja-build g++ pkg-config make
   qt6-base-dev libqt6opengl6-dev
   libglm-dev libfreetype-dev libfontconfig-dev fonts-dejavu-core libpugixml-dev nlohmann-json3-dev
-  libvtk9-dev libvtkgdcm-dev libgdcm-dev
+  libvtk9-dev libgdcm-dev
   libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgl-dev
   libpng-dev zlib1g-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev

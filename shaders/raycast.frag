@@ -1,11 +1,17 @@
 #version 450 core
-// Single-pass front-to-back ray casting of a CT with a label map (R1, R2, R5).
-// Variant defines: SEGMENTED (label texture + per-segment TF rows), SHADING_BLINN_PHONG or SHADING_TONE.
+// Single-pass ray casting of a CT with a label map (R1-R5, R7, R8). Every effect is a variant
+// define (src/render/ShaderVariant.hpp); what the scene does not call for is not compiled:
+//   SEGMENTED, SHADING_BLINN_PHONG | SHADING_TONE, NEEDS_GRADIENT, SILHOUETTE_DARKENING,
+//   IMPORTANCE with MEASURE_INTENSITY, MEASURE_GRADIENT, MEASURE_SILHOUETTE, MEASURE_SEGMENT,
+//   MEASURE_BACKGROUND, LENS, and ID_OUTPUT.
 #include "lib/shading.glsl"
 #include "lib/compositing.glsl"
 
 in vec2 v_ndc;
 layout(location = 0) out vec4 o_color;
+#ifdef ID_OUTPUT
+layout(location = 1) out uvec2 o_id; // segment index of the largest contribution, its depth in mm (float bits)
+#endif
 
 layout(binding = 0) uniform sampler2D u_entry;        // texture-space entry points (a = covered)
 layout(binding = 1) uniform sampler2D u_exit;         // texture-space exit points
@@ -14,11 +20,13 @@ layout(binding = 3) uniform sampler2D u_tf;           // row per segment; rgb co
 #ifdef SEGMENTED
 layout(binding = 4) uniform usampler3D u_labels;      // dense segment index per voxel
 #endif
+#ifdef MEASURE_SEGMENT
+layout(binding = 5) uniform sampler1D u_segmentImportance; // importance per segment
+#endif
 
 uniform mat4 u_clipToTexture;      // inverse of texture-to-clip, for entry points on the near plane
 uniform mat3 u_textureToWorldDir;  // texture-space direction to world mm
 uniform mat3 u_gradientToWorld;    // texture-space gradient to world-space gradient
-uniform vec3 u_cameraTexture;      // camera position in texture space
 uniform ivec3 u_dims;
 uniform float u_stepMm;
 uniform float u_ertThreshold;
@@ -28,6 +36,14 @@ uniform int u_tfWidth;
 uniform vec3 u_background;
 uniform Lighting u_lighting;
 uniform ToneParameters u_tone;
+uniform float u_gradientScale;     // normalized gradient (per mm) that counts as |g| = 1
+uniform vec3 u_silhouette;         // s1, s2, p
+uniform float u_silhouetteDarkening;
+uniform float u_weightGlobal;
+uniform vec4 u_weights;            // intensity, gradient, silhouette, segment
+uniform float u_weightBackground;
+uniform float u_importanceBound;   // no sample or background of this frame is more important
+uniform vec4 u_lens;               // centre x, y in pixels, radius and soft width in pixels
 
 float jitterOffset()
 {
@@ -46,10 +62,25 @@ vec3 worldGradient(vec3 p)
     return u_gradientToWorld * g;
 }
 
+float focusWeight()
+{
+#ifdef LENS
+    // 1 inside, 0 outside, a smooth edge at least one pixel wide.
+    float d = length(gl_FragCoord.xy - u_lens.xy);
+    float soft = max(u_lens.w, 1.0);
+    return 1.0 - smoothstep(u_lens.z - 0.5 * soft, u_lens.z + 0.5 * soft, d);
+#else
+    return 1.0;
+#endif
+}
+
 void main()
 {
     vec2 uv = gl_FragCoord.xy / vec2(textureSize(u_exit, 0));
     vec4 exitPoint = texture(u_exit, uv);
+#ifdef ID_OUTPUT
+    o_id = uvec2(0u, floatBitsToUint(-1.0));
+#endif
     if (exitPoint.a == 0.0) {
         o_color = vec4(u_background, 1.0);
         return;
@@ -64,6 +95,15 @@ void main()
     vec3 rayTexture = exitPoint.xyz - entry;
     float lengthMm = length(u_textureToWorldDir * rayTexture);
     vec4 accumulated = vec4(0.0);
+#ifdef IMPORTANCE
+    float accumulatedImportance = 0.0;
+    float importanceScale = u_weightGlobal * focusWeight();
+#endif
+#ifdef ID_OUTPUT
+    float bestContribution = 0.0;
+    uint bestSegment = 0u;
+    float bestDepthMm = -1.0;
+#endif
     if (lengthMm > 0.0) {
         vec3 viewDir = normalize(-(u_textureToWorldDir * rayTexture));
         for (float tMm = jitterOffset() * u_stepMm; tMm < lengthMm; tMm += u_stepMm) {
@@ -78,25 +118,74 @@ void main()
             float tfX = (intensity * float(u_tfWidth - 1) + 0.5) / float(u_tfWidth);
             vec4 classified = texture(u_tf, vec2(tfX, (float(segment) + 0.5) / float(u_tfRows)));
             if (classified.a <= 0.0)
-                continue;
+                continue; // only visible samples are shaded and composited
             vec3 color = classified.rgb;
-#if defined(SHADING_BLINN_PHONG) || defined(SHADING_TONE)
+#ifdef NEEDS_GRADIENT
             vec3 g = worldGradient(p);
             float gLength = length(g);
-            if (gLength > 1e-4) {
+            vec3 normal = gLength > 1e-6 ? -g / gLength : viewDir;
+            float gradientMagnitude = min(gLength / u_gradientScale, 1.0);
+#endif
+#if defined(SHADING_BLINN_PHONG) || defined(SHADING_TONE)
+            if (gLength > 1e-6) {
 #ifdef SHADING_TONE
-                color = shadeTone(color, -g / gLength, viewDir, u_lighting, u_tone);
+                color = shadeTone(color, normal, viewDir, u_lighting, u_tone);
 #else
-                color = shadeBlinnPhong(color, -g / gLength, viewDir, u_lighting);
+                color = shadeBlinnPhong(color, normal, viewDir, u_lighting);
 #endif
             } else {
-                color *= u_lighting.ambient + u_lighting.diffuse;
+                color *= u_lighting.ambient + u_lighting.diffuse; // homogeneous region: unlit
             }
 #endif
+#if defined(MEASURE_SILHOUETTE) || defined(SILHOUETTE_DARKENING)
+            float sil = silhouetteness(gradientMagnitude, dot(viewDir, normal), u_silhouette.x, u_silhouette.y,
+                                       u_silhouette.z);
+#endif
+#ifdef SILHOUETTE_DARKENING
+            color *= exp(-u_silhouetteDarkening * sil);
+#endif
+#ifdef ID_OUTPUT
+            float contribution = (1.0 - accumulated.a) * classified.a;
+            if (contribution > bestContribution) {
+                bestContribution = contribution;
+                bestSegment = uint(segment);
+                bestDepthMm = tMm;
+            }
+#endif
+#ifdef IMPORTANCE
+            float measure = 0.0;
+#ifdef MEASURE_INTENSITY
+            measure += u_weights.x * intensity;
+#endif
+#ifdef MEASURE_GRADIENT
+            measure += u_weights.y * gradientMagnitude;
+#endif
+#ifdef MEASURE_SILHOUETTE
+            measure += u_weights.z * sil;
+#endif
+#ifdef MEASURE_SEGMENT
+            measure += u_weights.w * texelFetch(u_segmentImportance, segment, 0).r;
+#endif
+            compositeImportanceAware(accumulated, accumulatedImportance, color, classified.a, importanceScale * measure);
+            // Correct early exit: once no later sample can be more important than what is
+            // accumulated, later samples only add (1 - A) or less, the plain ERT tolerance.
+            if (accumulated.a >= u_ertThreshold && accumulatedImportance >= importanceScale * u_importanceBound)
+                break;
+#else
             compositeFrontToBack(accumulated, color, classified.a);
             if (accumulated.a >= u_ertThreshold)
                 break;
+#endif
         }
     }
+#ifdef ID_OUTPUT
+    o_id = uvec2(bestSegment, floatBitsToUint(bestDepthMm));
+#endif
+#ifdef MEASURE_BACKGROUND
+    // The background is the ray's last sample: opaque, with its own importance.
+    compositeImportanceAware(accumulated, accumulatedImportance, u_background, 1.0, importanceScale * u_weightBackground);
+    o_color = vec4(accumulated.rgb, 1.0);
+#else
     o_color = vec4(accumulated.rgb + (1.0 - accumulated.a) * u_background, 1.0);
+#endif
 }

@@ -9,5 +9,5 @@ target_link_libraries(ves_core
   PUBLIC glm::glm
   PRIVATE ves_warnings ves_anatomy_data pugixml::pugixml nlohmann_json::nlohmann_json ZLIB::ZLIB
           VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::IOXML
-          /usr/lib/x86_64-linux-gnu/libvtkgdcm-9.1.so gdcmMSFF gdcmDSED gdcmCommon)
-target_include_directories(ves_core SYSTEM PRIVATE /usr/include/gdcm-3.0 /usr/include/gdcm-3.0/vtk-9.1)
+          gdcmMSFF gdcmDSED gdcmCommon)
+target_include_directories(ves_core SYSTEM PRIVATE /usr/include/gdcm-3.0)

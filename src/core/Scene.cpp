@@ -1,5 +1,11 @@
 #include "Scene.hpp"
 
+#include <algorithm>
+#include <charconv>
+#include <functional>
+
+#include "Error.hpp"
+
 namespace ves {
 
 std::string toString(SegmentVisibility visibility)
@@ -41,6 +47,20 @@ std::optional<ShadingMode> shadingModeFromString(const std::string& name)
     for (ShadingMode m : {ShadingMode::None, ShadingMode::BlinnPhong, ShadingMode::Tone})
         if (toString(m) == name)
             return m;
+    return std::nullopt;
+}
+
+std::string toString(CompositionMode mode)
+{
+    return mode == CompositionMode::ImportanceAware ? "importance" : "dvr";
+}
+
+std::optional<CompositionMode> compositionModeFromString(const std::string& name)
+{
+    if (name == "dvr" || name == "front-to-back")
+        return CompositionMode::FrontToBack;
+    if (name == "importance")
+        return CompositionMode::ImportanceAware;
     return std::nullopt;
 }
 
@@ -108,6 +128,67 @@ TransferFunction Scene::segmentTf(std::size_t segment) const
         return tf;
     }
     return segmentTransferFunction(state.color, state.effectiveOpacityPerMm());
+}
+
+} // namespace ves
+
+namespace ves {
+
+namespace {
+
+std::string lowered(std::string s)
+{
+    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return s;
+}
+
+bool textMatches(const LocalizedText& text, const std::string& query)
+{
+    return std::any_of(text.begin(), text.end(), [&](const auto& entry) { return lowered(entry.second) == query; });
+}
+
+void collectLabels(const AnatomyGroup& group, std::vector<std::int64_t>& ids)
+{
+    for (const AnatomyLabel& l : group.labels)
+        ids.push_back(l.id);
+    for (const AnatomyGroup& g : group.groups)
+        collectLabels(g, ids);
+}
+
+} // namespace
+
+std::vector<std::size_t> segmentsMatching(const Anatomy& anatomy, const Scene& scene, const std::string& query)
+{
+    std::vector<std::int64_t> ids;
+    std::int64_t id = 0;
+    const auto [ptr, ec] = std::from_chars(query.data(), query.data() + query.size(), id);
+    if (ec == std::errc() && ptr == query.data() + query.size()) {
+        ids.push_back(id);
+    } else {
+        const std::string q = lowered(query);
+        anatomy.forEachLabel([&](const AnatomyLabel& l) {
+            if (textMatches(l.caption, q) || std::any_of(l.synonyms.begin(), l.synonyms.end(),
+                                                         [&](const std::string& s) { return lowered(s) == q; }))
+                ids.push_back(l.id);
+        });
+        const std::function<void(const AnatomyGroup&)> visit = [&](const AnatomyGroup& g) {
+            if (textMatches(g.name, q))
+                collectLabels(g, ids);
+            for (const AnatomyGroup& child : g.groups)
+                visit(child);
+        };
+        visit(anatomy.root);
+    }
+    std::vector<std::size_t> segments;
+    for (const std::int64_t value : ids) {
+        const int s = scene.segmentOfLabel(value);
+        if (s > 0 && std::find(segments.begin(), segments.end(), static_cast<std::size_t>(s)) == segments.end())
+            segments.push_back(static_cast<std::size_t>(s));
+    }
+    if (segments.empty())
+        throw LoadError("no structure or group named '" + query +
+                        "' is in the data (give a caption, synonym, group name or label id)");
+    return segments;
 }
 
 } // namespace ves

@@ -39,8 +39,32 @@ enum class ShadingMode { None, BlinnPhong, Tone };
 std::string toString(ShadingMode mode);
 std::optional<ShadingMode> shadingModeFromString(const std::string& name);
 
+enum class CompositionMode { FrontToBack, ImportanceAware };
+std::string toString(CompositionMode mode); // "dvr" or "importance"
+std::optional<CompositionMode> compositionModeFromString(const std::string& name);
+
+// Weights of the importance measures (PRODUCT.md section 3): sample importance is
+// global * focus * (intensity * s + gradient * |g| + silhouette * sil + segment * importance(seg)),
+// and the background sample at the end of each ray has importance global * focus * background.
+struct ImportanceWeights {
+    double global = 1.0;
+    double intensity = 0.0;
+    double gradient = 0.0;
+    double silhouette = 0.0;
+    double segment = 1.0;
+    double background = 0.0;
+    bool anyMeasure() const { return intensity > 0 || gradient > 0 || silhouette > 0 || segment > 0 || background > 0; }
+};
+
 struct RenderSettings {
     ShadingMode shading = ShadingMode::BlinnPhong;
+    CompositionMode composition = CompositionMode::FrontToBack;
+    ImportanceWeights weights;
+    // Silhouetteness |g|^p * smoothstep(s1, s2, 1 - |V.N|) and its darkening exp(-rho * sil).
+    double silhouetteS1 = 0.4, silhouetteS2 = 3.0, silhouetteP = 0.5;
+    double silhouetteDarkening = 0.0; // rho; 0 = off
+    // Gradient magnitude (HU per mm) that counts as |g| = 1 in the measures.
+    double gradientFullScaleHuPerMm = 300.0;
     double samplesPerVoxel = 1.0; // ray steps per voxel of the smallest spacing
     double ertThreshold = 0.99;   // stop a ray once its accumulated opacity reaches this
     bool jitter = true;           // jittered ray starts against wood-grain artefacts
@@ -77,5 +101,10 @@ struct Scene {
     // TF of a segment with its state applied (hidden: all zero opacity).
     TransferFunction segmentTf(std::size_t segment) const;
 };
+
+// Segments a name or id refers to: a label id, a caption, synonym or localized caption of a
+// structure (case-insensitive), or the name of a group (all structures in it). Throws
+// LoadError naming the query when nothing matches.
+std::vector<std::size_t> segmentsMatching(const Anatomy& anatomy, const Scene& scene, const std::string& query);
 
 } // namespace ves

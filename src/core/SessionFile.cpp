@@ -130,7 +130,18 @@ std::string writeSessionJson(const Scene& scene)
                      {"warm_color", vec(s.warmColor)},
                      {"cool_color", vec(s.coolColor)},
                      {"warm_factor", s.warmFactor},
-                     {"cool_factor", s.coolFactor}};
+                     {"cool_factor", s.coolFactor},
+                     {"composition", toString(s.composition)},
+                     {"weights",
+                      {{"global", s.weights.global},
+                       {"intensity", s.weights.intensity},
+                       {"gradient", s.weights.gradient},
+                       {"silhouette", s.weights.silhouette},
+                       {"segment", s.weights.segment},
+                       {"background", s.weights.background}}},
+                     {"silhouette", {s.silhouetteS1, s.silhouetteS2, s.silhouetteP}},
+                     {"silhouette_darkening", s.silhouetteDarkening},
+                     {"gradient_full_scale_hu_per_mm", s.gradientFullScaleHuPerMm}};
     j["lens"] = {{"enabled", scene.lens.enabled},
                  {"centre", {scene.lens.centre.x, scene.lens.centre.y}},
                  {"radius", scene.lens.radius},
@@ -207,6 +218,31 @@ void applySessionJson(Scene& scene, std::string_view text, const std::string& so
         o.coolColor = glm::vec3(r.vector3(s, "cool_color", "settings.", glm::dvec3(o.coolColor), 0.0, 1.0));
         o.warmFactor = r.number(s, "warm_factor", "settings.", 0.0, 1.0, o.warmFactor);
         o.coolFactor = r.number(s, "cool_factor", "settings.", 0.0, 1.0, o.coolFactor);
+        const std::string composition = r.string(s, "composition", "settings.", toString(o.composition));
+        const auto cmode = compositionModeFromString(composition);
+        if (!cmode)
+            r.fail("settings.composition", "is \"" + composition + "\"; expected dvr or importance");
+        o.composition = *cmode;
+        if (s.contains("weights")) {
+            const json& w = s["weights"];
+            r.checkKeys(w, "settings.weights",
+                        {"global", "intensity", "gradient", "silhouette", "segment", "background"});
+            const std::string at = "settings.weights.";
+            o.weights.global = r.number(w, "global", at, 0.0, 1e4, o.weights.global);
+            o.weights.intensity = r.number(w, "intensity", at, 0.0, 1e4, o.weights.intensity);
+            o.weights.gradient = r.number(w, "gradient", at, 0.0, 1e4, o.weights.gradient);
+            o.weights.silhouette = r.number(w, "silhouette", at, 0.0, 1e4, o.weights.silhouette);
+            o.weights.segment = r.number(w, "segment", at, 0.0, 1e4, o.weights.segment);
+            o.weights.background = r.number(w, "background", at, 0.0, 1e4, o.weights.background);
+        }
+        const glm::dvec3 sil =
+            r.vector3(s, "silhouette", "settings.", {o.silhouetteS1, o.silhouetteS2, o.silhouetteP}, 0.0, 100.0);
+        o.silhouetteS1 = sil.x;
+        o.silhouetteS2 = sil.y;
+        o.silhouetteP = sil.z;
+        o.silhouetteDarkening = r.number(s, "silhouette_darkening", "settings.", 0.0, 100.0, o.silhouetteDarkening);
+        o.gradientFullScaleHuPerMm =
+            r.number(s, "gradient_full_scale_hu_per_mm", "settings.", 1e-3, 1e5, o.gradientFullScaleHuPerMm);
     }
     if (j.contains("lens")) {
         const json& l = j["lens"];

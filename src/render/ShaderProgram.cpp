@@ -1,5 +1,6 @@
 #include "ShaderProgram.hpp"
 
+#include <initializer_list>
 #include <regex>
 #include <sstream>
 #include <stdexcept>
@@ -88,6 +89,35 @@ std::string expandShaderSource(const std::string& name, std::vector<std::string>
     return out.str();
 }
 
+namespace {
+
+gl::Program link(std::initializer_list<GLuint> shaders, const std::string& what)
+{
+    gl::Program program(glCreateProgram());
+    for (GLuint s : shaders)
+        glAttachShader(program.id(), s);
+    glLinkProgram(program.id());
+    for (GLuint s : shaders)
+        glDeleteShader(s);
+    GLint ok = 0;
+    glGetProgramiv(program.id(), GL_LINK_STATUS, &ok);
+    if (!ok) {
+        GLint length = 0;
+        glGetProgramiv(program.id(), GL_INFO_LOG_LENGTH, &length);
+        std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
+        glGetProgramInfoLog(program.id(), length, nullptr, log.data());
+        throw std::runtime_error("shader link failed for " + what + ":\n" + log);
+    }
+    return program;
+}
+
+} // namespace
+
+gl::Program buildComputeProgram(const std::string& computeFile, const std::vector<std::string>& defines)
+{
+    return link({compile(GL_COMPUTE_SHADER, computeFile, defines)}, computeFile);
+}
+
 gl::Program buildProgram(const std::string& vertexFile, const std::string& fragmentFile,
                          const std::vector<std::string>& defines)
 {
@@ -99,22 +129,7 @@ gl::Program buildProgram(const std::string& vertexFile, const std::string& fragm
         glDeleteShader(vs);
         throw;
     }
-    gl::Program program(glCreateProgram());
-    glAttachShader(program.id(), vs);
-    glAttachShader(program.id(), fs);
-    glLinkProgram(program.id());
-    glDeleteShader(vs);
-    glDeleteShader(fs);
-    GLint ok = 0;
-    glGetProgramiv(program.id(), GL_LINK_STATUS, &ok);
-    if (!ok) {
-        GLint length = 0;
-        glGetProgramiv(program.id(), GL_INFO_LOG_LENGTH, &length);
-        std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
-        glGetProgramInfoLog(program.id(), length, nullptr, log.data());
-        throw std::runtime_error("shader link failed for " + vertexFile + " + " + fragmentFile + ":\n" + log);
-    }
-    return program;
+    return link({vs, fs}, vertexFile + " + " + fragmentFile);
 }
 
 } // namespace ves

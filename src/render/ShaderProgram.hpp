@@ -18,4 +18,7 @@ std::string expandShaderSource(const std::string& name, std::vector<std::string>
 gl::Program buildProgram(const std::string& vertexFile, const std::string& fragmentFile,
                          const std::vector<std::string>& defines);
 
+// A compute program (GL 4.3) from one file, same include and error handling.
+gl::Program buildComputeProgram(const std::string& computeFile, const std::vector<std::string>& defines);
+
 } // namespace ves

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -183,8 +184,22 @@ void VolumeRenderer::setData(const Volume& ct, const LabelMap* labels, const Lim
     m_tfStepMm = -1.0;
 }
 
-void VolumeRenderer::ensureTargets(int width, int height)
+void VolumeRenderer::ensureTargets(int width, int height, bool idMap)
 {
+    if (idMap && (width != m_idWidth || height != m_idHeight || !m_idFbo)) {
+        m_idColor = gl::createTexture(GL_TEXTURE_2D);
+        glTextureStorage2D(m_idColor.id(), 1, GL_RGBA8, width, height);
+        m_id = gl::createTexture(GL_TEXTURE_2D);
+        glTextureStorage2D(m_id.id(), 1, GL_RG32UI, width, height);
+        m_idFbo = gl::createFramebuffer();
+        glNamedFramebufferTexture(m_idFbo.id(), GL_COLOR_ATTACHMENT0, m_idColor.id(), 0);
+        glNamedFramebufferTexture(m_idFbo.id(), GL_COLOR_ATTACHMENT1, m_id.id(), 0);
+        const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+        glNamedFramebufferDrawBuffers(m_idFbo.id(), 2, buffers);
+        m_idWidth = width;
+        m_idHeight = height;
+        gl::checkGlError("allocating the ID map");
+    }
     if (width == m_targetWidth && height == m_targetHeight && m_entry)
         return;
     for (gl::Texture* t : {&m_entry, &m_exit}) {
@@ -218,25 +233,57 @@ void VolumeRenderer::updateTf(const Scene& scene, double stepMm)
     gl::checkGlError("uploading the transfer functions");
 }
 
-gl::Program& VolumeRenderer::program(const Scene& scene)
+gl::Program& VolumeRenderer::program(const ShaderVariant& variant)
 {
-    std::vector<std::string> defines;
-    if (m_segmented)
-        defines.emplace_back("SEGMENTED");
-    if (scene.settings.shading == ShadingMode::BlinnPhong)
-        defines.emplace_back("SHADING_BLINN_PHONG");
-    else if (scene.settings.shading == ShadingMode::Tone)
-        defines.emplace_back("SHADING_TONE");
-    std::string key;
-    for (const std::string& d : defines)
-        key += d + ";";
-    auto it = m_programs.find(key);
+    if (const std::string why = variant.invalidReason(); !why.empty())
+        throw std::runtime_error("invalid shader variant " + variant.name() + ": " + why);
+    auto it = m_programs.find(variant.flags);
     if (it == m_programs.end())
-        it = m_programs.emplace(key, buildProgram("fullscreen.vert", "raycast.frag", defines)).first;
+        it =
+            m_programs.emplace(variant.flags, buildProgram("fullscreen.vert", "raycast.frag", variant.defines())).first;
     return it->second;
 }
 
-void VolumeRenderer::render(const Scene& scene, const RenderTarget& target)
+void VolumeRenderer::updateSegmentImportance(const Scene& scene)
+{
+    std::vector<float> importance(std::max<std::size_t>(1, scene.segments.size()), 0.0f);
+    for (std::size_t s = 0; s < scene.segments.size(); ++s)
+        importance[s] = scene.segments[s].visibility == SegmentVisibility::Hidden
+                            ? 0.0f
+                            : static_cast<float>(scene.segments[s].importance);
+    const auto n = static_cast<GLsizei>(importance.size());
+    GLint current = 0;
+    if (m_segmentImportance)
+        glGetTextureLevelParameteriv(m_segmentImportance.id(), 0, GL_TEXTURE_WIDTH, &current);
+    if (current != n) {
+        m_segmentImportance = gl::createTexture(GL_TEXTURE_1D);
+        glTextureStorage1D(m_segmentImportance.id(), 1, GL_R32F, n);
+        glTextureParameteri(m_segmentImportance.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTextureParameteri(m_segmentImportance.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    }
+    glTextureSubImage1D(m_segmentImportance.id(), 0, 0, n, GL_RED, GL_FLOAT, importance.data());
+}
+
+IdMap VolumeRenderer::readIdMap() const
+{
+    IdMap map;
+    if (!m_id)
+        return map;
+    map.width = m_idWidth;
+    map.height = m_idHeight;
+    std::vector<std::uint32_t> texels(static_cast<std::size_t>(m_idWidth) * m_idHeight * 2);
+    glGetTextureImage(m_id.id(), 0, GL_RG_INTEGER, GL_UNSIGNED_INT, static_cast<GLsizei>(texels.size() * 4),
+                      texels.data());
+    map.segment.resize(texels.size() / 2);
+    map.depthMm.resize(texels.size() / 2);
+    for (std::size_t i = 0; i < map.segment.size(); ++i) {
+        map.segment[i] = texels[2 * i];
+        std::memcpy(&map.depthMm[i], &texels[2 * i + 1], 4);
+    }
+    return map;
+}
+
+void VolumeRenderer::render(const Scene& scene, const RenderTarget& target, const RenderOptions& options)
 {
     if (target.width <= 0 || target.height <= 0)
         return;
@@ -249,7 +296,8 @@ void VolumeRenderer::render(const Scene& scene, const RenderTarget& target)
         glClear(GL_COLOR_BUFFER_BIT);
         return;
     }
-    ensureTargets(target.width, target.height);
+    const ShaderVariant variant = ShaderVariant::forScene(scene, m_segmented, options.idMap);
+    ensureTargets(target.width, target.height, variant.has(kIdOutput));
     const double stepMm = m_minSpacingMm / std::max(scene.settings.samplesPerVoxel, 1e-3);
     updateTf(scene, stepMm);
 
@@ -277,9 +325,11 @@ void VolumeRenderer::render(const Scene& scene, const RenderTarget& target)
     glDisable(GL_CULL_FACE);
 
     // Ray-casting pass.
-    gl::Program& prog = program(scene);
+    gl::Program& prog = program(variant);
+    m_lastVariant = variant;
     const GLuint p = prog.id();
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer);
+    const bool toIdFbo = variant.has(kIdOutput);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, toIdFbo ? m_idFbo.id() : target.framebuffer);
     glViewport(0, 0, target.width, target.height);
     glUseProgram(p);
     const glm::dmat3 texToWorldDir(m_textureToWorld);
@@ -301,6 +351,38 @@ void VolumeRenderer::render(const Scene& scene, const RenderTarget& target)
     setUniform(p, "u_tone.cool", scene.settings.coolColor);
     setUniform(p, "u_tone.warmFactor", static_cast<float>(scene.settings.warmFactor));
     setUniform(p, "u_tone.coolFactor", static_cast<float>(scene.settings.coolFactor));
+    const RenderSettings& rs = scene.settings;
+    setUniform(p, "u_gradientScale", static_cast<float>(rs.gradientFullScaleHuPerMm / (kTfMaxHu - kTfMinHu)));
+    setUniform(p, "u_silhouette", glm::vec3(rs.silhouetteS1, rs.silhouetteS2, rs.silhouetteP));
+    setUniform(p, "u_silhouetteDarkening", static_cast<float>(rs.silhouetteDarkening));
+    setUniform(p, "u_weightGlobal", static_cast<float>(rs.weights.global));
+    glProgramUniform4f(p, glGetUniformLocation(p, "u_weights"), static_cast<float>(rs.weights.intensity),
+                       static_cast<float>(rs.weights.gradient), static_cast<float>(rs.weights.silhouette),
+                       static_cast<float>(rs.weights.segment));
+    setUniform(p, "u_weightBackground", static_cast<float>(rs.weights.background));
+    if (variant.has(kImportance)) {
+        // Largest importance any sample can have this frame (all measures are <= 1 but the
+        // segment importance): the bound that makes early termination exact to the ERT tolerance.
+        double maxSegment = 0.0;
+        for (const SegmentState& seg : scene.segments)
+            if (seg.visibility != SegmentVisibility::Hidden)
+                maxSegment = std::max(maxSegment, seg.importance);
+        double bound = rs.weights.intensity + rs.weights.gradient + rs.weights.silhouette;
+        if (variant.has(kMeasureSegment))
+            bound += rs.weights.segment * maxSegment;
+        if (variant.has(kMeasureBackground))
+            bound = std::max(bound, rs.weights.background);
+        setUniform(p, "u_importanceBound", static_cast<float>(bound));
+    }
+    const double lensUnit = std::min(target.width, target.height);
+    glProgramUniform4f(p, glGetUniformLocation(p, "u_lens"), static_cast<float>(scene.lens.centre.x * target.width),
+                       static_cast<float>(scene.lens.centre.y * target.height),
+                       static_cast<float>(scene.lens.radius * lensUnit),
+                       static_cast<float>(scene.lens.softWidth * lensUnit));
+    if (variant.has(kMeasureSegment)) {
+        updateSegmentImportance(scene);
+        glBindTextureUnit(5, m_segmentImportance.id());
+    }
     glBindTextureUnit(0, m_entry.id());
     glBindTextureUnit(1, m_exit.id());
     glBindTextureUnit(2, m_intensity.id());
@@ -309,8 +391,11 @@ void VolumeRenderer::render(const Scene& scene, const RenderTarget& target)
         glBindTextureUnit(4, m_labels.id());
     glBindVertexArray(m_emptyVao.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);
-    for (GLuint unit = 0; unit <= 4; ++unit)
+    for (GLuint unit = 0; unit <= 5; ++unit)
         glBindTextureUnit(unit, 0);
+    if (toIdFbo)
+        glBlitNamedFramebuffer(m_idFbo.id(), target.framebuffer, 0, 0, target.width, target.height, 0, 0, target.width,
+                               target.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     gl::checkGlError("ray casting");
 }
 

@@ -10,6 +10,7 @@
 #include "core/Scene.hpp"
 #include "core/Volume.hpp"
 #include "render/GlObjects.hpp"
+#include "render/ShaderVariant.hpp"
 
 namespace ves {
 
@@ -17,6 +18,18 @@ struct RenderTarget {
     GLuint framebuffer = 0; // 0 = default framebuffer
     int width = 0;
     int height = 0;
+};
+
+struct RenderOptions {
+    bool idMap = false; // also write the ID map (R8), read back with VolumeRenderer::readIdMap
+};
+
+// Per pixel (bottom row first): the segment contributing most to the colour (0 = none) and the
+// distance in mm along the ray from its entry into the volume to that sample (-1 = none).
+struct IdMap {
+    int width = 0, height = 0;
+    std::vector<std::uint32_t> segment;
+    std::vector<float> depthMm;
 };
 
 // CT values are stored on the GPU normalized over this HU range (also the TF domain).
@@ -43,7 +56,13 @@ public:
     // Factor by which the upload was downsampled per axis (1 = full resolution).
     int downsampleFactor() const { return m_downsample; }
 
-    void render(const Scene& scene, const RenderTarget& target);
+    void render(const Scene& scene, const RenderTarget& target, const RenderOptions& options = {});
+    // The ID map of the last render that asked for one.
+    IdMap readIdMap() const;
+    // The variant the last frame used (for tests and benchmarks).
+    ShaderVariant lastVariant() const { return m_lastVariant; }
+    // Compiles (or takes from the cache) a variant; throws for invalid ones naming the reason.
+    gl::Program& program(const ShaderVariant& variant);
 
     // World-space bounding sphere of the volume (for cameras and standard views).
     glm::dvec3 centreMm() const { return m_centreMm; }
@@ -52,9 +71,8 @@ public:
     const glm::dmat4& textureToWorld() const { return m_textureToWorld; }
 
 private:
-    struct Variant;
-    gl::Program& program(const Scene& scene);
-    void ensureTargets(int width, int height);
+    void ensureTargets(int width, int height, bool idMap);
+    void updateSegmentImportance(const Scene& scene);
     void updateTf(const Scene& scene, double stepMm);
 
     glm::ivec3 m_dims{0};
@@ -66,11 +84,14 @@ private:
     bool m_segmented = false;
 
     gl::Texture m_intensity, m_labels, m_tf, m_entry, m_exit;
-    gl::Framebuffer m_entryExitFbo;
+    gl::Texture m_segmentImportance, m_idColor, m_id;
+    gl::Framebuffer m_entryExitFbo, m_idFbo;
+    int m_idWidth = 0, m_idHeight = 0;
+    ShaderVariant m_lastVariant;
     gl::Buffer m_boxVertices, m_boxIndices;
     gl::VertexArray m_boxVao, m_emptyVao;
     gl::Program m_proxyProgram;
-    std::map<std::string, gl::Program> m_programs;
+    std::map<std::uint32_t, gl::Program> m_programs;
     int m_targetWidth = 0, m_targetHeight = 0;
     int m_tfRows = 0;
     std::uint64_t m_tfRevision = ~std::uint64_t(0);

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <clocale>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -33,6 +34,20 @@ options:
   --view NAME               anterior|posterior|left|right|superior|inferior (default anterior)
   --samples-per-voxel X     ray steps per voxel (default 1)
   --shading MODE            none|blinn-phong|tone
+  --composition MODE        dvr (front-to-back) | importance (importance-aware)
+  --weights G,I,GR,S,SEG,BG importance weights: global, intensity, gradient, silhouette, segment,
+                            background (e.g. 1,0,0,0,1,0)
+  --silhouette S1,S2,P      silhouetteness parameters (default 0.4,3,0.5)
+  --darkening RHO           silhouette darkening exp(-rho * sil) (default 0 = off)
+  --lens X,Y,R              focus lens: centre in 0..1 viewport coordinates (0,0 = bottom left),
+                            radius relative to min(width, height)
+  --hide NAME|ID            hide a structure or group (repeatable)
+  --ghost NAME|ID           ghost a structure or group (repeatable)
+  --show NAME|ID            show a structure or group (repeatable)
+  --importance NAME|ID=X    segment importance (repeatable)
+  --no-jitter               regular ray starts (for comparisons)
+  --ert X                   early ray termination threshold (default 0.99; 1 = off)
+  --idmap-out FILE.json     write the ID map: per pixel the label of the largest contribution and its depth
   --out FILE.png            output image (default vesalius.png)
   --frames N                render N frames orbiting the camera; prints ms_per_frame_median
   --help                    this text
@@ -47,6 +62,12 @@ struct Options {
     std::optional<ves::ShadingMode> shading;
     std::string out = "vesalius.png";
     int frames = 0;
+    std::optional<ves::CompositionMode> composition;
+    std::vector<double> weights, silhouette, lens;
+    std::optional<double> darkening, ert;
+    bool noJitter = false;
+    std::vector<std::pair<std::string, std::string>> segmentEdits; // (action, query)
+    std::string idMapOut;
 };
 
 [[noreturn]] void usageError(const std::string& message)
@@ -63,6 +84,18 @@ double parseNumber(const std::string& option, const std::string& text)
     if (!(in >> v) || !in.eof())
         usageError(option + " needs a number, got '" + text + "'");
     return v;
+}
+
+std::vector<double> parseList(const std::string& option, const std::string& text, std::size_t count)
+{
+    std::vector<double> values;
+    std::string item;
+    std::istringstream in(text);
+    while (std::getline(in, item, ','))
+        values.push_back(parseNumber(option, item));
+    if (values.size() != count)
+        usageError(option + " needs " + std::to_string(count) + " comma-separated numbers, got '" + text + "'");
+    return values;
 }
 
 Options parse(int argc, char** argv)
@@ -118,6 +151,38 @@ Options parse(int argc, char** argv)
             o.shading = ves::shadingModeFromString(v);
             if (!o.shading)
                 usageError("unknown shading mode '" + v + "'");
+        } else if (arg == "--composition") {
+            const std::string v = value();
+            o.composition = ves::compositionModeFromString(v);
+            if (!o.composition)
+                usageError("unknown composition '" + v + "' (dvr or importance)");
+        } else if (arg == "--weights") {
+            o.weights = parseList(arg, value(), 6);
+            for (double w : o.weights)
+                if (!(w >= 0 && w <= 1e4))
+                    usageError("--weights must be in 0..10000");
+        } else if (arg == "--silhouette") {
+            o.silhouette = parseList(arg, value(), 3);
+        } else if (arg == "--darkening") {
+            o.darkening = parseNumber(arg, value());
+            if (!(*o.darkening >= 0 && *o.darkening <= 100))
+                usageError("--darkening must be in 0..100");
+        } else if (arg == "--lens") {
+            o.lens = parseList(arg, value(), 3);
+            if (!(o.lens[2] >= 0 && o.lens[2] <= 10))
+                usageError("--lens radius must be in 0..10");
+        } else if (arg == "--hide" || arg == "--ghost" || arg == "--show") {
+            o.segmentEdits.emplace_back(arg.substr(2), value());
+        } else if (arg == "--importance") {
+            o.segmentEdits.emplace_back("importance", value());
+        } else if (arg == "--no-jitter") {
+            o.noJitter = true;
+        } else if (arg == "--ert") {
+            o.ert = parseNumber(arg, value());
+            if (!(*o.ert > 0 && *o.ert <= 1))
+                usageError("--ert must be in (0, 1]");
+        } else if (arg == "--idmap-out") {
+            o.idMapOut = value();
         } else if (arg == "--out") {
             o.out = value();
         } else if (arg == "--frames") {
@@ -134,6 +199,75 @@ Options parse(int argc, char** argv)
     if (o.data.phantom && (!o.data.labels.empty() || !o.data.anatomy.empty() || !o.data.classes.empty()))
         usageError("--labels, --anatomy and --classes need --ct");
     return o;
+}
+
+void applyOptions(const Options& o, const ves::Dataset& data, ves::Scene& scene)
+{
+    ves::RenderSettings& s = scene.settings;
+    if (o.composition)
+        s.composition = *o.composition;
+    if (!o.weights.empty())
+        s.weights = {o.weights[0], o.weights[1], o.weights[2], o.weights[3], o.weights[4], o.weights[5]};
+    if (!o.silhouette.empty()) {
+        s.silhouetteS1 = o.silhouette[0];
+        s.silhouetteS2 = o.silhouette[1];
+        s.silhouetteP = o.silhouette[2];
+    }
+    if (o.darkening)
+        s.silhouetteDarkening = *o.darkening;
+    if (o.ert)
+        s.ertThreshold = *o.ert;
+    if (o.noJitter)
+        s.jitter = false;
+    if (!o.lens.empty()) {
+        scene.lens.enabled = true;
+        scene.lens.centre = {o.lens[0], o.lens[1]};
+        scene.lens.radius = o.lens[2];
+    }
+    for (const auto& [action, query] : o.segmentEdits) {
+        std::string name = query;
+        double importance = 0.0;
+        if (action == "importance") {
+            const auto eq = query.rfind('=');
+            if (eq == std::string::npos)
+                usageError("--importance needs NAME=VALUE, got '" + query + "'");
+            name = query.substr(0, eq);
+            importance = parseNumber("--importance", query.substr(eq + 1));
+            if (!(importance >= 0 && importance <= 1e6))
+                usageError("--importance value must be in 0..1e6");
+        }
+        for (const std::size_t seg : ves::segmentsMatching(data.anatomy, scene, name)) {
+            ves::SegmentState& state = scene.segments[seg];
+            if (action == "hide")
+                state.visibility = ves::SegmentVisibility::Hidden;
+            else if (action == "ghost")
+                state.visibility = ves::SegmentVisibility::Ghosted;
+            else if (action == "show")
+                state.visibility = ves::SegmentVisibility::Visible;
+            else
+                state.importance = importance;
+        }
+    }
+}
+
+void writeIdMap(const std::string& path, const ves::IdMap& map, const ves::Scene& scene)
+{
+    std::ofstream out(path);
+    if (!out)
+        throw std::runtime_error(path + ": cannot write the ID map");
+    out.imbue(std::locale::classic());
+    // Rows top first, like the PNG; label values of the data set (0 = background).
+    out << "{\"width\": " << map.width << ", \"height\": " << map.height << ", \"label\": [";
+    for (int y = map.height - 1, n = 0; y >= 0; --y)
+        for (int x = 0; x < map.width; ++x, ++n) {
+            const std::uint32_t seg = map.segment[static_cast<std::size_t>(y) * map.width + x];
+            out << (n ? "," : "") << (seg < scene.segments.size() ? scene.segments[seg].labelValue : 0);
+        }
+    out << "], \"depth_mm\": [";
+    for (int y = map.height - 1, n = 0; y >= 0; --y)
+        for (int x = 0; x < map.width; ++x, ++n)
+            out << (n ? "," : "") << map.depthMm[static_cast<std::size_t>(y) * map.width + x];
+    out << "]}\n";
 }
 
 } // namespace
@@ -154,6 +288,7 @@ int main(int argc, char** argv)
             scene.settings.samplesPerVoxel = *options.samplesPerVoxel;
         if (options.shading)
             scene.settings.shading = *options.shading;
+        applyOptions(options, data, scene);
         glm::dvec3 centre;
         double radius = 1;
         ves::boundingSphere(data.ct.grid, centre, radius);
@@ -189,8 +324,15 @@ int main(int argc, char** argv)
             std::printf("ms_per_frame_median: %.3f\n", ms[ms.size() / 2]);
             return 0;
         }
-        renderer.render(scene, target.target());
+        const bool idMap = !options.idMapOut.empty();
+        renderer.render(scene, target.target(), {idMap});
         ves::writePng(options.out, options.width, options.height, target.readPixels());
+        if (idMap) {
+            if (!data.labels)
+                throw std::runtime_error("--idmap-out needs a label map");
+            writeIdMap(options.idMapOut, renderer.readIdMap(), scene);
+        }
+        std::cout << "variant: " << renderer.lastVariant().name() << "\n";
         std::cout << "wrote " << options.out << " (" << options.width << "x" << options.height << ", "
                   << context.rendererName() << ")\n";
         return 0;
