@@ -200,7 +200,8 @@ void applySessionJson(Scene& scene, std::string_view text, const std::string& so
         RenderSettings& o = next.settings;
         r.checkKeys(s, "settings",
                     {"shading", "samples_per_voxel", "ert_threshold", "jitter", "background", "ambient", "diffuse",
-                     "specular", "shininess", "warm_color", "cool_color", "warm_factor", "cool_factor"});
+                     "specular", "shininess", "warm_color", "cool_color", "warm_factor", "cool_factor", "composition",
+                     "weights", "silhouette", "silhouette_darkening", "gradient_full_scale_hu_per_mm"});
         const std::string shading = r.string(s, "shading", "settings.", toString(o.shading));
         const auto mode = shadingModeFromString(shading);
         if (!mode)

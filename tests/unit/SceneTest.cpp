@@ -87,19 +87,26 @@ TEST(Session, RoundTripRestoresEverything)
     a.lens.enabled = true;
     a.lens.centre = {0.3, 0.7};
     a.settings.shading = ShadingMode::Tone;
+    a.settings.composition = CompositionMode::ImportanceAware;
+    a.settings.weights = {0.5, 0.1, 0.2, 0.3, 2.0, 0.4};
+    a.settings.silhouetteDarkening = 1.5;
     a.camera = standardViewCamera(StandardView::Left, {1, 2, 3}, 50);
     TempDir dir;
     saveSessionFile(a, dir / "s.json");
     Scene b = threeSegmentScene();
     Diagnostics d;
     loadSessionFile(b, dir / "s.json", d);
-    EXPECT_TRUE(d.warnings.empty());
+    EXPECT_TRUE(d.warnings.empty()) << (d.warnings.empty() ? "" : d.warnings[0]);
     EXPECT_EQ(b.segments[1].visibility, SegmentVisibility::Ghosted);
     EXPECT_EQ(b.segments[2].importance, 3.5);
     EXPECT_NEAR(b.segments[2].color.g, 0.2f, 1e-6);
     EXPECT_EQ(b.selectedSegment, 2);
     EXPECT_TRUE(b.lens.enabled);
     EXPECT_EQ(b.settings.shading, ShadingMode::Tone);
+    EXPECT_EQ(b.settings.composition, CompositionMode::ImportanceAware);
+    EXPECT_EQ(b.settings.weights.segment, 2.0);
+    EXPECT_EQ(b.settings.weights.background, 0.4);
+    EXPECT_EQ(b.settings.silhouetteDarkening, 1.5);
     EXPECT_NEAR(glm::length(b.camera.positionMm() - a.camera.positionMm()), 0.0, 1e-9);
 }
 
@@ -125,6 +132,8 @@ TEST(Session, UnknownKeysWarnBadValuesRejectWithoutChangingTheScene)
          "segments[1].importance"},
         {R"({"version": 1, "segments": {"label": 4}})", "must be an array"},
         {R"({"version": 1, "lens": {"centre": [1]}})", "lens.centre"},
+        {R"({"version": 1, "settings": {"composition": "magic"}})", "settings.composition"},
+        {R"({"version": 1, "settings": {"weights": {"segment": -2}}})", "settings.weights.segment"},
     };
     for (const auto& [json, fragment] : cases) {
         expectThrowsWith([&] { applySessionJson(scene, json, "s.json", d); }, {"s.json", fragment});
