@@ -23,6 +23,10 @@ layout(binding = 4) uniform usampler3D u_labels;      // dense segment index per
 #ifdef MEASURE_SEGMENT
 layout(binding = 5) uniform sampler1D u_segmentImportance; // importance per segment
 #endif
+#ifdef EMPTY_SPACE_SKIPPING
+layout(binding = 6) uniform sampler3D u_occupancy;    // per block: 1 = may hold visible samples
+uniform float u_blockVoxels;
+#endif
 
 uniform mat4 u_clipToTexture;      // inverse of texture-to-clip, for entry points on the near plane
 uniform mat3 u_textureToWorldDir;  // texture-space direction to world mm
@@ -106,8 +110,24 @@ void main()
 #endif
     if (lengthMm > 0.0) {
         vec3 viewDir = normalize(-(u_textureToWorldDir * rayTexture));
+#ifdef EMPTY_SPACE_SKIPPING
+        vec3 voxelsPerMm = rayTexture * vec3(u_dims) / lengthMm;
+#endif
         for (float tMm = jitterOffset() * u_stepMm; tMm < lengthMm; tMm += u_stepMm) {
             vec3 p = entry + rayTexture * (tMm / lengthMm);
+#ifdef EMPTY_SPACE_SKIPPING
+            vec3 pVoxel = p * vec3(u_dims);
+            ivec3 block = ivec3(floor(pVoxel / u_blockVoxels));
+            if (texelFetch(u_occupancy, block, 0).r == 0.0) {
+                // Jump to the last sample position still inside this empty block; the loop step
+                // then lands on the first sample past it, on the same lattice as without skipping.
+                vec3 exitFace = (vec3(block) + step(0.0, voxelsPerMm)) * u_blockVoxels;
+                vec3 tFace = (exitFace - pVoxel) / voxelsPerMm;
+                float dt = min(min(tFace.x, tFace.y), tFace.z);
+                tMm += max(ceil(dt / u_stepMm) - 1.0, 0.0) * u_stepMm;
+                continue;
+            }
+#endif
             float intensity = texture(u_intensity, p).r;
 #ifdef SEGMENTED
             ivec3 voxel = clamp(ivec3(floor(p * vec3(u_dims))), ivec3(0), u_dims - 1);

@@ -182,7 +182,9 @@ std::vector<std::size_t> segmentsMatching(const Anatomy& anatomy, const Scene& s
     std::vector<std::size_t> segments;
     for (const std::int64_t value : ids) {
         const int s = scene.segmentOfLabel(value);
-        if (s > 0 && std::find(segments.begin(), segments.end(), static_cast<std::size_t>(s)) == segments.end())
+        // Segment 0 (unlabelled tissue) only by its id 0, never through a name.
+        if (s >= 0 && (s > 0 || ids.size() == 1) &&
+            std::find(segments.begin(), segments.end(), static_cast<std::size_t>(s)) == segments.end())
             segments.push_back(static_cast<std::size_t>(s));
     }
     if (segments.empty())

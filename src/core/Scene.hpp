@@ -65,9 +65,10 @@ struct RenderSettings {
     double silhouetteDarkening = 0.0; // rho; 0 = off
     // Gradient magnitude (HU per mm) that counts as |g| = 1 in the measures.
     double gradientFullScaleHuPerMm = 300.0;
-    double samplesPerVoxel = 1.0; // ray steps per voxel of the smallest spacing
-    double ertThreshold = 0.99;   // stop a ray once its accumulated opacity reaches this
-    bool jitter = true;           // jittered ray starts against wood-grain artefacts
+    double samplesPerVoxel = 1.0;   // ray steps per voxel of the smallest spacing
+    double ertThreshold = 0.99;     // stop a ray once its accumulated opacity reaches this
+    bool jitter = true;             // jittered ray starts against wood-grain artefacts
+    bool emptySpaceSkipping = true; // jump over blocks with no visible sample (changes no pixel)
     glm::vec3 background{0.12f, 0.13f, 0.16f};
     double ambient = 0.3, diffuse = 0.7, specular = 0.25, shininess = 24.0;
     glm::vec3 warmColor{1.0f, 0.6f, 0.2f}, coolColor{0.1f, 0.2f, 0.6f};

@@ -120,6 +120,7 @@ std::string writeSessionJson(const Scene& scene)
     const RenderSettings& s = scene.settings;
     j["settings"] = {{"shading", toString(s.shading)},
                      {"samples_per_voxel", s.samplesPerVoxel},
+                     {"empty_space_skipping", s.emptySpaceSkipping},
                      {"ert_threshold", s.ertThreshold},
                      {"jitter", s.jitter},
                      {"background", vec(s.background)},
@@ -200,8 +201,9 @@ void applySessionJson(Scene& scene, std::string_view text, const std::string& so
         RenderSettings& o = next.settings;
         r.checkKeys(s, "settings",
                     {"shading", "samples_per_voxel", "ert_threshold", "jitter", "background", "ambient", "diffuse",
-                     "specular", "shininess", "warm_color", "cool_color", "warm_factor", "cool_factor", "composition",
-                     "weights", "silhouette", "silhouette_darkening", "gradient_full_scale_hu_per_mm"});
+                     "specular", "shininess", "warm_color", "cool_color", "warm_factor", "cool_factor",
+                     "empty_space_skipping", "composition", "weights", "silhouette", "silhouette_darkening",
+                     "gradient_full_scale_hu_per_mm"});
         const std::string shading = r.string(s, "shading", "settings.", toString(o.shading));
         const auto mode = shadingModeFromString(shading);
         if (!mode)
@@ -210,6 +212,7 @@ void applySessionJson(Scene& scene, std::string_view text, const std::string& so
         o.samplesPerVoxel = r.number(s, "samples_per_voxel", "settings.", 0.05, 64.0, o.samplesPerVoxel);
         o.ertThreshold = r.number(s, "ert_threshold", "settings.", 0.0, 1.0, o.ertThreshold);
         o.jitter = r.boolean(s, "jitter", "settings.", o.jitter);
+        o.emptySpaceSkipping = r.boolean(s, "empty_space_skipping", "settings.", o.emptySpaceSkipping);
         o.background = glm::vec3(r.vector3(s, "background", "settings.", glm::dvec3(o.background), 0.0, 1.0));
         o.ambient = r.number(s, "ambient", "settings.", 0.0, 10.0, o.ambient);
         o.diffuse = r.number(s, "diffuse", "settings.", 0.0, 10.0, o.diffuse);

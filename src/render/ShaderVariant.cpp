@@ -7,9 +7,9 @@ namespace ves {
 namespace {
 
 const std::array<const char*, kVariantFlagCount> kDefineNames = {
-    "SEGMENTED",        "SHADING_BLINN_PHONG",  "SHADING_TONE",    "IMPORTANCE",         "MEASURE_INTENSITY",
-    "MEASURE_GRADIENT", "MEASURE_SILHOUETTE",   "MEASURE_SEGMENT", "MEASURE_BACKGROUND", "LENS",
-    "ID_OUTPUT",        "SILHOUETTE_DARKENING",
+    "SEGMENTED",        "SHADING_BLINN_PHONG",  "SHADING_TONE",         "IMPORTANCE",         "MEASURE_INTENSITY",
+    "MEASURE_GRADIENT", "MEASURE_SILHOUETTE",   "MEASURE_SEGMENT",      "MEASURE_BACKGROUND", "LENS",
+    "ID_OUTPUT",        "SILHOUETTE_DARKENING", "EMPTY_SPACE_SKIPPING",
 };
 
 } // namespace
@@ -24,6 +24,8 @@ ShaderVariant ShaderVariant::forScene(const Scene& scene, bool segmented, bool i
         v.flags |= kShadingBlinnPhong;
     else if (s.shading == ShadingMode::Tone)
         v.flags |= kShadingTone;
+    if (s.emptySpaceSkipping)
+        v.flags |= kEmptySpaceSkipping;
     if (s.silhouetteDarkening > 0.0)
         v.flags |= kSilhouetteDarkening;
     const ImportanceWeights& w = s.weights;

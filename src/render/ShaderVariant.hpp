@@ -22,7 +22,8 @@ enum VariantFlag : std::uint32_t {
     kLens = 1u << 9,      // focus lens weight on the importance
     kIdOutput = 1u << 10, // second render target: segment id and depth
     kSilhouetteDarkening = 1u << 11,
-    kVariantFlagCount = 12,
+    kEmptySpaceSkipping = 1u << 12, // jump over blocks the occupancy grid marks empty
+    kVariantFlagCount = 13,
 };
 
 struct ShaderVariant {

@@ -158,6 +158,7 @@ void VolumeRenderer::setData(const Volume& ct, const LabelMap* labels, const Lim
     for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
         glTextureParameteri(m_intensity.id(), wrap, GL_CLAMP_TO_EDGE);
     gl::checkGlError("uploading the CT texture");
+    m_occupancyGrid.build(intensity, labels ? &segments : nullptr, dims);
     m_segmented = labels != nullptr;
     if (labels) {
         m_labels = gl::createTexture(GL_TEXTURE_3D);
@@ -182,6 +183,8 @@ void VolumeRenderer::setData(const Volume& ct, const LabelMap* labels, const Lim
     m_radiusMm = 0.5 * glm::length(glm::dmat3(m_textureToWorld) * glm::dvec3(1.0));
     m_tfRevision = ~std::uint64_t(0);
     m_tfStepMm = -1.0;
+    m_tfTexels.clear(); // forces the TFs and the occupancy to be rebuilt for the new data
+    m_occupancy.reset();
 }
 
 void VolumeRenderer::ensureTargets(int width, int height, bool idMap)
@@ -229,6 +232,18 @@ void VolumeRenderer::updateTf(const Scene& scene, double stepMm)
         m_tfRows = rows;
     }
     glTextureSubImage2D(m_tf.id(), 0, 0, 0, kTfWidth, rows, GL_RGBA, GL_FLOAT, texels.data());
+    // The occupancy follows the TFs and segment visibility, so it is redone exactly when they change.
+    const std::vector<std::uint8_t> visible = m_occupancyGrid.visibleBlocks(texels, rows, kTfWidth);
+    m_emptyBlockFraction = OccupancyGrid::emptyFraction(visible);
+    const glm::ivec3 blocks = m_occupancyGrid.blockDims();
+    if (!m_occupancy) {
+        m_occupancy = gl::createTexture(GL_TEXTURE_3D);
+        glTextureStorage3D(m_occupancy.id(), 1, GL_R8, blocks.x, blocks.y, blocks.z);
+        glTextureParameteri(m_occupancy.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTextureParameteri(m_occupancy.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    }
+    glTextureSubImage3D(m_occupancy.id(), 0, 0, 0, 0, blocks.x, blocks.y, blocks.z, GL_RED, GL_UNSIGNED_BYTE,
+                        visible.data());
     m_tfTexels = std::move(texels);
     gl::checkGlError("uploading the transfer functions");
 }
@@ -379,6 +394,10 @@ void VolumeRenderer::render(const Scene& scene, const RenderTarget& target, cons
                        static_cast<float>(scene.lens.centre.y * target.height),
                        static_cast<float>(scene.lens.radius * lensUnit),
                        static_cast<float>(scene.lens.softWidth * lensUnit));
+    if (variant.has(kEmptySpaceSkipping)) {
+        glBindTextureUnit(6, m_occupancy.id());
+        setUniform(p, "u_blockVoxels", static_cast<float>(OccupancyGrid::kBlockVoxels));
+    }
     if (variant.has(kMeasureSegment)) {
         updateSegmentImportance(scene);
         glBindTextureUnit(5, m_segmentImportance.id());
@@ -391,7 +410,7 @@ void VolumeRenderer::render(const Scene& scene, const RenderTarget& target, cons
         glBindTextureUnit(4, m_labels.id());
     glBindVertexArray(m_emptyVao.id());
     glDrawArrays(GL_TRIANGLES, 0, 3);
-    for (GLuint unit = 0; unit <= 5; ++unit)
+    for (GLuint unit = 0; unit <= 6; ++unit)
         glBindTextureUnit(unit, 0);
     if (toIdFbo)
         glBlitNamedFramebuffer(m_idFbo.id(), target.framebuffer, 0, 0, target.width, target.height, 0, 0, target.width,

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/OccupancyGrid.hpp"
 #include "core/Scene.hpp"
 #include "core/Volume.hpp"
 #include "render/GlObjects.hpp"
@@ -59,6 +60,8 @@ public:
     void render(const Scene& scene, const RenderTarget& target, const RenderOptions& options = {});
     // The ID map of the last render that asked for one.
     IdMap readIdMap() const;
+    // Fraction of occupancy blocks the current TFs and visibility leave empty.
+    double emptyBlockFraction() const { return m_emptyBlockFraction; }
     // The variant the last frame used (for tests and benchmarks).
     ShaderVariant lastVariant() const { return m_lastVariant; }
     // Compiles (or takes from the cache) a variant; throws for invalid ones naming the reason.
@@ -84,7 +87,9 @@ private:
     bool m_segmented = false;
 
     gl::Texture m_intensity, m_labels, m_tf, m_entry, m_exit;
-    gl::Texture m_segmentImportance, m_idColor, m_id;
+    gl::Texture m_segmentImportance, m_idColor, m_id, m_occupancy;
+    OccupancyGrid m_occupancyGrid;
+    double m_emptyBlockFraction = 0.0;
     gl::Framebuffer m_entryExitFbo, m_idFbo;
     int m_idWidth = 0, m_idHeight = 0;
     ShaderVariant m_lastVariant;

@@ -69,6 +69,7 @@ TEST(Variants, SceneCallsOnlyForWhatItShows)
     Nested n = nestedBoxes();
     Scene& s = n.scene;
     s.settings.shading = ShadingMode::None;
+    s.settings.emptySpaceSkipping = false;
     EXPECT_EQ(ShaderVariant::forScene(s, true, false).flags, kSegmented);
     s.settings.composition = CompositionMode::ImportanceAware;
     s.settings.weights = {};
@@ -105,7 +106,7 @@ TEST(Variants, EveryValidVariantCompilesAndRenders)
     segmented.render(n.scene, target.target(), {true});
     EXPECT_EQ(segmented.lastVariant().flags, kSegmented | kShadingBlinnPhong | kImportance | kMeasureIntensity |
                                                  kMeasureGradient | kMeasureSilhouette | kMeasureSegment |
-                                                 kMeasureBackground | kLens | kIdOutput | kSilhouetteDarkening);
+                                                 kMeasureBackground | kLens | kIdOutput | kSilhouetteDarkening | kEmptySpaceSkipping);
 }
 
 TEST(IdMap, NamesTheFrontSegmentAndSeesTheInnerOneWhenTheOuterIsHidden)
@@ -181,4 +182,33 @@ TEST(Composition, ImportanceAwareEarlyExitChangesNoPixelBeyondTheErtTolerance)
     for (int c = 0; c < 3; ++c)
         centreDiff += std::abs(int(plainImage[centre + c]) - int(exact[centre + c]));
     EXPECT_GT(centreDiff, 20);
+}
+
+TEST(EmptySpaceSkipping, ChangesNoPixelAndSkipsHiddenSegments)
+{
+    context();
+    Nested n = nestedBoxes();
+    n.scene.settings.jitter = false;
+    VolumeRenderer renderer;
+    renderer.setData(n.ct, &n.labels);
+    OffscreenTarget target(48, 48);
+    const auto renderBoth = [&](const char* what) {
+        n.scene.settings.emptySpaceSkipping = true;
+        renderer.render(n.scene, target.target(), {true});
+        EXPECT_TRUE(renderer.lastVariant().has(kEmptySpaceSkipping));
+        const auto skipped = target.readPixels();
+        const IdMap skippedIds = renderer.readIdMap();
+        n.scene.settings.emptySpaceSkipping = false;
+        renderer.render(n.scene, target.target(), {true});
+        EXPECT_EQ(target.readPixels(), skipped) << what;
+        EXPECT_EQ(renderer.readIdMap().segment, skippedIds.segment) << what;
+    };
+    renderBoth("all visible");
+    n.scene.settings.composition = CompositionMode::ImportanceAware;
+    n.scene.settings.weights = {1, 0.3, 0.3, 0.3, 1, 0.2};
+    renderBoth("importance-aware");
+    n.scene.segments[static_cast<std::size_t>(n.scene.segmentOfLabel(3))].visibility = SegmentVisibility::Hidden;
+    n.scene.camera = standardViewCamera(StandardView::Left, n.scene.camera.targetMm, 30.0);
+    renderBoth("outer hidden, side view");
+    EXPECT_GT(renderer.emptyBlockFraction(), 0.5); // only the core's blocks remain
 }
