@@ -14,6 +14,23 @@ SceneCanvas::SceneCanvas(Scene& scene, QWidget* parent) : QOpenGLWidget(parent),
 {
     setMinimumSize(320, 240);
     setFocusPolicy(Qt::StrongFocus);
+    m_idleTimer.setSingleShot(true);
+    m_idleTimer.setInterval(200);
+    connect(&m_idleTimer, &QTimer::timeout, this, [this] {
+        m_interacting = false;
+        update(); // the full-quality frame
+    });
+}
+
+void SceneCanvas::beginInteraction()
+{
+    m_interacting = true;
+    m_idleTimer.start();
+}
+
+void SceneCanvas::mouseReleaseEvent(QMouseEvent*)
+{
+    m_idleTimer.start();
 }
 
 SceneCanvas::~SceneCanvas()
@@ -51,8 +68,15 @@ void SceneCanvas::paintGL()
             m_dataDirty = false;
         }
         const qreal dpr = devicePixelRatioF();
-        m_renderer->render(m_scene, {defaultFramebufferObject(), static_cast<int>(std::lround(width() * dpr)),
-                                     static_cast<int>(std::lround(height() * dpr))});
+        RenderOptions options;
+        if (m_interacting) {
+            options.resolutionScale = m_scene.settings.interactionResolution;
+            options.sampleScale = m_scene.settings.interactionSamples;
+        }
+        m_renderer->render(m_scene,
+                           {defaultFramebufferObject(), static_cast<int>(std::lround(width() * dpr)),
+                            static_cast<int>(std::lround(height() * dpr))},
+                           options);
         ++m_frames;
     } catch (const std::exception& e) {
         m_lastError = QString::fromStdString(e.what());
@@ -83,6 +107,7 @@ void SceneCanvas::mouseMoveEvent(QMouseEvent* event)
     } else {
         return;
     }
+    beginInteraction();
     m_scene.touch();
     update();
 }
@@ -91,6 +116,7 @@ void SceneCanvas::wheelEvent(QWheelEvent* event)
 {
     const double notches = event->angleDelta().y() / 120.0;
     m_scene.camera.distanceMm = std::clamp(m_scene.camera.distanceMm * std::pow(0.9, notches), 10.0, 1e5);
+    beginInteraction();
     m_scene.touch();
     update();
 }

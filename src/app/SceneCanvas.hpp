@@ -5,6 +5,7 @@
 
 #include <QOpenGLWidget>
 #include <QPoint>
+#include <QTimer>
 
 #include "core/Dataset.hpp"
 #include "core/Scene.hpp"
@@ -23,6 +24,8 @@ public:
     void setData(const Dataset* dataset);
     // Number of frames painted so far (tests wait on it).
     int frameCount() const { return m_frames; }
+    // True while the user drags or zooms: frames use the reduced interaction quality (R10).
+    bool interacting() const { return m_interacting; }
     QString lastError() const { return m_lastError; }
 
 signals:
@@ -33,6 +36,7 @@ protected:
     void paintGL() override;
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
 
 private:
@@ -40,7 +44,10 @@ private:
     const Dataset* m_data = nullptr;
     bool m_dataDirty = false;
     std::unique_ptr<VolumeRenderer> m_renderer;
+    void beginInteraction();
     QPoint m_lastMouse;
+    bool m_interacting = false;
+    QTimer m_idleTimer; // full quality once the user has paused this long
     int m_frames = 0;
     QString m_lastError;
 };

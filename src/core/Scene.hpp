@@ -69,6 +69,8 @@ struct RenderSettings {
     double ertThreshold = 0.99;     // stop a ray once its accumulated opacity reaches this
     bool jitter = true;             // jittered ray starts against wood-grain artefacts
     bool emptySpaceSkipping = true; // jump over blocks with no visible sample (changes no pixel)
+    // While the user drags (R10): fraction of the resolution and of the samples per voxel.
+    double interactionResolution = 0.5, interactionSamples = 0.5;
     glm::vec3 background{0.12f, 0.13f, 0.16f};
     double ambient = 0.3, diffuse = 0.7, specular = 0.25, shininess = 24.0;
     glm::vec3 warmColor{1.0f, 0.6f, 0.2f}, coolColor{0.1f, 0.2f, 0.6f};

@@ -121,6 +121,8 @@ std::string writeSessionJson(const Scene& scene)
     j["settings"] = {{"shading", toString(s.shading)},
                      {"samples_per_voxel", s.samplesPerVoxel},
                      {"empty_space_skipping", s.emptySpaceSkipping},
+                     {"interaction_resolution", s.interactionResolution},
+                     {"interaction_samples", s.interactionSamples},
                      {"ert_threshold", s.ertThreshold},
                      {"jitter", s.jitter},
                      {"background", vec(s.background)},
@@ -200,9 +202,26 @@ void applySessionJson(Scene& scene, std::string_view text, const std::string& so
         const json& s = j["settings"];
         RenderSettings& o = next.settings;
         r.checkKeys(s, "settings",
-                    {"shading", "samples_per_voxel", "ert_threshold", "jitter", "background", "ambient", "diffuse",
-                     "specular", "shininess", "warm_color", "cool_color", "warm_factor", "cool_factor",
-                     "empty_space_skipping", "composition", "weights", "silhouette", "silhouette_darkening",
+                    {"shading",
+                     "samples_per_voxel",
+                     "ert_threshold",
+                     "jitter",
+                     "background",
+                     "ambient",
+                     "diffuse",
+                     "specular",
+                     "shininess",
+                     "warm_color",
+                     "cool_color",
+                     "warm_factor",
+                     "cool_factor",
+                     "empty_space_skipping",
+                     "interaction_resolution",
+                     "interaction_samples",
+                     "composition",
+                     "weights",
+                     "silhouette",
+                     "silhouette_darkening",
                      "gradient_full_scale_hu_per_mm"});
         const std::string shading = r.string(s, "shading", "settings.", toString(o.shading));
         const auto mode = shadingModeFromString(shading);
@@ -213,6 +232,9 @@ void applySessionJson(Scene& scene, std::string_view text, const std::string& so
         o.ertThreshold = r.number(s, "ert_threshold", "settings.", 0.0, 1.0, o.ertThreshold);
         o.jitter = r.boolean(s, "jitter", "settings.", o.jitter);
         o.emptySpaceSkipping = r.boolean(s, "empty_space_skipping", "settings.", o.emptySpaceSkipping);
+        o.interactionResolution =
+            r.number(s, "interaction_resolution", "settings.", 0.05, 1.0, o.interactionResolution);
+        o.interactionSamples = r.number(s, "interaction_samples", "settings.", 0.01, 1.0, o.interactionSamples);
         o.background = glm::vec3(r.vector3(s, "background", "settings.", glm::dvec3(o.background), 0.0, 1.0));
         o.ambient = r.number(s, "ambient", "settings.", 0.0, 10.0, o.ambient);
         o.diffuse = r.number(s, "diffuse", "settings.", 0.0, 10.0, o.diffuse);

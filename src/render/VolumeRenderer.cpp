@@ -302,6 +302,31 @@ void VolumeRenderer::render(const Scene& scene, const RenderTarget& target, cons
 {
     if (target.width <= 0 || target.height <= 0)
         return;
+    const double scale = std::clamp(options.resolutionScale, 0.05, 1.0);
+    if (scale >= 1.0 || !hasData()) {
+        renderDirect(scene, target, options);
+        return;
+    }
+    // Reduced resolution: render into our own framebuffer, then upscale into the target.
+    const int w = std::max(1, static_cast<int>(std::lround(target.width * scale)));
+    const int h = std::max(1, static_cast<int>(std::lround(target.height * scale)));
+    const gl::StateGuard guard;
+    if (w != m_scaledWidth || h != m_scaledHeight || !m_scaledFbo) {
+        m_scaledColor = gl::createTexture(GL_TEXTURE_2D);
+        glTextureStorage2D(m_scaledColor.id(), 1, GL_RGBA8, w, h);
+        m_scaledFbo = gl::createFramebuffer();
+        glNamedFramebufferTexture(m_scaledFbo.id(), GL_COLOR_ATTACHMENT0, m_scaledColor.id(), 0);
+        m_scaledWidth = w;
+        m_scaledHeight = h;
+    }
+    renderDirect(scene, {m_scaledFbo.id(), w, h}, options);
+    glBlitNamedFramebuffer(m_scaledFbo.id(), target.framebuffer, 0, 0, w, h, 0, 0, target.width, target.height,
+                           GL_COLOR_BUFFER_BIT, GL_LINEAR);
+    gl::checkGlError("upscaling a reduced-resolution frame");
+}
+
+void VolumeRenderer::renderDirect(const Scene& scene, const RenderTarget& target, const RenderOptions& options)
+{
     const gl::StateGuard guard;
     const glm::vec3 bg = scene.settings.background;
     if (!hasData()) {
@@ -313,7 +338,8 @@ void VolumeRenderer::render(const Scene& scene, const RenderTarget& target, cons
     }
     const ShaderVariant variant = ShaderVariant::forScene(scene, m_segmented, options.idMap);
     ensureTargets(target.width, target.height, variant.has(kIdOutput));
-    const double stepMm = m_minSpacingMm / std::max(scene.settings.samplesPerVoxel, 1e-3);
+    const double samplesPerVoxel = scene.settings.samplesPerVoxel * std::clamp(options.sampleScale, 0.01, 1.0);
+    const double stepMm = m_minSpacingMm / std::max(samplesPerVoxel, 1e-3);
     updateTf(scene, stepMm);
 
     const double aspect = static_cast<double>(target.width) / target.height;

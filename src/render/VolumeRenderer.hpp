@@ -22,7 +22,9 @@ struct RenderTarget {
 };
 
 struct RenderOptions {
-    bool idMap = false; // also write the ID map (R8), read back with VolumeRenderer::readIdMap
+    bool idMap = false;           // also write the ID map (R8), read back with VolumeRenderer::readIdMap
+    double resolutionScale = 1.0; // (0, 1]: render at this fraction of the target size, then upscale (R10)
+    double sampleScale = 1.0;     // (0, 1]: fraction of the scene's samples per voxel (R10)
 };
 
 // Per pixel (bottom row first): the segment contributing most to the colour (0 = none) and the
@@ -74,6 +76,7 @@ public:
     const glm::dmat4& textureToWorld() const { return m_textureToWorld; }
 
 private:
+    void renderDirect(const Scene& scene, const RenderTarget& target, const RenderOptions& options);
     void ensureTargets(int width, int height, bool idMap);
     void updateSegmentImportance(const Scene& scene);
     void updateTf(const Scene& scene, double stepMm);
@@ -90,7 +93,9 @@ private:
     gl::Texture m_segmentImportance, m_idColor, m_id, m_occupancy;
     OccupancyGrid m_occupancyGrid;
     double m_emptyBlockFraction = 0.0;
-    gl::Framebuffer m_entryExitFbo, m_idFbo;
+    gl::Framebuffer m_entryExitFbo, m_idFbo, m_scaledFbo;
+    gl::Texture m_scaledColor;
+    int m_scaledWidth = 0, m_scaledHeight = 0;
     int m_idWidth = 0, m_idHeight = 0;
     ShaderVariant m_lastVariant;
     gl::Buffer m_boxVertices, m_boxIndices;

@@ -66,6 +66,21 @@ private slots:
         QVERIFY(m_window->scene().segments[static_cast<std::size_t>(segment)].visibility == SegmentVisibility::Visible);
     }
 
+    void draggingRendersAtInteractionQualityThenFullQuality()
+    {
+        SceneCanvas* canvas = m_window->canvas();
+        const glm::dquat before = m_window->scene().camera.orientation;
+        const QPoint centre = canvas->rect().center();
+        QTest::mousePress(canvas, Qt::LeftButton, Qt::NoModifier, centre);
+        QMouseEvent move(QEvent::MouseMove, centre + QPoint(40, 10), canvas->mapToGlobal(centre + QPoint(40, 10)),
+                         Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(canvas, &move);
+        QVERIFY(canvas->interacting());
+        QVERIFY(m_window->scene().camera.orientation != before);
+        QTest::mouseRelease(canvas, Qt::LeftButton, Qt::NoModifier, centre + QPoint(40, 10));
+        QTRY_VERIFY_WITH_TIMEOUT(!canvas->interacting(), 3000);
+    }
+
     void cleanupTestCase() { m_window.reset(); }
 
 private:
