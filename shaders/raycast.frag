@@ -66,6 +66,65 @@ vec3 worldGradient(vec3 p)
     return u_gradientToWorld * g;
 }
 
+#ifdef SMOOTH_BOUNDARIES
+// Trilinear weight of the voxels labelled `segment` around p: the segment's membership, 0..1.
+float membershipOf(vec3 p, uint segment)
+{
+    vec3 c = p * vec3(u_dims) - 0.5;
+    ivec3 base = ivec3(floor(c));
+    vec3 f = c - vec3(base);
+    float weight = 0.0;
+    for (int j = 0; j < 8; ++j) {
+        ivec3 o = ivec3(j & 1, (j >> 1) & 1, (j >> 2) & 1);
+        if (texelFetch(u_labels, clamp(base + o, ivec3(0), u_dims - 1), 0).r == segment) {
+            vec3 w = mix(1.0 - f, f, vec3(o));
+            weight += w.x * w.y * w.z;
+        }
+    }
+    return weight;
+}
+
+// Central differences of the membership over one voxel: smooth across cell faces, where the
+// analytic in-cell gradient of the trilinear field jumps and would show as terraces.
+vec3 membershipGradientOf(vec3 p, uint segment)
+{
+    vec3 h = 1.0 / vec3(u_dims);
+    return vec3(membershipOf(p + vec3(h.x, 0, 0), segment) - membershipOf(p - vec3(h.x, 0, 0), segment),
+                membershipOf(p + vec3(0, h.y, 0), segment) - membershipOf(p - vec3(0, h.y, 0), segment),
+                membershipOf(p + vec3(0, 0, h.z), segment) - membershipOf(p - vec3(0, 0, h.z), segment)) /
+           (2.0 * h);
+}
+
+// The segment with the largest trilinear weight among the 8 voxels around p, and that weight.
+int smoothSegment(vec3 p, out float membership)
+{
+    vec3 c = p * vec3(u_dims) - 0.5;
+    ivec3 base = ivec3(floor(c));
+    vec3 f = c - vec3(base);
+    uint labels[8];
+    float weights[8];
+    for (int i = 0; i < 8; ++i) {
+        ivec3 o = ivec3(i & 1, (i >> 1) & 1, (i >> 2) & 1);
+        labels[i] = texelFetch(u_labels, clamp(base + o, ivec3(0), u_dims - 1), 0).r;
+        vec3 w = mix(1.0 - f, f, vec3(o));
+        weights[i] = w.x * w.y * w.z;
+    }
+    float bestWeight = -1.0;
+    uint best = 0u;
+    for (int i = 0; i < 8; ++i) {
+        float weight = 0.0;
+        for (int j = 0; j < 8; ++j)
+            weight += labels[j] == labels[i] ? weights[j] : 0.0;
+        if (weight > bestWeight) {
+            bestWeight = weight;
+            best = labels[i];
+        }
+    }
+    membership = bestWeight;
+    return int(best);
+}
+#endif
+
 float focusWeight()
 {
 #ifdef LENS
@@ -129,7 +188,10 @@ void main()
             }
 #endif
             float intensity = texture(u_intensity, p).r;
-#ifdef SEGMENTED
+#if defined(SEGMENTED) && defined(SMOOTH_BOUNDARIES)
+            float membership;
+            int segment = smoothSegment(p, membership);
+#elif defined(SEGMENTED)
             ivec3 voxel = clamp(ivec3(floor(p * vec3(u_dims))), ivec3(0), u_dims - 1);
             int segment = int(texelFetch(u_labels, voxel, 0).r);
 #else
@@ -137,11 +199,24 @@ void main()
 #endif
             float tfX = (intensity * float(u_tfWidth - 1) + 0.5) / float(u_tfWidth);
             vec4 classified = texture(u_tf, vec2(tfX, (float(segment) + 0.5) / float(u_tfRows)));
+#ifdef SMOOTH_BOUNDARIES
+            // The surface sits where the membership crosses 0.5, on the trilinear field, not on
+            // voxel faces; a narrow ramp keeps the opacity smooth across it.
+            classified.a *= smoothstep(0.3, 0.7, membership);
+#endif
             if (classified.a <= 0.0)
                 continue; // only visible samples are shaded and composited
             vec3 color = classified.rgb;
 #ifdef NEEDS_GRADIENT
+#ifdef SMOOTH_BOUNDARIES
+            // On a segment boundary the membership gradient gives the surface normal; inside
+            // (membership 1) the CT gradient does. Membership is scaled to read like intensity.
+            vec3 g = membership < 0.999
+                         ? (u_gradientToWorld * membershipGradientOf(p, uint(segment))) * (u_gradientScale * 4.0)
+                         : worldGradient(p);
+#else
             vec3 g = worldGradient(p);
+#endif
             float gLength = length(g);
             vec3 normal = gLength > 1e-6 ? -g / gLength : viewDir;
             float gradientMagnitude = min(gLength / u_gradientScale, 1.0);

@@ -121,6 +121,7 @@ std::string writeSessionJson(const Scene& scene)
     j["settings"] = {{"shading", toString(s.shading)},
                      {"samples_per_voxel", s.samplesPerVoxel},
                      {"empty_space_skipping", s.emptySpaceSkipping},
+                     {"smooth_boundaries", s.smoothBoundaries},
                      {"interaction_resolution", s.interactionResolution},
                      {"interaction_samples", s.interactionSamples},
                      {"ert_threshold", s.ertThreshold},
@@ -216,6 +217,7 @@ void applySessionJson(Scene& scene, std::string_view text, const std::string& so
                      "warm_factor",
                      "cool_factor",
                      "empty_space_skipping",
+                     "smooth_boundaries",
                      "interaction_resolution",
                      "interaction_samples",
                      "composition",
@@ -232,6 +234,7 @@ void applySessionJson(Scene& scene, std::string_view text, const std::string& so
         o.ertThreshold = r.number(s, "ert_threshold", "settings.", 0.0, 1.0, o.ertThreshold);
         o.jitter = r.boolean(s, "jitter", "settings.", o.jitter);
         o.emptySpaceSkipping = r.boolean(s, "empty_space_skipping", "settings.", o.emptySpaceSkipping);
+        o.smoothBoundaries = r.boolean(s, "smooth_boundaries", "settings.", o.smoothBoundaries);
         o.interactionResolution =
             r.number(s, "interaction_resolution", "settings.", 0.05, 1.0, o.interactionResolution);
         o.interactionSamples = r.number(s, "interaction_samples", "settings.", 0.01, 1.0, o.interactionSamples);

@@ -53,25 +53,6 @@ void setUniform(GLuint program, const char* name, const glm::mat4& m)
 
 } // namespace
 
-std::vector<float> buildTfTexels(const Scene& scene, double stepMm)
-{
-    const std::size_t rows = std::max<std::size_t>(1, scene.segments.size());
-    std::vector<float> texels(rows * kTfWidth * 4);
-    for (std::size_t row = 0; row < rows; ++row) {
-        const TransferFunction tf = scene.segmentTf(row);
-        for (int x = 0; x < kTfWidth; ++x) {
-            const double hu = kTfMinHu + (kTfMaxHu - kTfMinHu) * x / (kTfWidth - 1);
-            const glm::vec3 c = tf.colorAt(hu);
-            float* t = &texels[(row * kTfWidth + static_cast<std::size_t>(x)) * 4];
-            t[0] = c.r;
-            t[1] = c.g;
-            t[2] = c.b;
-            t[3] = static_cast<float>(correctedOpacity(tf.opacityAt(hu), stepMm));
-        }
-    }
-    return texels;
-}
-
 VolumeRenderer::VolumeRenderer()
 {
     static const std::array<float, 24> corners = {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0,
@@ -402,18 +383,7 @@ void VolumeRenderer::renderDirect(const Scene& scene, const RenderTarget& target
                        static_cast<float>(rs.weights.segment));
     setUniform(p, "u_weightBackground", static_cast<float>(rs.weights.background));
     if (variant.has(kImportance)) {
-        // Largest importance any sample can have this frame (all measures are <= 1 but the
-        // segment importance): the bound that makes early termination exact to the ERT tolerance.
-        double maxSegment = 0.0;
-        for (const SegmentState& seg : scene.segments)
-            if (seg.visibility != SegmentVisibility::Hidden)
-                maxSegment = std::max(maxSegment, seg.importance);
-        double bound = rs.weights.intensity + rs.weights.gradient + rs.weights.silhouette;
-        if (variant.has(kMeasureSegment))
-            bound += rs.weights.segment * maxSegment;
-        if (variant.has(kMeasureBackground))
-            bound = std::max(bound, rs.weights.background);
-        setUniform(p, "u_importanceBound", static_cast<float>(bound));
+        setUniform(p, "u_importanceBound", static_cast<float>(importanceBound(scene, variant)));
     }
     const double lensUnit = std::min(target.width, target.height);
     glProgramUniform4f(p, glGetUniformLocation(p, "u_lens"), static_cast<float>(scene.lens.centre.x * target.width),

@@ -9,9 +9,10 @@
 
 #include "core/OccupancyGrid.hpp"
 #include "core/Scene.hpp"
+#include "core/ShaderVariant.hpp"
+#include "core/TfTable.hpp"
 #include "core/Volume.hpp"
 #include "render/GlObjects.hpp"
-#include "render/ShaderVariant.hpp"
 
 namespace ves {
 
@@ -34,11 +35,6 @@ struct IdMap {
     std::vector<std::uint32_t> segment;
     std::vector<float> depthMm;
 };
-
-// CT values are stored on the GPU normalized over this HU range (also the TF domain).
-inline constexpr double kTfMinHu = -1024.0;
-inline constexpr double kTfMaxHu = 3071.0;
-inline constexpr int kTfWidth = 1024;
 
 class VolumeRenderer {
 public:
@@ -108,8 +104,5 @@ private:
     double m_tfStepMm = -1.0;
     std::vector<float> m_tfTexels;
 };
-
-// Bytes of RGBA32F per segment row of the TF texture, opacity-corrected for `stepMm` in double.
-std::vector<float> buildTfTexels(const Scene& scene, double stepMm);
 
 } // namespace ves

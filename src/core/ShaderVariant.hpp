@@ -1,11 +1,11 @@
 #pragma once
-// Shader variants (R7): a bitmask of the effects a scene calls for. Each set bit becomes one
-// #define; everything else is compiled out of the ray caster, not branched around.
+// Shader variants (R7), GL-free so that the renderer and the CPU reference share them: a bitmask of the effects a scene
+// calls for. Each set bit becomes one #define; everything else is compiled out of the ray caster, not branched around.
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "core/Scene.hpp"
+#include "Scene.hpp"
 
 namespace ves {
 
@@ -23,7 +23,8 @@ enum VariantFlag : std::uint32_t {
     kIdOutput = 1u << 10, // second render target: segment id and depth
     kSilhouetteDarkening = 1u << 11,
     kEmptySpaceSkipping = 1u << 12, // jump over blocks the occupancy grid marks empty
-    kVariantFlagCount = 13,
+    kSmoothBoundaries = 1u << 13,   // trilinear label membership and its gradient (R9)
+    kVariantFlagCount = 14,
 };
 
 struct ShaderVariant {

@@ -1,4 +1,4 @@
-#include "render/ShaderVariant.hpp"
+#include "ShaderVariant.hpp"
 
 #include <array>
 
@@ -9,7 +9,7 @@ namespace {
 const std::array<const char*, kVariantFlagCount> kDefineNames = {
     "SEGMENTED",        "SHADING_BLINN_PHONG",  "SHADING_TONE",         "IMPORTANCE",         "MEASURE_INTENSITY",
     "MEASURE_GRADIENT", "MEASURE_SILHOUETTE",   "MEASURE_SEGMENT",      "MEASURE_BACKGROUND", "LENS",
-    "ID_OUTPUT",        "SILHOUETTE_DARKENING", "EMPTY_SPACE_SKIPPING",
+    "ID_OUTPUT",        "SILHOUETTE_DARKENING", "EMPTY_SPACE_SKIPPING", "SMOOTH_BOUNDARIES",
 };
 
 } // namespace
@@ -26,6 +26,8 @@ ShaderVariant ShaderVariant::forScene(const Scene& scene, bool segmented, bool i
         v.flags |= kShadingTone;
     if (s.emptySpaceSkipping)
         v.flags |= kEmptySpaceSkipping;
+    if (s.smoothBoundaries && segmented)
+        v.flags |= kSmoothBoundaries;
     if (s.silhouetteDarkening > 0.0)
         v.flags |= kSilhouetteDarkening;
     const ImportanceWeights& w = s.weights;
@@ -68,8 +70,8 @@ std::string ShaderVariant::invalidReason() const
         return "importance-aware composition without any measure";
     if (!has(kImportance) && ((flags & measures) || has(kLens)))
         return "importance measures or lens without importance-aware composition";
-    if (!has(kSegmented) && (has(kMeasureSegment) || has(kIdOutput)))
-        return "segment measure or ID output without a label map";
+    if (!has(kSegmented) && (has(kMeasureSegment) || has(kIdOutput) || has(kSmoothBoundaries)))
+        return "segment measure, ID output or smooth boundaries without a label map";
     return {};
 }
 
