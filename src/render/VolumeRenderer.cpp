@@ -71,6 +71,9 @@ VolumeRenderer::VolumeRenderer()
     glVertexArrayAttribFormat(m_boxVao.id(), 0, 3, GL_FLOAT, GL_FALSE, 0);
     glVertexArrayAttribBinding(m_boxVao.id(), 0, 0);
     m_emptyVao = gl::createVertexArray();
+    const auto* vendor = reinterpret_cast<const char*>(glGetString(GL_VENDOR));
+    m_autoPath = vendor && std::string(vendor).find("NVIDIA") != std::string::npos ? RayMarchPath::Compute
+                                                                                   : RayMarchPath::Fragment;
     m_proxyProgram = buildProgram("proxy.vert", "proxy.frag", {});
     m_entryExitFbo = gl::createFramebuffer();
     gl::checkGlError("creating the renderer");
@@ -229,14 +232,30 @@ void VolumeRenderer::updateTf(const Scene& scene, double stepMm)
     gl::checkGlError("uploading the transfer functions");
 }
 
-gl::Program& VolumeRenderer::program(const ShaderVariant& variant)
+std::string toString(RayMarchPath path)
+{
+    switch (path) {
+    case RayMarchPath::Auto:
+        return "auto";
+    case RayMarchPath::Fragment:
+        return "fragment";
+    case RayMarchPath::Compute:
+        return "compute";
+    }
+    return "auto";
+}
+
+gl::Program& VolumeRenderer::program(const ShaderVariant& variant, bool compute)
 {
     if (const std::string why = variant.invalidReason(); !why.empty())
         throw std::runtime_error("invalid shader variant " + variant.name() + ": " + why);
-    auto it = m_programs.find(variant.flags);
+    const std::uint64_t key = variant.flags | (compute ? std::uint64_t(1) << 32 : 0);
+    auto it = m_programs.find(key);
     if (it == m_programs.end())
-        it =
-            m_programs.emplace(variant.flags, buildProgram("fullscreen.vert", "raycast.frag", variant.defines())).first;
+        it = m_programs
+                 .emplace(key, compute ? buildComputeProgram("raycast.comp", variant.defines())
+                                       : buildProgram("fullscreen.vert", "raycast.frag", variant.defines()))
+                 .first;
     return it->second;
 }
 
@@ -318,7 +337,11 @@ void VolumeRenderer::renderDirect(const Scene& scene, const RenderTarget& target
         return;
     }
     const ShaderVariant variant = ShaderVariant::forScene(scene, m_segmented, options.idMap);
-    ensureTargets(target.width, target.height, variant.has(kIdOutput));
+    const bool compute = options.path == RayMarchPath::Compute ||
+                         (options.path == RayMarchPath::Auto && m_autoPath == RayMarchPath::Compute);
+    m_lastPath = compute ? RayMarchPath::Compute : RayMarchPath::Fragment;
+    // The compute path writes images: it always renders into our own colour + ID textures.
+    ensureTargets(target.width, target.height, variant.has(kIdOutput) || compute);
     const double samplesPerVoxel = scene.settings.samplesPerVoxel * std::clamp(options.sampleScale, 0.01, 1.0);
     const double stepMm = m_minSpacingMm / std::max(samplesPerVoxel, 1e-3);
     updateTf(scene, stepMm);
@@ -347,10 +370,10 @@ void VolumeRenderer::renderDirect(const Scene& scene, const RenderTarget& target
     glDisable(GL_CULL_FACE);
 
     // Ray-casting pass.
-    gl::Program& prog = program(variant);
+    gl::Program& prog = program(variant, compute);
     m_lastVariant = variant;
     const GLuint p = prog.id();
-    const bool toIdFbo = variant.has(kIdOutput);
+    const bool toIdFbo = variant.has(kIdOutput) || compute;
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, toIdFbo ? m_idFbo.id() : target.framebuffer);
     glViewport(0, 0, target.width, target.height);
     glUseProgram(p);
@@ -404,8 +427,17 @@ void VolumeRenderer::renderDirect(const Scene& scene, const RenderTarget& target
     glBindTextureUnit(3, m_tf.id());
     if (m_segmented)
         glBindTextureUnit(4, m_labels.id());
-    glBindVertexArray(m_emptyVao.id());
-    glDrawArrays(GL_TRIANGLES, 0, 3);
+    if (compute) {
+        glBindImageTexture(0, m_idColor.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
+        glBindImageTexture(1, m_id.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RG32UI);
+        glDispatchCompute(static_cast<GLuint>((target.width + 7) / 8), static_cast<GLuint>((target.height + 7) / 8), 1);
+        glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
+        glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
+        glBindImageTexture(1, 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RG32UI);
+    } else {
+        glBindVertexArray(m_emptyVao.id());
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
     for (GLuint unit = 0; unit <= 6; ++unit)
         glBindTextureUnit(unit, 0);
     if (toIdFbo)

@@ -22,10 +22,17 @@ struct RenderTarget {
     int height = 0;
 };
 
+// Which shader marches the rays: the fragment path (a full-screen triangle) or the compute path
+// (GL 4.3, one invocation per pixel writing images). Auto picks per device: compute on NVIDIA,
+// where only part of the chip runs fragment shaders, fragment elsewhere (llvmpipe, Mesa).
+enum class RayMarchPath { Auto, Fragment, Compute };
+std::string toString(RayMarchPath path);
+
 struct RenderOptions {
     bool idMap = false;           // also write the ID map (R8), read back with VolumeRenderer::readIdMap
     double resolutionScale = 1.0; // (0, 1]: render at this fraction of the target size, then upscale (R10)
     double sampleScale = 1.0;     // (0, 1]: fraction of the scene's samples per voxel (R10)
+    RayMarchPath path = RayMarchPath::Auto;
 };
 
 // Per pixel (bottom row first): the segment contributing most to the colour (0 = none) and the
@@ -63,7 +70,10 @@ public:
     // The variant the last frame used (for tests and benchmarks).
     ShaderVariant lastVariant() const { return m_lastVariant; }
     // Compiles (or takes from the cache) a variant; throws for invalid ones naming the reason.
-    gl::Program& program(const ShaderVariant& variant);
+    gl::Program& program(const ShaderVariant& variant, bool compute = false);
+    // The path Auto resolves to on this context's device, and the path of the last frame.
+    RayMarchPath autoPath() const { return m_autoPath; }
+    RayMarchPath lastPath() const { return m_lastPath; }
 
     // World-space bounding sphere of the volume (for cameras and standard views).
     glm::dvec3 centreMm() const { return m_centreMm; }
@@ -97,7 +107,9 @@ private:
     gl::Buffer m_boxVertices, m_boxIndices;
     gl::VertexArray m_boxVao, m_emptyVao;
     gl::Program m_proxyProgram;
-    std::map<std::uint32_t, gl::Program> m_programs;
+    std::map<std::uint64_t, gl::Program> m_programs; // key: variant flags, bit 32 = compute path
+    RayMarchPath m_autoPath = RayMarchPath::Fragment;
+    RayMarchPath m_lastPath = RayMarchPath::Fragment;
     int m_targetWidth = 0, m_targetHeight = 0;
     int m_tfRows = 0;
     std::uint64_t m_tfRevision = ~std::uint64_t(0);

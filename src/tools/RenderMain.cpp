@@ -47,6 +47,7 @@ options:
   --importance NAME|ID=X    segment importance (repeatable)
   --no-jitter               regular ray starts (for comparisons)
   --ert X                   early ray termination threshold (default 0.99; 1 = off)
+  --path PATH               ray-march path: auto (per device), fragment or compute
   --idmap-out FILE.json     write the ID map: per pixel the label of the largest contribution and its depth
   --out FILE.png            output image (default vesalius.png)
   --frames N                render N frames orbiting the camera; prints ms_per_frame_median
@@ -68,6 +69,7 @@ struct Options {
     bool noJitter = false;
     std::vector<std::pair<std::string, std::string>> segmentEdits; // (action, query)
     std::string idMapOut;
+    ves::RayMarchPath path = ves::RayMarchPath::Auto;
 };
 
 [[noreturn]] void usageError(const std::string& message)
@@ -181,6 +183,16 @@ Options parse(int argc, char** argv)
             o.ert = parseNumber(arg, value());
             if (!(*o.ert > 0 && *o.ert <= 1))
                 usageError("--ert must be in (0, 1]");
+        } else if (arg == "--path") {
+            const std::string v = value();
+            if (v == "auto")
+                o.path = ves::RayMarchPath::Auto;
+            else if (v == "fragment")
+                o.path = ves::RayMarchPath::Fragment;
+            else if (v == "compute")
+                o.path = ves::RayMarchPath::Compute;
+            else
+                usageError("unknown path '" + v + "' (auto, fragment or compute)");
         } else if (arg == "--idmap-out") {
             o.idMapOut = value();
         } else if (arg == "--out") {
@@ -310,22 +322,30 @@ int main(int argc, char** argv)
                 scene.camera.orbit({0, 0, 1}, 360.0 * f / std::max(options.frames, 1));
                 glFinish();
                 const auto t0 = std::chrono::steady_clock::now();
-                renderer.render(scene, target.target());
+                ves::RenderOptions frameOptions;
+                frameOptions.path = options.path;
+                renderer.render(scene, target.target(), frameOptions);
                 glFinish();
                 const auto t1 = std::chrono::steady_clock::now();
                 if (f >= 2) // the first two frames compile shaders and warm caches
                     ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
             }
             scene.camera = start;
-            renderer.render(scene, target.target());
+            ves::RenderOptions lastOptions;
+            lastOptions.path = options.path;
+            renderer.render(scene, target.target(), lastOptions);
             std::sort(ms.begin(), ms.end());
             ves::writePng(options.out, options.width, options.height, target.readPixels());
-            std::cout << "renderer: " << context.rendererName() << "\n";
+            std::cout << "renderer: " << context.rendererName() << ", path: " << ves::toString(renderer.lastPath())
+                      << ", variant: " << renderer.lastVariant().name() << "\n";
             std::printf("ms_per_frame_median: %.3f\n", ms[ms.size() / 2]);
             return 0;
         }
         const bool idMap = !options.idMapOut.empty();
-        renderer.render(scene, target.target(), {idMap});
+        ves::RenderOptions renderOptions;
+        renderOptions.idMap = idMap;
+        renderOptions.path = options.path;
+        renderer.render(scene, target.target(), renderOptions);
         ves::writePng(options.out, options.width, options.height, target.readPixels());
         if (idMap) {
             if (!data.labels)

@@ -1,0 +1,293 @@
+// The ray march shared by the fragment path (raycast.frag) and the compute path (raycast.comp):
+// single-pass ray casting of a CT with a label map (R1-R5, R7-R9). Every effect is a variant
+// define (src/core/ShaderVariant.hpp); what the scene does not call for is not compiled:
+//   SEGMENTED, SHADING_BLINN_PHONG | SHADING_TONE, NEEDS_GRADIENT, SILHOUETTE_DARKENING,
+//   IMPORTANCE with MEASURE_INTENSITY, MEASURE_GRADIENT, MEASURE_SILHOUETTE, MEASURE_SEGMENT,
+//   MEASURE_BACKGROUND, LENS, ID_OUTPUT, EMPTY_SPACE_SKIPPING and SMOOTH_BOUNDARIES.
+#include "lib/shading.glsl"
+#include "lib/compositing.glsl"
+
+
+layout(binding = 0) uniform sampler2D u_entry;        // texture-space entry points (a = covered)
+layout(binding = 1) uniform sampler2D u_exit;         // texture-space exit points
+layout(binding = 2) uniform sampler3D u_intensity;    // CT normalized to [0,1] over the TF domain
+layout(binding = 3) uniform sampler2D u_tf;           // row per segment; rgb colour, a = opacity per step
+#ifdef SEGMENTED
+layout(binding = 4) uniform usampler3D u_labels;      // dense segment index per voxel
+#endif
+#ifdef MEASURE_SEGMENT
+layout(binding = 5) uniform sampler1D u_segmentImportance; // importance per segment
+#endif
+#ifdef EMPTY_SPACE_SKIPPING
+layout(binding = 6) uniform sampler3D u_occupancy;    // per block: 1 = may hold visible samples
+uniform float u_blockVoxels;
+#endif
+
+uniform mat4 u_clipToTexture;      // inverse of texture-to-clip, for entry points on the near plane
+uniform mat3 u_textureToWorldDir;  // texture-space direction to world mm
+uniform mat3 u_gradientToWorld;    // texture-space gradient to world-space gradient
+uniform ivec3 u_dims;
+uniform float u_stepMm;
+uniform float u_ertThreshold;
+uniform int u_jitter;
+uniform int u_tfRows;
+uniform int u_tfWidth;
+uniform vec3 u_background;
+uniform Lighting u_lighting;
+uniform ToneParameters u_tone;
+uniform float u_gradientScale;     // normalized gradient (per mm) that counts as |g| = 1
+uniform vec3 u_silhouette;         // s1, s2, p
+uniform float u_silhouetteDarkening;
+uniform float u_weightGlobal;
+uniform vec4 u_weights;            // intensity, gradient, silhouette, segment
+uniform float u_weightBackground;
+uniform float u_importanceBound;   // no sample or background of this frame is more important
+uniform vec4 u_lens;               // centre x, y in pixels, radius and soft width in pixels
+
+vec2 g_fragCoord; // window position of the pixel being marched (set by marchRay)
+
+float jitterOffset()
+{
+    if (u_jitter == 0)
+        return 0.5;
+    // Interleaved gradient noise: stable per pixel, no visible pattern at ray-step scale.
+    return fract(52.9829189 * fract(dot(g_fragCoord, vec2(0.06711056, 0.00583715))));
+}
+
+vec3 worldGradient(vec3 p)
+{
+    vec3 h = 1.0 / vec3(u_dims);
+    vec3 g = vec3(texture(u_intensity, p + vec3(h.x, 0, 0)).r - texture(u_intensity, p - vec3(h.x, 0, 0)).r,
+                  texture(u_intensity, p + vec3(0, h.y, 0)).r - texture(u_intensity, p - vec3(0, h.y, 0)).r,
+                  texture(u_intensity, p + vec3(0, 0, h.z)).r - texture(u_intensity, p - vec3(0, 0, h.z)).r) / (2.0 * h);
+    return u_gradientToWorld * g;
+}
+
+#ifdef SMOOTH_BOUNDARIES
+// Trilinear weight of the voxels labelled `segment` around p: the segment's membership, 0..1.
+float membershipOf(vec3 p, uint segment)
+{
+    vec3 c = p * vec3(u_dims) - 0.5;
+    ivec3 base = ivec3(floor(c));
+    vec3 f = c - vec3(base);
+    float weight = 0.0;
+    for (int j = 0; j < 8; ++j) {
+        ivec3 o = ivec3(j & 1, (j >> 1) & 1, (j >> 2) & 1);
+        if (texelFetch(u_labels, clamp(base + o, ivec3(0), u_dims - 1), 0).r == segment) {
+            vec3 w = mix(1.0 - f, f, vec3(o));
+            weight += w.x * w.y * w.z;
+        }
+    }
+    return weight;
+}
+
+// Central differences of the membership over one voxel: smooth across cell faces, where the
+// analytic in-cell gradient of the trilinear field jumps and would show as terraces.
+vec3 membershipGradientOf(vec3 p, uint segment)
+{
+    vec3 h = 1.0 / vec3(u_dims);
+    return vec3(membershipOf(p + vec3(h.x, 0, 0), segment) - membershipOf(p - vec3(h.x, 0, 0), segment),
+                membershipOf(p + vec3(0, h.y, 0), segment) - membershipOf(p - vec3(0, h.y, 0), segment),
+                membershipOf(p + vec3(0, 0, h.z), segment) - membershipOf(p - vec3(0, 0, h.z), segment)) /
+           (2.0 * h);
+}
+
+// The segment with the largest trilinear weight among the 8 voxels around p, and that weight.
+int smoothSegment(vec3 p, out float membership)
+{
+    vec3 c = p * vec3(u_dims) - 0.5;
+    ivec3 base = ivec3(floor(c));
+    vec3 f = c - vec3(base);
+    uint labels[8];
+    float weights[8];
+    for (int i = 0; i < 8; ++i) {
+        ivec3 o = ivec3(i & 1, (i >> 1) & 1, (i >> 2) & 1);
+        labels[i] = texelFetch(u_labels, clamp(base + o, ivec3(0), u_dims - 1), 0).r;
+        vec3 w = mix(1.0 - f, f, vec3(o));
+        weights[i] = w.x * w.y * w.z;
+    }
+    float bestWeight = -1.0;
+    uint best = 0u;
+    for (int i = 0; i < 8; ++i) {
+        float weight = 0.0;
+        for (int j = 0; j < 8; ++j)
+            weight += labels[j] == labels[i] ? weights[j] : 0.0;
+        if (weight > bestWeight) {
+            bestWeight = weight;
+            best = labels[i];
+        }
+    }
+    membership = bestWeight;
+    return int(best);
+}
+#endif
+
+float focusWeight()
+{
+#ifdef LENS
+    // 1 inside, 0 outside, a smooth edge at least one pixel wide.
+    float d = length(g_fragCoord - u_lens.xy);
+    float soft = max(u_lens.w, 1.0);
+    return 1.0 - smoothstep(u_lens.z - 0.5 * soft, u_lens.z + 0.5 * soft, d);
+#else
+    return 1.0;
+#endif
+}
+
+// The whole ray for the pixel whose centre is at window position `fragCoord`: its colour and, with
+// ID_OUTPUT, the segment of the largest contribution and its depth (mm along the ray, float bits).
+struct RayResult {
+    vec4 color;
+    uvec2 id;
+};
+
+RayResult marchRay(vec2 fragCoord)
+{
+    g_fragCoord = fragCoord;
+    RayResult result;
+    result.id = uvec2(0u, floatBitsToUint(-1.0));
+    vec2 size = vec2(textureSize(u_exit, 0));
+    vec2 uv = fragCoord / size;
+    vec2 ndc = uv * 2.0 - 1.0;
+    vec4 exitPoint = texture(u_exit, uv);
+    if (exitPoint.a == 0.0) {
+        result.color = vec4(u_background, 1.0);
+        return result;
+    }
+    vec4 entryPoint = texture(u_entry, uv);
+    vec3 entry = entryPoint.xyz;
+    if (entryPoint.a == 0.0) {
+        // Camera inside the volume: the ray starts on the near plane.
+        vec4 nearPoint = u_clipToTexture * vec4(ndc, -1.0, 1.0);
+        entry = nearPoint.xyz / nearPoint.w;
+    }
+    vec3 rayTexture = exitPoint.xyz - entry;
+    float lengthMm = length(u_textureToWorldDir * rayTexture);
+    vec4 accumulated = vec4(0.0);
+#ifdef IMPORTANCE
+    float accumulatedImportance = 0.0;
+    float importanceScale = u_weightGlobal * focusWeight();
+#endif
+#ifdef ID_OUTPUT
+    float bestContribution = 0.0;
+    uint bestSegment = 0u;
+    float bestDepthMm = -1.0;
+#endif
+    if (lengthMm > 0.0) {
+        vec3 viewDir = normalize(-(u_textureToWorldDir * rayTexture));
+#ifdef EMPTY_SPACE_SKIPPING
+        vec3 voxelsPerMm = rayTexture * vec3(u_dims) / lengthMm;
+#endif
+        for (float tMm = jitterOffset() * u_stepMm; tMm < lengthMm; tMm += u_stepMm) {
+            vec3 p = entry + rayTexture * (tMm / lengthMm);
+#ifdef EMPTY_SPACE_SKIPPING
+            vec3 pVoxel = p * vec3(u_dims);
+            ivec3 block = ivec3(floor(pVoxel / u_blockVoxels));
+            if (texelFetch(u_occupancy, block, 0).r == 0.0) {
+                // Jump to the last sample position still inside this empty block; the loop step
+                // then lands on the first sample past it, on the same lattice as without skipping.
+                vec3 exitFace = (vec3(block) + step(0.0, voxelsPerMm)) * u_blockVoxels;
+                vec3 tFace = (exitFace - pVoxel) / voxelsPerMm;
+                float dt = min(min(tFace.x, tFace.y), tFace.z);
+                tMm += max(ceil(dt / u_stepMm) - 1.0, 0.0) * u_stepMm;
+                continue;
+            }
+#endif
+            float intensity = texture(u_intensity, p).r;
+#if defined(SEGMENTED) && defined(SMOOTH_BOUNDARIES)
+            float membership;
+            int segment = smoothSegment(p, membership);
+#elif defined(SEGMENTED)
+            ivec3 voxel = clamp(ivec3(floor(p * vec3(u_dims))), ivec3(0), u_dims - 1);
+            int segment = int(texelFetch(u_labels, voxel, 0).r);
+#else
+            int segment = 0;
+#endif
+            float tfX = (intensity * float(u_tfWidth - 1) + 0.5) / float(u_tfWidth);
+            vec4 classified = texture(u_tf, vec2(tfX, (float(segment) + 0.5) / float(u_tfRows)));
+#ifdef SMOOTH_BOUNDARIES
+            // The surface sits where the membership crosses 0.5, on the trilinear field, not on
+            // voxel faces; a narrow ramp keeps the opacity smooth across it.
+            classified.a *= smoothstep(0.3, 0.7, membership);
+#endif
+            if (classified.a <= 0.0)
+                continue; // only visible samples are shaded and composited
+            vec3 color = classified.rgb;
+#ifdef NEEDS_GRADIENT
+#ifdef SMOOTH_BOUNDARIES
+            // On a segment boundary the membership gradient gives the surface normal; inside
+            // (membership 1) the CT gradient does. Membership is scaled to read like intensity.
+            vec3 g = membership < 0.999
+                         ? (u_gradientToWorld * membershipGradientOf(p, uint(segment))) * (u_gradientScale * 4.0)
+                         : worldGradient(p);
+#else
+            vec3 g = worldGradient(p);
+#endif
+            float gLength = length(g);
+            vec3 normal = gLength > 1e-6 ? -g / gLength : viewDir;
+            float gradientMagnitude = min(gLength / u_gradientScale, 1.0);
+#endif
+#if defined(SHADING_BLINN_PHONG) || defined(SHADING_TONE)
+            if (gLength > 1e-6) {
+#ifdef SHADING_TONE
+                color = shadeTone(color, normal, viewDir, u_lighting, u_tone);
+#else
+                color = shadeBlinnPhong(color, normal, viewDir, u_lighting);
+#endif
+            } else {
+                color *= u_lighting.ambient + u_lighting.diffuse; // homogeneous region: unlit
+            }
+#endif
+#if defined(MEASURE_SILHOUETTE) || defined(SILHOUETTE_DARKENING)
+            float sil = silhouetteness(gradientMagnitude, dot(viewDir, normal), u_silhouette.x, u_silhouette.y,
+                                       u_silhouette.z);
+#endif
+#ifdef SILHOUETTE_DARKENING
+            color *= exp(-u_silhouetteDarkening * sil);
+#endif
+#ifdef ID_OUTPUT
+            float contribution = (1.0 - accumulated.a) * classified.a;
+            if (contribution > bestContribution) {
+                bestContribution = contribution;
+                bestSegment = uint(segment);
+                bestDepthMm = tMm;
+            }
+#endif
+#ifdef IMPORTANCE
+            float measure = 0.0;
+#ifdef MEASURE_INTENSITY
+            measure += u_weights.x * intensity;
+#endif
+#ifdef MEASURE_GRADIENT
+            measure += u_weights.y * gradientMagnitude;
+#endif
+#ifdef MEASURE_SILHOUETTE
+            measure += u_weights.z * sil;
+#endif
+#ifdef MEASURE_SEGMENT
+            measure += u_weights.w * texelFetch(u_segmentImportance, segment, 0).r;
+#endif
+            compositeImportanceAware(accumulated, accumulatedImportance, color, classified.a, importanceScale * measure);
+            // Correct early exit: once no later sample can be more important than what is
+            // accumulated, later samples only add (1 - A) or less, the plain ERT tolerance.
+            if (accumulated.a >= u_ertThreshold && accumulatedImportance >= importanceScale * u_importanceBound)
+                break;
+#else
+            compositeFrontToBack(accumulated, color, classified.a);
+            if (accumulated.a >= u_ertThreshold)
+                break;
+#endif
+        }
+    }
+#ifdef ID_OUTPUT
+    result.id = uvec2(bestSegment, floatBitsToUint(bestDepthMm));
+#endif
+#ifdef MEASURE_BACKGROUND
+    // The background is the ray's last sample: opaque, with its own importance.
+    compositeImportanceAware(accumulated, accumulatedImportance, u_background, 1.0, importanceScale * u_weightBackground);
+    result.color = vec4(accumulated.rgb, 1.0);
+#else
+    result.color = vec4(accumulated.rgb + (1.0 - accumulated.a) * u_background, 1.0);
+#endif
+    return result;
+}

@@ -1,0 +1,22 @@
+#version 450 core
+// Compute path of the ray caster: one invocation per pixel, writing images. On GPUs where only a
+// small part of the chip runs fragment shaders (an H100) this path uses all of it.
+#include "lib/raymarch.glsl"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(rgba8, binding = 0) uniform writeonly image2D u_colorImage;
+#ifdef ID_OUTPUT
+layout(rg32ui, binding = 1) uniform writeonly uimage2D u_idImage;
+#endif
+
+void main()
+{
+    ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
+    if (any(greaterThanEqual(pixel, textureSize(u_exit, 0))))
+        return;
+    RayResult r = marchRay(vec2(pixel) + 0.5);
+    imageStore(u_colorImage, pixel, r.color);
+#ifdef ID_OUTPUT
+    imageStore(u_idImage, pixel, uvec4(r.id, 0u, 0u));
+#endif
+}
