@@ -44,14 +44,13 @@ uniform float u_weightBackground;
 uniform float u_importanceBound;   // no sample or background of this frame is more important
 uniform vec4 u_lens;               // centre x, y in pixels, radius and soft width in pixels
 
-vec2 g_fragCoord; // window position of the pixel being marched (set by marchRay)
 
-float jitterOffset()
+float jitterOffset(vec2 fragCoord)
 {
     if (u_jitter == 0)
         return 0.5;
     // Interleaved gradient noise: stable per pixel, no visible pattern at ray-step scale.
-    return fract(52.9829189 * fract(dot(g_fragCoord, vec2(0.06711056, 0.00583715))));
+    return fract(52.9829189 * fract(dot(fragCoord, vec2(0.06711056, 0.00583715))));
 }
 
 vec3 worldGradient(vec3 p)
@@ -122,11 +121,11 @@ int smoothSegment(vec3 p, out float membership)
 }
 #endif
 
-float focusWeight()
+float focusWeight(vec2 fragCoord)
 {
 #ifdef LENS
     // 1 inside, 0 outside, a smooth edge at least one pixel wide.
-    float d = length(g_fragCoord - u_lens.xy);
+    float d = length(fragCoord - u_lens.xy);
     float soft = max(u_lens.w, 1.0);
     return 1.0 - smoothstep(u_lens.z - 0.5 * soft, u_lens.z + 0.5 * soft, d);
 #else
@@ -143,7 +142,6 @@ struct RayResult {
 
 RayResult marchRay(vec2 fragCoord)
 {
-    g_fragCoord = fragCoord;
     RayResult result;
     result.id = uvec2(0u, floatBitsToUint(-1.0));
     vec2 size = vec2(textureSize(u_exit, 0));
@@ -166,7 +164,7 @@ RayResult marchRay(vec2 fragCoord)
     vec4 accumulated = vec4(0.0);
 #ifdef IMPORTANCE
     float accumulatedImportance = 0.0;
-    float importanceScale = u_weightGlobal * focusWeight();
+    float importanceScale = u_weightGlobal * focusWeight(fragCoord);
 #endif
 #ifdef ID_OUTPUT
     float bestContribution = 0.0;
@@ -178,7 +176,7 @@ RayResult marchRay(vec2 fragCoord)
 #ifdef EMPTY_SPACE_SKIPPING
         vec3 voxelsPerMm = rayTexture * vec3(u_dims) / lengthMm;
 #endif
-        for (float tMm = jitterOffset() * u_stepMm; tMm < lengthMm; tMm += u_stepMm) {
+        for (float tMm = jitterOffset(fragCoord) * u_stepMm; tMm < lengthMm; tMm += u_stepMm) {
             vec3 p = entry + rayTexture * (tMm / lengthMm);
 #ifdef EMPTY_SPACE_SKIPPING
             vec3 pVoxel = p * vec3(u_dims);
