@@ -74,7 +74,8 @@ struct RenderSettings {
     double interactionResolution = 0.5, interactionSamples = 0.5;
     glm::vec3 background{0.12f, 0.13f, 0.16f};
     double ambient = 0.3, diffuse = 0.7, specular = 0.25, shininess = 24.0;
-    glm::vec3 warmColor{1.0f, 0.6f, 0.2f}, coolColor{0.1f, 0.2f, 0.6f};
+    // Gooch tones: orange warm and blue cool base colours, the TF colour blended in by the factors.
+    glm::vec3 warmColor{0.3f, 0.15f, 0.0f}, coolColor{0.0f, 0.0f, 0.35f};
     double warmFactor = 0.8, coolFactor = 0.3;
 };
 
