@@ -26,7 +26,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     m_tree->setHeaderHidden(true);
     m_tree->setUniformRowHeights(true);
     m_info = new QTextBrowser;
-    m_info->setPlaceholderText(tr("Select a structure to read about it."));
+    m_info->setHtml(tr("<p><i>Select a structure to read about it.</i></p>"));
     auto* splitter = new QSplitter(Qt::Vertical);
     splitter->addWidget(m_tree);
     splitter->addWidget(m_info);
