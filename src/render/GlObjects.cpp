@@ -66,9 +66,14 @@ StateGuard::StateGuard()
 
 StateGuard::~StateGuard()
 {
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(m_framebuffer));
-    glUseProgram(static_cast<GLuint>(m_program));
-    glBindVertexArray(static_cast<GLuint>(m_vertexArray));
+    // The saved objects may have been deleted meanwhile (a program deleted while current lives
+    // on only until another one is used): restoring such a name would raise GL_INVALID_VALUE.
+    const auto framebuffer = static_cast<GLuint>(m_framebuffer);
+    const auto program = static_cast<GLuint>(m_program);
+    const auto vertexArray = static_cast<GLuint>(m_vertexArray);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer == 0 || glIsFramebuffer(framebuffer) ? framebuffer : 0);
+    glUseProgram(program != 0 && glIsProgram(program) ? program : 0);
+    glBindVertexArray(vertexArray == 0 || glIsVertexArray(vertexArray) ? vertexArray : 0);
     glActiveTexture(static_cast<GLenum>(m_activeTexture));
     glViewport(m_viewport[0], m_viewport[1], m_viewport[2], m_viewport[3]);
     glCullFace(static_cast<GLenum>(m_cullFaceMode));
