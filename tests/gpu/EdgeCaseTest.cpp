@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "GpuTestSupport.hpp"
 #include "core/Dataset.hpp"
 #include "core/ReferenceRenderer.hpp"
 #include "render/VolumeRenderer.hpp"
@@ -13,12 +14,6 @@
 using namespace ves;
 
 namespace {
-
-EglContext& context()
-{
-    static EglContext instance;
-    return instance;
-}
 
 struct Data {
     Volume ct;
@@ -44,10 +39,7 @@ Scene sceneFor(const Data& d, StandardView view)
     s.settings.jitter = false;
     s.segments[1].opacityPerMm = 0.2;
     s.segments[1].color = {0.9f, 0.6f, 0.3f};
-    glm::dvec3 centre;
-    double radius;
-    boundingSphere(d.ct.grid, centre, radius);
-    s.camera = standardViewCamera(view, centre, radius);
+    s.camera = viewCamera(d.ct.grid, view);
     return s;
 }
 

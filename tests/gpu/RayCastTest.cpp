@@ -3,8 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include "GpuTestSupport.hpp"
 #include "core/Dataset.hpp"
 #include "core/TransferFunction.hpp"
+#include "render/ShaderProgram.hpp"
 #include "render/VolumeRenderer.hpp"
 #include "tools/EglContext.hpp"
 #include "tools/OffscreenTarget.hpp"
@@ -12,12 +14,6 @@
 using namespace ves;
 
 namespace {
-
-EglContext& context()
-{
-    static EglContext instance;
-    return instance;
-}
 
 struct Synthetic {
     Volume ct;
@@ -61,10 +57,7 @@ TEST(RayCast, CentralRayMatchesCpuFrontToBackComposition)
     scene.settings.ertThreshold = 1.0;
     scene.settings.samplesPerVoxel = 1.0;
     scene.settings.background = {0.1f, 0.2f, 0.3f};
-    glm::dvec3 centre;
-    double radius;
-    boundingSphere(box.ct.grid, centre, radius);
-    scene.camera = standardViewCamera(StandardView::Anterior, centre, radius);
+    scene.camera = viewCamera(box.ct.grid, StandardView::Anterior);
 
     VolumeRenderer renderer;
     renderer.setData(box.ct, &box.labels);
@@ -102,10 +95,7 @@ TEST(RayCast, HiddenSegmentShowsBackgroundAndOpaqueStopsAtFirstSample)
     Scene scene = Scene::forData(&box.labels, anatomy);
     scene.settings.shading = ShadingMode::None;
     scene.settings.background = {0.0f, 0.0f, 0.0f};
-    glm::dvec3 centre;
-    double radius;
-    boundingSphere(box.ct.grid, centre, radius);
-    scene.camera = standardViewCamera(StandardView::Left, centre, radius);
+    scene.camera = viewCamera(box.ct.grid, StandardView::Left);
     VolumeRenderer renderer;
     renderer.setData(box.ct, &box.labels);
     OffscreenTarget target(32, 32);
@@ -135,10 +125,7 @@ TEST(RayCast, CameraInsideTheVolumeStillRenders)
     scene.settings.background = {0.0f, 0.0f, 0.0f};
     scene.segments[1].opacityPerMm = 0.05;
     scene.segments[1].color = {1.0f, 1.0f, 1.0f};
-    glm::dvec3 centre;
-    double radius;
-    boundingSphere(box.ct.grid, centre, radius);
-    scene.camera = standardViewCamera(StandardView::Anterior, centre, radius);
+    scene.camera = viewCamera(box.ct.grid, StandardView::Anterior);
     scene.camera.distanceMm = 5.0; // inside the 30 mm deep box
     VolumeRenderer renderer;
     renderer.setData(box.ct, &box.labels);
@@ -171,10 +158,7 @@ TEST(RayCast, UnsegmentedCtUsesTheGlobalTransferFunction)
     scene.globalTf.opacity = {{-1024.0, 1.0}, {3071.0, 1.0}};
     scene.settings.shading = ShadingMode::None;
     scene.settings.background = {0.0f, 0.0f, 0.0f};
-    glm::dvec3 centre;
-    double radius;
-    boundingSphere(box.ct.grid, centre, radius);
-    scene.camera = standardViewCamera(StandardView::Superior, centre, radius);
+    scene.camera = viewCamera(box.ct.grid, StandardView::Superior);
     VolumeRenderer renderer;
     renderer.setData(box.ct, nullptr);
     OffscreenTarget target(32, 32);
@@ -182,4 +166,24 @@ TEST(RayCast, UnsegmentedCtUsesTheGlobalTransferFunction)
     const auto p = pixel(target.readPixels(), 32, 16, 16);
     EXPECT_NEAR(p[0], 0.0, 1.0 / 255);
     EXPECT_NEAR(p[1], 1.0, 1.0 / 255);
+}
+
+TEST(RayCast, ForeignStateWithADeletedCurrentProgramIsRestoredWithoutGlErrors)
+{
+    context();
+    // As a host (Qt, another renderer) may leave it: its program deleted while still current.
+    {
+        gl::Program foreign = buildComputeProgram("tests/composition_harness.comp", {});
+        glUseProgram(foreign.id());
+    }
+    const Synthetic box = uniformBox();
+    Anatomy anatomy;
+    Scene scene = Scene::forData(&box.labels, anatomy);
+    scene.camera = viewCamera(box.ct.grid, StandardView::Anterior);
+    VolumeRenderer renderer;
+    renderer.setData(box.ct, &box.labels);
+    OffscreenTarget target(16, 16);
+    EXPECT_NO_THROW(renderer.render(scene, target.target()));
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    glUseProgram(0);
 }

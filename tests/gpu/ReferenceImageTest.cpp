@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include "GpuTestSupport.hpp"
 #include "core/Dataset.hpp"
 #include "core/Phantom.hpp"
 #include "core/ReferenceRenderer.hpp"
@@ -26,12 +27,6 @@
 using namespace ves;
 
 namespace {
-
-EglContext& context()
-{
-    static EglContext instance;
-    return instance;
-}
 
 // Tolerances, in units of 1/255 over all channels of all pixels (GPU RGBA8 against the exact
 // reference clamped to [0, 1]):
@@ -144,10 +139,7 @@ double radiusOf(const VolumeGrid& grid, int i, int j, int k)
 // fits the whole box.
 Camera viewOf(const VolumeGrid& grid, StandardView view, double yawDegrees, double pitchDegrees, double zoom = 1.0)
 {
-    glm::dvec3 centre;
-    double radius;
-    boundingSphere(grid, centre, radius);
-    Camera camera = standardViewCamera(view, centre, radius);
+    Camera camera = viewCamera(grid, view);
     camera.distanceMm /= zoom;
     camera.orbit({0, 0, 1}, yawDegrees);
     camera.orbit(camera.right(), pitchDegrees);

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "GpuTestSupport.hpp"
 #include "core/Composition.hpp"
 #include "render/GlObjects.hpp"
 #include "render/ShaderProgram.hpp"
@@ -14,12 +15,6 @@
 using namespace ves;
 
 namespace {
-
-EglContext& context()
-{
-    static EglContext instance;
-    return instance;
-}
 
 struct Case {
     glm::dvec3 accColor;
@@ -89,6 +84,7 @@ std::vector<Result> evaluateOnGpu(const std::vector<Case>& cases)
     glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
     std::vector<float> out(cases.size() * 8);
     glGetNamedBufferSubData(output.id(), 0, static_cast<GLsizeiptr>(out.size() * 4), out.data());
+    glUseProgram(0);
     gl::checkGlError("running the composition harness");
     std::vector<Result> results;
     for (std::size_t i = 0; i < cases.size(); ++i)

@@ -5,6 +5,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
+#include "GpuTestSupport.hpp"
 #include "core/Dataset.hpp"
 #include "core/ShaderVariant.hpp"
 #include "render/VolumeRenderer.hpp"
@@ -14,12 +15,6 @@
 using namespace ves;
 
 namespace {
-
-EglContext& context()
-{
-    static EglContext instance;
-    return instance;
-}
 
 // Two nested boxes: segment 1 (outer shell, label 3) and segment 2 (inner core, label 7).
 struct Nested {
@@ -46,10 +41,7 @@ Nested nestedBoxes()
     Anatomy anatomy;
     n.scene = Scene::forData(&n.labels, anatomy);
     n.scene.segments[0].visibility = SegmentVisibility::Hidden;
-    glm::dvec3 centre;
-    double radius;
-    boundingSphere(n.ct.grid, centre, radius);
-    n.scene.camera = standardViewCamera(StandardView::Anterior, centre, radius);
+    n.scene.camera = viewCamera(n.ct.grid, StandardView::Anterior);
     return n;
 }
 
@@ -272,10 +264,7 @@ TEST(SmoothBoundaries, ShadeALabelledSphereLikeTheRealSphere)
     scene.settings.samplesPerVoxel = 4.0;
     scene.settings.specular = 0.0;
     scene.settings.background = {0.0f, 0.0f, 0.0f};
-    glm::dvec3 centre;
-    double radius;
-    boundingSphere(ct.grid, centre, radius);
-    scene.camera = standardViewCamera(StandardView::Anterior, centre, radius);
+    scene.camera = viewCamera(ct.grid, StandardView::Anterior);
     scene.camera.orbit({1, 1, 0}, 20.0); // oblique, so that voxel faces do not line up with the view
     VolumeRenderer renderer;
     renderer.setData(ct, &labels);
