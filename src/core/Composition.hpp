@@ -72,6 +72,24 @@ glm::vec<3, T> shadeBlinnPhong(const glm::vec<3, T>& color, glm::vec<3, T> n, co
     return color * (ambient + diffuse * nDotL) + glm::vec<3, T>(specular * spec);
 }
 
+// Gooch tone shading with a headlight: the diffuse term blends a cool and a warm tone by
+// t = (1 + N.L) / 2; ambient and specular as in Blinn-Phong. Twin of shadeTone in shading.glsl.
+template <typename T>
+glm::vec<3, T> shadeTone(const glm::vec<3, T>& color, glm::vec<3, T> n, const glm::vec<3, T>& v, T ambient, T diffuse,
+                         T specular, T shininess, const glm::vec<3, T>& warm, const glm::vec<3, T>& cool, T warmFactor,
+                         T coolFactor)
+{
+    if (glm::dot(n, v) < T(0))
+        n = -n;
+    const T nDotL = glm::dot(n, v);
+    const T t = (T(1) + nDotL) * T(0.5);
+    const glm::vec<3, T> kCool = cool + coolFactor * color;
+    const glm::vec<3, T> kWarm = warm + warmFactor * color;
+    const glm::vec<3, T> diffuseColor = t * kWarm + (T(1) - t) * kCool;
+    const T spec = nDotL > T(0) ? std::pow(nDotL, shininess) : T(0);
+    return ambient * color + diffuse * diffuseColor + glm::vec<3, T>(specular * spec);
+}
+
 // Silhouetteness: |g|^p * smoothstep(s1, s2, 1 - |V.N|), |g| the normalized gradient magnitude.
 template <typename T> T silhouetteness(T gradientMagnitude, T viewDotNormal, T s1, T s2, T p)
 {

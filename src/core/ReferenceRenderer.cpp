@@ -81,20 +81,6 @@ glm::dvec4 classify(const std::vector<glm::dvec4>& table, int rows, double inten
     return glm::mix(r0, r1, y.weight);
 }
 
-// Double twin of shadeTone in shaders/lib/shading.glsl (Gooch tone shading with a headlight).
-glm::dvec3 shadeTone(const glm::dvec3& color, glm::dvec3 n, const glm::dvec3& v, const RenderSettings& s)
-{
-    if (glm::dot(n, v) < 0.0)
-        n = -n;
-    const double nDotL = glm::dot(n, v);
-    const double t = (1.0 + nDotL) * 0.5;
-    const glm::dvec3 kCool = glm::dvec3(s.coolColor) + s.coolFactor * color;
-    const glm::dvec3 kWarm = glm::dvec3(s.warmColor) + s.warmFactor * color;
-    const glm::dvec3 diffuse = t * kWarm + (1.0 - t) * kCool;
-    const double spec = nDotL > 0.0 ? std::pow(nDotL, s.shininess) : 0.0;
-    return s.ambient * color + s.diffuse * diffuse + glm::dvec3(s.specular * spec);
-}
-
 // GLSL smoothstep.
 double smoothstep(double edge0, double edge1, double x)
 {
@@ -210,7 +196,9 @@ glm::dvec3 castRay(const Frame& f, const Scene& scene, const IntensityTexture& i
             }
             if (e.has(kShadingBlinnPhong) || e.has(kShadingTone)) {
                 if (gLength > 1e-6)
-                    color = e.has(kShadingTone) ? shadeTone(color, normal, viewDir, rs)
+                    color = e.has(kShadingTone) ? shadeTone(color, normal, viewDir, rs.ambient, rs.diffuse, rs.specular,
+                                                            rs.shininess, glm::dvec3(rs.warmColor),
+                                                            glm::dvec3(rs.coolColor), rs.warmFactor, rs.coolFactor)
                                                 : shadeBlinnPhong(color, normal, viewDir, rs.ambient, rs.diffuse,
                                                                   rs.specular, rs.shininess);
                 else

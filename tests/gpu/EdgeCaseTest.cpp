@@ -155,3 +155,21 @@ TEST(EdgeCases, LensOfRadiusZeroAndLargerThanTheView)
         EXPECT_LE(renderAndCompare(d, s), 1.0) << "lens radius " << radius;
     }
 }
+
+TEST(EdgeCases, ZeroLengthRaysThroughASlabOfNoThickness)
+{
+    context();
+    // 8 x 1 x 8 voxels, 1e-6 mm thick along y: seen from the front (along y) every ray has a length
+    // of 1e-6 mm, less than one step; seen from the side the slab is edge-on, rays graze it.
+    Data d = uniform({8, 1, 8}, 200.0f);
+    d.ct.grid.voxelToWorld[1][1] = 1e-6;
+    d.labels.grid = d.ct.grid;
+    for (const StandardView view : {StandardView::Anterior, StandardView::Left, StandardView::Superior}) {
+        const Scene s = sceneFor(d, view);
+        int covered = 0;
+        EXPECT_LE(renderAndCompare(d, s, 24, &covered), 1.0) << int(view);
+        if (view == StandardView::Anterior) {
+            EXPECT_EQ(covered, 0) << "a slab of no thickness absorbs nothing";
+        }
+    }
+}
