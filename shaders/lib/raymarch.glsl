@@ -22,6 +22,9 @@ layout(binding = 5) uniform sampler1D u_segmentImportance; // importance per seg
 layout(binding = 6) uniform sampler3D u_occupancy;    // per block: 1 = may hold visible samples
 uniform float u_blockVoxels;
 #endif
+#if defined(EMPTY_SPACE_SKIPPING) && defined(IMPORTANCE)
+layout(binding = 7) uniform sampler3D u_blockImportance; // per block: bound on any visible sample's measure
+#endif
 
 uniform mat4 u_clipToTexture;      // inverse of texture-to-clip, for entry points on the near plane
 uniform mat3 u_textureToWorldDir;  // texture-space direction to world mm
@@ -42,6 +45,7 @@ uniform float u_weightGlobal;
 uniform vec4 u_weights;            // intensity, gradient, silhouette, segment
 uniform float u_weightBackground;
 uniform float u_importanceBound;   // no sample or background of this frame is more important
+uniform float u_importanceSlack;   // delta of the importance-aware early exit (see marchRay)
 uniform vec4 u_lens;               // centre x, y in pixels, radius and soft width in pixels
 
 
@@ -181,7 +185,15 @@ RayResult marchRay(vec2 fragCoord)
 #ifdef EMPTY_SPACE_SKIPPING
             vec3 pVoxel = p * vec3(u_dims);
             ivec3 block = ivec3(floor(pVoxel / u_blockVoxels));
-            if (texelFetch(u_occupancy, block, 0).r == 0.0) {
+            bool skipBlock = texelFetch(u_occupancy, block, 0).r == 0.0;
+#ifdef IMPORTANCE
+            // A block whose samples are all at most delta more important than what is accumulated
+            // can only add what plain ERT would leave out (see the early exit below).
+            skipBlock = skipBlock || (accumulated.a >= u_ertThreshold &&
+                                      accumulatedImportance + u_importanceSlack >=
+                                          importanceScale * texelFetch(u_blockImportance, block, 0).r);
+#endif
+            if (skipBlock) {
                 // Jump to the last sample position still inside this empty block; the loop step
                 // then lands on the first sample past it, on the same lattice as without skipping.
                 vec3 exitFace = (vec3(block) + step(0.0, voxelsPerMm)) * u_blockVoxels;
@@ -266,9 +278,14 @@ RayResult marchRay(vec2 fragCoord)
             measure += u_weights.w * texelFetch(u_segmentImportance, segment, 0).r;
 #endif
             compositeImportanceAware(accumulated, accumulatedImportance, color, classified.a, importanceScale * measure);
-            // Correct early exit: once no later sample can be more important than what is
-            // accumulated, later samples only add (1 - A) or less, the plain ERT tolerance.
-            if (accumulated.a >= u_ertThreshold && accumulatedImportance >= importanceScale * u_importanceBound)
+            // Early exit with a proven error bound. A sample of importance I <= J + delta (J the
+            // accumulated importance) raises J by at most delta and, while 1 - A >= 1 - exp(-delta),
+            // composites like front-to-back: all such samples together add at most 1 - A. Leaving
+            // them out therefore changes the colour by at most (1 - A) + O(delta): the plain ERT
+            // tolerance when delta = 1 - threshold. Without the slack J, which stays strictly below
+            // the importance of the samples it came from, would never reach the bound.
+            if (accumulated.a >= u_ertThreshold &&
+                accumulatedImportance + u_importanceSlack >= importanceScale * u_importanceBound)
                 break;
 #else
             compositeFrontToBack(accumulated, color, classified.a);

@@ -6,12 +6,29 @@
 // hidden segments have all-zero opacity), a block is empty when no segment in it has a non-zero
 // opacity anywhere in its intensity range; the ray caster jumps over empty blocks. Because such
 // blocks only hold samples of opacity 0, skipping them changes no pixel.
+//
+// For importance-aware composition the grid also bounds, per block, the importance measure of
+// any visible sample in it (importanceBounds), so a ray whose accumulated importance already
+// reaches that bound can skip the block (see shaders/lib/raymarch.glsl for why that is correct).
 #include <cstdint>
 #include <vector>
 
 #include <glm/glm.hpp>
 
 namespace ves {
+
+// What the importance measure of a sample is made of (PRODUCT.md section 3), without the global
+// and focus factors, which the shader applies per ray.
+struct ImportanceMeasureBound {
+    double intensityWeight = 0.0, gradientWeight = 0.0, silhouetteWeight = 0.0, segmentWeight = 0.0;
+    double silhouetteP = 1.0;
+    std::vector<double> segmentImportance; // per TF row (segment); hidden segments 0
+    // Normalized gradient magnitude |g| (clamped to 1 in the shader) per normalized-intensity unit
+    // of central difference along a voxel axis: |g| <= gradientPerDifference * |(dx, dy, dz)|.
+    // Infinity (or smooth boundaries, where normals come from the label membership) bounds |g| by 1.
+    double gradientPerDifference = 0.0;
+    bool operator==(const ImportanceMeasureBound&) const = default;
+};
 
 class OccupancyGrid {
 public:
@@ -25,12 +42,26 @@ public:
     // One byte per block (x fastest): 255 = may contain visible samples, 0 = empty. `tfTexels` is
     // RGBA per texel, `rows` rows of `width` texels over the normalized intensity range.
     std::vector<std::uint8_t> visibleBlocks(const std::vector<float>& tfTexels, int rows, int width) const;
+    // Per block (x fastest): no visible sample in the block has an importance measure above this
+    // (a lower bound of the measure's range is not needed: weights are >= 0). Empty blocks get 0.
+    std::vector<float> importanceBounds(const std::vector<float>& tfTexels, int rows, int width,
+                                        const ImportanceMeasureBound& measure) const;
     // Fraction of blocks that are empty under the given TFs (for reports and tests).
     static double emptyFraction(const std::vector<std::uint8_t>& visible);
 
 private:
     glm::ivec3 m_blockDims{0};
+    // Calls f(row, k) for the segments of block b visible under the TFs (their row has a non-zero
+    // opacity in the block's intensity range), k their index into m_segments; stops when f is false.
+    template <typename F>
+    void forVisibleSegments(std::size_t b, const std::vector<std::uint32_t>& prefix, int rows, int width, F&& f) const;
+    static std::vector<std::uint32_t> opacityPrefix(const std::vector<float>& tfTexels, int rows, int width);
+
     std::vector<std::uint16_t> m_minIntensity, m_maxIntensity;
+    // Per entry of m_segments: over that segment's voxels in the block and its border, the largest
+    // intensity and central-difference length (uint16 units) of any sample nearest to them.
+    std::vector<std::uint16_t> m_segmentMaxIntensity;
+    std::vector<float> m_segmentMaxDifference;
     std::vector<std::uint32_t> m_segmentStart; // block b's segments: m_segments[start[b] .. start[b+1])
     std::vector<std::uint16_t> m_segments;
 };

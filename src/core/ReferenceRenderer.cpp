@@ -221,8 +221,9 @@ glm::dvec3 castRay(const Frame& f, const Scene& scene, const IntensityTexture& i
                 if (e.has(kMeasureSegment) && static_cast<std::size_t>(segment) < f.segmentImportance.size())
                     measure += rs.weights.segment * f.segmentImportance[static_cast<std::size_t>(segment)];
                 compositeImportanceAware(ray, color, classified.a, importanceScale * measure);
-                // Correct early exit: no later sample can be more important than what is accumulated.
-                if (ray.alpha >= rs.ertThreshold && ray.importance >= importanceScale * f.importanceBound)
+                // The early exit of shaders/lib/raymarch.glsl, with the same slack.
+                if (ray.alpha >= rs.ertThreshold &&
+                    ray.importance + importanceExitSlack(rs) >= importanceScale * f.importanceBound)
                     break;
             } else {
                 compositeFrontToBack(ray, color, classified.a);

@@ -1,6 +1,7 @@
 #include "TfTable.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace ves {
 
@@ -36,6 +37,40 @@ double importanceBound(const Scene& scene, const ShaderVariant& variant)
     if (variant.has(kMeasureBackground))
         bound = std::max(bound, w.background);
     return bound;
+}
+
+double importanceExitSlack(const RenderSettings& settings)
+{
+    return std::clamp(1.0 - settings.ertThreshold, 0.0, 1.0);
+}
+
+double gradientPerDifference(const glm::dmat4& textureToWorld, const glm::ivec3& dims, double gradientFullScaleHuPerMm)
+{
+    const glm::dmat3 gradientToWorld = glm::transpose(glm::inverse(glm::dmat3(textureToWorld)));
+    double frobenius = 0.0;
+    for (int c = 0; c < 3; ++c) {
+        const glm::dvec3 column = gradientToWorld[c] * static_cast<double>(dims[c]);
+        frobenius += glm::dot(column, column);
+    }
+    const double gradientScale = gradientFullScaleHuPerMm / (kTfMaxHu - kTfMinHu);
+    return std::sqrt(frobenius) / 2.0 / gradientScale;
+}
+
+ImportanceMeasureBound importanceMeasureBound(const Scene& scene, const ShaderVariant& variant,
+                                              double gradientPerDifference)
+{
+    const ImportanceWeights& w = scene.settings.weights;
+    ImportanceMeasureBound m;
+    m.intensityWeight = variant.has(kMeasureIntensity) ? w.intensity : 0.0;
+    m.gradientWeight = variant.has(kMeasureGradient) ? w.gradient : 0.0;
+    m.silhouetteWeight = variant.has(kMeasureSilhouette) ? w.silhouette : 0.0;
+    m.segmentWeight = variant.has(kMeasureSegment) ? w.segment : 0.0;
+    m.silhouetteP = scene.settings.silhouetteP;
+    for (const SegmentState& seg : scene.segments)
+        m.segmentImportance.push_back(seg.visibility == SegmentVisibility::Hidden ? 0.0 : seg.importance);
+    // With smooth boundaries normals come from the label membership: only |g| <= 1 holds.
+    m.gradientPerDifference = variant.has(kSmoothBoundaries) ? HUGE_VAL : gradientPerDifference;
+    return m;
 }
 
 } // namespace ves

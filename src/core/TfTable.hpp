@@ -4,6 +4,7 @@
 // double, then stored as float like the RGBA32F texture) and the importance bound of a frame.
 #include <vector>
 
+#include "OccupancyGrid.hpp"
 #include "Scene.hpp"
 #include "ShaderVariant.hpp"
 
@@ -22,5 +23,21 @@ std::vector<float> buildTfTexels(const Scene& scene, double stepMm);
 // variant: every measure is <= 1 except the segment importance. Early exit in importance-aware
 // mode is exact to the ERT tolerance once the accumulated importance reaches global * focus * this.
 double importanceBound(const Scene& scene, const ShaderVariant& variant);
+
+// Delta of the importance-aware early exit: samples at most this much more important than the
+// accumulated importance may be left out once the opacity reaches the ERT threshold, for an error
+// of the order of the ERT tolerance (derivation in shaders/lib/raymarch.glsl). 1 - threshold.
+double importanceExitSlack(const RenderSettings& settings);
+
+// Normalized gradient magnitude |g| per normalized-intensity unit of a voxel's central-difference
+// vector, for a volume of `dims` voxels mapped to world mm by `textureToWorld` (texture space
+// [0,1]^3): |g| = |G diag(dims) d| / 2 / gradientScale with G the texture-to-world gradient
+// matrix; the Frobenius norm of G diag(dims) bounds its operator norm.
+double gradientPerDifference(const glm::dmat4& textureToWorld, const glm::ivec3& dims, double gradientFullScaleHuPerMm);
+
+// The measures of `variant` with their weights and the segments' importances, for per-block
+// bounds (OccupancyGrid::importanceBounds). `gradientPerDifference` as documented there.
+ImportanceMeasureBound importanceMeasureBound(const Scene& scene, const ShaderVariant& variant,
+                                              double gradientPerDifference);
 
 } // namespace ves

@@ -169,6 +169,8 @@ void VolumeRenderer::setData(const Volume& ct, const LabelMap* labels, const Lim
     m_tfStepMm = -1.0;
     m_tfTexels.clear(); // forces the TFs and the occupancy to be rebuilt for the new data
     m_occupancy.reset();
+    m_blockImportance.reset();
+    m_blockImportanceTfUploads = ~std::uint64_t(0);
 }
 
 void VolumeRenderer::ensureTargets(int width, int height, bool idMap)
@@ -229,6 +231,7 @@ void VolumeRenderer::updateTf(const Scene& scene, double stepMm)
     glTextureSubImage3D(m_occupancy.id(), 0, 0, 0, 0, blocks.x, blocks.y, blocks.z, GL_RED, GL_UNSIGNED_BYTE,
                         visible.data());
     m_tfTexels = std::move(texels);
+    ++m_tfUploads;
     gl::checkGlError("uploading the transfer functions");
 }
 
@@ -257,6 +260,27 @@ gl::Program& VolumeRenderer::program(const ShaderVariant& variant, bool compute)
                                        : buildProgram("fullscreen.vert", "raycast.frag", variant.defines()))
                  .first;
     return it->second;
+}
+
+void VolumeRenderer::updateBlockImportance(const Scene& scene, const ShaderVariant& variant)
+{
+    const ImportanceMeasureBound measure = importanceMeasureBound(
+        scene, variant, gradientPerDifference(m_textureToWorld, m_dims, scene.settings.gradientFullScaleHuPerMm));
+    if (m_blockImportance && measure == m_blockImportanceMeasure && m_blockImportanceTfUploads == m_tfUploads)
+        return;
+    const std::vector<float> bounds = m_occupancyGrid.importanceBounds(m_tfTexels, m_tfRows, kTfWidth, measure);
+    const glm::ivec3 blocks = m_occupancyGrid.blockDims();
+    if (!m_blockImportance) {
+        m_blockImportance = gl::createTexture(GL_TEXTURE_3D);
+        glTextureStorage3D(m_blockImportance.id(), 1, GL_R32F, blocks.x, blocks.y, blocks.z);
+        glTextureParameteri(m_blockImportance.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTextureParameteri(m_blockImportance.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    }
+    glTextureSubImage3D(m_blockImportance.id(), 0, 0, 0, 0, blocks.x, blocks.y, blocks.z, GL_RED, GL_FLOAT,
+                        bounds.data());
+    m_blockImportanceMeasure = measure;
+    m_blockImportanceTfUploads = m_tfUploads;
+    gl::checkGlError("uploading the block importance bounds");
 }
 
 void VolumeRenderer::updateSegmentImportance(const Scene& scene)
@@ -407,6 +431,11 @@ void VolumeRenderer::renderDirect(const Scene& scene, const RenderTarget& target
     setUniform(p, "u_weightBackground", static_cast<float>(rs.weights.background));
     if (variant.has(kImportance)) {
         setUniform(p, "u_importanceBound", static_cast<float>(importanceBound(scene, variant)));
+        setUniform(p, "u_importanceSlack", static_cast<float>(importanceExitSlack(scene.settings)));
+        if (variant.has(kEmptySpaceSkipping)) {
+            updateBlockImportance(scene, variant);
+            glBindTextureUnit(7, m_blockImportance.id());
+        }
     }
     const double lensUnit = std::min(target.width, target.height);
     glProgramUniform4f(p, glGetUniformLocation(p, "u_lens"), static_cast<float>(scene.lens.centre.x * target.width),

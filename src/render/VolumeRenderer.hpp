@@ -86,6 +86,7 @@ private:
     void ensureTargets(int width, int height, bool idMap);
     void updateSegmentImportance(const Scene& scene);
     void updateTf(const Scene& scene, double stepMm);
+    void updateBlockImportance(const Scene& scene, const ShaderVariant& variant);
 
     glm::ivec3 m_dims{0};
     int m_downsample = 1;
@@ -99,6 +100,11 @@ private:
     gl::Texture m_segmentImportance, m_idColor, m_id, m_occupancy;
     OccupancyGrid m_occupancyGrid;
     double m_emptyBlockFraction = 0.0;
+    // Per-block importance bounds (importance-aware early exit), redone when the TFs, the
+    // weights or the segments' importances change.
+    gl::Texture m_blockImportance;
+    ImportanceMeasureBound m_blockImportanceMeasure;
+    std::uint64_t m_tfUploads = 0, m_blockImportanceTfUploads = ~std::uint64_t(0);
     gl::Framebuffer m_entryExitFbo, m_idFbo, m_scaledFbo;
     gl::Texture m_scaledColor;
     int m_scaledWidth = 0, m_scaledHeight = 0;

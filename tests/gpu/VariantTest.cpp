@@ -7,6 +7,7 @@
 
 #include "GpuTestSupport.hpp"
 #include "core/Dataset.hpp"
+#include "core/Phantom.hpp"
 #include "core/ShaderVariant.hpp"
 #include "render/VolumeRenderer.hpp"
 #include "tools/EglContext.hpp"
@@ -179,6 +180,39 @@ TEST(Composition, ImportanceAwareEarlyExitChangesNoPixelBeyondTheErtTolerance)
     for (int c = 0; c < 3; ++c)
         centreDiff += std::abs(int(plainImage[centre + c]) - int(exact[centre + c]));
     EXPECT_GT(centreDiff, 20);
+}
+
+TEST(Composition, ImportanceAwareEarlyExitOnThePhantomStaysWithinTheErtTolerance)
+{
+    // Per-block importance bounds let rays skip whole blocks once their importance is reached;
+    // on the phantom, with every measure and a lens, that must stay within the ERT tolerance.
+    context();
+    PhantomData phantom = generatePhantom(4.0);
+    Scene scene = Scene::forData(&phantom.labels, phantom.anatomy);
+    scene.camera = viewCamera(phantom.ct.grid, StandardView::Anterior);
+    scene.settings.jitter = false;
+    scene.settings.composition = CompositionMode::ImportanceAware;
+    scene.lens.enabled = true;
+    VolumeRenderer renderer;
+    renderer.setData(phantom.ct, &phantom.labels);
+    OffscreenTarget target(96, 96);
+    for (const ImportanceWeights weights :
+         {ImportanceWeights{1, 0, 0, 0, 1, 0}, ImportanceWeights{1, 0.5, 0.5, 0.5, 1, 0.5}}) {
+        scene.settings.weights = weights;
+        scene.settings.ertThreshold = 1.0;
+        renderer.render(scene, target.target());
+        const auto exact = target.readPixels();
+        const double threshold = 0.98;
+        scene.settings.ertThreshold = threshold;
+        renderer.render(scene, target.target());
+        const auto early = target.readPixels();
+        int maxDiff = 0;
+        for (std::size_t i = 0; i < exact.size(); ++i)
+            maxDiff = std::max(maxDiff, std::abs(int(exact[i]) - int(early[i])));
+        // (1 - threshold) for what is left out, the same again for the slack in J, 8-bit rounding.
+        EXPECT_LE(maxDiff, static_cast<int>(std::ceil(2.0 * (1.0 - threshold) * 255.0)) + 1)
+            << "gradient weight " << weights.gradient;
+    }
 }
 
 TEST(EmptySpaceSkipping, ChangesNoPixelAndSkipsHiddenSegments)
