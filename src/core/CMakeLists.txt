@@ -1,4 +1,5 @@
-# src/core: data model, IO, anatomy, scene state, phantom, composition math. No GL, no Qt.
+# src/core: data model, IO, anatomy, scene state, phantom, composition math, label text and
+# layout. No GL, no Qt.
 ves_embed_files(ves_anatomy_data anatomyResource ${CMAKE_SOURCE_DIR}/anatomy
   phantom.xml totalsegmentator_classes.tsv)
 
@@ -9,5 +10,5 @@ target_link_libraries(ves_core
   PUBLIC glm::glm
   PRIVATE ves_warnings ves_anatomy_data pugixml::pugixml nlohmann_json::nlohmann_json ZLIB::ZLIB
           VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::IOXML
-          gdcmMSFF gdcmDSED gdcmCommon)
+          gdcmMSFF gdcmDSED gdcmCommon Freetype::Freetype PkgConfig::FONTCONFIG)
 target_include_directories(ves_core SYSTEM PRIVATE /usr/include/gdcm-3.0)
