@@ -38,6 +38,7 @@ add_subdirectory(src/core)
 add_subdirectory(src/render)
 add_subdirectory(src/tools)
 add_subdirectory(src/app)
+add_subdirectory(bench)
 
 if(VES_BUILD_TESTS)
   enable_testing()

@@ -41,6 +41,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     connect(m_treeModel, &AnatomyTreeModel::sceneChanged, m_canvas, qOverload<>(&QWidget::update));
     connect(m_tree->selectionModel(), &QItemSelectionModel::currentChanged, this,
             [this](const QModelIndex& current) { showInfo(current); });
+    connect(m_canvas, &SceneCanvas::segmentClicked, this, &MainWindow::selectSegment);
     connect(m_canvas, &SceneCanvas::renderFailed, this,
             [this](const QString& message) { QMessageBox::critical(this, tr("Rendering failed"), message); });
 
@@ -59,6 +60,18 @@ void MainWindow::showDataset(Dataset dataset)
     m_tree->expandToDepth(0);
     m_canvas->setData(m_data.get());
     setWindowTitle(tr("Vesalius - %1").arg(QString::fromStdString(m_data->name)));
+}
+
+void MainWindow::selectSegment(int segment)
+{
+    if (segment <= 0 || static_cast<std::size_t>(segment) >= m_scene.segments.size())
+        return;
+    QStandardItem* item = m_treeModel->itemForLabel(m_scene.segments[static_cast<std::size_t>(segment)].labelValue);
+    if (!item)
+        return;
+    const QModelIndex index = item->index();
+    m_tree->setCurrentIndex(index); // shows the info and highlights the segment
+    m_tree->scrollTo(index);
 }
 
 void MainWindow::showInfo(const QModelIndex& index)

@@ -28,6 +28,8 @@ public:
     SceneCanvas* canvas() const { return m_canvas; }
     AnatomyTreeModel* treeModel() const { return m_treeModel; }
     QTreeView* treeView() const { return m_tree; }
+    // Selects a segment (dense index) in the tree, scrolled into view, and highlights it.
+    void selectSegment(int segment);
 
 private:
     void showInfo(const QModelIndex& index);

@@ -2,17 +2,24 @@
 // The OpenGL canvas: a QOpenGLWidget adapter that gives the renderer its context and framebuffer,
 // and turns mouse input into camera changes on the shared scene.
 #include <memory>
+#include <optional>
+#include <string>
+
+#include <glm/glm.hpp>
 
 #include <QOpenGLWidget>
 #include <QPoint>
 #include <QTimer>
 
 #include "core/Dataset.hpp"
+#include "core/LabelLayout.hpp"
 #include "core/Scene.hpp"
 
 namespace ves {
 
 class VolumeRenderer;
+class LabelOverlay;
+struct IdMap;
 
 class SceneCanvas : public QOpenGLWidget {
     Q_OBJECT
@@ -28,8 +35,23 @@ public:
     bool interacting() const { return m_interacting; }
     QString lastError() const { return m_lastError; }
 
+    // Labels with leader lines over the view (L1, L2); on by default for segmented data.
+    void setLabelsVisible(bool visible);
+    bool labelsVisible() const { return m_labelsVisible; }
+    void setCaptionLanguage(const std::string& language);
+    // Placed labels of the last frame (device pixels, y down); empty without labels.
+    const LabelLayout* labelLayout() const;
+    // The segment under a point in widget (logical) coordinates: a label's box first, then the
+    // organ through the ID map; -1 for nothing or unlabelled tissue. Works at any device pixel
+    // ratio and after resizes (the map and layout are those of the last frame).
+    int segmentAt(QPointF positionLogical) const;
+    // The centre of a placed label's box in widget (logical) coordinates, if it is placed.
+    std::optional<QPointF> labelCentre(int segment) const;
+
 signals:
     void renderFailed(const QString& message);
+    // A click (press and release without a drag) on a label or an organ.
+    void segmentClicked(int segment);
 
 protected:
     void initializeGL() override;
@@ -44,6 +66,15 @@ private:
     const Dataset* m_data = nullptr;
     bool m_dataDirty = false;
     std::unique_ptr<VolumeRenderer> m_renderer;
+    std::unique_ptr<LabelOverlay> m_labels;
+    std::unique_ptr<IdMap> m_idMap; // of the last frame
+    double m_labelsDpr = 0.0;       // device pixel ratio the overlay's font was made for
+    glm::ivec2 m_frameSizePx{0};    // device pixels of the last frame
+    bool m_labelsVisible = true;
+    std::string m_language;
+    QPoint m_pressMouse;
+    bool m_dragged = false;
+    void updateHover(QPointF positionLogical);
     void beginInteraction();
     QPoint m_lastMouse;
     bool m_interacting = false;

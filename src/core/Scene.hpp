@@ -23,6 +23,8 @@ std::optional<SegmentVisibility> segmentVisibilityFromString(const std::string& 
 // A ghosted segment keeps this fraction of its opacity per mm: with 0.5 per mm it lets through
 // about half the light over 30 cm of body, enough to read as context without hiding organs.
 inline constexpr double kGhostOpacityFactor = 0.005;
+// Highlight of the selected structure in the view and of its label (linear RGB).
+inline constexpr glm::vec3 kSelectionColor{1.0f, 0.80f, 0.25f};
 
 struct SegmentState {
     std::int64_t labelValue = 0; // value in the label map (0 = unlabelled tissue)

@@ -12,7 +12,9 @@
 #include <vector>
 
 #include "core/Dataset.hpp"
+#include "core/LabelCoherence.hpp"
 #include "core/SessionFile.hpp"
+#include "render/LabelOverlay.hpp"
 #include "render/VolumeRenderer.hpp"
 #include "tools/EglContext.hpp"
 #include "tools/OffscreenTarget.hpp"
@@ -49,6 +51,13 @@ options:
   --ert X                   early ray termination threshold (default 0.99; 1 = off)
   --path PATH               ray-march path: auto (per device), fragment or compute
   --idmap-out FILE.json     write the ID map: per pixel the label of the largest contribution and its depth
+  --labels-overlay          draw labels with leader lines (layout from the ID map)
+  --layout-out FILE.json    write the label placement (segment, caption, anchor, box, leader line)
+  --select NAME|ID          the selected structure (highlighted, always labelled when visible)
+  --language LANG           caption language of the description (e.g. la, sv; default English)
+  --font-px N               caption size in pixels (default 13)
+  --label-coherence DEG     orbit DEG degrees in 1-degree steps with labels; prints the mean label
+                            displacement per degree with and without the previous layout (L3)
   --out FILE.png            output image (default vesalius.png)
   --frames N                render N frames orbiting the camera; prints ms_per_frame_median
   --help                    this text
@@ -69,6 +78,10 @@ struct Options {
     bool noJitter = false;
     std::vector<std::pair<std::string, std::string>> segmentEdits; // (action, query)
     std::string idMapOut;
+    bool labelsOverlay = false;
+    std::string layoutOut, select, language;
+    double fontPx = 13.0;
+    int labelCoherenceDegrees = 0;
     ves::RayMarchPath path = ves::RayMarchPath::Auto;
 };
 
@@ -195,6 +208,22 @@ Options parse(int argc, char** argv)
                 usageError("unknown path '" + v + "' (auto, fragment or compute)");
         } else if (arg == "--idmap-out") {
             o.idMapOut = value();
+        } else if (arg == "--labels-overlay") {
+            o.labelsOverlay = true;
+        } else if (arg == "--layout-out") {
+            o.layoutOut = value();
+        } else if (arg == "--select") {
+            o.select = value();
+        } else if (arg == "--language") {
+            o.language = value();
+        } else if (arg == "--font-px") {
+            o.fontPx = parseNumber(arg, value());
+            if (!(o.fontPx >= 4 && o.fontPx <= 200))
+                usageError("--font-px must be in 4..200");
+        } else if (arg == "--label-coherence") {
+            o.labelCoherenceDegrees = static_cast<int>(parseNumber(arg, value()));
+            if (o.labelCoherenceDegrees < 1 || o.labelCoherenceDegrees > 360)
+                usageError("--label-coherence must be in 1..360 degrees");
         } else if (arg == "--out") {
             o.out = value();
         } else if (arg == "--frames") {
@@ -262,6 +291,106 @@ void applyOptions(const Options& o, const ves::Dataset& data, ves::Scene& scene)
     }
 }
 
+void applySelection(const Options& o, const ves::Dataset& data, ves::Scene& scene)
+{
+    if (o.select.empty())
+        return;
+    const std::vector<std::size_t> matches = ves::segmentsMatching(data.anatomy, scene, o.select);
+    if (matches.size() != 1)
+        usageError("--select '" + o.select + "' names " + std::to_string(matches.size()) +
+                   " structures; name one structure");
+    scene.selectedSegment = static_cast<int>(matches.front());
+}
+
+std::string jsonString(const std::string& text)
+{
+    std::string out = "\"";
+    for (const char c : text) {
+        if (c == '"' || c == '\\')
+            out += '\\';
+        if (static_cast<unsigned char>(c) < 0x20) {
+            char buffer[8];
+            std::snprintf(buffer, sizeof buffer, "\\u%04x", static_cast<unsigned>(c));
+            out += buffer;
+            continue;
+        }
+        out += c;
+    }
+    return out + "\"";
+}
+
+// The placement in image pixels (row 0 = top), for other tools to check.
+void writeLayout(const std::string& path, const ves::LabelLayout& layout, const ves::Scene& scene, int width,
+                 int height)
+{
+    std::ofstream out(path);
+    if (!out)
+        throw std::runtime_error(path + ": cannot write the label layout");
+    out.imbue(std::locale::classic());
+    out << "{\n  \"width\": " << width << ", \"height\": " << height << ",\n  \"hull\": [";
+    for (std::size_t i = 0; i < layout.hullPx.size(); ++i)
+        out << (i ? ", " : "") << "[" << layout.hullPx[i].x << ", " << layout.hullPx[i].y << "]";
+    out << "],\n  \"labels\": [";
+    for (std::size_t i = 0; i < layout.labels.size(); ++i) {
+        const ves::PlacedLabel& l = layout.labels[i];
+        out << (i ? "," : "") << "\n    {\"segment\": " << l.segment
+            << ", \"label\": " << scene.segments[l.segment].labelValue << ", \"caption\": " << jsonString(l.caption)
+            << ", \"anchor\": [" << l.anchorPx.x << ", " << l.anchorPx.y << "], \"box\": [" << l.boxPx.min.x << ", "
+            << l.boxPx.min.y << ", " << l.boxPx.max.x << ", " << l.boxPx.max.y << "], \"leader\": [[" << l.anchorPx.x
+            << ", " << l.anchorPx.y << "], [" << l.leaderEndPx.x << ", " << l.leaderEndPx.y << "]], \"side\": \""
+            << ves::toString(l.side) << "\", \"selected\": " << (l.selected ? "true" : "false") << "}";
+    }
+    out << "\n  ],\n  \"dropped\": [";
+    for (std::size_t i = 0; i < layout.dropped.size(); ++i)
+        out << (i ? ", " : "") << "{\"segment\": " << layout.dropped[i].segment << ", \"reason\": \""
+            << ves::toString(layout.dropped[i].reason) << "\"}";
+    out << "]\n}\n";
+}
+
+// L3: orbits in 1-degree steps and reports the mean displacement of label boxes between
+// consecutive frames, per degree, with the previous layout passed in and without.
+void measureLabelCoherence(const Options& o, const ves::Dataset& data, ves::Scene scene, ves::VolumeRenderer& renderer,
+                           ves::OffscreenTarget& target)
+{
+    ves::LabelOverlay coherent(o.fontPx), independent(o.fontPx);
+    ves::RenderOptions renderOptions;
+    renderOptions.idMap = true;
+    renderOptions.path = o.path;
+    const ves::Camera start = scene.camera;
+    double coherentSum = 0.0, independentSum = 0.0;
+    std::size_t coherentCount = 0, independentCount = 0;
+    int coherentSideChanges = 0, independentSideChanges = 0;
+    ves::LabelLayout lastCoherent, lastIndependent;
+    for (int degree = 0; degree <= o.labelCoherenceDegrees; ++degree) {
+        scene.camera = start;
+        scene.camera.orbit({0, 0, 1}, degree);
+        renderer.render(scene, target.target(), renderOptions);
+        const ves::IdMap map = renderer.readIdMap();
+        const ves::LabelLayout a = coherent.update(map, scene, data.anatomy, o.language);
+        independent.reset();
+        const ves::LabelLayout b = independent.update(map, scene, data.anatomy, o.language);
+        if (degree > 0) {
+            const ves::LayoutDisplacement da = ves::compareLayouts(lastCoherent, a);
+            const ves::LayoutDisplacement db = ves::compareLayouts(lastIndependent, b);
+            coherentSum += da.meanBoxDisplacementPx * da.labelsInBoth;
+            coherentCount += static_cast<std::size_t>(da.labelsInBoth);
+            coherentSideChanges += da.sideChanges;
+            independentSum += db.meanBoxDisplacementPx * db.labelsInBoth;
+            independentCount += static_cast<std::size_t>(db.labelsInBoth);
+            independentSideChanges += db.sideChanges;
+        }
+        lastCoherent = a;
+        lastIndependent = b;
+    }
+    std::printf("labels: %zu, degrees: %d\n", lastCoherent.labels.size(), o.labelCoherenceDegrees);
+    std::printf("mean_label_displacement_px_per_degree_coherent: %.3f\n",
+                coherentCount ? coherentSum / static_cast<double>(coherentCount) : 0.0);
+    std::printf("mean_label_displacement_px_per_degree_independent: %.3f\n",
+                independentCount ? independentSum / static_cast<double>(independentCount) : 0.0);
+    std::printf("side_changes_coherent: %d\nside_changes_independent: %d\n", coherentSideChanges,
+                independentSideChanges);
+}
+
 void writeIdMap(const std::string& path, const ves::IdMap& map, const ves::Scene& scene)
 {
     std::ofstream out(path);
@@ -301,6 +430,7 @@ int main(int argc, char** argv)
         if (options.shading)
             scene.settings.shading = *options.shading;
         applyOptions(options, data, scene);
+        applySelection(options, data, scene);
         glm::dvec3 centre;
         double radius = 1;
         ves::boundingSphere(data.ct.grid, centre, radius);
@@ -341,17 +471,32 @@ int main(int argc, char** argv)
             std::printf("ms_per_frame_median: %.3f\n", ms[ms.size() / 2]);
             return 0;
         }
-        const bool idMap = !options.idMapOut.empty();
+        const bool labels = options.labelsOverlay || !options.layoutOut.empty() || options.labelCoherenceDegrees > 0;
+        const bool idMap = !options.idMapOut.empty() || labels;
+        if (idMap && !data.labels)
+            throw std::runtime_error(
+                "--idmap-out, --labels-overlay, --layout-out and --label-coherence need a label map");
+        if (options.labelCoherenceDegrees > 0) {
+            measureLabelCoherence(options, data, scene, renderer, target);
+            return 0;
+        }
         ves::RenderOptions renderOptions;
         renderOptions.idMap = idMap;
         renderOptions.path = options.path;
         renderer.render(scene, target.target(), renderOptions);
-        ves::writePng(options.out, options.width, options.height, target.readPixels());
-        if (idMap) {
-            if (!data.labels)
-                throw std::runtime_error("--idmap-out needs a label map");
+        if (!options.idMapOut.empty())
             writeIdMap(options.idMapOut, renderer.readIdMap(), scene);
+        if (labels) {
+            ves::LabelOverlay overlay(options.fontPx);
+            const ves::LabelLayout& layout =
+                overlay.update(renderer.readIdMap(), scene, data.anatomy, options.language);
+            if (options.labelsOverlay)
+                overlay.draw(target.target());
+            if (!options.layoutOut.empty())
+                writeLayout(options.layoutOut, layout, scene, options.width, options.height);
+            std::cout << "labels: " << layout.labels.size() << " placed, " << layout.dropped.size() << " dropped\n";
         }
+        ves::writePng(options.out, options.width, options.height, target.readPixels());
         std::cout << "variant: " << renderer.lastVariant().name() << "\n";
         std::cout << "wrote " << options.out << " (" << options.width << "x" << options.height << ", "
                   << context.rendererName() << ")\n";

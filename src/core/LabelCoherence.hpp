@@ -1,0 +1,17 @@
+#pragma once
+// Temporal coherence measure between two label layouts (e.g. consecutive frames of a rotation).
+#include "LabelLayout.hpp"
+
+namespace ves {
+
+struct LayoutDisplacement {
+    double meanBoxDisplacementPx = 0.0; // mean distance between box centres, px; 0 when none in common
+    int labelsInBoth = 0;               // labels (by segment) present in both layouts
+    int sideChanges = 0;                // of those, how many changed side
+};
+
+// Compares labels by segment. Divide meanBoxDisplacementPx by the rotation between the frames to
+// report displacement per degree.
+LayoutDisplacement compareLayouts(const LabelLayout& before, const LabelLayout& after);
+
+} // namespace ves

@@ -1,0 +1,161 @@
+#include "render/LabelRenderer.hpp"
+
+#include <cmath>
+#include <cstddef>
+
+#include "core/TextImage.hpp"
+#include "render/ShaderProgram.hpp"
+
+namespace ves {
+
+namespace {
+
+// Per shape instance: segment p0, p1 (px), radius (px), RGBA; matches shaders/labels/shape.vert.
+struct ShapeInstance {
+    float segment[4];
+    float radius;
+    float color[4];
+};
+
+void addShape(std::vector<ShapeInstance>& out, glm::vec2 p0, glm::vec2 p1, float radius, const glm::vec4& c)
+{
+    out.push_back({{p0.x, p0.y, p1.x, p1.y}, radius, {c.r, c.g, c.b, c.a}});
+}
+
+} // namespace
+
+LabelRenderer::LabelRenderer(const std::string& fontFile, double pixelSize) : m_atlas(fontFile, pixelSize)
+{
+    m_shapeProgram = buildProgram("labels/shape.vert", "labels/shape.frag", {});
+    m_textProgram = buildProgram("labels/text.vert", "labels/text.frag", {});
+    m_shapes = gl::createBuffer();
+    m_shapeVao = gl::createVertexArray();
+    m_emptyVao = gl::createVertexArray();
+    const GLuint vao = m_shapeVao.id();
+    glVertexArrayVertexBuffer(vao, 0, m_shapes.id(), 0, sizeof(ShapeInstance));
+    glVertexArrayBindingDivisor(vao, 0, 1);
+    glEnableVertexArrayAttrib(vao, 0);
+    glVertexArrayAttribFormat(vao, 0, 4, GL_FLOAT, GL_FALSE, offsetof(ShapeInstance, segment));
+    glEnableVertexArrayAttrib(vao, 1);
+    glVertexArrayAttribFormat(vao, 1, 1, GL_FLOAT, GL_FALSE, offsetof(ShapeInstance, radius));
+    glEnableVertexArrayAttrib(vao, 2);
+    glVertexArrayAttribFormat(vao, 2, 4, GL_FLOAT, GL_FALSE, offsetof(ShapeInstance, color));
+    for (GLuint a = 0; a < 3; ++a)
+        glVertexArrayAttribBinding(vao, a, 0);
+    gl::checkGlError("creating the label renderer");
+}
+
+glm::vec2 LabelRenderer::captionSizePx(const std::string& text)
+{
+    const TextMetrics m = m_atlas.measure(text);
+    return {std::ceil(m.advance), std::ceil(m.ascender + m.descender + (m.lines - 1) * m.lineHeight)};
+}
+
+float LabelRenderer::baselineFromTopPx()
+{
+    return std::ceil(m_atlas.measure("H").ascender);
+}
+
+const LabelRenderer::Caption& LabelRenderer::caption(const std::string& text, float haloPx)
+{
+    const auto key = std::make_pair(text, haloPx);
+    if (auto it = m_captions.find(key); it != m_captions.end())
+        return it->second;
+    const TextImage image = renderTextImage(m_atlas, m_atlas.layout(text), haloPx);
+    Caption c;
+    c.width = image.width;
+    c.height = image.height;
+    c.originX = image.originX;
+    c.originY = image.originY;
+    if (image.width > 0 && image.height > 0) {
+        std::vector<std::uint8_t> rg(image.coverage.size() * 2);
+        for (std::size_t i = 0; i < image.coverage.size(); ++i) {
+            rg[2 * i] = image.coverage[i];
+            rg[2 * i + 1] = image.halo[i];
+        }
+        c.texture = gl::createTexture(GL_TEXTURE_2D);
+        glTextureStorage2D(c.texture.id(), 1, GL_RG8, image.width, image.height);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glTextureSubImage2D(c.texture.id(), 0, 0, 0, image.width, image.height, GL_RG, GL_UNSIGNED_BYTE, rg.data());
+        // Drawn at integer pixel positions 1:1, so nearest keeps the glyphs sharp.
+        glTextureParameteri(c.texture.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTextureParameteri(c.texture.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glTextureParameteri(c.texture.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTextureParameteri(c.texture.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        gl::checkGlError("uploading a label caption");
+    }
+    // Captions of earlier frames stay cached; bound the cache for long sessions.
+    if (m_captions.size() > 512)
+        m_captions.clear();
+    return m_captions.emplace(key, std::move(c)).first->second;
+}
+
+void LabelRenderer::draw(const std::vector<LabelDrawItem>& items, const RenderTarget& target, const LabelStyle& style)
+{
+    if (items.empty() || target.width <= 0 || target.height <= 0)
+        return;
+    gl::StateGuard guard;
+    glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+    glViewport(0, 0, target.width, target.height);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_SCISSOR_TEST);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA); // premultiplied colours
+    const glm::vec2 size(static_cast<float>(target.width), static_cast<float>(target.height));
+
+    // Shapes: all halos first, then all lines and dots, so no halo covers another label's line.
+    std::vector<ShapeInstance> shapes;
+    for (const LabelDrawItem& item : items) {
+        addShape(shapes, item.anchorPx, item.leaderEndPx, 0.5f * style.lineWidthPx + style.haloWidthPx, style.halo);
+        addShape(shapes, item.anchorPx, item.anchorPx, style.dotRadiusPx + style.haloWidthPx, style.halo);
+    }
+    const std::size_t haloShapes = shapes.size();
+    for (const LabelDrawItem& item : items) {
+        const glm::vec4& color = item.selected ? style.selected : style.text;
+        addShape(shapes, item.anchorPx, item.leaderEndPx, 0.5f * style.lineWidthPx, color);
+        addShape(shapes, item.anchorPx, item.anchorPx, style.dotRadiusPx, color);
+    }
+    glNamedBufferData(m_shapes.id(), static_cast<GLsizeiptr>(shapes.size() * sizeof(ShapeInstance)), shapes.data(),
+                      GL_STREAM_DRAW);
+    const GLuint shape = m_shapeProgram.id();
+    glUseProgram(shape);
+    glProgramUniform2f(shape, glGetUniformLocation(shape, "u_targetSizePx"), size.x, size.y);
+    glBindVertexArray(m_shapeVao.id());
+
+    const GLuint text = m_textProgram.id();
+    const auto drawTexts = [&](int channel) {
+        glUseProgram(text);
+        glBindVertexArray(m_emptyVao.id());
+        glProgramUniform2f(text, glGetUniformLocation(text, "u_targetSizePx"), size.x, size.y);
+        glProgramUniform1i(text, glGetUniformLocation(text, "u_channel"), channel);
+        for (const LabelDrawItem& item : items) {
+            const Caption& c = caption(item.caption, style.haloWidthPx);
+            if (!c.texture)
+                continue;
+            const glm::vec4& color = channel == 1 ? style.halo : item.selected ? style.selected : style.text;
+            glProgramUniform4f(text, glGetUniformLocation(text, "u_color"), color.r, color.g, color.b, color.a);
+            // Whole pixels: texels map 1:1 to pixels.
+            const float x0 = std::round(item.textOriginPx.x) - static_cast<float>(c.originX);
+            const float y0 = std::round(item.textOriginPx.y) - static_cast<float>(c.originY);
+            glProgramUniform4f(text, glGetUniformLocation(text, "u_rectPx"), x0, y0, x0 + static_cast<float>(c.width),
+                               y0 + static_cast<float>(c.height));
+            glBindTextureUnit(0, c.texture.id());
+            glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+        }
+    };
+    // Pass 1: halos. Pass 2: lines, dots and text.
+    glUseProgram(shape);
+    glBindVertexArray(m_shapeVao.id());
+    glDrawArraysInstancedBaseInstance(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(haloShapes), 0);
+    drawTexts(1);
+    glUseProgram(shape);
+    glBindVertexArray(m_shapeVao.id());
+    glDrawArraysInstancedBaseInstance(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(shapes.size() - haloShapes),
+                                      static_cast<GLuint>(haloShapes));
+    drawTexts(0);
+    glBlendFunc(GL_ONE, GL_ZERO);
+    gl::checkGlError("drawing labels");
+}
+
+} // namespace ves

@@ -1,0 +1,87 @@
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "LabelTestScenes.hpp"
+#include "core/LabelCoherence.hpp"
+#include "core/LabelLayoutCheck.hpp"
+
+using namespace ves;
+using namespace ves::test;
+
+namespace {
+struct SequenceStats {
+    double meanPxPerDegree = 0.0;
+    int sideChanges = 0;
+    int labelFrames = 0; // labels compared over all frame pairs
+};
+
+// Blobs rotating about the image centre by `stepDegrees` per frame; each frame laid out with or
+// without the previous frame's layout.
+SequenceStats runSequence(bool withPrevious, std::uint32_t seed, double stepDegrees, int frames)
+{
+    const Scene scene = organScene(640, 400, 20, seed);
+    const auto requests = requestsFor(20, seed);
+    LabelLayoutSettings settings;
+    SequenceStats stats;
+    LabelLayout previous;
+    double sumPx = 0.0;
+    for (int f = 0; f < frames; ++f) {
+        const IdImage image = render(scene, f * stepDegrees * 3.141592653589793 / 180.0);
+        LabelLayout layout = layoutLabels(image, requests, settings, withPrevious && f > 0 ? &previous : nullptr);
+        EXPECT_TRUE(checkLabelLayout(image, layout, settings.boxMarginPx).empty());
+        if (f > 0) {
+            const LayoutDisplacement d = compareLayouts(previous, layout);
+            sumPx += d.meanBoxDisplacementPx * d.labelsInBoth;
+            stats.labelFrames += d.labelsInBoth;
+            stats.sideChanges += d.sideChanges;
+        }
+        previous = std::move(layout);
+    }
+    stats.meanPxPerDegree = stats.labelFrames > 0 ? sumPx / stats.labelFrames / stepDegrees : 0.0;
+    return stats;
+}
+} // namespace
+
+TEST(LabelCoherence, CompareLayoutsMatchesBySegment)
+{
+    LabelLayout a, b;
+    PlacedLabel l;
+    l.segment = 1;
+    l.boxPx = {{0, 0}, {10, 10}};
+    a.labels.push_back(l);
+    l.boxPx = {{3, 4}, {13, 14}};
+    l.side = LabelSide::Right;
+    b.labels.push_back(l);
+    l.segment = 2;
+    b.labels.push_back(l);
+    const LayoutDisplacement d = compareLayouts(a, b);
+    EXPECT_EQ(d.labelsInBoth, 1);
+    EXPECT_DOUBLE_EQ(d.meanBoxDisplacementPx, 5.0);
+    EXPECT_EQ(d.sideChanges, 1);
+    EXPECT_EQ(compareLayouts(LabelLayout{}, b).meanBoxDisplacementPx, 0.0);
+}
+
+TEST(LabelCoherence, PreviousLayoutKeepsSidesAndReducesDisplacement)
+{
+    const double step = 2.0;
+    const int frames = 30;
+    double withSum = 0.0, withoutSum = 0.0;
+    int withSides = 0, withoutSides = 0, labelFrames = 0;
+    for (std::uint32_t seed : {1u, 2u, 3u}) {
+        const SequenceStats with = runSequence(true, seed, step, frames);
+        const SequenceStats without = runSequence(false, seed, step, frames);
+        std::printf("[ coherence] seed %u: %.3f px/deg with previous layout, %.3f px/deg without; "
+                    "side changes %d vs %d over %d label-frames\n",
+                    seed, with.meanPxPerDegree, without.meanPxPerDegree, with.sideChanges, without.sideChanges,
+                    with.labelFrames);
+        withSum += with.meanPxPerDegree;
+        withoutSum += without.meanPxPerDegree;
+        withSides += with.sideChanges;
+        withoutSides += without.sideChanges;
+        labelFrames += with.labelFrames;
+    }
+    EXPECT_LT(withSum, withoutSum);
+    EXPECT_LE(withSides, withoutSides);
+    EXPECT_LE(withSides, labelFrames / 50); // sides kept: at most 2 % of label-frames change side
+}
