@@ -81,9 +81,78 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(!canvas->interacting(), 3000);
     }
 
+    void clickingALabelSelectsItsOrganInTheTree()
+    {
+        SceneCanvas* canvas = m_window->canvas();
+        renderNow();
+        const LabelLayout* layout = canvas->labelLayout();
+        QVERIFY(layout && layout->labels.size() >= 10);
+        // A label far down the list, so that the tree must scroll to it.
+        const PlacedLabel label = layout->labels[layout->labels.size() - 2];
+        const std::optional<QPointF> centre = canvas->labelCentre(static_cast<int>(label.segment));
+        QVERIFY(centre);
+        QCOMPARE(canvas->segmentAt(*centre), static_cast<int>(label.segment));
+        QTest::mouseClick(canvas, Qt::LeftButton, Qt::NoModifier, centre->toPoint());
+        expectSelected(static_cast<int>(label.segment));
+        // The next frame highlights it: its label is drawn as the selected one.
+        renderNow();
+        bool selectedPlaced = false;
+        for (const PlacedLabel& l : canvas->labelLayout()->labels)
+            selectedPlaced |= l.selected && l.segment == label.segment;
+        QVERIFY(selectedPlaced);
+    }
+
+    void clickingAnOrganSelectsIt()
+    {
+        SceneCanvas* canvas = m_window->canvas();
+        renderNow();
+        const LabelLayout* layout = canvas->labelLayout();
+        QVERIFY(layout && !layout->labels.empty());
+        // The anchor dot lies inside its organ; click the organ there (device px -> logical).
+        const PlacedLabel label = layout->labels.front();
+        const double dpr = canvas->devicePixelRatioF();
+        qInfo("device pixel ratio %.2f", dpr);
+        const QPointF organ(label.anchorPx.x / dpr, label.anchorPx.y / dpr);
+        QCOMPARE(canvas->segmentAt(organ), static_cast<int>(label.segment));
+        QTest::mouseClick(canvas, Qt::LeftButton, Qt::NoModifier, organ.toPoint());
+        expectSelected(static_cast<int>(label.segment));
+        // Background selects nothing and keeps the selection.
+        QCOMPARE(canvas->segmentAt(QPointF(2, 2)), -1);
+        QTest::mouseClick(canvas, Qt::LeftButton, Qt::NoModifier, QPoint(2, 2));
+        expectSelected(static_cast<int>(label.segment));
+    }
+
+    void pickingFollowsAResize()
+    {
+        SceneCanvas* canvas = m_window->canvas();
+        m_window->resize(1100, 700);
+        QTRY_VERIFY_WITH_TIMEOUT(canvas->width() > 700, 5000);
+        renderNow();
+        const LabelLayout* layout = canvas->labelLayout();
+        QVERIFY(layout && !layout->labels.empty());
+        for (const PlacedLabel& label : layout->labels) {
+            const std::optional<QPointF> centre = canvas->labelCentre(static_cast<int>(label.segment));
+            QVERIFY(centre);
+            QCOMPARE(canvas->segmentAt(*centre), static_cast<int>(label.segment));
+        }
+        m_window->resize(900, 600);
+    }
+
     void cleanupTestCase() { m_window.reset(); }
 
 private:
+    void expectSelected(int segment)
+    {
+        QCOMPARE(m_window->scene().selectedSegment, segment);
+        const QModelIndex current = m_window->treeView()->currentIndex();
+        QVERIFY(current.isValid());
+        QCOMPARE(current.data(AnatomyTreeModel::kLabelRole).toLongLong(),
+                 m_window->scene().segments[static_cast<std::size_t>(segment)].labelValue);
+        // Scrolled into view.
+        const QRect row = m_window->treeView()->visualRect(current);
+        QVERIFY(m_window->treeView()->viewport()->rect().intersects(row));
+    }
+
     QStandardItem* findLabelItem(const QString& caption) const
     {
         const QModelIndexList hits = m_window->treeModel()->match(m_window->treeModel()->index(0, 0), Qt::DisplayRole,
