@@ -16,7 +16,8 @@ LayoutDisplacement compareLayouts(const LabelLayout& before, const LabelLayout& 
         if (it == bySegment.end())
             continue;
         ++result.labelsInBoth;
-        sumPx += glm::length(label.boxPx.centre() - it->second->boxPx.centre());
+        result.displacementsPx.push_back(glm::length(label.boxPx.centre() - it->second->boxPx.centre()));
+        sumPx += result.displacementsPx.back();
         result.sideChanges += label.side != it->second->side;
     }
     if (result.labelsInBoth > 0)

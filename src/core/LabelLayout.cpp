@@ -371,7 +371,8 @@ void validate(const std::vector<LabelRequest>& requests, const LabelLayoutSettin
     }
     const auto nonNegative = [](double v) { return std::isfinite(v) && v >= 0.0; };
     if (!nonNegative(s.boxMarginPx) || !nonNegative(s.hullGapPx) || !nonNegative(s.boxPaddingPx) ||
-        !nonNegative(s.viewportPaddingPx) || !nonNegative(s.sideHysteresis) || !nonNegative(s.coherenceWeight))
+        !nonNegative(s.viewportPaddingPx) || !nonNegative(s.sideHysteresis) || !nonNegative(s.coherenceWeight) ||
+        !nonNegative(s.columnHysteresis) || !nonNegative(s.areaHysteresis) || s.areaHysteresis > 1.0)
         throw std::invalid_argument("layoutLabels: distances, hysteresis and weights must be finite and >= 0");
     if (s.reductionFactor < 1 || s.reductionFactor > 64)
         throw std::invalid_argument("layoutLabels: reduction factor " + std::to_string(s.reductionFactor) +
@@ -418,7 +419,12 @@ LabelLayout layoutLabels(const IdImage& image, const std::vector<LabelRequest>& 
             drop(r, DropReason::NotVisible);
             continue;
         }
-        if (a.areaPx < settings.minVisibleAreaPx && !requests[r].selected) {
+        // Hysteresis against flicker: a label shown in the previous frame stays while its
+        // segment keeps most of the area a new label needs.
+        const bool shownBefore = before.count(requests[r].segment) != 0;
+        const double minArea =
+            static_cast<double>(settings.minVisibleAreaPx) * (shownBefore ? settings.areaHysteresis : 1.0);
+        if (static_cast<double>(a.areaPx) < minArea && !requests[r].selected) {
             drop(r, DropReason::TooSmall);
             continue;
         }
@@ -449,6 +455,22 @@ LabelLayout layoutLabels(const IdImage& image, const std::vector<LabelRequest>& 
         frame.hullCentrePx = frame.hullBoxPx.centre();
         frame.columnLineLeftPx = frame.hullBoxPx.min.x - gap;
         frame.columnLineRightPx = frame.hullBoxPx.max.x + gap;
+        if (previous) {
+            // Columns stay where they were while the hull, shrinking, leaves them outside and
+            // not more than the hysteresis away: rotating views then move labels only vertically.
+            const double slack = settings.columnHysteresis * frame.hullBoxPx.width();
+            double previousLeft = -HUGE_VAL, previousRight = HUGE_VAL;
+            for (const PlacedLabel& l : previous->labels) {
+                if (l.side == LabelSide::Left)
+                    previousLeft = std::max(previousLeft, l.boxPx.max.x);
+                else if (l.side == LabelSide::Right)
+                    previousRight = std::min(previousRight, l.boxPx.min.x);
+            }
+            if (previousLeft <= frame.columnLineLeftPx && previousLeft >= frame.columnLineLeftPx - slack)
+                frame.columnLineLeftPx = previousLeft;
+            if (previousRight >= frame.columnLineRightPx && previousRight <= frame.columnLineRightPx + slack)
+                frame.columnLineRightPx = previousRight;
+        }
         frame.rowLineTopPx = frame.hullBoxPx.min.y - gap;
         frame.rowLineBottomPx = frame.hullBoxPx.max.y + gap;
         for (std::size_t i = 0; i < cands.size(); ++i)

@@ -42,6 +42,12 @@ struct LabelLayoutSettings {
     double sideHysteresis = 0.25;
     // ...and its box aims at this blend of the previous box centre (1) and the anchor (0).
     double coherenceWeight = 0.5;
+    // ...and the left and right columns keep their x while the hull stays inside them and the
+    // gap grows by less than this fraction of the hull width.
+    double columnHysteresis = 0.15;
+    // A label of the previous layout keeps its place while its segment has at least this fraction
+    // of minVisibleAreaPx (in [0, 1]), so labels near the threshold do not flicker.
+    double areaHysteresis = 0.6;
     int maxUntangleSwaps = 200; // leader-crossing repairs per layout attempt
 };
 

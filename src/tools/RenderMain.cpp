@@ -358,6 +358,7 @@ void measureLabelCoherence(const Options& o, const ves::Dataset& data, ves::Scen
     renderOptions.path = o.path;
     const ves::Camera start = scene.camera;
     double coherentSum = 0.0, independentSum = 0.0;
+    std::vector<double> coherentAll, independentAll;
     std::size_t coherentCount = 0, independentCount = 0;
     int coherentSideChanges = 0, independentSideChanges = 0;
     ves::LabelLayout lastCoherent, lastIndependent;
@@ -375,6 +376,8 @@ void measureLabelCoherence(const Options& o, const ves::Dataset& data, ves::Scen
             coherentSum += da.meanBoxDisplacementPx * da.labelsInBoth;
             coherentCount += static_cast<std::size_t>(da.labelsInBoth);
             coherentSideChanges += da.sideChanges;
+            coherentAll.insert(coherentAll.end(), da.displacementsPx.begin(), da.displacementsPx.end());
+            independentAll.insert(independentAll.end(), db.displacementsPx.begin(), db.displacementsPx.end());
             independentSum += db.meanBoxDisplacementPx * db.labelsInBoth;
             independentCount += static_cast<std::size_t>(db.labelsInBoth);
             independentSideChanges += db.sideChanges;
@@ -389,6 +392,12 @@ void measureLabelCoherence(const Options& o, const ves::Dataset& data, ves::Scen
                 independentCount ? independentSum / static_cast<double>(independentCount) : 0.0);
     std::printf("side_changes_coherent: %d\nside_changes_independent: %d\n", coherentSideChanges,
                 independentSideChanges);
+    const auto median = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        return v.empty() ? 0.0 : v[v.size() / 2];
+    };
+    std::printf("median_label_displacement_px_per_degree_coherent: %.3f\n", median(coherentAll));
+    std::printf("median_label_displacement_px_per_degree_independent: %.3f\n", median(independentAll));
 }
 
 void writeIdMap(const std::string& path, const ves::IdMap& map, const ves::Scene& scene)

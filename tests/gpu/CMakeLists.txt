@@ -14,4 +14,7 @@ set_tests_properties(cli.frames_prints_median PROPERTIES PASS_REGULAR_EXPRESSION
 add_test(NAME cli.bad_input_fails_with_message COMMAND vesalius-render --ct ${CMAKE_CURRENT_BINARY_DIR}/missing.nii)
 set_tests_properties(cli.bad_input_fails_with_message PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.bad_input_message COMMAND sh -c "$<TARGET_FILE:vesalius-render> --ct /nonexistent/ct.nii 2>&1 | grep -q 'ct.nii: file or folder not found'")
-set_tests_properties(cli.renders_phantom cli.frames_prints_median PROPERTIES LABELS gpu)
+add_test(NAME cli.labels_overlay_and_layout_json COMMAND sh -c "$<TARGET_FILE:vesalius-render> --phantom --phantom-voxel-mm 4 --size 480x360 --labels-overlay --select Liver --out ${CMAKE_CURRENT_BINARY_DIR}/cli-labels.png --layout-out ${CMAKE_CURRENT_BINARY_DIR}/cli-layout.json && grep -q '\"caption\": \"Liver\", .*\"selected\": true' ${CMAKE_CURRENT_BINARY_DIR}/cli-layout.json")
+add_test(NAME cli.label_coherence_prints_figures COMMAND vesalius-render --phantom --phantom-voxel-mm 6 --size 320x240 --label-coherence 3)
+set_tests_properties(cli.label_coherence_prints_figures PROPERTIES PASS_REGULAR_EXPRESSION "mean_label_displacement_px_per_degree_coherent: [0-9.]+")
+set_tests_properties(cli.renders_phantom cli.frames_prints_median cli.labels_overlay_and_layout_json cli.label_coherence_prints_figures PROPERTIES LABELS gpu)

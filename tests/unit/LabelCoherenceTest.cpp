@@ -85,3 +85,58 @@ TEST(LabelCoherence, PreviousLayoutKeepsSidesAndReducesDisplacement)
     EXPECT_LE(withSides, withoutSides);
     EXPECT_LE(withSides, labelFrames / 50); // sides kept: at most 2 % of label-frames change side
 }
+
+namespace {
+// A 300 x 200 image: a body rectangle with one organ square of side `organSide` px in its middle.
+IdImage bodyWithOrgan(int bodyLeft, int bodyRight, int organSide)
+{
+    IdImage image;
+    image.width = 300;
+    image.height = 200;
+    image.segmentIds.assign(300 * 200, 0);
+    image.foreground.assign(300 * 200, 0);
+    for (int y = 60; y < 140; ++y)
+        for (int x = bodyLeft; x < bodyRight; ++x) {
+            const auto i = static_cast<std::size_t>(y * 300 + x);
+            image.foreground[i] = 1;
+            const bool organ = std::abs(x - 150) < organSide / 2 + 1 && x - 150 >= -organSide / 2 &&
+                               std::abs(y - 100) < organSide / 2 + 1 && y - 100 >= -organSide / 2;
+            image.segmentIds[i] = organ ? 7 : 0;
+        }
+    return image;
+}
+} // namespace
+
+TEST(LabelCoherence, ALabelNearTheAreaThresholdDoesNotFlicker)
+{
+    LabelLayoutSettings settings;
+    settings.minVisibleAreaPx = 100;
+    const std::vector<LabelRequest> requests{{7, "Organ", {40, 12}, 1.0, false}};
+    const LabelLayout shown = layoutLabels(bodyWithOrgan(100, 200, 10), requests, settings); // 100 px
+    ASSERT_EQ(shown.labels.size(), 1u);
+    const IdImage smaller = bodyWithOrgan(100, 200, 8); // 64 px: above 0.6 * 100, below 100
+    EXPECT_TRUE(layoutLabels(smaller, requests, settings).labels.empty()) << "a new label needs the full area";
+    EXPECT_EQ(layoutLabels(smaller, requests, settings, &shown).labels.size(), 1u) << "a shown label stays";
+    EXPECT_TRUE(layoutLabels(bodyWithOrgan(100, 200, 6), requests, settings, &shown).labels.empty())
+        << "36 px is below the hysteresis";
+}
+
+TEST(LabelCoherence, ColumnsStayWhileTheHullShrinksALittle)
+{
+    LabelLayoutSettings settings;
+    settings.minVisibleAreaPx = 10;
+    const std::vector<LabelRequest> requests{{7, "Organ", {40, 12}, 1.0, false}};
+    const LabelLayout wide = layoutLabels(bodyWithOrgan(100, 200, 10), requests, settings);
+    ASSERT_EQ(wide.labels.size(), 1u);
+    // The body narrows by 4 px per side (less than 15 % of its width): the column keeps its x.
+    const IdImage narrower = bodyWithOrgan(104, 196, 10);
+    const LabelLayout kept = layoutLabels(narrower, requests, settings, &wide);
+    ASSERT_EQ(kept.labels.size(), 1u);
+    EXPECT_EQ(kept.labels[0].side, wide.labels[0].side);
+    EXPECT_DOUBLE_EQ(kept.labels[0].boxPx.min.x, wide.labels[0].boxPx.min.x);
+    EXPECT_TRUE(checkLabelLayout(narrower, kept, settings.boxMarginPx).empty());
+    // Without the previous layout the column hugs the narrower hull.
+    const LabelLayout fresh = layoutLabels(narrower, requests, settings);
+    ASSERT_EQ(fresh.labels.size(), 1u);
+    EXPECT_NE(fresh.labels[0].boxPx.min.x, wide.labels[0].boxPx.min.x);
+}
