@@ -91,7 +91,7 @@ private slots:
         const PlacedLabel label = layout->labels[layout->labels.size() - 2];
         const std::optional<QPointF> centre = canvas->labelCentre(static_cast<int>(label.segment));
         QVERIFY(centre);
-        QCOMPARE(canvas->segmentAt(*centre), static_cast<int>(label.segment));
+        QCOMPARE(canvas->segmentAt(QPointF(centre->toPoint())), static_cast<int>(label.segment));
         QTest::mouseClick(canvas, Qt::LeftButton, Qt::NoModifier, centre->toPoint());
         expectSelected(static_cast<int>(label.segment));
         // The next frame highlights it: its label is drawn as the selected one.
@@ -108,13 +108,21 @@ private slots:
         renderNow();
         const LabelLayout* layout = canvas->labelLayout();
         QVERIFY(layout && !layout->labels.empty());
-        // The anchor dot lies inside its organ; click the organ there (device px -> logical).
+        // The anchor dot lies inside its organ; click the organ there (device px -> logical, at a
+        // whole logical pixel of that organ next to the anchor).
         const PlacedLabel label = layout->labels.front();
         const double dpr = canvas->devicePixelRatioF();
         qInfo("device pixel ratio %.2f", dpr);
-        const QPointF organ(label.anchorPx.x / dpr, label.anchorPx.y / dpr);
-        QCOMPARE(canvas->segmentAt(organ), static_cast<int>(label.segment));
-        QTest::mouseClick(canvas, Qt::LeftButton, Qt::NoModifier, organ.toPoint());
+        QPoint organ(-1, -1);
+        for (int dy = -2; dy <= 2 && organ.x() < 0; ++dy)
+            for (int dx = -2; dx <= 2 && organ.x() < 0; ++dx) {
+                const QPoint p(static_cast<int>(label.anchorPx.x / dpr) + dx,
+                               static_cast<int>(label.anchorPx.y / dpr) + dy);
+                if (canvas->segmentAt(QPointF(p)) == static_cast<int>(label.segment))
+                    organ = p;
+            }
+        QVERIFY2(organ.x() >= 0, "no pixel of the organ next to its anchor");
+        QTest::mouseClick(canvas, Qt::LeftButton, Qt::NoModifier, organ);
         expectSelected(static_cast<int>(label.segment));
         // Background selects nothing and keeps the selection.
         QCOMPARE(canvas->segmentAt(QPointF(2, 2)), -1);
