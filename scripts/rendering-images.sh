@@ -24,6 +24,9 @@ run --phantom $LENS --weights 1,0,4,0,0,0 --out "$OUT/phantom-lens-gradient.png"
 run --phantom $LENS --weights 1,0,0,6,0,0 --out "$OUT/phantom-lens-silhouette.png"
 run --phantom $LENS --weights 1,0,0,0,1,3 --importance heart=10 --out "$OUT/phantom-lens-background.png"
 run --phantom --darkening 8 --out "$OUT/phantom-darkening.png"
+# Labels (L1, L2): textbook figure of the phantom, the selected structure highlighted, Latin captions.
+run --phantom --size 800x600 --shading tone --labels-overlay --select liver --out "$OUT/phantom-labels.png"
+run --phantom --size 800x600 --shading tone --labels-overlay --language la --out "$OUT/phantom-labels-latin.png"
 if [ -f "$D/ct.nii.gz" ]; then
   CT="--ct $D/ct.nii.gz --labels $D/labels.nii.gz --classes $D/classes.tsv"
   run $CT --out "$OUT/ct-front.png"
@@ -33,5 +36,7 @@ if [ -f "$D/ct.nii.gz" ]; then
   run $CT --composition importance --lens 0.5,0.6,0.25 --weights 1,0,0,0,1,0 --importance liver=8 \
       --importance "Kidney (right)=8" --importance "Kidney (left)=8" --importance pancreas=8 --out "$OUT/ct-lens.png"
   run $CT --hide 0 --hide "Skeletal system" --hide "Muscular system" --out "$OUT/ct-organs.png"
+  run $CT --size 800x600 --shading tone --labels-overlay --out "$OUT/ct-labels-front.png"
+  run $CT --size 800x600 --shading tone --labels-overlay --view left --out "$OUT/ct-labels-side.png"
 fi
 echo "wrote $OUT"

@@ -4,6 +4,7 @@
 
 #include <QImage>
 #include <QSurfaceFormat>
+#include <QToolTip>
 #include <QTreeView>
 #include <QtTest>
 
@@ -128,6 +129,21 @@ private slots:
         QCOMPARE(canvas->segmentAt(QPointF(2, 2)), -1);
         QTest::mouseClick(canvas, Qt::LeftButton, Qt::NoModifier, QPoint(2, 2));
         expectSelected(static_cast<int>(label.segment));
+    }
+
+    void hoveringAnOrganShowsItsCaption()
+    {
+        SceneCanvas* canvas = m_window->canvas();
+        renderNow();
+        const LabelLayout* layout = canvas->labelLayout();
+        QVERIFY(layout && !layout->labels.empty());
+        const PlacedLabel label = layout->labels.front();
+        const std::optional<QPointF> centre = canvas->labelCentre(static_cast<int>(label.segment));
+        QVERIFY(centre);
+        const QPoint at = centre->toPoint();
+        QMouseEvent move(QEvent::MouseMove, at, canvas->mapToGlobal(at), Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+        QApplication::sendEvent(canvas, &move);
+        QTRY_COMPARE_WITH_TIMEOUT(QToolTip::text(), QString::fromStdString(label.caption), 2000);
     }
 
     void pickingFollowsAResize()
