@@ -4,31 +4,30 @@
 //   SEGMENTED, SHADING_BLINN_PHONG | SHADING_TONE, NEEDS_GRADIENT, SILHOUETTE_DARKENING,
 //   IMPORTANCE with MEASURE_INTENSITY, MEASURE_GRADIENT, MEASURE_SILHOUETTE, MEASURE_SEGMENT,
 //   MEASURE_BACKGROUND, LENS, ID_OUTPUT, EMPTY_SPACE_SKIPPING and SMOOTH_BOUNDARIES.
-#include "lib/shading.glsl"
 #include "lib/compositing.glsl"
+#include "lib/shading.glsl"
 
-
-layout(binding = 0) uniform sampler2D u_entry;        // texture-space entry points (a = covered)
-layout(binding = 1) uniform sampler2D u_exit;         // texture-space exit points
-layout(binding = 2) uniform sampler3D u_intensity;    // CT normalized to [0,1] over the TF domain
-layout(binding = 3) uniform sampler2D u_tf;           // row per segment; rgb colour, a = opacity per step
+layout(binding = 0) uniform sampler2D u_entry;     // texture-space entry points (a = covered)
+layout(binding = 1) uniform sampler2D u_exit;      // texture-space exit points
+layout(binding = 2) uniform sampler3D u_intensity; // CT normalized to [0,1] over the TF domain
+layout(binding = 3) uniform sampler2D u_tf;        // row per segment; rgb colour, a = opacity per step
 #ifdef SEGMENTED
-layout(binding = 4) uniform usampler3D u_labels;      // dense segment index per voxel
+layout(binding = 4) uniform usampler3D u_labels; // dense segment index per voxel
 #endif
 #ifdef MEASURE_SEGMENT
 layout(binding = 5) uniform sampler1D u_segmentImportance; // importance per segment
 #endif
 #ifdef EMPTY_SPACE_SKIPPING
-layout(binding = 6) uniform sampler3D u_occupancy;    // per block: 1 = may hold visible samples
+layout(binding = 6) uniform sampler3D u_occupancy; // per block: 1 = may hold visible samples
 uniform float u_blockVoxels;
 #endif
 #if defined(EMPTY_SPACE_SKIPPING) && defined(IMPORTANCE)
 layout(binding = 7) uniform sampler3D u_blockImportance; // per block: bound on any visible sample's measure
 #endif
 
-uniform mat4 u_clipToTexture;      // inverse of texture-to-clip, for entry points on the near plane
-uniform mat3 u_textureToWorldDir;  // texture-space direction to world mm
-uniform mat3 u_gradientToWorld;    // texture-space gradient to world-space gradient
+uniform mat4 u_clipToTexture;     // inverse of texture-to-clip, for entry points on the near plane
+uniform mat3 u_textureToWorldDir; // texture-space direction to world mm
+uniform mat3 u_gradientToWorld;   // texture-space gradient to world-space gradient
 uniform ivec3 u_dims;
 uniform float u_stepMm;
 uniform float u_ertThreshold;
@@ -38,16 +37,15 @@ uniform int u_tfWidth;
 uniform vec3 u_background;
 uniform Lighting u_lighting;
 uniform ToneParameters u_tone;
-uniform float u_gradientScale;     // normalized gradient (per mm) that counts as |g| = 1
-uniform vec3 u_silhouette;         // s1, s2, p
+uniform float u_gradientScale; // normalized gradient (per mm) that counts as |g| = 1
+uniform vec3 u_silhouette;     // s1, s2, p
 uniform float u_silhouetteDarkening;
 uniform float u_weightGlobal;
-uniform vec4 u_weights;            // intensity, gradient, silhouette, segment
+uniform vec4 u_weights; // intensity, gradient, silhouette, segment
 uniform float u_weightBackground;
-uniform float u_importanceBound;   // no sample or background of this frame is more important
-uniform float u_importanceSlack;   // delta of the importance-aware early exit (see marchRay)
-uniform vec4 u_lens;               // centre x, y in pixels, radius and soft width in pixels
-
+uniform float u_importanceBound; // no sample or background of this frame is more important
+uniform float u_importanceSlack; // delta of the importance-aware early exit (see marchRay)
+uniform vec4 u_lens;             // centre x, y in pixels, radius and soft width in pixels
 
 float jitterOffset(vec2 fragCoord)
 {
@@ -62,12 +60,26 @@ vec3 worldGradient(vec3 p)
     vec3 h = 1.0 / vec3(u_dims);
     vec3 g = vec3(texture(u_intensity, p + vec3(h.x, 0, 0)).r - texture(u_intensity, p - vec3(h.x, 0, 0)).r,
                   texture(u_intensity, p + vec3(0, h.y, 0)).r - texture(u_intensity, p - vec3(0, h.y, 0)).r,
-                  texture(u_intensity, p + vec3(0, 0, h.z)).r - texture(u_intensity, p - vec3(0, 0, h.z)).r) / (2.0 * h);
+                  texture(u_intensity, p + vec3(0, 0, h.z)).r - texture(u_intensity, p - vec3(0, 0, h.z)).r) /
+             (2.0 * h);
     return u_gradientToWorld * g;
 }
 
 #ifdef SMOOTH_BOUNDARIES
-// Trilinear weight of the voxels labelled `segment` around p: the segment's membership, 0..1.
+// Per voxel: dense label in bits 0-15, its blurred share of its own label (0..255) in bits 16-23
+// (core/LabelSmoothing.hpp), packed so that one fetch gives both.
+layout(binding = 8) uniform usampler3D u_labelShare;
+
+// A corner voxel's share of `segment`: its own share when it has that label, else 1 - its own
+// share (exact where two labels meet).
+float shareOf(uint labelWord, uint segment)
+{
+    float own = float(labelWord >> 16u) / 255.0;
+    return (labelWord & 0xffffu) == segment ? own : 1.0 - own;
+}
+
+// Membership of `segment` at p, 0..1: the trilinear blend of the corner voxels' shares of it.
+// Smooth across voxel faces, so the 0.5 surface has neither staircase nor terraces.
 float membershipOf(vec3 p, uint segment)
 {
     vec3 c = p * vec3(u_dims) - 0.5;
@@ -76,10 +88,9 @@ float membershipOf(vec3 p, uint segment)
     float weight = 0.0;
     for (int j = 0; j < 8; ++j) {
         ivec3 o = ivec3(j & 1, (j >> 1) & 1, (j >> 2) & 1);
-        if (texelFetch(u_labels, clamp(base + o, ivec3(0), u_dims - 1), 0).r == segment) {
-            vec3 w = mix(1.0 - f, f, vec3(o));
-            weight += w.x * w.y * w.z;
-        }
+        uint labelWord = texelFetch(u_labelShare, clamp(base + o, ivec3(0), u_dims - 1), 0).r;
+        vec3 w = mix(1.0 - f, f, vec3(o));
+        weight += w.x * w.y * w.z * shareOf(labelWord, segment);
     }
     return weight;
 }
@@ -95,17 +106,18 @@ vec3 membershipGradientOf(vec3 p, uint segment)
            (2.0 * h);
 }
 
-// The segment with the largest trilinear weight among the 8 voxels around p, and that weight.
+// The segment with the largest trilinear weight among the 8 voxels around p, and its membership
+// there (as membershipOf, from the same 8 fetches).
 int smoothSegment(vec3 p, out float membership)
 {
     vec3 c = p * vec3(u_dims) - 0.5;
     ivec3 base = ivec3(floor(c));
     vec3 f = c - vec3(base);
-    uint labels[8];
+    uint labelWord[8];
     float weights[8];
     for (int i = 0; i < 8; ++i) {
         ivec3 o = ivec3(i & 1, (i >> 1) & 1, (i >> 2) & 1);
-        labels[i] = texelFetch(u_labels, clamp(base + o, ivec3(0), u_dims - 1), 0).r;
+        labelWord[i] = texelFetch(u_labelShare, clamp(base + o, ivec3(0), u_dims - 1), 0).r;
         vec3 w = mix(1.0 - f, f, vec3(o));
         weights[i] = w.x * w.y * w.z;
     }
@@ -114,13 +126,15 @@ int smoothSegment(vec3 p, out float membership)
     for (int i = 0; i < 8; ++i) {
         float weight = 0.0;
         for (int j = 0; j < 8; ++j)
-            weight += labels[j] == labels[i] ? weights[j] : 0.0;
+            weight += (labelWord[j] & 0xffffu) == (labelWord[i] & 0xffffu) ? weights[j] : 0.0;
         if (weight > bestWeight) {
             bestWeight = weight;
-            best = labels[i];
+            best = labelWord[i] & 0xffffu;
         }
     }
-    membership = bestWeight;
+    membership = 0.0;
+    for (int i = 0; i < 8; ++i)
+        membership += weights[i] * shareOf(labelWord[i], best);
     return int(best);
 }
 #endif
@@ -249,8 +263,8 @@ RayResult marchRay(vec2 fragCoord)
             }
 #endif
 #if defined(MEASURE_SILHOUETTE) || defined(SILHOUETTE_DARKENING)
-            float sil = silhouetteness(gradientMagnitude, dot(viewDir, normal), u_silhouette.x, u_silhouette.y,
-                                       u_silhouette.z);
+            float sil =
+                silhouetteness(gradientMagnitude, dot(viewDir, normal), u_silhouette.x, u_silhouette.y, u_silhouette.z);
 #endif
 #ifdef SILHOUETTE_DARKENING
             color *= exp(-u_silhouetteDarkening * sil);
@@ -277,7 +291,8 @@ RayResult marchRay(vec2 fragCoord)
 #ifdef MEASURE_SEGMENT
             measure += u_weights.w * texelFetch(u_segmentImportance, segment, 0).r;
 #endif
-            compositeImportanceAware(accumulated, accumulatedImportance, color, classified.a, importanceScale * measure);
+            compositeImportanceAware(accumulated, accumulatedImportance, color, classified.a,
+                                     importanceScale * measure);
             // Early exit with a proven error bound. A sample of importance I <= J + delta (J the
             // accumulated importance) raises J by at most delta and, while 1 - A >= 1 - exp(-delta),
             // composites like front-to-back: all such samples together add at most 1 - A. Leaving
@@ -299,7 +314,8 @@ RayResult marchRay(vec2 fragCoord)
 #endif
 #ifdef MEASURE_BACKGROUND
     // The background is the ray's last sample: opaque, with its own importance.
-    compositeImportanceAware(accumulated, accumulatedImportance, u_background, 1.0, importanceScale * u_weightBackground);
+    compositeImportanceAware(accumulated, accumulatedImportance, u_background, 1.0,
+                             importanceScale * u_weightBackground);
     result.color = vec4(accumulated.rgb, 1.0);
 #else
     result.color = vec4(accumulated.rgb + (1.0 - accumulated.a) * u_background, 1.0);

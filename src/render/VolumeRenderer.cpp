@@ -9,6 +9,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "core/LabelSmoothing.hpp"
 #include "render/ShaderProgram.hpp"
 
 namespace ves {
@@ -144,7 +145,10 @@ void VolumeRenderer::setData(const Volume& ct, const LabelMap* labels, const Lim
     gl::checkGlError("uploading the CT texture");
     m_occupancyGrid.build(intensity, labels ? &segments : nullptr, dims);
     m_segmented = labels != nullptr;
+    m_labelShare.reset();
+    m_labelVoxels.clear();
     if (labels) {
+        m_labelVoxels = segments; // for the smooth-boundary shares, built on first use
         m_labels = gl::createTexture(GL_TEXTURE_3D);
         glTextureStorage3D(m_labels.id(), 1, GL_R16UI, dims.x, dims.y, dims.z);
         glTextureSubImage3D(m_labels.id(), 0, 0, 0, 0, dims.x, dims.y, dims.z, GL_RED_INTEGER, GL_UNSIGNED_SHORT,
@@ -445,6 +449,22 @@ void VolumeRenderer::renderDirect(const Scene& scene, const RenderTarget& target
     if (variant.has(kEmptySpaceSkipping)) {
         glBindTextureUnit(6, m_occupancy.id());
         setUniform(p, "u_blockVoxels", static_cast<float>(OccupancyGrid::kBlockVoxels));
+    }
+    if (variant.has(kSmoothBoundaries)) {
+        if (!m_labelShare) {
+            const std::vector<std::uint8_t> share = ownLabelShare(m_labelVoxels, m_dims);
+            std::vector<std::uint32_t> packed(share.size());
+            for (std::size_t i = 0; i < packed.size(); ++i)
+                packed[i] = m_labelVoxels[i] | (static_cast<std::uint32_t>(share[i]) << 16);
+            m_labelShare = gl::createTexture(GL_TEXTURE_3D);
+            glTextureStorage3D(m_labelShare.id(), 1, GL_R32UI, m_dims.x, m_dims.y, m_dims.z);
+            glTextureSubImage3D(m_labelShare.id(), 0, 0, 0, 0, m_dims.x, m_dims.y, m_dims.z, GL_RED_INTEGER,
+                                GL_UNSIGNED_INT, packed.data());
+            glTextureParameteri(m_labelShare.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+            glTextureParameteri(m_labelShare.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+            gl::checkGlError("uploading the smooth-boundary labels");
+        }
+        glBindTextureUnit(8, m_labelShare.id());
     }
     if (variant.has(kMeasureSegment)) {
         updateSegmentImportance(scene);
