@@ -9,7 +9,21 @@ AnatomyTreeModel::AnatomyTreeModel(Scene& scene, QObject* parent) : QStandardIte
     connect(this, &QStandardItemModel::itemChanged, this, &AnatomyTreeModel::onItemChanged);
 }
 
-void AnatomyTreeModel::rebuild(const Anatomy& anatomy)
+namespace {
+
+QString searchText(const LocalizedText& names, const std::vector<std::string>& synonyms = {})
+{
+    QStringList all;
+    for (const auto& [language, text] : names)
+        all << QString::fromStdString(text);
+    for (const std::string& synonym : synonyms)
+        all << QString::fromStdString(synonym);
+    return all.join('\n').toLower();
+}
+
+} // namespace
+
+void AnatomyTreeModel::rebuild(const Anatomy& anatomy, const std::string& language)
 {
     m_building = true;
     clear();
@@ -17,8 +31,9 @@ void AnatomyTreeModel::rebuild(const Anatomy& anatomy)
     const std::function<void(QStandardItem*, const AnatomyGroup&)> addGroup = [&](QStandardItem* parent,
                                                                                   const AnatomyGroup& group) {
         for (const AnatomyGroup& child : group.groups) {
-            auto* item = new QStandardItem(QString::fromStdString(localized(child.name, "")));
-            item->setData(QString::fromStdString(localized(child.info, "")), kInfoRole);
+            auto* item = new QStandardItem(QString::fromStdString(localized(child.name, language)));
+            item->setData(QString::fromStdString(localized(child.info, language)), kInfoRole);
+            item->setData(searchText(child.name), kSearchRole);
             item->setCheckable(true);
             item->setAutoTristate(true);
             item->setEditable(false);
@@ -26,9 +41,10 @@ void AnatomyTreeModel::rebuild(const Anatomy& anatomy)
             addGroup(item, child);
         }
         for (const AnatomyLabel& label : group.labels) {
-            auto* item = new QStandardItem(QString::fromStdString(localized(label.caption, "")));
+            auto* item = new QStandardItem(QString::fromStdString(localized(label.caption, language)));
             item->setData(QVariant::fromValue<qlonglong>(label.id), kLabelRole);
-            item->setData(QString::fromStdString(localized(label.info, "")), kInfoRole);
+            item->setData(QString::fromStdString(localized(label.info, language)), kInfoRole);
+            item->setData(searchText(label.caption, label.synonyms), kSearchRole);
             item->setCheckable(true);
             item->setEditable(false);
             const int segment = m_scene.segmentOfLabel(label.id);
@@ -44,10 +60,19 @@ void AnatomyTreeModel::rebuild(const Anatomy& anatomy)
                 swatch.fill(QColor::fromRgbF(label.color->r, label.color->g, label.color->b));
                 item->setIcon(QIcon(swatch));
             }
+            styleLabelItem(item);
             parent->appendRow(item);
         }
     };
     addGroup(invisibleRootItem(), anatomy.root);
+    settleGroups();
+    m_building = false;
+}
+
+void AnatomyTreeModel::settleGroups()
+{
+    const bool wasBuilding = m_building;
+    m_building = true;
     // Groups start in the state their labels imply (auto-tristate only updates on changes).
     const std::function<Qt::CheckState(QStandardItem*)> settle = [&](QStandardItem* item) -> Qt::CheckState {
         if (!item->hasChildren())
@@ -66,6 +91,69 @@ void AnatomyTreeModel::rebuild(const Anatomy& anatomy)
     };
     for (int r = 0; r < invisibleRootItem()->rowCount(); ++r)
         settle(invisibleRootItem()->child(r));
+    m_building = wasBuilding;
+}
+
+void AnatomyTreeModel::styleLabelItem(QStandardItem* item)
+{
+    // Ghosted structures read as context: italic, with the state in the tooltip.
+    const int segment = m_scene.segmentOfLabel(item->data(kLabelRole).toLongLong());
+    if (segment <= 0 || !item->isEnabled())
+        return;
+    const SegmentVisibility v = m_scene.segments[static_cast<std::size_t>(segment)].visibility;
+    QFont font = item->font();
+    font.setItalic(v == SegmentVisibility::Ghosted);
+    item->setFont(font);
+    item->setForeground(v == SegmentVisibility::Ghosted ? QBrush(QColor(128, 128, 128)) : QBrush());
+    item->setToolTip(v == SegmentVisibility::Ghosted  ? tr("Ghosted (faint context)")
+                     : v == SegmentVisibility::Hidden ? tr("Hidden")
+                                                      : tr("Visible"));
+}
+
+std::vector<std::size_t> AnatomyTreeModel::segmentsUnder(const QStandardItem* item) const
+{
+    std::vector<std::size_t> out;
+    if (!item)
+        return out;
+    if (item->data(kLabelRole).isValid()) {
+        const int segment = m_scene.segmentOfLabel(item->data(kLabelRole).toLongLong());
+        if (segment > 0)
+            out.push_back(static_cast<std::size_t>(segment));
+    }
+    for (int r = 0; r < item->rowCount(); ++r) {
+        const std::vector<std::size_t> child = segmentsUnder(item->child(r));
+        out.insert(out.end(), child.begin(), child.end());
+    }
+    return out;
+}
+
+void AnatomyTreeModel::setVisibility(const QStandardItem* item, SegmentVisibility visibility)
+{
+    for (std::size_t segment : segmentsUnder(item))
+        m_scene.segments[segment].visibility = visibility;
+    m_scene.touch();
+    refreshStates();
+    emit sceneChanged();
+}
+
+void AnatomyTreeModel::refreshStates()
+{
+    m_building = true;
+    const std::function<void(QStandardItem*)> visit = [&](QStandardItem* item) {
+        if (item->data(kLabelRole).isValid() && item->isEnabled()) {
+            const int segment = m_scene.segmentOfLabel(item->data(kLabelRole).toLongLong());
+            if (segment > 0) {
+                const bool visible =
+                    m_scene.segments[static_cast<std::size_t>(segment)].visibility != SegmentVisibility::Hidden;
+                item->setCheckState(visible ? Qt::Checked : Qt::Unchecked);
+                styleLabelItem(item);
+            }
+        }
+        for (int r = 0; r < item->rowCount(); ++r)
+            visit(item->child(r));
+    };
+    visit(invisibleRootItem());
+    settleGroups();
     m_building = false;
 }
 
@@ -90,6 +178,9 @@ void AnatomyTreeModel::onItemChanged(QStandardItem* item)
     if (wanted == state.visibility)
         return;
     state.visibility = wanted;
+    m_building = true;
+    styleLabelItem(item);
+    m_building = false;
     m_scene.touch();
     emit sceneChanged();
 }

@@ -1,6 +1,8 @@
 #pragma once
 // The organ tree: groups (body systems) and labels of the anatomy description as a checkable,
 // tri-state item model. Checking an item shows its segments, unchecking hides them.
+#include <vector>
+
 #include <QStandardItemModel>
 
 #include "core/Anatomy.hpp"
@@ -11,19 +13,29 @@ namespace ves {
 class AnatomyTreeModel : public QStandardItemModel {
     Q_OBJECT
 public:
-    static constexpr int kLabelRole = Qt::UserRole + 1; // label value of a label item
-    static constexpr int kInfoRole = Qt::UserRole + 2;  // description text
+    static constexpr int kLabelRole = Qt::UserRole + 1;  // label value of a label item
+    static constexpr int kInfoRole = Qt::UserRole + 2;   // description text
+    static constexpr int kSearchRole = Qt::UserRole + 3; // every caption, synonym and name, lower case
 
     AnatomyTreeModel(Scene& scene, QObject* parent = nullptr);
-    void rebuild(const Anatomy& anatomy);
+    // Builds the tree from the description, captions and info in `language` ("" = default).
+    void rebuild(const Anatomy& anatomy, const std::string& language = "");
     // Item of the label with this value, or nullptr.
     QStandardItem* itemForLabel(std::int64_t labelValue) const;
+    // Dense segment indices of the label items at or under `item` (the item itself if a label).
+    std::vector<std::size_t> segmentsUnder(const QStandardItem* item) const;
+    // Sets the visibility of every segment at or under `item`; updates check boxes and fonts.
+    void setVisibility(const QStandardItem* item, SegmentVisibility visibility);
+    // Re-reads check states and fonts from the scene (after changes made elsewhere).
+    void refreshStates();
 
 signals:
     void sceneChanged();
 
 private:
     void onItemChanged(QStandardItem* item);
+    void settleGroups();
+    void styleLabelItem(QStandardItem* item);
     Scene& m_scene;
     bool m_building = false;
 };

@@ -1,34 +1,221 @@
 #include "app/MainWindow.hpp"
 
+#include <filesystem>
+
+#include <QActionGroup>
 #include <QApplication>
+#include <QCloseEvent>
+#include <QColorDialog>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QHBoxLayout>
 #include <QHeaderView>
+#include <QInputDialog>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QMimeData>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QSortFilterProxyModel>
 #include <QSplitter>
+#include <QStatusBar>
 #include <QTextBrowser>
+#include <QToolBar>
 #include <QTreeView>
+#include <QVBoxLayout>
+#include <QtConcurrent>
 
 #include "app/AnatomyTree.hpp"
 #include "app/SceneCanvas.hpp"
+#include "core/SessionFile.hpp"
 
 namespace ves {
+
+namespace {
+
+constexpr int kMaxRecent = 8;
+
+// Recent data sets are stored as "ct\nlabels\nanatomy\nclasses" ("phantom" for the phantom).
+QString encodeSpec(const DatasetSpec& spec)
+{
+    if (spec.phantom)
+        return "phantom";
+    return QStringList{QString::fromStdString(spec.ct.string()), QString::fromStdString(spec.labels.string()),
+                       QString::fromStdString(spec.anatomy.string()), QString::fromStdString(spec.classes.string())}
+        .join('\n');
+}
+
+DatasetSpec decodeSpec(const QString& text)
+{
+    DatasetSpec spec;
+    if (text == "phantom") {
+        spec.phantom = true;
+        return spec;
+    }
+    const QStringList parts = text.split('\n');
+    spec.ct = parts.value(0).toStdString();
+    spec.labels = parts.value(1).toStdString();
+    spec.anatomy = parts.value(2).toStdString();
+    spec.classes = parts.value(3).toStdString();
+    return spec;
+}
+
+QString describeSpec(const DatasetSpec& spec)
+{
+    return spec.phantom ? QObject::tr("Torso phantom") : QString::fromStdString(spec.ct.string());
+}
+
+// A CT with the label map and names that sit next to it, as TotalSegmentator writes them: a
+// dropped or chosen folder holding ct.nii.gz, or a CT file, gets its labels.nii.gz (or a
+// segmentations/ folder of masks) and classes.tsv / anatomy.xml from the same folder.
+DatasetSpec specWithCompanions(const std::filesystem::path& path)
+{
+    namespace fs = std::filesystem;
+    DatasetSpec spec;
+    spec.ct = path;
+    std::error_code ec;
+    fs::path folder = fs::is_directory(path, ec) ? path : path.parent_path();
+    if (fs::is_directory(path, ec))
+        for (const char* name : {"ct.nii.gz", "ct.nii", "ct.mha", "ct.nrrd"})
+            if (fs::exists(path / name, ec)) {
+                spec.ct = path / name;
+                break;
+            }
+    for (const char* name : {"labels.nii.gz", "labels.nii", "segmentations.nii.gz", "segmentations"})
+        if (fs::exists(folder / name, ec) && folder / name != spec.ct) {
+            spec.labels = folder / name;
+            break;
+        }
+    if (fs::exists(folder / "anatomy.xml", ec))
+        spec.anatomy = folder / "anatomy.xml";
+    else if (fs::exists(folder / "classes.tsv", ec))
+        spec.classes = folder / "classes.tsv";
+    return spec;
+}
+
+LoadResult loadInBackground(const DatasetSpec& spec)
+{
+    LoadResult result;
+    result.spec = spec;
+    try {
+        Diagnostics diagnostics;
+        result.dataset = std::make_shared<Dataset>(loadDataset(spec, diagnostics));
+        result.warnings = diagnostics.warnings;
+    } catch (const std::exception& e) {
+        result.error = e.what();
+    }
+    return result;
+}
+
+} // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
 {
     setWindowTitle(tr("Vesalius"));
+    setAcceptDrops(true);
     m_canvas = new SceneCanvas(m_scene, this);
     setCentralWidget(m_canvas);
+    buildAnatomyDock();
+    buildMenus();
 
+    m_progress = new QProgressBar;
+    m_progress->setRange(0, 0); // busy: the readers report no fraction
+    m_progress->setMaximumWidth(200);
+    m_progress->setVisible(false);
+    statusBar()->addPermanentWidget(m_progress);
+    m_loader = new QFutureWatcher<LoadResult>(this);
+    connect(m_loader, &QFutureWatcher<LoadResult>::finished, this, &MainWindow::onLoadFinished);
+
+    connect(m_canvas, &SceneCanvas::segmentClicked, this, &MainWindow::selectSegment);
+    connect(m_canvas, &SceneCanvas::renderFailed, this,
+            [this](const QString& message) { report(tr("Rendering failed"), message); });
+    connect(m_canvas, &SceneCanvas::lensChanged, this, [this] {
+        const QSignalBlocker block(m_lensAction);
+        m_lensAction->setChecked(m_scene.lens.enabled);
+    });
+
+    QSettings settings;
+    m_language = settings.value("language").toString().toStdString();
+    m_labelsAction->setChecked(settings.value("labelsVisible", true).toBool());
+    m_canvas->setLabelsVisible(m_labelsAction->isChecked());
+    m_canvas->setCaptionLanguage(m_language);
+    resize(1280, 800);
+    restoreGeometry(settings.value("geometry").toByteArray());
+    restoreState(settings.value("windowState").toByteArray());
+}
+
+MainWindow::~MainWindow()
+{
+    if (m_loader->isRunning())
+        m_loader->waitForFinished();
+}
+
+void MainWindow::buildAnatomyDock()
+{
     m_treeModel = new AnatomyTreeModel(m_scene, this);
+    m_treeProxy = new QSortFilterProxyModel(this);
+    m_treeProxy->setSourceModel(m_treeModel);
+    m_treeProxy->setFilterRole(AnatomyTreeModel::kSearchRole);
+    m_treeProxy->setFilterCaseSensitivity(Qt::CaseInsensitive);
+    m_treeProxy->setRecursiveFilteringEnabled(true);
+    m_treeProxy->setAutoAcceptChildRows(true); // a matching system shows all its organs
     m_tree = new QTreeView;
-    m_tree->setModel(m_treeModel);
+    m_tree->setObjectName("anatomyTree");
+    m_tree->setModel(m_treeProxy);
     m_tree->setHeaderHidden(true);
     m_tree->setUniformRowHeights(true);
+    m_tree->setContextMenuPolicy(Qt::CustomContextMenu);
+    m_tree->setToolTip(tr("Tick to show, untick to hide; right-click for ghosting, importance, colour and opacity"));
+    connect(m_tree, &QTreeView::customContextMenuRequested, this, &MainWindow::showTreeMenu);
+
+    m_search = new QLineEdit;
+    m_search->setObjectName("anatomySearch");
+    m_search->setPlaceholderText(tr("Search structures (name, synonym, Latin...)"));
+    m_search->setClearButtonEnabled(true);
+    m_search->setToolTip(tr("Filter the tree by caption, synonym or localized name (Ctrl+F)"));
+    connect(m_search, &QLineEdit::textChanged, this, [this](const QString& text) {
+        m_treeProxy->setFilterFixedString(text.trimmed());
+        if (!text.trimmed().isEmpty())
+            m_tree->expandAll();
+    });
+
+    const auto button = [](const QString& text, const QString& tip, const char* name) {
+        auto* b = new QPushButton(text);
+        b->setToolTip(tip);
+        b->setObjectName(name);
+        return b;
+    };
+    QPushButton* show = button(tr("&Show"), tr("Show the selected structure or system (S)"), "showButton");
+    QPushButton* hide = button(tr("&Hide"), tr("Hide the selected structure or system (H)"), "hideButton");
+    QPushButton* others =
+        button(tr("Hide &others"), tr("Show only the selected structure or system (O)"), "hideOthersButton");
+    QPushButton* all = button(tr("Show &all"), tr("Show every structure (A)"), "showAllButton");
+    connect(show, &QPushButton::clicked, this, &MainWindow::showCurrent);
+    connect(hide, &QPushButton::clicked, this, &MainWindow::hideCurrent);
+    connect(others, &QPushButton::clicked, this, &MainWindow::hideOthers);
+    connect(all, &QPushButton::clicked, this, &MainWindow::showAll);
+    auto* buttons = new QHBoxLayout;
+    buttons->setContentsMargins(0, 0, 0, 0);
+    for (QPushButton* b : {show, hide, others, all})
+        buttons->addWidget(b);
+
     m_info = new QTextBrowser;
+    m_info->setObjectName("infoView");
     m_info->setHtml(tr("<p><i>Select a structure to read about it.</i></p>"));
+    auto* top = new QWidget;
+    auto* topLayout = new QVBoxLayout(top);
+    topLayout->setContentsMargins(0, 0, 0, 0);
+    topLayout->addWidget(m_search);
+    topLayout->addWidget(m_tree);
+    topLayout->addLayout(buttons);
     auto* splitter = new QSplitter(Qt::Vertical);
-    splitter->addWidget(m_tree);
+    splitter->addWidget(top);
     splitter->addWidget(m_info);
     splitter->setStretchFactor(0, 3);
     splitter->setStretchFactor(1, 1);
@@ -41,25 +228,526 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     connect(m_treeModel, &AnatomyTreeModel::sceneChanged, m_canvas, qOverload<>(&QWidget::update));
     connect(m_tree->selectionModel(), &QItemSelectionModel::currentChanged, this,
             [this](const QModelIndex& current) { showInfo(current); });
-    connect(m_canvas, &SceneCanvas::segmentClicked, this, &MainWindow::selectSegment);
-    connect(m_canvas, &SceneCanvas::renderFailed, this,
-            [this](const QString& message) { QMessageBox::critical(this, tr("Rendering failed"), message); });
-
-    QMenu* file = menuBar()->addMenu(tr("&File"));
-    file->addAction(tr("&Quit"), QKeySequence::Quit, qApp, &QApplication::quit);
-    resize(1280, 800);
 }
 
-MainWindow::~MainWindow() = default;
+void MainWindow::buildMenus()
+{
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(tr("&Open data set..."), QKeySequence::Open, this, &MainWindow::openDatasetDialog)
+        ->setToolTip(tr("Open a CT (file or DICOM folder) with its label map and description"));
+    m_recentMenu = file->addMenu(tr("Open &recent"));
+    file->addAction(tr("Open the torso &phantom"), this, [this] {
+        DatasetSpec spec;
+        spec.phantom = true;
+        openDataset(spec);
+    });
+    file->addSeparator();
+    file->addAction(tr("Open &session..."), QKeySequence(tr("Ctrl+Shift+O")), this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Open session"), {}, tr("Sessions (*.json)"));
+        if (!path.isEmpty())
+            openSession(path);
+    });
+    file->addAction(tr("Save session &as..."), QKeySequence::Save, this, [this] {
+        QString path = QFileDialog::getSaveFileName(this, tr("Save session"), {}, tr("Sessions (*.json)"));
+        if (path.isEmpty())
+            return;
+        if (!path.endsWith(".json"))
+            path += ".json";
+        saveSession(path);
+    });
+    file->addAction(tr("&Export image..."), QKeySequence(tr("Ctrl+E")), this, [this] {
+        bool ok = false;
+        const QStringList sizes{tr("View size"), "1280x800", "1920x1080", "2560x1600", "3840x2160"};
+        const QString choice = QInputDialog::getItem(this, tr("Export image"), tr("Size:"), sizes, 0, false, &ok);
+        if (!ok)
+            return;
+        QString path = QFileDialog::getSaveFileName(this, tr("Export image"), "vesalius.png", tr("PNG images (*.png)"));
+        if (path.isEmpty())
+            return;
+        QSize size;
+        if (choice != sizes.first()) {
+            const QStringList wh = choice.split('x');
+            size = QSize(wh[0].toInt(), wh[1].toInt());
+        }
+        const QImage image = exportImage(size);
+        if (image.isNull() || !image.save(path, "PNG"))
+            report(tr("Export failed"), tr("Could not write %1.").arg(path));
+        else
+            statusBar()->showMessage(tr("Saved %1 (%2 x %3)").arg(path).arg(image.width()).arg(image.height()), 5000);
+    });
+    file->addSeparator();
+    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+    rebuildRecentMenu();
+
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    QToolBar* toolbar = addToolBar(tr("View"));
+    toolbar->setObjectName("viewToolbar");
+    const struct {
+        StandardView view;
+        const char* text;
+        const char* key;
+    } views[] = {{StandardView::Anterior, QT_TR_NOOP("&Front"), "Ctrl+1"},
+                 {StandardView::Posterior, QT_TR_NOOP("&Back"), "Ctrl+2"},
+                 {StandardView::Left, QT_TR_NOOP("&Left side"), "Ctrl+3"},
+                 {StandardView::Right, QT_TR_NOOP("&Right side"), "Ctrl+4"},
+                 {StandardView::Superior, QT_TR_NOOP("&Top"), "Ctrl+5"},
+                 {StandardView::Inferior, QT_TR_NOOP("B&ottom"), "Ctrl+6"}};
+    for (const auto& v : views) {
+        QAction* a = view->addAction(tr(v.text), QKeySequence(QString(v.key)), this,
+                                     [this, which = v.view] { showStandardView(which); });
+        a->setToolTip(tr("Look at the body from this side (%1)").arg(v.key));
+        toolbar->addAction(a);
+    }
+    QAction* reset = view->addAction(tr("Reset &view"), QKeySequence(tr("Home")), this,
+                                     [this] { showStandardView(StandardView::Anterior); });
+    reset->setToolTip(tr("Back to the front view, centred (Home)"));
+    toolbar->addAction(reset);
+    view->addSeparator();
+    toolbar->addSeparator();
+    m_lensAction = view->addAction(tr("Focus &lens"));
+    m_lensAction->setObjectName("lensAction");
+    m_lensAction->setCheckable(true);
+    m_lensAction->setShortcut(QKeySequence(tr("Ctrl+L")));
+    m_lensAction->setToolTip(tr("A lens that shows important structures through what covers them; drag inside to "
+                                "move it, drag its rim or Ctrl+wheel to resize (Ctrl+L)"));
+    connect(m_lensAction, &QAction::toggled, m_canvas, &SceneCanvas::setLensEnabled);
+    toolbar->addAction(m_lensAction);
+    m_labelsAction = view->addAction(tr("&Labels"));
+    m_labelsAction->setObjectName("labelsAction");
+    m_labelsAction->setCheckable(true);
+    m_labelsAction->setShortcut(QKeySequence(tr("Ctrl+T")));
+    m_labelsAction->setToolTip(tr("Show names with leader lines (Ctrl+T)"));
+    connect(m_labelsAction, &QAction::toggled, m_canvas, &SceneCanvas::setLabelsVisible);
+    toolbar->addAction(m_labelsAction);
+    m_languageMenu = view->addMenu(tr("Caption &language"));
+
+    // Keyboard access to the tree actions while the tree has focus.
+    const auto treeKey = [this](const char* key, void (MainWindow::*slot)()) {
+        auto* a = new QAction(this);
+        a->setShortcut(QKeySequence(QString(key)));
+        a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+        connect(a, &QAction::triggered, this, slot);
+        m_tree->addAction(a);
+    };
+    treeKey("S", &MainWindow::showCurrent);
+    treeKey("H", &MainWindow::hideCurrent);
+    treeKey("O", &MainWindow::hideOthers);
+    treeKey("A", &MainWindow::showAll);
+    auto* find = new QAction(this);
+    find->setShortcut(QKeySequence::Find);
+    connect(find, &QAction::triggered, this, [this] {
+        m_search->setFocus();
+        m_search->selectAll();
+    });
+    addAction(find);
+}
+
+void MainWindow::rebuildRecentMenu()
+{
+    m_recentMenu->clear();
+    const QStringList recent = QSettings().value("recentDatasets").toStringList();
+    for (const QString& entry : recent) {
+        const DatasetSpec spec = decodeSpec(entry);
+        m_recentMenu->addAction(describeSpec(spec), this, [this, spec] { openDataset(spec); });
+    }
+    m_recentMenu->setEnabled(!recent.isEmpty());
+}
+
+void MainWindow::addRecent(const DatasetSpec& spec)
+{
+    QSettings settings;
+    QStringList recent = settings.value("recentDatasets").toStringList();
+    const QString entry = encodeSpec(spec);
+    recent.removeAll(entry);
+    recent.prepend(entry);
+    while (recent.size() > kMaxRecent)
+        recent.removeLast();
+    settings.setValue("recentDatasets", recent);
+    rebuildRecentMenu();
+}
+
+void MainWindow::rebuildLanguageMenu()
+{
+    m_languageMenu->clear();
+    auto* group = new QActionGroup(m_languageMenu);
+    const auto name = [](const std::string& code) -> QString {
+        if (code.empty())
+            return tr("English (default)");
+        if (code == "la")
+            return tr("Latin");
+        if (code == "sv")
+            return tr("Swedish");
+        if (code == "de")
+            return tr("German");
+        return QString::fromStdString(code);
+    };
+    for (const std::string& code : m_data ? m_data->anatomy.languages() : std::vector<std::string>{""}) {
+        QAction* a = m_languageMenu->addAction(name(code), this, [this, code] { setLanguage(code); });
+        a->setCheckable(true);
+        a->setChecked(code == m_language);
+        group->addAction(a);
+    }
+}
+
+void MainWindow::setLanguage(const std::string& language)
+{
+    m_language = language;
+    QSettings().setValue("language", QString::fromStdString(language));
+    const int selected = m_scene.selectedSegment;
+    if (m_data) {
+        m_treeModel->rebuild(m_data->anatomy, m_language);
+        m_tree->expandToDepth(0);
+    }
+    m_canvas->setCaptionLanguage(m_language);
+    rebuildLanguageMenu();
+    if (selected > 0)
+        selectSegment(selected);
+}
 
 void MainWindow::showDataset(Dataset dataset)
 {
     m_data = std::make_unique<Dataset>(std::move(dataset));
     m_scene = makeInitialScene(*m_data);
-    m_treeModel->rebuild(m_data->anatomy);
+    const std::vector<std::string> languages = m_data->anatomy.languages();
+    if (std::find(languages.begin(), languages.end(), m_language) == languages.end())
+        m_language.clear();
+    m_treeModel->rebuild(m_data->anatomy, m_language);
     m_tree->expandToDepth(0);
+    m_search->clear();
+    m_info->setHtml(tr("<p><i>Select a structure to read about it.</i></p>"));
+    m_canvas->setCaptionLanguage(m_language);
     m_canvas->setData(m_data.get());
+    {
+        const QSignalBlocker block(m_lensAction);
+        m_lensAction->setChecked(m_scene.lens.enabled);
+    }
+    rebuildLanguageMenu();
     setWindowTitle(tr("Vesalius - %1").arg(QString::fromStdString(m_data->name)));
+    emit datasetShown();
+}
+
+void MainWindow::openDataset(const DatasetSpec& spec)
+{
+    if (m_loader->isRunning()) {
+        report(tr("Still loading"), tr("Another data set is being loaded; wait until it is done."), false);
+        return;
+    }
+    m_progress->setVisible(true);
+    statusBar()->showMessage(tr("Loading %1...").arg(describeSpec(spec)));
+    m_loader->setFuture(QtConcurrent::run(loadInBackground, spec));
+}
+
+bool MainWindow::loading() const
+{
+    return m_loader->isRunning();
+}
+
+void MainWindow::onLoadFinished()
+{
+    m_progress->setVisible(false);
+    const LoadResult result = m_loader->result();
+    if (!result.error.empty()) {
+        statusBar()->showMessage(tr("Loading failed"), 5000);
+        report(tr("Could not open the data"),
+               QString::fromStdString(result.error) + tr("\n\nThe current data set is still open."));
+        emit loadFinished(false);
+        return;
+    }
+    showDataset(std::move(*result.dataset));
+    addRecent(result.spec);
+    statusBar()->showMessage(tr("Opened %1").arg(describeSpec(result.spec)), 5000);
+    if (!result.warnings.empty()) {
+        QString text;
+        for (const std::string& w : result.warnings)
+            text += QString::fromStdString(w) + "\n";
+        report(tr("Warnings while loading"), text, false);
+    }
+    emit loadFinished(true);
+}
+
+void MainWindow::openDatasetDialog()
+{
+    QDialog dialog(this);
+    dialog.setWindowTitle(tr("Open data set"));
+    auto* form = new QFormLayout;
+    const auto row = [&](const QString& label, const QString& tip, bool folderToo, const QString& filter) {
+        auto* edit = new QLineEdit;
+        edit->setToolTip(tip);
+        auto* fileButton = new QPushButton(tr("File..."));
+        auto* line = new QHBoxLayout;
+        line->addWidget(edit, 1);
+        line->addWidget(fileButton);
+        connect(fileButton, &QPushButton::clicked, &dialog, [&dialog, edit, filter] {
+            const QString path = QFileDialog::getOpenFileName(&dialog, {}, {}, filter);
+            if (!path.isEmpty())
+                edit->setText(path);
+        });
+        if (folderToo) {
+            auto* folderButton = new QPushButton(tr("Folder..."));
+            line->addWidget(folderButton);
+            connect(folderButton, &QPushButton::clicked, &dialog, [&dialog, edit] {
+                const QString path = QFileDialog::getExistingDirectory(&dialog);
+                if (!path.isEmpty())
+                    edit->setText(path);
+            });
+        }
+        form->addRow(label, line);
+        return edit;
+    };
+    const QString volumes = tr("Volumes (*.nii *.nii.gz *.mha *.mhd *.nrrd *.nhdr *.vti);;All files (*)");
+    QLineEdit* ct =
+        row(tr("&CT:"), tr("A CT file, a DICOM folder, or a TotalSegmentator folder holding ct.nii.gz"), true, volumes);
+    QLineEdit* labels =
+        row(tr("&Label map:"), tr("A label map, or a folder of one-structure masks (optional)"), true, volumes);
+    QLineEdit* names =
+        row(tr("&Names:"), tr("An anatomy description (.xml) or a TotalSegmentator class list (optional)"), false,
+            tr("Descriptions (*.xml *.tsv *.txt);;All files (*)"));
+    connect(ct, &QLineEdit::editingFinished, &dialog, [ct, labels, names] {
+        // Fill in what lies next to the CT, as TotalSegmentator writes it.
+        const DatasetSpec guess = specWithCompanions(ct->text().toStdString());
+        if (labels->text().isEmpty() && !guess.labels.empty())
+            labels->setText(QString::fromStdString(guess.labels.string()));
+        if (names->text().isEmpty() && !(guess.anatomy.empty() && guess.classes.empty()))
+            names->setText(QString::fromStdString((guess.anatomy.empty() ? guess.classes : guess.anatomy).string()));
+        if (ct->text() != QString::fromStdString(guess.ct.string()))
+            ct->setText(QString::fromStdString(guess.ct.string()));
+    });
+    auto* box = new QDialogButtonBox(QDialogButtonBox::Open | QDialogButtonBox::Cancel);
+    connect(box, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+    connect(box, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+    auto* layout = new QVBoxLayout(&dialog);
+    layout->addLayout(form);
+    layout->addWidget(box);
+    dialog.resize(640, dialog.sizeHint().height());
+    if (dialog.exec() != QDialog::Accepted || ct->text().trimmed().isEmpty())
+        return;
+    DatasetSpec spec = specWithCompanions(ct->text().trimmed().toStdString());
+    spec.labels = labels->text().trimmed().toStdString();
+    spec.anatomy.clear();
+    spec.classes.clear();
+    const QString n = names->text().trimmed();
+    if (n.endsWith(".xml", Qt::CaseInsensitive))
+        spec.anatomy = n.toStdString();
+    else if (!n.isEmpty())
+        spec.classes = n.toStdString();
+    openDataset(spec);
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event)
+{
+    if (event->mimeData()->hasUrls())
+        event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event)
+{
+    const QList<QUrl> urls = event->mimeData()->urls();
+    if (urls.isEmpty() || !urls.first().isLocalFile())
+        return;
+    const QString path = urls.first().toLocalFile();
+    event->acceptProposedAction();
+    if (path.endsWith(".json", Qt::CaseInsensitive))
+        openSession(path);
+    else
+        openDataset(specWithCompanions(path.toStdString()));
+}
+
+bool MainWindow::saveSession(const QString& path)
+{
+    try {
+        saveSessionFile(m_scene, path.toStdString());
+        statusBar()->showMessage(tr("Saved session %1").arg(path), 5000);
+        return true;
+    } catch (const std::exception& e) {
+        report(tr("Could not save the session"), QString::fromStdString(e.what()));
+        return false;
+    }
+}
+
+bool MainWindow::openSession(const QString& path)
+{
+    try {
+        Diagnostics diagnostics;
+        loadSessionFile(m_scene, path.toStdString(), diagnostics); // all or nothing
+        m_treeModel->refreshStates();
+        {
+            const QSignalBlocker block(m_lensAction);
+            m_lensAction->setChecked(m_scene.lens.enabled);
+        }
+        if (m_scene.selectedSegment > 0)
+            selectSegment(m_scene.selectedSegment);
+        m_canvas->update();
+        statusBar()->showMessage(tr("Opened session %1").arg(path), 5000);
+        if (!diagnostics.warnings.empty()) {
+            QString text;
+            for (const std::string& w : diagnostics.warnings)
+                text += QString::fromStdString(w) + "\n";
+            report(tr("Warnings in the session"), text, false);
+        }
+        return true;
+    } catch (const std::exception& e) {
+        report(tr("Could not open the session"), QString::fromStdString(e.what()) + tr("\n\nNothing was changed."));
+        return false;
+    }
+}
+
+QImage MainWindow::exportImage(QSize sizePx)
+{
+    return m_canvas->renderImage(sizePx);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event)
+{
+    QSettings settings;
+    settings.setValue("geometry", saveGeometry());
+    settings.setValue("windowState", saveState());
+    settings.setValue("labelsVisible", m_labelsAction->isChecked());
+    QMainWindow::closeEvent(event);
+}
+
+void MainWindow::report(const QString& title, const QString& text, bool error)
+{
+    m_lastMessage = title + ": " + text;
+    if (!m_dialogs)
+        return;
+    if (error)
+        QMessageBox::critical(this, title, text);
+    else
+        QMessageBox::warning(this, title, text);
+}
+
+void MainWindow::showStandardView(StandardView view)
+{
+    if (!m_data)
+        return;
+    glm::dvec3 centre;
+    double radius = 1.0;
+    boundingSphere(m_data->ct.grid, centre, radius);
+    m_canvas->animateTo(standardViewCamera(view, centre, radius, m_scene.camera.fovYDegrees));
+}
+
+QStandardItem* MainWindow::currentItem() const
+{
+    const QModelIndex index = m_tree->currentIndex();
+    return index.isValid() ? m_treeModel->itemFromIndex(m_treeProxy->mapToSource(index)) : nullptr;
+}
+
+void MainWindow::setCurrentVisibility(SegmentVisibility visibility)
+{
+    if (QStandardItem* item = currentItem())
+        m_treeModel->setVisibility(item, visibility);
+}
+
+void MainWindow::showCurrent()
+{
+    setCurrentVisibility(SegmentVisibility::Visible);
+}
+
+void MainWindow::hideCurrent()
+{
+    setCurrentVisibility(SegmentVisibility::Hidden);
+}
+
+void MainWindow::hideOthers()
+{
+    QStandardItem* item = currentItem();
+    if (!item)
+        return;
+    const std::vector<std::size_t> keep = m_treeModel->segmentsUnder(item);
+    for (std::size_t s = 1; s < m_scene.segments.size(); ++s)
+        if (std::find(keep.begin(), keep.end(), s) == keep.end())
+            m_scene.segments[s].visibility = SegmentVisibility::Hidden;
+        else if (m_scene.segments[s].visibility == SegmentVisibility::Hidden)
+            m_scene.segments[s].visibility = SegmentVisibility::Visible;
+    // The unlabelled context would cover what the student asked to see alone.
+    if (!m_scene.segments.empty())
+        m_scene.segments[0].visibility = SegmentVisibility::Hidden;
+    m_scene.touch();
+    m_treeModel->refreshStates();
+    m_canvas->update();
+}
+
+void MainWindow::showAll()
+{
+    // Back to the description's initial states (ghosted context stays ghosted), everything else shown.
+    const Scene initial = m_data ? makeInitialScene(*m_data) : Scene{};
+    for (std::size_t s = 0; s < m_scene.segments.size(); ++s) {
+        const SegmentVisibility start =
+            s < initial.segments.size() ? initial.segments[s].visibility : SegmentVisibility::Visible;
+        m_scene.segments[s].visibility =
+            start == SegmentVisibility::Hidden && s > 0 ? SegmentVisibility::Visible : start;
+    }
+    m_scene.touch();
+    m_treeModel->refreshStates();
+    m_canvas->update();
+}
+
+void MainWindow::showTreeMenu(const QPoint& position)
+{
+    const QModelIndex index = m_tree->indexAt(position);
+    if (!index.isValid())
+        return;
+    m_tree->setCurrentIndex(index);
+    QMenu menu(this);
+    menu.addAction(tr("&Visible"), this, [this] { setCurrentVisibility(SegmentVisibility::Visible); });
+    menu.addAction(tr("&Ghosted"), this, [this] { setCurrentVisibility(SegmentVisibility::Ghosted); });
+    menu.addAction(tr("&Hidden"), this, [this] { setCurrentVisibility(SegmentVisibility::Hidden); });
+    menu.addSeparator();
+    menu.addAction(tr("Hide &others"), this, &MainWindow::hideOthers);
+    menu.addSeparator();
+    menu.addAction(tr("&Importance..."), this, &MainWindow::editImportance);
+    menu.addAction(tr("&Colour..."), this, &MainWindow::editColour);
+    menu.addAction(tr("O&pacity..."), this, &MainWindow::editOpacity);
+    menu.exec(m_tree->viewport()->mapToGlobal(position));
+}
+
+void MainWindow::editImportance()
+{
+    const std::vector<std::size_t> segments = m_treeModel->segmentsUnder(currentItem());
+    if (segments.empty())
+        return;
+    bool ok = false;
+    const double value = QInputDialog::getDouble(
+        this, tr("Importance"), tr("Importance (used by importance-aware composition and the lens, 0..1000):"),
+        m_scene.segments[segments.front()].importance, 0.0, 1000.0, 2, &ok);
+    if (!ok)
+        return;
+    for (std::size_t s : segments)
+        m_scene.segments[s].importance = value;
+    m_scene.touch();
+    m_canvas->update();
+}
+
+void MainWindow::editColour()
+{
+    const std::vector<std::size_t> segments = m_treeModel->segmentsUnder(currentItem());
+    if (segments.empty())
+        return;
+    const glm::vec3 c = m_scene.segments[segments.front()].color;
+    const QColor chosen = QColorDialog::getColor(QColor::fromRgbF(c.r, c.g, c.b), this, tr("Colour"));
+    if (!chosen.isValid())
+        return;
+    for (std::size_t s : segments)
+        m_scene.segments[s].color = {static_cast<float>(chosen.redF()), static_cast<float>(chosen.greenF()),
+                                     static_cast<float>(chosen.blueF())};
+    m_scene.touch();
+    m_canvas->update();
+}
+
+void MainWindow::editOpacity()
+{
+    const std::vector<std::size_t> segments = m_treeModel->segmentsUnder(currentItem());
+    if (segments.empty())
+        return;
+    bool ok = false;
+    const double value = QInputDialog::getDouble(this, tr("Opacity"), tr("Opacity per millimetre of path (0..1):"),
+                                                 m_scene.segments[segments.front()].opacityPerMm, 0.0, 1.0, 3, &ok);
+    if (!ok)
+        return;
+    for (std::size_t s : segments)
+        m_scene.segments[s].opacityPerMm = value;
+    m_scene.touch();
+    m_canvas->update();
 }
 
 void MainWindow::selectSegment(int segment)
@@ -69,17 +757,23 @@ void MainWindow::selectSegment(int segment)
     QStandardItem* item = m_treeModel->itemForLabel(m_scene.segments[static_cast<std::size_t>(segment)].labelValue);
     if (!item)
         return;
-    const QModelIndex index = item->index();
+    QModelIndex index = m_treeProxy->mapFromSource(item->index());
+    if (!index.isValid()) {
+        // Filtered out by the search: clear it so that the selection can be shown.
+        m_search->clear();
+        index = m_treeProxy->mapFromSource(item->index());
+    }
     m_tree->setCurrentIndex(index); // shows the info and highlights the segment
     m_tree->scrollTo(index);
 }
 
-void MainWindow::showInfo(const QModelIndex& index)
+void MainWindow::showInfo(const QModelIndex& proxyIndex)
 {
-    if (!index.isValid()) {
+    if (!proxyIndex.isValid()) {
         m_info->clear();
         return;
     }
+    const QModelIndex index = m_treeProxy->mapToSource(proxyIndex);
     const QString title = index.data(Qt::DisplayRole).toString().toHtmlEscaped();
     const QString info = index.data(AnatomyTreeModel::kInfoRole).toString().toHtmlEscaped();
     m_info->setHtml(QString("<h3>%1</h3><p>%2</p>").arg(title, info));

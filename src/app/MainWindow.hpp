@@ -1,19 +1,39 @@
 #pragma once
-// The main window: the canvas in the centre, the organ tree with the info text in a dock.
+// The main window: the canvas in the centre; docks for the organ tree with its info text and
+// actions (I1, I5); menus and a toolbar for data, sessions, export, views, lens and labels (I3,
+// I4, I7, I8); settings remembered between runs (QSettings).
 #include <memory>
+#include <string>
 
+#include <QFutureWatcher>
 #include <QMainWindow>
+#include <QStringList>
 
 #include "core/Dataset.hpp"
 #include "core/Scene.hpp"
 
-class QTreeView;
+class QAction;
+class QLabel;
+class QLineEdit;
+class QMenu;
+class QProgressBar;
+class QSortFilterProxyModel;
+class QStandardItem;
 class QTextBrowser;
+class QTreeView;
 
 namespace ves {
 
 class AnatomyTreeModel;
 class SceneCanvas;
+
+// What a background load produces: the data set, or the error that stopped it.
+struct LoadResult {
+    std::shared_ptr<Dataset> dataset;
+    std::vector<std::string> warnings;
+    std::string error;
+    DatasetSpec spec;
+};
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -23,23 +43,85 @@ public:
 
     // Shows a loaded data set; the window owns it from now on.
     void showDataset(Dataset dataset);
+    // Loads in the background (the window stays responsive; a progress bar shows it); on
+    // failure an error dialog names the problem and the current scene stays as it was.
+    void openDataset(const DatasetSpec& spec);
+    bool loading() const;
+
+    // Sessions (I8): atomic save; a damaged file gives an error and changes nothing.
+    bool saveSession(const QString& path);
+    bool openSession(const QString& path);
+    // The view as an image with labels, at the view's size or `sizePx` (device pixels).
+    QImage exportImage(QSize sizePx = {});
+
+    // Caption language for the tree, the labels and the info text ("" = English default).
+    void setLanguage(const std::string& language);
+    const std::string& language() const { return m_language; }
 
     Scene& scene() { return m_scene; }
+    const Dataset* dataset() const { return m_data.get(); }
     SceneCanvas* canvas() const { return m_canvas; }
     AnatomyTreeModel* treeModel() const { return m_treeModel; }
     QTreeView* treeView() const { return m_tree; }
+    QLineEdit* searchField() const { return m_search; }
+    QTextBrowser* infoView() const { return m_info; }
     // Selects a segment (dense index) in the tree, scrolled into view, and highlights it.
     void selectSegment(int segment);
+    // Tree actions on the current item (I1): show, hide, hide all others, show everything.
+    void showCurrent();
+    void hideCurrent();
+    void hideOthers();
+    void showAll();
+    void setCurrentVisibility(SegmentVisibility visibility);
+    // The label item (source model) for the tree's current index, or the group item.
+    QStandardItem* currentItem() const;
+    // Messages shown in dialogs go here too, so tests can read them without a modal dialog.
+    QString lastMessage() const { return m_lastMessage; }
+    // Off by default in tests: no modal dialogs, only lastMessage().
+    void setDialogsEnabled(bool enabled) { m_dialogs = enabled; }
+
+signals:
+    void datasetShown();
+    void loadFinished(bool ok);
+
+protected:
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
+    void closeEvent(QCloseEvent* event) override;
 
 private:
-    void showInfo(const QModelIndex& index);
+    void buildMenus();
+    void buildAnatomyDock();
+    void showInfo(const QModelIndex& proxyIndex);
+    void showTreeMenu(const QPoint& position);
+    void editImportance();
+    void editColour();
+    void editOpacity();
+    void showStandardView(StandardView view);
+    void report(const QString& title, const QString& text, bool error = true);
+    void addRecent(const DatasetSpec& spec);
+    void rebuildRecentMenu();
+    void rebuildLanguageMenu();
+    void onLoadFinished();
+    void openDatasetDialog();
 
     Scene m_scene;
     std::unique_ptr<Dataset> m_data;
+    std::string m_language;
     SceneCanvas* m_canvas = nullptr;
     AnatomyTreeModel* m_treeModel = nullptr;
+    QSortFilterProxyModel* m_treeProxy = nullptr;
     QTreeView* m_tree = nullptr;
+    QLineEdit* m_search = nullptr;
     QTextBrowser* m_info = nullptr;
+    QMenu* m_recentMenu = nullptr;
+    QMenu* m_languageMenu = nullptr;
+    QAction* m_lensAction = nullptr;
+    QAction* m_labelsAction = nullptr;
+    QProgressBar* m_progress = nullptr;
+    QFutureWatcher<LoadResult>* m_loader = nullptr;
+    QString m_lastMessage;
+    bool m_dialogs = true;
 };
 
 } // namespace ves

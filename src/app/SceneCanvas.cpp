@@ -7,6 +7,8 @@
 #include <cmath>
 
 #include <QMouseEvent>
+#include <QOpenGLFramebufferObject>
+#include <QPainter>
 #include <QToolTip>
 #include <QWheelEvent>
 
@@ -19,6 +21,28 @@ SceneCanvas::SceneCanvas(Scene& scene, QWidget* parent) : QOpenGLWidget(parent),
     setMouseTracking(true); // hover captions
     m_idleTimer.setSingleShot(true);
     m_idleTimer.setInterval(200);
+    m_animation = new QVariantAnimation(this);
+    m_animation->setStartValue(0.0);
+    m_animation->setEndValue(1.0);
+    m_animation->setEasingCurve(QEasingCurve::InOutCubic);
+    connect(m_animation, &QVariantAnimation::valueChanged, this, [this](const QVariant& value) {
+        const double t = value.toDouble();
+        Camera& c = m_scene.camera;
+        c.orientation = glm::slerp(m_animationFrom.orientation, m_animationTo.orientation, t);
+        c.targetMm = glm::mix(m_animationFrom.targetMm, m_animationTo.targetMm, t);
+        c.distanceMm = glm::mix(m_animationFrom.distanceMm, m_animationTo.distanceMm, t);
+        c.fovYDegrees = m_animationTo.fovYDegrees;
+        if (t < 1.0)
+            beginInteraction();
+        m_scene.touch();
+        update();
+    });
+    connect(m_animation, &QVariantAnimation::finished, this, [this] {
+        m_scene.camera = m_animationTo;
+        m_interacting = false;
+        m_scene.touch();
+        update();
+    });
     connect(&m_idleTimer, &QTimer::timeout, this, [this] {
         m_interacting = false;
         update(); // the full-quality frame
@@ -33,6 +57,7 @@ void SceneCanvas::beginInteraction()
 
 void SceneCanvas::mouseReleaseEvent(QMouseEvent* event)
 {
+    m_drag = Drag::None;
     if (m_interacting)
         m_idleTimer.start();
     if (event->button() == Qt::LeftButton && !m_dragged) {
@@ -186,6 +211,8 @@ void SceneCanvas::paintGL()
         } else {
             m_idMap.reset();
         }
+        if (m_scene.lens.enabled)
+            drawLens();
         ++m_frames;
     } catch (const std::exception& e) {
         m_lastError = QString::fromStdString(e.what());
@@ -199,12 +226,124 @@ void SceneCanvas::mousePressEvent(QMouseEvent* event)
     m_lastMouse = event->position().toPoint();
     m_pressMouse = m_lastMouse;
     m_dragged = false;
+    m_animation->stop();
+    const Drag onLens = event->button() == Qt::LeftButton ? lensDragAt(event->position()) : Drag::None;
+    m_drag = onLens != Drag::None ? onLens : event->button() == Qt::LeftButton ? Drag::Rotate : Drag::Pan;
+}
+
+SceneCanvas::Drag SceneCanvas::lensDragAt(QPointF p) const
+{
+    if (!m_scene.lens.enabled)
+        return Drag::None;
+    const double d = std::hypot(p.x() - lensCentre().x(), p.y() - lensCentre().y());
+    const double rimPx = 6.0; // grab tolerance around the rim, logical px
+    if (std::abs(d - lensRadius()) <= rimPx)
+        return Drag::ResizeLens;
+    return d < lensRadius() ? Drag::MoveLens : Drag::None;
+}
+
+QPointF SceneCanvas::lensCentre() const
+{
+    // The scene keeps the centre in normalized viewport coordinates, (0, 0) at the bottom left.
+    return {m_scene.lens.centre.x * width(), (1.0 - m_scene.lens.centre.y) * height()};
+}
+
+double SceneCanvas::lensRadius() const
+{
+    return m_scene.lens.radius * std::min(width(), height());
+}
+
+void SceneCanvas::setLensEnabled(bool enabled)
+{
+    if (m_scene.lens.enabled == enabled)
+        return;
+    m_scene.lens.enabled = enabled;
+    if (enabled && m_scene.settings.composition == CompositionMode::FrontToBack)
+        m_scene.settings.composition = CompositionMode::ImportanceAware;
+    m_scene.touch();
+    emit lensChanged();
+    update();
+}
+
+void SceneCanvas::drawLens()
+{
+    // The lens outline on the view plane, anti-aliased: a dark halo under a light ring, and a
+    // handle on the rim that shows where to drag to resize.
+    QPainter painter(this);
+    painter.setRenderHint(QPainter::Antialiasing);
+    const QPointF c = lensCentre();
+    const double r = lensRadius();
+    painter.setBrush(Qt::NoBrush);
+    painter.setPen(QPen(QColor(10, 12, 16, 170), 4.0));
+    painter.drawEllipse(c, r, r);
+    painter.setPen(QPen(QColor(245, 245, 240, 230), 1.6));
+    painter.drawEllipse(c, r, r);
+    const QPointF handle = c + QPointF(r * std::cos(-0.785398), r * std::sin(-0.785398));
+    painter.setBrush(QColor(245, 245, 240, 230));
+    painter.setPen(QPen(QColor(10, 12, 16, 200), 1.5));
+    painter.drawEllipse(handle, 4.5, 4.5);
+}
+
+QImage SceneCanvas::renderImage(QSize sizePx)
+{
+    if (sizePx.isEmpty()) {
+        m_interacting = false;
+        return grabFramebuffer();
+    }
+    if (!m_renderer || !m_data)
+        return {};
+    QImage image;
+    makeCurrent();
+    try {
+        if (m_dataDirty) {
+            m_renderer->setData(m_data->ct, m_data->labels ? &*m_data->labels : nullptr);
+            m_dataDirty = false;
+        }
+        QOpenGLFramebufferObjectFormat format;
+        format.setAttachment(QOpenGLFramebufferObject::NoAttachment);
+        format.setInternalTextureFormat(GL_RGBA8);
+        QOpenGLFramebufferObject fbo(sizePx, format);
+        const RenderTarget target{fbo.handle(), sizePx.width(), sizePx.height()};
+        const bool segmented = m_data->labels.has_value();
+        RenderOptions options;
+        options.idMap = segmented;
+        m_renderer->render(m_scene, target, options);
+        if (segmented && m_labelsVisible) {
+            // Captions scale with the export as they would on a screen of that pixel density.
+            LabelOverlay overlay(13.0, std::max(1.0, static_cast<double>(sizePx.width()) / std::max(1, width())));
+            overlay.update(m_renderer->readIdMap(), m_scene, m_data->anatomy, m_language);
+            overlay.draw(target);
+        }
+        image = fbo.toImage();
+    } catch (const std::exception& e) {
+        m_lastError = QString::fromStdString(e.what());
+    }
+    doneCurrent();
+    return image;
+}
+
+void SceneCanvas::animateTo(const Camera& target, int durationMs)
+{
+    m_animation->stop();
+    m_animationFrom = m_scene.camera;
+    m_animationTo = target;
+    m_animation->setDuration(std::max(1, durationMs));
+    m_animation->start();
+}
+
+bool SceneCanvas::animating() const
+{
+    return m_animation->state() == QAbstractAnimation::Running;
 }
 
 void SceneCanvas::mouseMoveEvent(QMouseEvent* event)
 {
     const QPoint p = event->position().toPoint();
     if (event->buttons() == Qt::NoButton) {
+        const Drag onLens = lensDragAt(event->position());
+        setCursor(onLens == Drag::ResizeLens ? Qt::SizeFDiagCursor
+                  : onLens == Drag::MoveLens ? Qt::SizeAllCursor
+                                             : Qt::ArrowCursor);
         updateHover(event->position());
         return;
     }
@@ -215,6 +354,22 @@ void SceneCanvas::mouseMoveEvent(QMouseEvent* event)
     const QPoint delta = p - m_lastMouse;
     m_lastMouse = p;
     Camera& camera = m_scene.camera;
+    if (m_drag == Drag::MoveLens || m_drag == Drag::ResizeLens) {
+        FocusLens& lens = m_scene.lens;
+        if (m_drag == Drag::MoveLens) {
+            lens.centre.x = std::clamp(lens.centre.x + delta.x() / std::max(1.0, double(width())), 0.0, 1.0);
+            lens.centre.y = std::clamp(lens.centre.y - delta.y() / std::max(1.0, double(height())), 0.0, 1.0);
+        } else {
+            const QPointF c = lensCentre();
+            lens.radius = std::clamp(
+                std::hypot(p.x() - c.x(), p.y() - c.y()) / std::max(1, std::min(width(), height())), 0.02, 1.5);
+        }
+        m_scene.touch();
+        emit lensChanged();
+        beginInteraction();
+        update();
+        return;
+    }
     if (event->buttons() & Qt::LeftButton) {
         // Drag rotates the scene under the cursor: horizontal about the view's up axis,
         // vertical about its right axis, 0.4 degrees per pixel.
@@ -234,6 +389,15 @@ void SceneCanvas::mouseMoveEvent(QMouseEvent* event)
 void SceneCanvas::wheelEvent(QWheelEvent* event)
 {
     const double notches = event->angleDelta().y() / 120.0;
+    if ((event->modifiers() & Qt::ControlModifier) && m_scene.lens.enabled) {
+        m_scene.lens.radius = std::clamp(m_scene.lens.radius * std::pow(1.1, notches), 0.02, 1.5);
+        m_scene.touch();
+        emit lensChanged();
+        beginInteraction();
+        update();
+        return;
+    }
+    m_animation->stop();
     m_scene.camera.distanceMm = std::clamp(m_scene.camera.distanceMm * std::pow(0.9, notches), 10.0, 1e5);
     beginInteraction();
     m_scene.touch();

@@ -10,6 +10,7 @@
 #include <QOpenGLWidget>
 #include <QPoint>
 #include <QTimer>
+#include <QVariantAnimation>
 
 #include "core/Dataset.hpp"
 #include "core/LabelLayout.hpp"
@@ -48,10 +49,27 @@ public:
     // The centre of a placed label's box in widget (logical) coordinates, if it is placed.
     std::optional<QPointF> labelCentre(int segment) const;
 
+    // Focus lens (I3): drawn on the view plane; drag inside to move it, drag its rim to resize
+    // (or Ctrl + wheel). Enabling it switches to importance-aware composition, where it acts.
+    void setLensEnabled(bool enabled);
+    // The lens in widget (logical) coordinates: centre and radius.
+    QPointF lensCentre() const;
+    double lensRadius() const;
+
+    // The view rendered at full quality with its labels, at `sizePx` device pixels (the view's own
+    // size when empty); a null image when rendering fails (lastError() says why).
+    QImage renderImage(QSize sizePx = {});
+
+    // Moves the camera to `target` in a short animation (I4); the last frame is full quality.
+    void animateTo(const Camera& target, int durationMs = 350);
+    bool animating() const;
+
 signals:
     void renderFailed(const QString& message);
     // A click (press and release without a drag) on a label or an organ.
     void segmentClicked(int segment);
+    // The lens was moved, resized or switched.
+    void lensChanged();
 
 protected:
     void initializeGL() override;
@@ -75,6 +93,12 @@ private:
     QPoint m_pressMouse;
     bool m_dragged = false;
     void updateHover(QPointF positionLogical);
+    enum class Drag { None, Rotate, Pan, MoveLens, ResizeLens };
+    Drag m_drag = Drag::None;
+    Drag lensDragAt(QPointF positionLogical) const;
+    void drawLens();
+    QVariantAnimation* m_animation = nullptr;
+    Camera m_animationFrom, m_animationTo;
     void beginInteraction();
     QPoint m_lastMouse;
     bool m_interacting = false;

@@ -100,6 +100,8 @@ void LabelRenderer::draw(const std::vector<LabelDrawItem>& items, const RenderTa
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
     glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_STENCIL_TEST);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glEnable(GL_BLEND);
     glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA); // premultiplied colours
     const glm::vec2 size(static_cast<float>(target.width), static_cast<float>(target.height));

@@ -384,6 +384,8 @@ void VolumeRenderer::renderDirect(const Scene& scene, const RenderTarget& target
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);
     glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_STENCIL_TEST); // a host painting with QPainter may leave it on
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glEnable(GL_CULL_FACE);
     glUseProgram(m_proxyProgram.id());
     setUniform(m_proxyProgram.id(), "u_textureToClip", toFloat(textureToClip));
