@@ -3,6 +3,8 @@
 #include <clocale>
 
 #include <QImage>
+#include <QSettings>
+#include <QStandardPaths>
 #include <QSurfaceFormat>
 #include <QToolTip>
 #include <QTreeView>
@@ -20,11 +22,13 @@ private slots:
     void initTestCase()
     {
         std::setlocale(LC_NUMERIC, "C");
+        QSettings().clear(); // start from the defaults, whatever an earlier run remembered
         DatasetSpec spec;
         spec.phantom = true;
         spec.phantomVoxelMm = 4.0;
         Diagnostics d;
         m_window = std::make_unique<MainWindow>();
+        m_window->setDialogsEnabled(false);
         m_window->showDataset(loadDataset(spec, d));
         m_window->resize(900, 600);
         m_window->show();
@@ -198,11 +202,14 @@ private:
 
 int main(int argc, char** argv)
 {
+    QStandardPaths::setTestModeEnabled(true); // QSettings stay out of the user's config
     QSurfaceFormat format;
     format.setVersion(4, 5);
     format.setProfile(QSurfaceFormat::CoreProfile);
     QSurfaceFormat::setDefaultFormat(format);
     QApplication app(argc, argv);
+    // Settings of its own (test mode, own name): parallel test programs do not share them.
+    QApplication::setApplicationName("ves_gui_tests");
     MainWindowTest test;
     return QTest::qExec(&test, argc, argv);
 }

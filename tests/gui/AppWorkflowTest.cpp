@@ -1,0 +1,342 @@
+// The application as a student uses it (I1, I3, I4, I7, I8, language), driving the real window
+// on the phantom: tree actions and search, the focus lens, standard views, opening a broken
+// file, sessions, image export and the caption language.
+#include <clocale>
+
+#include <QAction>
+#include <QImage>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QSurfaceFormat>
+#include <QTemporaryDir>
+#include <QTextBrowser>
+#include <QTreeView>
+#include <QtTest>
+
+#include "app/AnatomyTree.hpp"
+#include "app/MainWindow.hpp"
+#include "app/SceneCanvas.hpp"
+#include "core/SessionFile.hpp"
+
+using namespace ves;
+
+namespace {
+
+// Pixels whose colour differs by more than `threshold` (sum over RGB) between two images.
+int changedPixels(const QImage& a, const QImage& b, int threshold = 30)
+{
+    if (a.size() != b.size())
+        return -1;
+    int changed = 0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) {
+            const QColor p = a.pixelColor(x, y), q = b.pixelColor(x, y);
+            changed += std::abs(p.red() - q.red()) + std::abs(p.green() - q.green()) + std::abs(p.blue() - q.blue()) >
+                       threshold;
+        }
+    return changed;
+}
+
+} // namespace
+
+class AppWorkflowTest : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase()
+    {
+        std::setlocale(LC_NUMERIC, "C");
+        QSettings().clear(); // start from the defaults, whatever an earlier run remembered
+        DatasetSpec spec;
+        spec.phantom = true;
+        spec.phantomVoxelMm = 4.0;
+        Diagnostics d;
+        m_window = std::make_unique<MainWindow>();
+        m_window->setDialogsEnabled(false);
+        m_window->showDataset(loadDataset(spec, d));
+        m_window->resize(900, 600);
+        m_window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+        QTRY_VERIFY_WITH_TIMEOUT(m_window->canvas()->frameCount() > 0, 20000);
+        QVERIFY2(m_window->canvas()->lastError().isEmpty(), qPrintable(m_window->canvas()->lastError()));
+    }
+
+    void searchFiltersTheTreeByCaptionSynonymAndLatin()
+    {
+        QLineEdit* search = m_window->searchField();
+        search->setText("hepar"); // the liver's Latin caption
+        QVERIFY(visibleCaptions().contains("Liver"));
+        QVERIFY(!visibleCaptions().contains("Heart"));
+        search->setText("digestive"); // a system: all of its organs stay
+        QVERIFY(visibleCaptions().contains("Stomach"));
+        QVERIFY(visibleCaptions().contains("Liver"));
+        search->setText("no such structure 4711");
+        QVERIFY(visibleCaptions().isEmpty());
+        search->clear();
+        QVERIFY(visibleCaptions().size() > 30);
+    }
+
+    void hideOthersShowsOnlyTheSelectionAndShowAllBringsEverythingBack()
+    {
+        selectCaption("Digestive system");
+        const QImage before = render();
+        m_window->findChild<QPushButton*>("hideOthersButton")->click();
+        const Scene& scene = m_window->scene();
+        const int liver = segmentOf("Liver"), heart = segmentOf("Heart");
+        QVERIFY(scene.segments[static_cast<std::size_t>(liver)].visibility == SegmentVisibility::Visible);
+        QVERIFY(scene.segments[static_cast<std::size_t>(heart)].visibility == SegmentVisibility::Hidden);
+        QVERIFY(scene.segments[0].visibility == SegmentVisibility::Hidden);
+        QCOMPARE(findItem("Heart")->checkState(), Qt::Unchecked);
+        QCOMPARE(findItem("Liver")->checkState(), Qt::Checked);
+        const QImage isolated = render();
+        QVERIFY(changedPixels(before, isolated) > 500);
+        m_window->findChild<QPushButton*>("showAllButton")->click();
+        QVERIFY(scene.segments[static_cast<std::size_t>(heart)].visibility == SegmentVisibility::Visible);
+        QCOMPARE(findItem("Heart")->checkState(), Qt::Checked);
+    }
+
+    void showHideAndGhostActOnItemsAndGroups()
+    {
+        selectCaption("Skeletal system");
+        m_window->setCurrentVisibility(SegmentVisibility::Ghosted);
+        const Scene& scene = m_window->scene();
+        QVERIFY(scene.segments[static_cast<std::size_t>(segmentOf("Sternum"))].visibility ==
+                SegmentVisibility::Ghosted);
+        QVERIFY(findItem("Sternum")->font().italic());
+        m_window->hideCurrent();
+        QVERIFY(scene.segments[static_cast<std::size_t>(segmentOf("Sternum"))].visibility == SegmentVisibility::Hidden);
+        QCOMPARE(findItem("Skeletal system")->checkState(), Qt::Unchecked);
+        m_window->showCurrent();
+        QVERIFY(scene.segments[static_cast<std::size_t>(segmentOf("Sternum"))].visibility ==
+                SegmentVisibility::Visible);
+        QCOMPARE(findItem("Skeletal system")->checkState(), Qt::Checked);
+    }
+
+    void theLensIsDrawnMovedAndResizedWithTheMouse()
+    {
+        SceneCanvas* canvas = m_window->canvas();
+        const QImage without = render();
+        m_window->findChild<QAction*>("lensAction")->trigger();
+        QVERIFY(m_window->scene().lens.enabled);
+        QVERIFY(m_window->scene().settings.composition == CompositionMode::ImportanceAware);
+        const QImage with = render();
+        QVERIFY(changedPixels(without, with) > 100); // the ring at least
+        // Drag from inside the lens: it follows the mouse.
+        const QPointF centre = canvas->lensCentre();
+        const QPoint start = centre.toPoint();
+        const QPoint end = start + QPoint(60, -30);
+        drag(start, end);
+        QVERIFY(std::abs(canvas->lensCentre().x() - (centre.x() + 60)) < 2.0);
+        QVERIFY(std::abs(canvas->lensCentre().y() - (centre.y() - 30)) < 2.0);
+        // Drag the rim outwards: it grows to the mouse's distance from the centre.
+        const double radius = canvas->lensRadius();
+        const QPoint rim = (canvas->lensCentre() + QPointF(radius, 0)).toPoint();
+        drag(rim, rim + QPoint(40, 0));
+        QVERIFY(std::abs(canvas->lensRadius() - (radius + 40)) < 2.5);
+        // Ctrl + wheel shrinks it.
+        const double before = canvas->lensRadius();
+        QWheelEvent wheel(canvas->lensCentre(), canvas->mapToGlobal(canvas->lensCentre()), {}, QPoint(0, -120),
+                          Qt::NoButton, Qt::ControlModifier, Qt::NoScrollPhase, false);
+        QApplication::sendEvent(canvas, &wheel);
+        QVERIFY(canvas->lensRadius() < before);
+        m_window->findChild<QAction*>("lensAction")->trigger();
+        QVERIFY(!m_window->scene().lens.enabled);
+    }
+
+    void standardViewsAnimateToTheCamera()
+    {
+        SceneCanvas* canvas = m_window->canvas();
+        QKeySequence left(QString("Ctrl+3"));
+        QAction* action = nullptr;
+        for (QAction* a : m_window->findChildren<QAction*>())
+            if (a->shortcut() == left)
+                action = a;
+        QVERIFY(action);
+        action->trigger();
+        QVERIFY(canvas->animating());
+        QTRY_VERIFY_WITH_TIMEOUT(!canvas->animating(), 3000);
+        const Dataset* data = m_window->dataset();
+        glm::dvec3 centre;
+        double radius = 1;
+        boundingSphere(data->ct.grid, centre, radius);
+        const Camera expected = standardViewCamera(StandardView::Left, centre, radius);
+        QVERIFY(glm::length(m_window->scene().camera.forward() - expected.forward()) < 1e-6);
+        QVERIFY(std::abs(m_window->scene().camera.distanceMm - expected.distanceMm) < 1e-6);
+        QTRY_VERIFY_WITH_TIMEOUT(!canvas->interacting(), 3000);
+    }
+
+    void aBrokenFileGivesAnErrorAndKeepsTheScene()
+    {
+        QTemporaryDir dir;
+        const QString broken = dir.filePath("broken.nii");
+        QFile f(broken);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("this is not a NIfTI file at all, just text");
+        f.close();
+        const std::size_t segments = m_window->scene().segments.size();
+        const std::string name = m_window->dataset()->name;
+        QSignalSpy finished(m_window.get(), &MainWindow::loadFinished);
+        DatasetSpec spec;
+        spec.ct = broken.toStdString();
+        m_window->openDataset(spec);
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 20000);
+        QCOMPARE(finished.first().first().toBool(), false);
+        QVERIFY2(m_window->lastMessage().contains("broken.nii"), qPrintable(m_window->lastMessage()));
+        QCOMPARE(m_window->scene().segments.size(), segments);
+        QCOMPARE(m_window->dataset()->name, name);
+        QVERIFY(!render().isNull());
+    }
+
+    void aSessionSavesAndReopensTheSameState()
+    {
+        QTemporaryDir dir;
+        const QString path = dir.filePath("lesson.json");
+        Scene& scene = m_window->scene();
+        const int liver = segmentOf("Liver");
+        scene.segments[static_cast<std::size_t>(liver)].visibility = SegmentVisibility::Ghosted;
+        scene.segments[static_cast<std::size_t>(liver)].importance = 7.5;
+        scene.settings.shading = ShadingMode::Tone;
+        scene.camera.orbit({0, 0, 1}, 33.0);
+        m_window->selectSegment(segmentOf("Heart"));
+        QVERIFY(m_window->saveSession(path));
+        const Camera saved = scene.camera;
+        // Change everything, then reopen.
+        scene.segments[static_cast<std::size_t>(liver)].visibility = SegmentVisibility::Visible;
+        scene.segments[static_cast<std::size_t>(liver)].importance = 1.0;
+        scene.settings.shading = ShadingMode::BlinnPhong;
+        scene.camera.orbit({0, 0, 1}, 50.0);
+        QVERIFY(m_window->openSession(path));
+        QVERIFY(scene.segments[static_cast<std::size_t>(liver)].visibility == SegmentVisibility::Ghosted);
+        QCOMPARE(scene.segments[static_cast<std::size_t>(liver)].importance, 7.5);
+        QVERIFY(scene.settings.shading == ShadingMode::Tone);
+        QVERIFY(glm::length(scene.camera.forward() - saved.forward()) < 1e-9);
+        QCOMPARE(scene.selectedSegment, segmentOf("Heart"));
+        QVERIFY(findItem("Liver")->font().italic());
+        // A damaged session: an error, and nothing changes.
+        const QString damaged = dir.filePath("damaged.json");
+        QFile f(damaged);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("{\"version\": 1, \"segments\": [ {\"label\": 5, \"state\": \"sideways\"");
+        f.close();
+        QVERIFY(!m_window->openSession(damaged));
+        QVERIFY2(m_window->lastMessage().contains("damaged.json"), qPrintable(m_window->lastMessage()));
+        QVERIFY(scene.segments[static_cast<std::size_t>(liver)].visibility == SegmentVisibility::Ghosted);
+        QVERIFY(scene.settings.shading == ShadingMode::Tone);
+        m_window->showAll();
+        scene.settings.shading = ShadingMode::BlinnPhong;
+    }
+
+    void exportWritesTheViewWithLabelsAtAnySize()
+    {
+        const QImage view = m_window->exportImage();
+        QVERIFY(!view.isNull());
+        const qreal dpr = m_window->canvas()->devicePixelRatioF();
+        QCOMPARE(view.width(), qRound(m_window->canvas()->width() * dpr));
+        const QImage large = m_window->exportImage(QSize(1280, 800));
+        QCOMPARE(large.size(), QSize(1280, 800));
+        // Labels are drawn: light text pixels in the left and right margins beside the body.
+        int light = 0;
+        for (int y = 0; y < large.height(); ++y)
+            for (int x = 0; x < large.width() / 4; ++x)
+                light += qGray(large.pixel(x, y)) > 200;
+        QVERIFY2(light > 100, qPrintable(QString("%1 light pixels").arg(light)));
+    }
+
+    void theCaptionLanguageAppliesToTreeInfoAndLabels()
+    {
+        m_window->setLanguage("la");
+        QVERIFY(findItem("Hepar") != nullptr);
+        m_window->selectSegment(segmentOf("Hepar"));
+        QVERIFY(m_window->infoView()->toHtml().contains("Hepar"));
+        render();
+        const LabelLayout* layout = m_window->canvas()->labelLayout();
+        QVERIFY(layout && !layout->labels.empty());
+        int differsFromEnglish = 0;
+        for (const PlacedLabel& l : layout->labels) {
+            const AnatomyLabel* label =
+                m_window->dataset()->anatomy.findLabel(m_window->scene().segments[l.segment].labelValue);
+            QCOMPARE(QString::fromStdString(l.caption), QString::fromStdString(localized(label->caption, "la")));
+            differsFromEnglish += l.caption != label->defaultCaption();
+        }
+        QVERIFY(differsFromEnglish > 5);
+        m_window->setLanguage("");
+        QVERIFY(findItem("Liver") != nullptr);
+    }
+
+    void cleanupTestCase() { m_window.reset(); }
+
+private:
+    QImage render() { return m_window->canvas()->grabFramebuffer(); }
+
+    void drag(QPoint from, QPoint to)
+    {
+        SceneCanvas* canvas = m_window->canvas();
+        QTest::mousePress(canvas, Qt::LeftButton, Qt::NoModifier, from);
+        for (int i = 1; i <= 4; ++i) {
+            const QPoint p = from + (to - from) * i / 4;
+            QMouseEvent move(QEvent::MouseMove, p, canvas->mapToGlobal(p), Qt::NoButton, Qt::LeftButton,
+                             Qt::NoModifier);
+            QApplication::sendEvent(canvas, &move);
+        }
+        QTest::mouseRelease(canvas, Qt::LeftButton, Qt::NoModifier, to);
+    }
+
+    QStandardItem* findItem(const QString& caption) const
+    {
+        const QModelIndexList hits = m_window->treeModel()->match(m_window->treeModel()->index(0, 0), Qt::DisplayRole,
+                                                                  caption, 1, Qt::MatchExactly | Qt::MatchRecursive);
+        return hits.isEmpty() ? nullptr : m_window->treeModel()->itemFromIndex(hits.first());
+    }
+
+    int segmentOf(const QString& caption) const
+    {
+        QStandardItem* item = findItem(caption);
+        return item ? m_window->scene().segmentOfLabel(item->data(AnatomyTreeModel::kLabelRole).toLongLong()) : -1;
+    }
+
+    void selectCaption(const QString& caption)
+    {
+        QStandardItem* item = findItem(caption);
+        QVERIFY(item);
+        QTreeView* tree = m_window->treeView();
+        const auto* proxy = qobject_cast<const QAbstractProxyModel*>(tree->model());
+        tree->setCurrentIndex(proxy->mapFromSource(item->index()));
+    }
+
+    // Captions of the label items the (filtered) tree shows.
+    QStringList visibleCaptions() const
+    {
+        QStringList out;
+        const QAbstractItemModel* model = m_window->treeView()->model();
+        const std::function<void(const QModelIndex&)> visit = [&](const QModelIndex& parent) {
+            for (int r = 0; r < model->rowCount(parent); ++r) {
+                const QModelIndex i = model->index(r, 0, parent);
+                if (i.data(AnatomyTreeModel::kLabelRole).isValid())
+                    out << i.data().toString();
+                visit(i);
+            }
+        };
+        visit({});
+        return out;
+    }
+
+    std::unique_ptr<MainWindow> m_window;
+};
+
+int main(int argc, char** argv)
+{
+    QStandardPaths::setTestModeEnabled(true); // QSettings and recent files stay out of the user's config
+    QSurfaceFormat format;
+    format.setVersion(4, 5);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    QSurfaceFormat::setDefaultFormat(format);
+    QApplication app(argc, argv);
+    // Settings of its own (test mode, own name): parallel test programs do not share them.
+    QApplication::setApplicationName("ves_gui_workflow_tests");
+    AppWorkflowTest test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "AppWorkflowTest.moc"
