@@ -32,6 +32,8 @@
 #include <QtConcurrent>
 
 #include "app/AnatomyTree.hpp"
+#include "app/QuizPanel.hpp"
+#include "app/RenderSettingsPanel.hpp"
 #include "app/SceneCanvas.hpp"
 #include "core/SessionFile.hpp"
 
@@ -122,7 +124,41 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     m_canvas = new SceneCanvas(m_scene, this);
     setCentralWidget(m_canvas);
     buildAnatomyDock();
+    m_settingsPanel = new RenderSettingsPanel(m_scene);
+    m_settingsPanel->setObjectName("renderSettingsPanel");
+    auto* settingsDock = new QDockWidget(tr("Rendering"), this);
+    settingsDock->setObjectName("renderSettingsDock");
+    settingsDock->setWidget(m_settingsPanel);
+    addDockWidget(Qt::RightDockWidgetArea, settingsDock);
+    settingsDock->hide(); // opened from the View menu
+    connect(m_settingsPanel, &RenderSettingsPanel::settingsChanged, m_canvas, qOverload<>(&QWidget::update));
+    m_quizPanel = new QuizPanel(m_scene, m_noAnatomy);
+    m_quizPanel->setObjectName("quizPanel");
+    m_quizPanel->setVisiblePixelsProvider([this] { return m_canvas->visiblePixelCounts(); });
+    auto* quizDock = new QDockWidget(tr("Quiz"), this);
+    quizDock->setObjectName("quizDock");
+    quizDock->setWidget(m_quizPanel);
+    addDockWidget(Qt::RightDockWidgetArea, quizDock);
+    quizDock->hide(); // opened from the View menu
+    connect(m_quizPanel, &QuizPanel::highlightSegment, this, [this](int segment) {
+        // Highlight only: no tree selection and no info text, which would give the name away.
+        m_scene.selectedSegment = segment;
+        m_scene.touch();
+        m_canvas->update();
+    });
+    connect(m_quizPanel, &QuizPanel::quizActiveChanged, this, &MainWindow::onQuizActive);
     buildMenus();
+    m_settingsDockAction = settingsDock->toggleViewAction();
+    m_settingsDockAction->setText(tr("&Rendering settings"));
+    m_settingsDockAction->setShortcut(QKeySequence(tr("Ctrl+R")));
+    m_settingsDockAction->setToolTip(tr("Shading, composition, importance weights and quality (Ctrl+R)"));
+    m_viewMenu->addAction(m_settingsDockAction);
+    QAction* quizAction = quizDock->toggleViewAction();
+    quizAction->setText(tr("&Quiz"));
+    quizAction->setObjectName("quizAction");
+    quizAction->setShortcut(QKeySequence(tr("Ctrl+K")));
+    quizAction->setToolTip(tr("Test yourself: name the highlighted structure, or find a named one (Ctrl+K)"));
+    m_viewMenu->addAction(quizAction);
 
     m_progress = new QProgressBar;
     m_progress->setRange(0, 0); // busy: the readers report no fraction
@@ -132,7 +168,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     m_loader = new QFutureWatcher<LoadResult>(this);
     connect(m_loader, &QFutureWatcher<LoadResult>::finished, this, &MainWindow::onLoadFinished);
 
-    connect(m_canvas, &SceneCanvas::segmentClicked, this, &MainWindow::selectSegment);
+    connect(m_canvas, &SceneCanvas::segmentClicked, this, &MainWindow::onCanvasClick);
     connect(m_canvas, &SceneCanvas::renderFailed, this,
             [this](const QString& message) { report(tr("Rendering failed"), message); });
     connect(m_canvas, &SceneCanvas::lensChanged, this, [this] {
@@ -220,6 +256,7 @@ void MainWindow::buildAnatomyDock()
     splitter->setStretchFactor(0, 3);
     splitter->setStretchFactor(1, 1);
     auto* dock = new QDockWidget(tr("Anatomy"), this);
+    m_anatomyDock = dock;
     dock->setObjectName("anatomyDock");
     dock->setWidget(splitter);
     dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
@@ -320,6 +357,8 @@ void MainWindow::buildMenus()
     connect(m_labelsAction, &QAction::toggled, m_canvas, &SceneCanvas::setLabelsVisible);
     toolbar->addAction(m_labelsAction);
     m_languageMenu = view->addMenu(tr("Caption &language"));
+    view->addSeparator();
+    m_viewMenu = view;
 
     // Keyboard access to the tree actions while the tree has focus.
     const auto treeKey = [this](const char* key, void (MainWindow::*slot)()) {
@@ -399,6 +438,7 @@ void MainWindow::setLanguage(const std::string& language)
         m_tree->expandToDepth(0);
     }
     m_canvas->setCaptionLanguage(m_language);
+    m_quizPanel->setLanguage(m_language);
     rebuildLanguageMenu();
     if (selected > 0)
         selectSegment(selected);
@@ -422,6 +462,9 @@ void MainWindow::showDataset(Dataset dataset)
         m_lensAction->setChecked(m_scene.lens.enabled);
     }
     rebuildLanguageMenu();
+    m_settingsPanel->refresh();
+    m_quizPanel->setAnatomy(m_data->anatomy);
+    m_quizPanel->setLanguage(m_language);
     setWindowTitle(tr("Vesalius - %1").arg(QString::fromStdString(m_data->name)));
     emit datasetShown();
 }
@@ -570,6 +613,7 @@ bool MainWindow::openSession(const QString& path)
         Diagnostics diagnostics;
         loadSessionFile(m_scene, path.toStdString(), diagnostics); // all or nothing
         m_treeModel->refreshStates();
+        m_settingsPanel->refresh();
         {
             const QSignalBlocker block(m_lensAction);
             m_lensAction->setChecked(m_scene.lens.enabled);
@@ -748,6 +792,34 @@ void MainWindow::editOpacity()
         m_scene.segments[s].opacityPerMm = value;
     m_scene.touch();
     m_canvas->update();
+}
+
+void MainWindow::onCanvasClick(int segment)
+{
+    if (m_quizPanel->active())
+        m_quizPanel->segmentClicked(segment); // an answer, not a selection
+    else
+        selectSegment(segment);
+}
+
+void MainWindow::onQuizActive(bool active)
+{
+    // During a quiz nothing on screen may name the structures: labels, hover captions, the tree
+    // and its info text are off, and come back afterwards.
+    if (active) {
+        m_labelsBeforeQuiz = m_labelsAction->isChecked();
+        m_labelsAction->setChecked(false);
+        m_tree->setCurrentIndex({});
+        m_info->setHtml(tr("<p><i>Quiz running: the names come back afterwards.</i></p>"));
+    } else {
+        m_labelsAction->setChecked(m_labelsBeforeQuiz);
+        m_scene.selectedSegment = -1;
+        m_scene.touch();
+        m_canvas->update();
+    }
+    m_labelsAction->setEnabled(!active);
+    m_canvas->setHoverCaptionsEnabled(!active);
+    m_anatomyDock->widget()->setEnabled(!active);
 }
 
 void MainWindow::selectSegment(int segment)

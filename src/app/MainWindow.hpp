@@ -13,6 +13,7 @@
 #include "core/Scene.hpp"
 
 class QAction;
+class QDockWidget;
 class QLabel;
 class QLineEdit;
 class QMenu;
@@ -25,6 +26,8 @@ class QTreeView;
 namespace ves {
 
 class AnatomyTreeModel;
+class QuizPanel;
+class RenderSettingsPanel;
 class SceneCanvas;
 
 // What a background load produces: the data set, or the error that stopped it.
@@ -65,6 +68,8 @@ public:
     QTreeView* treeView() const { return m_tree; }
     QLineEdit* searchField() const { return m_search; }
     QTextBrowser* infoView() const { return m_info; }
+    RenderSettingsPanel* settingsPanel() const { return m_settingsPanel; }
+    QuizPanel* quizPanel() const { return m_quizPanel; }
     // Selects a segment (dense index) in the tree, scrolled into view, and highlights it.
     void selectSegment(int segment);
     // Tree actions on the current item (I1): show, hide, hide all others, show everything.
@@ -118,6 +123,15 @@ private:
     QMenu* m_languageMenu = nullptr;
     QAction* m_lensAction = nullptr;
     QAction* m_labelsAction = nullptr;
+    QAction* m_settingsDockAction = nullptr;
+    QMenu* m_viewMenu = nullptr;
+    RenderSettingsPanel* m_settingsPanel = nullptr;
+    QuizPanel* m_quizPanel = nullptr;
+    QDockWidget* m_anatomyDock = nullptr;
+    Anatomy m_noAnatomy; // what the quiz panel sees before the first data set
+    bool m_labelsBeforeQuiz = true;
+    void onQuizActive(bool active);
+    void onCanvasClick(int segment);
     QProgressBar* m_progress = nullptr;
     QFutureWatcher<LoadResult>* m_loader = nullptr;
     QString m_lastMessage;

@@ -1,4 +1,5 @@
 // epoxy must come before any Qt header that pulls in GL/gl.h.
+#include "core/Quiz.hpp"
 #include "render/LabelOverlay.hpp"
 #include "render/VolumeRenderer.hpp"
 
@@ -60,11 +61,8 @@ void SceneCanvas::mouseReleaseEvent(QMouseEvent* event)
     m_drag = Drag::None;
     if (m_interacting)
         m_idleTimer.start();
-    if (event->button() == Qt::LeftButton && !m_dragged) {
-        const int segment = segmentAt(event->position());
-        if (segment > 0)
-            emit segmentClicked(segment);
-    }
+    if (event->button() == Qt::LeftButton && !m_dragged)
+        emit segmentClicked(segmentAt(event->position()));
 }
 
 void SceneCanvas::setLabelsVisible(bool visible)
@@ -125,9 +123,14 @@ std::optional<QPointF> SceneCanvas::labelCentre(int segment) const
     return std::nullopt;
 }
 
+std::map<int, int> SceneCanvas::visiblePixelCounts() const
+{
+    return m_idMap ? countVisiblePixels(toIdImage(*m_idMap)) : std::map<int, int>{};
+}
+
 void SceneCanvas::updateHover(QPointF positionLogical)
 {
-    const int segment = segmentAt(positionLogical);
+    const int segment = m_hoverCaptions ? segmentAt(positionLogical) : -1;
     if (segment <= 0 || !m_data || static_cast<std::size_t>(segment) >= m_scene.segments.size()) {
         QToolTip::hideText();
         return;

@@ -1,6 +1,7 @@
 #pragma once
 // The OpenGL canvas: a QOpenGLWidget adapter that gives the renderer its context and framebuffer,
 // and turns mouse input into camera changes on the shared scene.
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -49,6 +50,11 @@ public:
     // The centre of a placed label's box in widget (logical) coordinates, if it is placed.
     std::optional<QPointF> labelCentre(int segment) const;
 
+    // Hover tooltips with the structure's name (off during a quiz, where they would give it away).
+    void setHoverCaptionsEnabled(bool enabled) { m_hoverCaptions = enabled; }
+    // Pixels per segment in the last frame's ID map (ID-map pixels; empty before the first frame).
+    std::map<int, int> visiblePixelCounts() const;
+
     // Focus lens (I3): drawn on the view plane; drag inside to move it, drag its rim to resize
     // (or Ctrl + wheel). Enabling it switches to importance-aware composition, where it acts.
     void setLensEnabled(bool enabled);
@@ -66,7 +72,8 @@ public:
 
 signals:
     void renderFailed(const QString& message);
-    // A click (press and release without a drag) on a label or an organ.
+    // A click (press and release without a drag): the segment of the label or organ under it, or
+    // -1 for nothing (background, unlabelled tissue).
     void segmentClicked(int segment);
     // The lens was moved, resized or switched.
     void lensChanged();
@@ -89,6 +96,7 @@ private:
     double m_labelsDpr = 0.0;       // device pixel ratio the overlay's font was made for
     glm::ivec2 m_frameSizePx{0};    // device pixels of the last frame
     bool m_labelsVisible = true;
+    bool m_hoverCaptions = true;
     std::string m_language;
     QPoint m_pressMouse;
     bool m_dragged = false;

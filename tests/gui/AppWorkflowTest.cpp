@@ -4,11 +4,14 @@
 #include <clocale>
 
 #include <QAction>
+#include <QComboBox>
 #include <QImage>
 #include <QLineEdit>
+#include <QListWidget>
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QStandardPaths>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
@@ -18,6 +21,7 @@
 
 #include "app/AnatomyTree.hpp"
 #include "app/MainWindow.hpp"
+#include "app/QuizPanel.hpp"
 #include "app/SceneCanvas.hpp"
 #include "core/SessionFile.hpp"
 
@@ -265,6 +269,37 @@ private slots:
         QVERIFY(findItem("Liver") != nullptr);
     }
 
+    void aQuizRoundInTheWindowHidesNamesAndScoresClicks()
+    {
+        QuizPanel* quiz = m_window->quizPanel();
+        quiz->setSeed(7);
+        quiz->findChild<QSpinBox*>("quizQuestionCount")->setValue(2);
+        QComboBox* mode = quiz->findChild<QComboBox*>("quizMode");
+        mode->setCurrentIndex(mode->findData(static_cast<int>(QuizMode::Clicks)));
+        render();
+        QVERIFY(m_window->canvas()->labelLayout() != nullptr);
+        quiz->findChild<QPushButton*>("quizStart")->click();
+        QVERIFY(quiz->active());
+        QVERIFY2(m_window->canvas()->labelLayout() == nullptr, "labels would give the names away");
+        // Question 1: click the named structure in the view (found through the canvas's ID map).
+        const QuizQuestion* question = quiz->quiz()->current();
+        QVERIFY(question && question->kind == QuestionKind::FindTheNamed);
+        render();
+        const QPoint at = pointOnSegment(question->segment);
+        QVERIFY2(at.x() >= 0, "the asked structure is not on screen");
+        QTest::mouseClick(m_window->canvas(), Qt::LeftButton, Qt::NoModifier, at);
+        QCOMPARE(quiz->quiz()->correctCount(), 1);
+        quiz->findChild<QPushButton*>("quizNext")->click();
+        // Question 2: a click on the background is a mistake ("nothing").
+        QTest::mouseClick(m_window->canvas(), Qt::LeftButton, Qt::NoModifier, QPoint(2, 2));
+        QVERIFY(quiz->quiz()->finished());
+        QCOMPARE(quiz->quiz()->correctCount(), 1);
+        QCOMPARE(static_cast<int>(quiz->quiz()->mistakes().size()), 1);
+        QVERIFY(quiz->findChild<QListWidget*>("quizReview")->count() == 1);
+        QVERIFY(!quiz->active());
+        QVERIFY2(m_window->canvas()->labelLayout() != nullptr, "labels come back after the quiz");
+    }
+
     void cleanupTestCase() { m_window.reset(); }
 
 private:
@@ -281,6 +316,19 @@ private:
             QApplication::sendEvent(canvas, &move);
         }
         QTest::mouseRelease(canvas, Qt::LeftButton, Qt::NoModifier, to);
+    }
+
+    // A widget point whose ID-map pixel shows `segment`, or (-1, -1).
+    QPoint pointOnSegment(int segment) const
+    {
+        SceneCanvas* canvas = m_window->canvas();
+        for (int y = 2; y < canvas->height(); y += 3)
+            for (int x = 2; x < canvas->width(); x += 3) {
+                // Skip label boxes: segmentAt prefers them, but the quiz hides labels anyway.
+                if (canvas->segmentAt(QPointF(x, y)) == segment)
+                    return {x, y};
+            }
+        return {-1, -1};
     }
 
     QStandardItem* findItem(const QString& caption) const

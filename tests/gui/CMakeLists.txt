@@ -13,3 +13,20 @@ add_executable(ves_gui_workflow_tests AppWorkflowTest.cpp)
 target_link_libraries(ves_gui_workflow_tests PRIVATE ves_app Qt6::Test ves_warnings)
 add_test(NAME gui.app_workflow COMMAND ves_gui_workflow_tests -platform xcb)
 set_tests_properties(gui.app_workflow PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+
+# The render-settings panel on its own: plain widgets, no GL.
+add_executable(ves_gui_settings_tests RenderSettingsPanelTest.cpp)
+target_link_libraries(ves_gui_settings_tests PRIVATE ves_app Qt6::Test ves_warnings)
+add_test(NAME gui.render_settings_panel COMMAND ves_gui_settings_tests -platform xcb)
+set_tests_properties(gui.render_settings_panel PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+
+# The quiz panel alone (I9): plain widgets on the phantom's scene, no GL.
+add_executable(ves_gui_quiz_tests QuizPanelTest.cpp)
+target_link_libraries(ves_gui_quiz_tests PRIVATE ves_app Qt6::Test ves_warnings)
+add_test(NAME gui.quiz_panel COMMAND ves_gui_quiz_tests -platform xcb)
+set_tests_properties(gui.quiz_panel PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+
+# One X display is shared by all GUI tests: run them one at a time, so that no test's window
+# takes the keyboard focus or activation from another's.
+set_tests_properties(gui.main_window gui.main_window_hidpi gui.app_workflow gui.render_settings_panel gui.quiz_panel
+                     PROPERTIES RESOURCE_LOCK x_display)

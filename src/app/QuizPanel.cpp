@@ -1,0 +1,360 @@
+#include "app/QuizPanel.hpp"
+
+#include <iterator>
+#include <random>
+
+#include <QComboBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QKeySequence>
+#include <QLabel>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+namespace ves {
+namespace {
+
+QString qs(const std::string& text)
+{
+    return QString::fromStdString(text); // captions are UTF-8
+}
+
+// Button texts treat '&' as a mnemonic marker; captions must show it as it is.
+QString buttonText(const QString& text)
+{
+    QString escaped = text;
+    return escaped.replace('&', "&&");
+}
+
+QLabel* plainLabel(const QString& objectName)
+{
+    auto* label = new QLabel;
+    label->setObjectName(objectName);
+    label->setTextFormat(Qt::PlainText); // captions come from data files, never rich text
+    label->setWordWrap(true);
+    return label;
+}
+
+} // namespace
+
+QuizPanel::QuizPanel(const Scene& scene, const Anatomy& anatomy, std::string language, QWidget* parent)
+    : QWidget(parent), m_scene(scene), m_anatomy(&anatomy), m_language(std::move(language))
+{
+    setObjectName("quizPanel");
+
+    m_count = new QSpinBox;
+    m_count->setObjectName("quizQuestionCount");
+    m_count->setRange(1, 50);
+    m_count->setValue(10);
+    m_count->setToolTip(tr("How many questions the quiz asks. With fewer structures in view, they come up again "
+                           "once every one was asked."));
+    m_mode = new QComboBox;
+    m_mode->setObjectName("quizMode");
+    m_mode->addItem(tr("Names"), static_cast<int>(QuizMode::Names));
+    m_mode->addItem(tr("Clicks"), static_cast<int>(QuizMode::Clicks));
+    m_mode->addItem(tr("Mixed"), static_cast<int>(QuizMode::Mixed));
+    m_mode->setCurrentIndex(2);
+    m_mode->setToolTip(tr("Names: a structure is highlighted, pick its name. Clicks: a structure is named, click "
+                          "it in the view. Mixed: both."));
+    auto* form = new QFormLayout;
+    form->addRow(tr("&Questions:"), m_count);
+    form->addRow(tr("&Ask for:"), m_mode);
+
+    m_start = new QPushButton(tr("&Start quiz"));
+    m_start->setObjectName("quizStart");
+    m_start->setToolTip(tr("Start a quiz on the structures visible in the view. Labels are hidden while it runs."));
+    m_stop = new QPushButton(tr("S&top"));
+    m_stop->setObjectName("quizStop");
+    m_stop->setToolTip(tr("End the quiz now and review the answers given so far."));
+    auto* startStop = new QHBoxLayout;
+    startStop->addWidget(m_start);
+    startStop->addWidget(m_stop);
+
+    m_progress = plainLabel("quizProgress");
+    m_question = plainLabel("quizQuestion");
+    QFont bold = m_question->font();
+    bold.setBold(true);
+    m_question->setFont(bold);
+
+    auto* choices = new QVBoxLayout;
+    for (int i = 0; i < kChoiceButtons; ++i) {
+        auto* button = new QPushButton;
+        button->setObjectName(QString("quizChoice%1").arg(i));
+        button->setToolTip(tr("Answer with this name (key %1).").arg(i + 1));
+        connect(button, &QPushButton::clicked, this, [this, i] { answerChoice(i); });
+        choices->addWidget(button);
+        m_choices.push_back(button);
+    }
+    m_clickPrompt = plainLabel("quizClickPrompt");
+    m_clickPrompt->setText(tr("Click the structure in the view."));
+
+    m_skip = new QPushButton(tr("I don't &know"));
+    m_skip->setObjectName("quizSkip");
+    m_skip->setToolTip(tr("Give up on this question and see the answer (counts as a mistake)."));
+    m_next = new QPushButton(tr("Next question"));
+    m_next->setObjectName("quizNext");
+    m_next->setToolTip(tr("Go on to the next question (Enter)."));
+    auto* skipNext = new QHBoxLayout;
+    skipNext->addWidget(m_skip);
+    skipNext->addWidget(m_next);
+
+    m_feedback = plainLabel("quizFeedback");
+    m_score = plainLabel("quizScore");
+    m_reviewTitle = plainLabel("quizReviewTitle");
+    m_review = new QListWidget;
+    m_review->setObjectName("quizReview");
+    m_review->setToolTip(tr("Your mistakes. Select one to highlight the right structure in the view."));
+
+    auto* layout = new QVBoxLayout(this);
+    layout->addLayout(form);
+    layout->addLayout(startStop);
+    layout->addWidget(m_progress);
+    layout->addWidget(m_question);
+    layout->addLayout(choices);
+    layout->addWidget(m_clickPrompt);
+    layout->addLayout(skipNext);
+    layout->addWidget(m_feedback);
+    layout->addWidget(m_score);
+    layout->addWidget(m_reviewTitle);
+    layout->addWidget(m_review, 1);
+    layout->addStretch(0);
+
+    // Keyboard order follows the reading order of a question.
+    QWidget* order[] = {m_count,      m_mode,       m_start, m_stop, m_choices[0], m_choices[1],
+                        m_choices[2], m_choices[3], m_skip,  m_next, m_review};
+    for (std::size_t i = 1; i < std::size(order); ++i)
+        setTabOrder(order[i - 1], order[i]);
+
+    connect(m_start, &QPushButton::clicked, this, &QuizPanel::start);
+    connect(m_stop, &QPushButton::clicked, this, &QuizPanel::stop);
+    connect(m_skip, &QPushButton::clicked, this, &QuizPanel::skip);
+    connect(m_next, &QPushButton::clicked, this, &QuizPanel::next);
+    connect(m_review, &QListWidget::currentItemChanged, this, [this](QListWidgetItem* item) {
+        if (item && !active())
+            emit highlightSegment(item->data(Qt::UserRole).toInt());
+    });
+
+    m_question->setText(tr("Test yourself on the structures in the view."));
+    setState(State::Idle);
+}
+
+QuizPanel::~QuizPanel() = default;
+
+void QuizPanel::setAnatomy(const Anatomy& anatomy)
+{
+    stop();
+    m_anatomy = &anatomy;
+}
+
+void QuizPanel::setLanguage(const std::string& language)
+{
+    m_language = language;
+}
+
+void QuizPanel::setVisiblePixelsProvider(VisiblePixelsProvider provider, int minPixels)
+{
+    m_visiblePixels = std::move(provider);
+    m_minPixels = minPixels;
+}
+
+void QuizPanel::start()
+{
+    if (active())
+        stop();
+    QuizOptions options;
+    options.mode = static_cast<QuizMode>(m_mode->currentData().toInt());
+    options.questionCount = m_count->value();
+    options.choiceCount = kChoiceButtons;
+    options.language = m_language;
+    options.seed = m_seed ? *m_seed : std::random_device{}();
+    if (m_visiblePixels) {
+        std::map<int, int> pixels = m_visiblePixels();
+        if (!pixels.empty())
+            options.visiblePixels = std::move(pixels);
+        options.minVisiblePixels = m_minPixels;
+    }
+    m_quiz = std::make_unique<Quiz>(m_scene, *m_anatomy, options);
+    m_review->clear();
+    m_feedback->clear();
+    m_score->clear();
+    m_progress->clear();
+    if (m_quiz->empty()) {
+        m_question->setText(
+            tr("There is no labelled structure in the view to ask about. Show some structures and start again."));
+        setState(State::Idle);
+        return;
+    }
+    emit quizActiveChanged(true); // labels off before anything is highlighted
+    showQuestion();
+}
+
+void QuizPanel::stop()
+{
+    if (active())
+        finish(false);
+}
+
+void QuizPanel::segmentClicked(int segment)
+{
+    if (m_state != State::Asking || !m_quiz || !m_quiz->current() ||
+        m_quiz->current()->kind != QuestionKind::FindTheNamed)
+        return;
+    showAnswer(m_quiz->answerSegment(segment));
+}
+
+void QuizPanel::answerChoice(int choice)
+{
+    const QuizQuestion* q = m_quiz && m_state == State::Asking ? m_quiz->current() : nullptr;
+    if (!q || q->kind != QuestionKind::NameTheHighlighted || choice >= static_cast<int>(q->choices.size()))
+        return;
+    showAnswer(m_quiz->answerChoice(choice));
+}
+
+void QuizPanel::skip()
+{
+    if (m_state != State::Asking || !m_quiz)
+        return;
+    showAnswer(m_quiz->skip());
+}
+
+void QuizPanel::showQuestion()
+{
+    const QuizQuestion* q = m_quiz->current();
+    m_progress->setText(tr("Question %1 of %2").arg(m_quiz->currentIndex() + 1).arg(m_quiz->questionCount()));
+    m_feedback->clear();
+    if (q->kind == QuestionKind::NameTheHighlighted) {
+        m_question->setText(tr("What is the highlighted structure?"));
+        for (int i = 0; i < kChoiceButtons; ++i) {
+            QPushButton* button = m_choices[static_cast<std::size_t>(i)];
+            if (i < static_cast<int>(q->choices.size())) {
+                button->setText(
+                    QString("%1. %2").arg(i + 1).arg(buttonText(qs(q->choices[static_cast<std::size_t>(i)]))));
+                button->setShortcut(QKeySequence(Qt::Key_1 + i)); // after setText, which resets it
+            }
+        }
+        emit highlightSegment(q->segment);
+    } else {
+        m_question->setText(tr("Find: %1").arg(qs(q->caption)));
+        emit highlightSegment(-1);
+    }
+    setState(State::Asking);
+    if (q->kind == QuestionKind::NameTheHighlighted)
+        m_choices.front()->setFocus(Qt::OtherFocusReason);
+}
+
+void QuizPanel::showAnswer(bool correct)
+{
+    const QuizAnswer& a = *m_quiz->lastAnswer();
+    const QuizQuestion& q = m_quiz->questions()[static_cast<std::size_t>(a.question)];
+    const QString right = qs(q.caption);
+    QString text;
+    if (correct)
+        text = tr("Correct: %1.").arg(right);
+    else if (a.skipped)
+        text = tr("The answer: %1.").arg(right);
+    else if (q.kind == QuestionKind::NameTheHighlighted)
+        text = tr("Not quite: this is %1, not %2.").arg(right, qs(a.givenCaption));
+    else if (a.nothing())
+        text = tr("Not quite: the click hit no structure. %1 is highlighted now.").arg(right);
+    else
+        text = tr("Not quite: you clicked %1. %2 is highlighted now.").arg(qs(a.givenCaption), right);
+    m_feedback->setText(text);
+    // A click question shows where the structure was; a names question keeps its highlight.
+    if (q.kind == QuestionKind::FindTheNamed)
+        emit highlightSegment(q.segment);
+    updateScore();
+    if (m_quiz->finished()) {
+        finish(true);
+        return;
+    }
+    setState(State::Answered);
+    m_next->setFocus(Qt::OtherFocusReason);
+}
+
+void QuizPanel::next()
+{
+    if (m_state != State::Answered)
+        return;
+    showQuestion();
+}
+
+void QuizPanel::finish(bool completed)
+{
+    setState(State::Finished);
+    m_progress->setText(completed ? tr("Quiz finished.") : tr("Quiz stopped."));
+    m_question->setText(tr("Start again for a new set of questions."));
+    updateScore();
+    fillReview();
+    emit highlightSegment(-1);
+    emit quizActiveChanged(false);
+    m_start->setFocus(Qt::OtherFocusReason);
+    if (completed)
+        emit quizFinished();
+}
+
+void QuizPanel::updateScore()
+{
+    const int right = m_quiz->correctCount(), answered = m_quiz->answeredCount();
+    if (m_state == State::Finished)
+        m_score->setText(
+            tr("Final score: %1 of %2 right (%3%)").arg(right).arg(answered).arg(qRound(100.0 * m_quiz->score())));
+    else
+        m_score->setText(tr("Score: %1 of %2 right").arg(right).arg(answered));
+}
+
+void QuizPanel::fillReview()
+{
+    m_review->clear();
+    const std::vector<QuizMistake> mistakes = m_quiz->mistakes();
+    if (m_quiz->answeredCount() == 0)
+        m_reviewTitle->setText(tr("No question was answered."));
+    else if (mistakes.empty())
+        m_reviewTitle->setText(tr("No mistakes: well done."));
+    else
+        m_reviewTitle->setText(tr("Mistakes to review:"));
+    for (const QuizMistake& m : mistakes) {
+        const QString right = qs(m.correctCaption);
+        QString given;
+        if (m.skipped)
+            given = tr("no answer");
+        else if (m.kind == QuestionKind::FindTheNamed && m.givenSegment < 0)
+            given = tr("nothing");
+        else
+            given = qs(m.givenCaption);
+        const QString text = m.kind == QuestionKind::NameTheHighlighted
+                                 ? tr("%1. Highlighted: %2. Your answer: %3.").arg(m.question + 1).arg(right, given)
+                                 : tr("%1. Find: %2. You clicked: %3.").arg(m.question + 1).arg(right, given);
+        auto* item = new QListWidgetItem(text, m_review);
+        item->setData(Qt::UserRole, m.correctSegment);
+    }
+}
+
+void QuizPanel::setState(State state)
+{
+    m_state = state;
+    const bool running = active();
+    const QuizQuestion* q = running && m_quiz ? m_quiz->current() : nullptr;
+    // While answered, the question shown is the one just answered (current() moved on).
+    if (state == State::Answered && m_quiz && m_quiz->lastAnswer())
+        q = &m_quiz->questions()[static_cast<std::size_t>(m_quiz->lastAnswer()->question)];
+    const bool names = q && q->kind == QuestionKind::NameTheHighlighted;
+
+    m_count->setEnabled(!running);
+    m_mode->setEnabled(!running);
+    m_start->setEnabled(!running);
+    m_stop->setEnabled(running);
+    for (std::size_t i = 0; i < m_choices.size(); ++i) {
+        m_choices[i]->setVisible(names && i < q->choices.size());
+        m_choices[i]->setEnabled(state == State::Asking);
+    }
+    m_clickPrompt->setVisible(q && !names && state == State::Asking);
+    m_skip->setVisible(state == State::Asking);
+    m_next->setVisible(state == State::Answered);
+    m_next->setShortcut(state == State::Answered ? QKeySequence(Qt::Key_Return) : QKeySequence());
+    m_reviewTitle->setVisible(state == State::Finished);
+    m_review->setVisible(state == State::Finished);
+}
+
+} // namespace ves

@@ -1,0 +1,109 @@
+#pragma once
+// The quiz panel (feature I9): runs a Quiz next to the view. The panel never touches the canvas;
+// the window connects it:
+//   highlightSegment(s)     -> highlight segment s in the view without revealing its name (no tree
+//                              selection, no info text); -1 clears the highlight.
+//   quizActiveChanged(on)   -> hide labels and hover captions while on, restore them when off.
+//   canvas segmentClicked   -> segmentClicked(s), used while a click question waits for an answer.
+// A quiz is a snapshot of the scene and anatomy at start(); changing them later affects the next
+// quiz only.
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <QWidget>
+
+#include "core/Quiz.hpp"
+
+class QComboBox;
+class QLabel;
+class QListWidget;
+class QPushButton;
+class QSpinBox;
+
+namespace ves {
+
+class QuizPanel : public QWidget {
+    Q_OBJECT
+public:
+    // Pixels per segment of the current view (countVisiblePixels of the canvas's last ID map).
+    using VisiblePixelsProvider = std::function<std::map<int, int>()>;
+    static constexpr int kChoiceButtons = 4; // K, and the 1..4 keyboard shortcuts
+
+    // Keeps references to scene and anatomy: they must outlive the panel, or be replaced through
+    // setAnatomy before they die (the window's Scene is a member and stays the same object).
+    QuizPanel(const Scene& scene, const Anatomy& anatomy, std::string language = {}, QWidget* parent = nullptr);
+    ~QuizPanel() override;
+
+    // A new data set: stops a running quiz.
+    void setAnatomy(const Anatomy& anatomy);
+    // Caption language of the next quiz ("" = default captions).
+    void setLanguage(const std::string& language);
+    // Asked at every start(); only segments with at least minPixels pixels are asked about. An empty
+    // map means the view has no frame yet and filters nothing. Without a provider nothing is filtered.
+    void setVisiblePixelsProvider(VisiblePixelsProvider provider, int minPixels = 50);
+    // A fixed seed for every following quiz (tests); std::nullopt (the default) draws a fresh one each time.
+    void setSeed(std::optional<std::uint32_t> seed) { m_seed = seed; }
+
+    bool active() const { return m_state == State::Asking || m_state == State::Answered; }
+    // The running or last quiz; nullptr before the first start.
+    const Quiz* quiz() const { return m_quiz.get(); }
+
+public slots:
+    // Starts a quiz with the count and mode in the controls. Without a structure to ask about it
+    // says so and stays inactive.
+    void start();
+    // Ends the quiz early and shows the review of the answers given so far.
+    void stop();
+    // A click in the view on segment s (-1: nothing); answers the current click question.
+    void segmentClicked(int segment);
+
+signals:
+    void highlightSegment(int segment);
+    void quizActiveChanged(bool active);
+    // Every question was answered; the review is shown.
+    void quizFinished();
+
+private:
+    enum class State { Idle, Asking, Answered, Finished };
+
+    void showQuestion();
+    void showAnswer(bool correct);
+    void next();
+    void finish(bool completed);
+    void setState(State state);
+    void updateScore();
+    void fillReview();
+    void answerChoice(int choice);
+    void skip();
+
+    const Scene& m_scene;
+    const Anatomy* m_anatomy;
+    std::string m_language;
+    VisiblePixelsProvider m_visiblePixels;
+    int m_minPixels = 50;
+    std::optional<std::uint32_t> m_seed;
+    std::unique_ptr<Quiz> m_quiz;
+    State m_state = State::Idle;
+
+    QSpinBox* m_count = nullptr;
+    QComboBox* m_mode = nullptr;
+    QPushButton* m_start = nullptr;
+    QPushButton* m_stop = nullptr;
+    QLabel* m_progress = nullptr;
+    QLabel* m_question = nullptr;
+    std::vector<QPushButton*> m_choices;
+    QLabel* m_clickPrompt = nullptr;
+    QPushButton* m_skip = nullptr;
+    QPushButton* m_next = nullptr;
+    QLabel* m_feedback = nullptr;
+    QLabel* m_score = nullptr;
+    QLabel* m_reviewTitle = nullptr;
+    QListWidget* m_review = nullptr;
+};
+
+} // namespace ves

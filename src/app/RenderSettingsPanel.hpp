@@ -1,0 +1,143 @@
+#pragma once
+// The render-settings panel (I6): every field of `Scene::settings` as a control, for a dock about
+// 320 px wide. Shading (mode, Blinn-Phong terms, Gooch tones), composition (mode, importance
+// weights), silhouettes and gradients, quality (sampling, ERT, jitter, empty-space skipping, smooth
+// boundaries, interaction quality) and the background, plus presets.
+//
+// Invariants:
+// - Each control writes exactly its own field of `scene.settings`, then bumps `scene.touch()` and
+//   emits `settingsChanged()` once. Presets and reset also emit once.
+// - `refresh()` shows the scene's values without writing them back and without emitting.
+// - Widget ranges are those the session file accepts (SessionFile.cpp), so the panel never
+//   produces a scene whose session would be rejected on loading.
+#include <functional>
+#include <vector>
+
+#include <QColor>
+#include <QPushButton>
+#include <QWidget>
+
+#include "core/Scene.hpp"
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QFormLayout;
+class QLabel;
+
+namespace ves {
+
+// A push button showing a colour swatch and its hex code; clicking it opens a QColorDialog.
+// Colours are the scene's RGB values in 0..1 as they are written to the framebuffer (the
+// renderer applies no transfer curve), so the swatch shows them unchanged.
+class ColorButton : public QPushButton {
+    Q_OBJECT
+public:
+    explicit ColorButton(QWidget* parent = nullptr);
+
+    QColor color() const { return m_color; }
+    // Shows `color` (made opaque); emits colorChanged when it differs from the current one.
+    void setColor(const QColor& color);
+    // Title of the colour dialog.
+    void setDialogTitle(const QString& title) { m_dialogTitle = title; }
+
+    static QColor toQColor(const glm::vec3& rgb);
+    static glm::vec3 toRgb(const QColor& color);
+
+public slots:
+    // Opens the modal colour dialog and applies its choice (nothing when cancelled).
+    void chooseColor();
+
+signals:
+    void colorChanged(const QColor& color);
+
+private:
+    void updateSwatch();
+
+    QColor m_color{Qt::black};
+    QString m_dialogTitle;
+};
+
+class RenderSettingsPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit RenderSettingsPanel(Scene& scene, QWidget* parent = nullptr);
+
+    // The look presets change only the look (shading, its terms and tones, composition, weights,
+    // silhouette and gradient parameters); quality settings and the background are kept.
+    // Thesis look: tone shading with the default warm and cool colours and factors, importance-aware
+    // composition with the segment measure (global 1, segment 1, the other measures 0).
+    static RenderSettings thesisLook(const RenderSettings& current);
+    // Plain DVR: Blinn-Phong shading and front-to-back composition (the RenderSettings{} look).
+    static RenderSettings plainDvr(const RenderSettings& current);
+
+public slots:
+    // Re-reads every value from the scene (after it changed elsewhere, e.g. a session load);
+    // writes nothing and emits nothing.
+    void refresh();
+    void applyThesisLook();
+    void applyPlainDvr();
+    // Every setting back to RenderSettings{}.
+    void resetToDefaults();
+
+signals:
+    // A control, a preset or reset changed scene.settings (already touched): re-render.
+    void settingsChanged();
+
+protected:
+    // Keeps the mouse wheel from changing an unfocused spin box or combo box while the panel is
+    // scrolled: the wheel then scrolls the panel instead.
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
+private:
+    struct DoubleBinding {
+        QDoubleSpinBox* spin;
+        std::function<double&(RenderSettings&)> field;
+    };
+    struct BoolBinding {
+        QCheckBox* box;
+        std::function<bool&(RenderSettings&)> field;
+    };
+    struct ColorBinding {
+        ColorButton* button;
+        std::function<glm::vec3&(RenderSettings&)> field;
+    };
+
+    QWidget* buildShadingGroup();
+    QWidget* buildCompositionGroup();
+    QWidget* buildSilhouetteGroup();
+    QWidget* buildQualityGroup();
+    QWidget* buildBackgroundGroup();
+
+    // Adds a labelled spin box bound to `field`; `label` carries the mnemonic, `decimals` and the
+    // range as the session file accepts them.
+    QDoubleSpinBox* addSpin(QFormLayout* form, const char* name, const QString& label, const QString& toolTip,
+                            double lo, double hi, double step, int decimals, const QString& suffix,
+                            std::function<double&(RenderSettings&)> field);
+    QCheckBox* addCheck(QFormLayout* form, const char* name, const QString& text, const QString& toolTip,
+                        std::function<bool&(RenderSettings&)> field);
+    ColorButton* addColor(QFormLayout* form, const char* name, const QString& label, const QString& toolTip,
+                          std::function<glm::vec3&(RenderSettings&)> field);
+    QComboBox* addCombo(QFormLayout* form, const char* name, const QString& label, const QString& toolTip);
+    void watchWheel(QWidget* widget);
+
+    // After a control changed the scene: touch, update the enabled states, emit.
+    void commit();
+    void replaceSettings(const RenderSettings& settings);
+    // Enables the tone, lighting and importance controls according to the modes; shows the hint
+    // when importance-aware composition has nothing to work with.
+    void updateEnabledStates();
+
+    Scene& m_scene;
+    std::vector<DoubleBinding> m_doubles;
+    std::vector<BoolBinding> m_bools;
+    std::vector<ColorBinding> m_colors;
+    QComboBox* m_shadingMode = nullptr;
+    QComboBox* m_compositionMode = nullptr;
+    std::vector<QWidget*> m_lightingControls;   // used by Blinn-Phong and tone shading
+    std::vector<QWidget*> m_toneControls;       // used by tone shading only
+    std::vector<QWidget*> m_importanceControls; // used by importance-aware composition only
+    QLabel* m_importanceHint = nullptr;
+};
+
+} // namespace ves
