@@ -8,6 +8,7 @@
 #include <QSurfaceFormat>
 #include <QTimer>
 
+#include "app/GuideTour.hpp"
 #include "app/MainWindow.hpp"
 #include "app/SceneCanvas.hpp"
 
@@ -33,7 +34,9 @@ int main(int argc, char** argv)
     const QCommandLineOption tf("tf", "Transfer function JSON for an unsegmented CT.", "file");
     const QCommandLineOption screenshot("screenshot", "Save a screenshot of the window once it has drawn, then quit.",
                                         "file.png");
-    parser.addOptions({labels, anatomy, classes, tf, screenshot});
+    const QCommandLineOption guide("guide-screenshots", "Take the user guide's screenshots into a folder, then quit.",
+                                   "folder");
+    parser.addOptions({labels, anatomy, classes, tf, screenshot, guide});
     parser.process(app);
 
     ves::DatasetSpec spec;
@@ -64,7 +67,11 @@ int main(int argc, char** argv)
         QMessageBox::warning(&window, QObject::tr("Warnings while loading"), text);
     }
     window.show();
-    if (parser.isSet(screenshot)) {
+    if (parser.isSet(guide)) {
+        window.setDialogsEnabled(false);
+        window.resize(1280, 800);
+        ves::runGuideTour(window, parser.value(guide));
+    } else if (parser.isSet(screenshot)) {
         // For documentation: wait until the canvas has painted, then grab the whole window.
         auto* poll = new QTimer(&window);
         QObject::connect(poll, &QTimer::timeout, &window, [&window, &parser, &screenshot, poll] {

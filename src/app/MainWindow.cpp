@@ -713,13 +713,14 @@ void MainWindow::hideOthers()
 
 void MainWindow::showAll()
 {
-    // Back to the description's initial states (ghosted context stays ghosted), everything else shown.
+    // Every structure comes back. Those the description starts hidden or ghosted (skin, fat and
+    // the unlabelled context, which would cover everything) come back as ghosted context.
     const Scene initial = m_data ? makeInitialScene(*m_data) : Scene{};
     for (std::size_t s = 0; s < m_scene.segments.size(); ++s) {
         const SegmentVisibility start =
             s < initial.segments.size() ? initial.segments[s].visibility : SegmentVisibility::Visible;
         m_scene.segments[s].visibility =
-            start == SegmentVisibility::Hidden && s > 0 ? SegmentVisibility::Visible : start;
+            start == SegmentVisibility::Visible ? SegmentVisibility::Visible : SegmentVisibility::Ghosted;
     }
     m_scene.touch();
     m_treeModel->refreshStates();

@@ -1,6 +1,7 @@
 // epoxy must come before any Qt header that pulls in GL/gl.h.
 #include "core/Quiz.hpp"
 #include "render/LabelOverlay.hpp"
+#include "render/ShapeRenderer.hpp"
 #include "render/VolumeRenderer.hpp"
 
 #include "app/SceneCanvas.hpp"
@@ -9,7 +10,6 @@
 
 #include <QMouseEvent>
 #include <QOpenGLFramebufferObject>
-#include <QPainter>
 #include <QToolTip>
 #include <QWheelEvent>
 
@@ -147,6 +147,7 @@ SceneCanvas::~SceneCanvas()
     // GL objects must die with the context current.
     makeCurrent();
     m_labels.reset();
+    m_shapes.reset();
     m_renderer.reset();
     doneCurrent();
 }
@@ -164,6 +165,7 @@ void SceneCanvas::initializeGL()
 {
     try {
         m_renderer = std::make_unique<VolumeRenderer>();
+        m_shapes = std::make_unique<ShapeRenderer>();
     } catch (const std::exception& e) {
         m_lastError = QString::fromStdString(e.what());
         emit renderFailed(m_lastError);
@@ -215,7 +217,7 @@ void SceneCanvas::paintGL()
             m_idMap.reset();
         }
         if (m_scene.lens.enabled)
-            drawLens();
+            drawLens(target);
         ++m_frames;
     } catch (const std::exception& e) {
         m_lastError = QString::fromStdString(e.what());
@@ -268,23 +270,23 @@ void SceneCanvas::setLensEnabled(bool enabled)
     update();
 }
 
-void SceneCanvas::drawLens()
+void SceneCanvas::drawLens(const RenderTarget& target)
 {
     // The lens outline on the view plane, anti-aliased: a dark halo under a light ring, and a
-    // handle on the rim that shows where to drag to resize.
-    QPainter painter(this);
-    painter.setRenderHint(QPainter::Antialiasing);
-    const QPointF c = lensCentre();
-    const double r = lensRadius();
-    painter.setBrush(Qt::NoBrush);
-    painter.setPen(QPen(QColor(10, 12, 16, 170), 4.0));
-    painter.drawEllipse(c, r, r);
-    painter.setPen(QPen(QColor(245, 245, 240, 230), 1.6));
-    painter.drawEllipse(c, r, r);
-    const QPointF handle = c + QPointF(r * std::cos(-0.785398), r * std::sin(-0.785398));
-    painter.setBrush(QColor(245, 245, 240, 230));
-    painter.setPen(QPen(QColor(10, 12, 16, 200), 1.5));
-    painter.drawEllipse(handle, 4.5, 4.5);
+    // handle on the rim that shows where to drag to resize. Device pixels.
+    if (!m_shapes)
+        return;
+    const float dpr = static_cast<float>(target.width) / std::max(1, width());
+    const glm::vec2 c(static_cast<float>(lensCentre().x()) * dpr, static_cast<float>(lensCentre().y()) * dpr);
+    const float r = static_cast<float>(lensRadius()) * dpr;
+    const glm::vec4 halo(0.04f, 0.05f, 0.06f, 0.7f), light(0.96f, 0.96f, 0.94f, 0.9f);
+    std::vector<Capsule> shapes = ringCapsules(c, r, 4.0f * dpr, halo);
+    const std::vector<Capsule> ring = ringCapsules(c, r, 1.6f * dpr, light);
+    shapes.insert(shapes.end(), ring.begin(), ring.end());
+    const glm::vec2 handle = c + r * glm::vec2(0.70710678f, -0.70710678f);
+    shapes.push_back({handle, handle, 6.0f * dpr, halo});
+    shapes.push_back({handle, handle, 4.5f * dpr, light});
+    m_shapes->draw(shapes, target);
 }
 
 QImage SceneCanvas::renderImage(QSize sizePx)
@@ -317,6 +319,8 @@ QImage SceneCanvas::renderImage(QSize sizePx)
             overlay.update(m_renderer->readIdMap(), m_scene, m_data->anatomy, m_language);
             overlay.draw(target);
         }
+        if (m_scene.lens.enabled)
+            drawLens(target);
         image = fbo.toImage();
     } catch (const std::exception& e) {
         m_lastError = QString::fromStdString(e.what());

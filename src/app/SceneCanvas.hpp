@@ -21,6 +21,8 @@ namespace ves {
 
 class VolumeRenderer;
 class LabelOverlay;
+class ShapeRenderer;
+struct RenderTarget;
 struct IdMap;
 
 class SceneCanvas : public QOpenGLWidget {
@@ -104,7 +106,8 @@ private:
     enum class Drag { None, Rotate, Pan, MoveLens, ResizeLens };
     Drag m_drag = Drag::None;
     Drag lensDragAt(QPointF positionLogical) const;
-    void drawLens();
+    void drawLens(const RenderTarget& target);
+    std::unique_ptr<ShapeRenderer> m_shapes;
     QVariantAnimation* m_animation = nullptr;
     Camera m_animationFrom, m_animationTo;
     void beginInteraction();

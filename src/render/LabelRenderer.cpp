@@ -8,40 +8,10 @@
 
 namespace ves {
 
-namespace {
-
-// Per shape instance: segment p0, p1 (px), radius (px), RGBA; matches shaders/labels/shape.vert.
-struct ShapeInstance {
-    float segment[4];
-    float radius;
-    float color[4];
-};
-
-void addShape(std::vector<ShapeInstance>& out, glm::vec2 p0, glm::vec2 p1, float radius, const glm::vec4& c)
-{
-    out.push_back({{p0.x, p0.y, p1.x, p1.y}, radius, {c.r, c.g, c.b, c.a}});
-}
-
-} // namespace
-
 LabelRenderer::LabelRenderer(const std::string& fontFile, double pixelSize) : m_atlas(fontFile, pixelSize)
 {
-    m_shapeProgram = buildProgram("labels/shape.vert", "labels/shape.frag", {});
     m_textProgram = buildProgram("labels/text.vert", "labels/text.frag", {});
-    m_shapes = gl::createBuffer();
-    m_shapeVao = gl::createVertexArray();
     m_emptyVao = gl::createVertexArray();
-    const GLuint vao = m_shapeVao.id();
-    glVertexArrayVertexBuffer(vao, 0, m_shapes.id(), 0, sizeof(ShapeInstance));
-    glVertexArrayBindingDivisor(vao, 0, 1);
-    glEnableVertexArrayAttrib(vao, 0);
-    glVertexArrayAttribFormat(vao, 0, 4, GL_FLOAT, GL_FALSE, offsetof(ShapeInstance, segment));
-    glEnableVertexArrayAttrib(vao, 1);
-    glVertexArrayAttribFormat(vao, 1, 1, GL_FLOAT, GL_FALSE, offsetof(ShapeInstance, radius));
-    glEnableVertexArrayAttrib(vao, 2);
-    glVertexArrayAttribFormat(vao, 2, 4, GL_FLOAT, GL_FALSE, offsetof(ShapeInstance, color));
-    for (GLuint a = 0; a < 3; ++a)
-        glVertexArrayAttribBinding(vao, a, 0);
     gl::checkGlError("creating the label renderer");
 }
 
@@ -107,23 +77,18 @@ void LabelRenderer::draw(const std::vector<LabelDrawItem>& items, const RenderTa
     const glm::vec2 size(static_cast<float>(target.width), static_cast<float>(target.height));
 
     // Shapes: all halos first, then all lines and dots, so no halo covers another label's line.
-    std::vector<ShapeInstance> shapes;
+    std::vector<Capsule> shapes;
     for (const LabelDrawItem& item : items) {
-        addShape(shapes, item.anchorPx, item.leaderEndPx, 0.5f * style.lineWidthPx + style.haloWidthPx, style.halo);
-        addShape(shapes, item.anchorPx, item.anchorPx, style.dotRadiusPx + style.haloWidthPx, style.halo);
+        shapes.push_back({item.anchorPx, item.leaderEndPx, 0.5f * style.lineWidthPx + style.haloWidthPx, style.halo});
+        shapes.push_back({item.anchorPx, item.anchorPx, style.dotRadiusPx + style.haloWidthPx, style.halo});
     }
     const std::size_t haloShapes = shapes.size();
     for (const LabelDrawItem& item : items) {
         const glm::vec4& color = item.selected ? style.selected : style.text;
-        addShape(shapes, item.anchorPx, item.leaderEndPx, 0.5f * style.lineWidthPx, color);
-        addShape(shapes, item.anchorPx, item.anchorPx, style.dotRadiusPx, color);
+        shapes.push_back({item.anchorPx, item.leaderEndPx, 0.5f * style.lineWidthPx, color});
+        shapes.push_back({item.anchorPx, item.anchorPx, style.dotRadiusPx, color});
     }
-    glNamedBufferData(m_shapes.id(), static_cast<GLsizeiptr>(shapes.size() * sizeof(ShapeInstance)), shapes.data(),
-                      GL_STREAM_DRAW);
-    const GLuint shape = m_shapeProgram.id();
-    glUseProgram(shape);
-    glProgramUniform2f(shape, glGetUniformLocation(shape, "u_targetSizePx"), size.x, size.y);
-    glBindVertexArray(m_shapeVao.id());
+    m_shapes.upload(shapes);
 
     const GLuint text = m_textProgram.id();
     const auto drawTexts = [&](int channel) {
@@ -147,14 +112,9 @@ void LabelRenderer::draw(const std::vector<LabelDrawItem>& items, const RenderTa
         }
     };
     // Pass 1: halos. Pass 2: lines, dots and text.
-    glUseProgram(shape);
-    glBindVertexArray(m_shapeVao.id());
-    glDrawArraysInstancedBaseInstance(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(haloShapes), 0);
+    m_shapes.drawRange(0, haloShapes, size);
     drawTexts(1);
-    glUseProgram(shape);
-    glBindVertexArray(m_shapeVao.id());
-    glDrawArraysInstancedBaseInstance(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(shapes.size() - haloShapes),
-                                      static_cast<GLuint>(haloShapes));
+    m_shapes.drawRange(haloShapes, shapes.size() - haloShapes, size);
     drawTexts(0);
     glBlendFunc(GL_ONE, GL_ZERO);
     gl::checkGlError("drawing labels");

@@ -13,6 +13,7 @@
 #include "core/GlyphAtlas.hpp"
 #include "core/Scene.hpp"
 #include "render/GlObjects.hpp"
+#include "render/ShapeRenderer.hpp"
 #include "render/VolumeRenderer.hpp"
 
 namespace ves {
@@ -57,9 +58,9 @@ private:
 
     GlyphAtlas m_atlas;
     std::map<std::pair<std::string, float>, Caption> m_captions;
-    gl::Program m_shapeProgram, m_textProgram;
-    gl::Buffer m_shapes;
-    gl::VertexArray m_shapeVao, m_emptyVao;
+    ShapeRenderer m_shapes;
+    gl::Program m_textProgram;
+    gl::VertexArray m_emptyVao;
 };
 
 } // namespace ves
