@@ -4,3 +4,6 @@ target_link_libraries(ves_headless PUBLIC ves_render PkgConfig::EPOXY PRIVATE ve
 
 add_executable(vesalius-render RenderMain.cpp)
 target_link_libraries(vesalius-render PRIVATE ves_headless ves_core ves_warnings)
+
+add_executable(vesalius-bench BenchMain.cpp)
+target_link_libraries(vesalius-bench PRIVATE ves_headless ves_core ves_warnings)

@@ -17,4 +17,6 @@ add_test(NAME cli.bad_input_message COMMAND sh -c "$<TARGET_FILE:vesalius-render
 add_test(NAME cli.labels_overlay_and_layout_json COMMAND sh -c "$<TARGET_FILE:vesalius-render> --phantom --phantom-voxel-mm 4 --size 480x360 --labels-overlay --select Liver --out ${CMAKE_CURRENT_BINARY_DIR}/cli-labels.png --layout-out ${CMAKE_CURRENT_BINARY_DIR}/cli-layout.json && grep -q '\"caption\": \"Liver\", .*\"selected\": true' ${CMAKE_CURRENT_BINARY_DIR}/cli-layout.json")
 add_test(NAME cli.label_coherence_prints_figures COMMAND vesalius-render --phantom --phantom-voxel-mm 6 --size 320x240 --label-coherence 3)
 set_tests_properties(cli.label_coherence_prints_figures PROPERTIES PASS_REGULAR_EXPRESSION "mean_label_displacement_px_per_degree_coherent: [0-9.]+")
-set_tests_properties(cli.renders_phantom cli.frames_prints_median cli.labels_overlay_and_layout_json cli.label_coherence_prints_figures PROPERTIES LABELS gpu)
+add_test(NAME cli.bench_quick COMMAND vesalius-bench --quick --out-dir ${CMAKE_CURRENT_BINARY_DIR}/bench-quick)
+set_tests_properties(cli.bench_quick PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*bench-quick" TIMEOUT 300)
+set_tests_properties(cli.bench_quick cli.renders_phantom cli.frames_prints_median cli.labels_overlay_and_layout_json cli.label_coherence_prints_figures PROPERTIES LABELS gpu)

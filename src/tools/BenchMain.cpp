@@ -1,0 +1,504 @@
+// vesalius-bench (T2): measures what the renderer costs, headless through EGL, and writes CSV and
+// Markdown under an output folder (docs/benchmarks by default; scripts/bench/plots.py draws the
+// plots). Sections: the thesis's tables, what accuracy costs in time, how cost grows, and
+// scene-aware work. Every frame time is the median over an orbit of the camera, two warm-up
+// frames excluded, glFinish around each frame; every ratio is measured in the same run.
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <clocale>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/Dataset.hpp"
+#include "core/ImageMetrics.hpp"
+#include "core/LabelLayout.hpp"
+#include "core/Phantom.hpp"
+#include "core/VolumeIO.hpp"
+#include "render/LabelOverlay.hpp"
+#include "render/VolumeRenderer.hpp"
+#include "tools/EglContext.hpp"
+#include "tools/OffscreenTarget.hpp"
+
+namespace fs = std::filesystem;
+using namespace ves;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+const char* kUsage = R"(usage: vesalius-bench [options]
+  --out-dir DIR   where CSV and Markdown go (default docs/benchmarks)
+  --data DIR      the real CT folder (default ../shared/data/totalseg-abdomen; skipped if absent)
+  --frames N      frames per measurement (default 20)
+  --quick         a reduced set in well under two minutes (CI smoke; no assertions)
+  --help          this text
+)";
+
+struct Options {
+    fs::path outDir = "docs/benchmarks";
+    fs::path dataDir = "../shared/data/totalseg-abdomen";
+    int frames = 20;
+    bool quick = false;
+};
+
+struct Data {
+    std::string name; // "phantom" or "ct"
+    Dataset dataset;
+};
+
+double median(std::vector<double> v)
+{
+    if (v.empty())
+        return 0.0;
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
+// Milliseconds per frame, median over `frames` frames orbiting 360 degrees about world z.
+double frameTimeMs(VolumeRenderer& renderer, Scene scene, OffscreenTarget& target, int frames,
+                   const RenderOptions& options = {})
+{
+    const Camera start = scene.camera;
+    std::vector<double> ms;
+    for (int f = 0; f < frames + 2; ++f) {
+        scene.camera = start;
+        scene.camera.orbit({0, 0, 1}, 360.0 * f / std::max(frames, 1));
+        glFinish();
+        const auto t0 = Clock::now();
+        renderer.render(scene, target.target(), options);
+        glFinish();
+        if (f >= 2)
+            ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    }
+    return median(ms);
+}
+
+std::vector<std::uint8_t> renderOnce(VolumeRenderer& renderer, const Scene& scene, OffscreenTarget& target,
+                                     const RenderOptions& options = {})
+{
+    renderer.render(scene, target.target(), options);
+    return target.readPixels();
+}
+
+class Csv {
+public:
+    Csv(const fs::path& path, const std::string& header) : m_out(path)
+    {
+        if (!m_out)
+            throw std::runtime_error(path.string() + ": cannot write");
+        m_out.imbue(std::locale::classic());
+        m_out << header << "\n";
+    }
+    template <typename... T> void row(const T&... values)
+    {
+        std::size_t n = 0;
+        ((m_out << (n++ ? "," : "") << values), ...);
+        m_out << "\n";
+        m_out.flush();
+    }
+
+private:
+    std::ofstream m_out;
+};
+
+std::string fixed(double v, int digits = 3)
+{
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.*f", digits, v);
+    return buffer;
+}
+
+Scene baseScene(const Data& d)
+{
+    Scene s = makeInitialScene(d.dataset);
+    glm::dvec3 centre;
+    double radius = 1.0;
+    boundingSphere(d.dataset.ct.grid, centre, radius);
+    s.camera = standardViewCamera(StandardView::Anterior, centre, radius, s.camera.fovYDegrees);
+    return s;
+}
+
+// 1. The thesis's tables 5.1 and 5.2 at 256 x 256.
+void thesisTables(const Options& o, std::vector<Data>& data, Csv& csv, std::ostream& md)
+{
+    md << "## 1. The thesis's tables (256 x 256)\n\n"
+       << "| data | configuration | ms/frame | ratio | thesis ratio (thorax / hand) |\n| --- | --- | --- | --- | --- "
+          "|\n";
+    for (Data& d : data) {
+        VolumeRenderer renderer;
+        renderer.setData(d.dataset.ct, d.dataset.labels ? &*d.dataset.labels : nullptr);
+        OffscreenTarget target(256, 256);
+        const Scene base = baseScene(d);
+        struct Row {
+            std::string name;
+            std::function<void(Scene&)> apply;
+            double thoraxRatio, handRatio;
+            bool shadingTable;
+        };
+        const std::vector<Row> rows = {
+            {"front-to-back", [](Scene&) {}, 1.0, 1.0, false},
+            {"front-to-back, no ERT", [](Scene& s) { s.settings.ertThreshold = 1.0; }, 37.0 / 29.4, 27.8 / 18.2, false},
+            {"importance-aware, no measures (compiles to front-to-back)",
+             [](Scene& s) {
+                 s.settings.composition = CompositionMode::ImportanceAware;
+                 s.settings.weights = {1, 0, 0, 0, 0, 0};
+             },
+             38.5 / 29.4, 28.6 / 18.2, false},
+            {"importance-aware, segment measure",
+             [](Scene& s) {
+                 s.settings.composition = CompositionMode::ImportanceAware;
+                 s.settings.weights = {1, 0, 0, 0, 1, 0};
+             },
+             0.0, 0.0, false},
+            {"importance-aware, all measures",
+             [](Scene& s) {
+                 s.settings.composition = CompositionMode::ImportanceAware;
+                 s.settings.weights = {1, 0.5, 0.5, 0.5, 1, 0.5};
+             },
+             43.5 / 29.4, 38.5 / 18.2, false},
+            {"Blinn-Phong", [](Scene& s) { s.settings.shading = ShadingMode::BlinnPhong; }, 1.0, 1.0, true},
+            {"tone", [](Scene& s) { s.settings.shading = ShadingMode::Tone; }, 83.3 / 76.9, 71.4 / 66.7, true},
+        };
+        double reference = 0.0, blinnPhong = 0.0;
+        for (const Row& r : rows) {
+            Scene s = base;
+            r.apply(s);
+            const double ms = frameTimeMs(renderer, s, target, o.frames);
+            if (r.name == "front-to-back")
+                reference = ms;
+            if (r.name == "Blinn-Phong")
+                blinnPhong = ms;
+            const double ratio = ms / (r.shadingTable ? blinnPhong : reference);
+            const std::string thesis =
+                r.thoraxRatio > 0 ? fixed(r.thoraxRatio, 2) + " / " + fixed(r.handRatio, 2) : std::string("-");
+            csv.row(d.name, "\"" + r.name + "\"", fixed(ms), fixed(ratio), fixed(r.thoraxRatio, 3),
+                    fixed(r.handRatio, 3));
+            md << "| " << d.name << " | " << r.name << " | " << fixed(ms, 1) << " | " << fixed(ratio, 2) << " | "
+               << thesis << " |\n";
+            std::cout << "  " << d.name << ": " << r.name << ": " << fixed(ms, 1) << " ms (" << fixed(ratio, 2)
+                      << "x)\n";
+        }
+    }
+    md << "\nRatios: to front-to-back (composition rows) and to Blinn-Phong (shading rows), measured in the same "
+          "run.\n\n";
+}
+
+// 2. What accuracy costs: error against a high-quality reference against frame time.
+void accuracy(const Options& o, std::vector<Data>& data, Csv& csv, std::ostream& md)
+{
+    md << "## 2. What accuracy costs (256 x 256)\n\n"
+       << "Reference: the GPU at 16 samples per voxel, ERT off (jittered: at 16 samples per voxel its noise is "
+          "negligible and it has no wood-grain rings). Error: CIE76 delta-E in CIELAB "
+          "(2.3 = just noticeable), the same after a 1-pixel blur of both images (spatial dE, as the eye sees it at "
+          "a normal distance: noise averages out, rings stay), the 99th percentile and PSNR, over the anterior "
+          "view; time: median over the orbit.\n\n"
+       << "| data | knob | value | ms/frame | mean dE | spatial dE | p99 dE | PSNR dB | default |\n"
+       << "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+    for (Data& d : data) {
+        VolumeRenderer renderer;
+        renderer.setData(d.dataset.ct, d.dataset.labels ? &*d.dataset.labels : nullptr);
+        OffscreenTarget target(256, 256);
+        const Scene base = baseScene(d);
+        Scene reference = base;
+        reference.settings.samplesPerVoxel = 16.0;
+        reference.settings.ertThreshold = 1.0;
+        reference.settings.jitter = true; // at 16 samples per voxel its noise is negligible, and it has no rings
+        const std::vector<std::uint8_t> referenceImage = renderOnce(renderer, reference, target);
+        struct Knob {
+            std::string knob, value;
+            std::function<void(Scene&, RenderOptions&)> apply;
+            bool isDefault;
+        };
+        std::vector<Knob> knobs;
+        for (double spv : o.quick ? std::vector<double>{0.5, 1, 2} : std::vector<double>{0.25, 0.5, 1, 2, 4, 8})
+            knobs.push_back({"samples_per_voxel", fixed(spv, 2),
+                             [spv](Scene& s, RenderOptions&) { s.settings.samplesPerVoxel = spv; }, spv == 1.0});
+        for (double ert : o.quick ? std::vector<double>{0.9, 1.0} : std::vector<double>{0.9, 0.95, 0.98, 0.99, 1.0})
+            knobs.push_back({"ert", fixed(ert, 3), [ert](Scene& s, RenderOptions&) { s.settings.ertThreshold = ert; },
+                             ert == 0.99});
+        knobs.push_back({"jitter", "off", [](Scene& s, RenderOptions&) { s.settings.jitter = false; }, false});
+        knobs.push_back({"jitter", "on", [](Scene& s, RenderOptions&) { s.settings.jitter = true; }, true});
+        knobs.push_back(
+            {"smooth_boundaries", "on", [](Scene& s, RenderOptions&) { s.settings.smoothBoundaries = true; }, false});
+        for (double r : o.quick ? std::vector<double>{0.5} : std::vector<double>{0.5, 0.25})
+            knobs.push_back({"interaction_resolution", fixed(r, 2),
+                             [r](Scene&, RenderOptions& ro) { ro.resolutionScale = r; }, false});
+        knobs.push_back({"interaction_quality", "0.5 res, 0.5 samples",
+                         [](Scene& s, RenderOptions& ro) {
+                             ro.resolutionScale = s.settings.interactionResolution;
+                             ro.sampleScale = s.settings.interactionSamples;
+                         },
+                         false});
+        for (const Knob& k : knobs) {
+            Scene s = base;
+            RenderOptions ro;
+            k.apply(s, ro);
+            const ImageError e = compareImages(renderOnce(renderer, s, target, ro), referenceImage, 256, 256);
+            const double ms = frameTimeMs(renderer, s, target, o.frames, ro);
+            csv.row(d.name, k.knob, "\"" + k.value + "\"", fixed(ms), fixed(e.deltaEMean), fixed(e.deltaEP99),
+                    fixed(std::min(e.psnrDb, 99.0)), k.isDefault ? 1 : 0, fixed(e.spatialDeltaEMean));
+            md << "| " << d.name << " | " << k.knob << " | " << k.value << " | " << fixed(ms, 1) << " | "
+               << fixed(e.deltaEMean, 2) << " | " << fixed(e.spatialDeltaEMean, 2) << " | " << fixed(e.deltaEP99, 2)
+               << " | " << fixed(e.psnrDb, 1) << " | " << (k.isDefault ? "yes" : "") << " |\n";
+            std::cout << "  " << d.name << ": " << k.knob << "=" << k.value << ": " << fixed(ms, 1) << " ms, dE "
+                      << fixed(e.deltaEMean, 2) << ", spatial dE " << fixed(e.spatialDeltaEMean, 2) << "\n";
+        }
+    }
+    md << "\n";
+}
+
+double peakRssMb()
+{
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return static_cast<double>(usage.ru_maxrss) / 1024.0; // kilobytes on Linux
+}
+
+// 3. How cost grows with the viewport, the voxel count and the number of labels; load time.
+void scaling(const Options& o, std::vector<Data>& data, const fs::path& out, std::ostream& md)
+{
+    md << "## 3. How cost grows\n\n";
+    {
+        Csv csv(out / "scaling_viewport.csv", "data,pixels,ms_median");
+        md << "| data | viewport | ms/frame |\n| --- | --- | --- |\n";
+        for (Data& d : data) {
+            VolumeRenderer renderer;
+            renderer.setData(d.dataset.ct, d.dataset.labels ? &*d.dataset.labels : nullptr);
+            for (int side : o.quick ? std::vector<int>{128, 256} : std::vector<int>{256, 512, 768, 1024}) {
+                OffscreenTarget target(side, side);
+                const double ms = frameTimeMs(renderer, baseScene(d), target, o.quick ? 4 : o.frames / 2);
+                csv.row(d.name, side * side, fixed(ms));
+                md << "| " << d.name << " | " << side << " x " << side << " | " << fixed(ms, 1) << " |\n";
+                std::cout << "  " << d.name << " " << side << "^2: " << fixed(ms, 1) << " ms\n";
+            }
+        }
+        md << "\n";
+    }
+    Csv voxelsCsv(out / "scaling_voxels.csv", "voxel_mm,voxels,ms_median");
+    Csv loadCsv(out / "load.csv", "voxel_mm,voxels,load_ms,peak_rss_mb");
+    md << "| phantom voxel | voxels | ms/frame (256 x 256) | load ms (NIfTI) | peak RSS MB |\n| --- | --- | --- | --- "
+          "| --- "
+          "|\n";
+    const fs::path tmp = fs::temp_directory_path() / "vesalius-bench";
+    fs::create_directories(tmp);
+    for (double mm : o.quick ? std::vector<double>{4.0} : std::vector<double>{4.0, 2.0, 1.0}) {
+        {
+            PhantomData p = generatePhantom(mm);
+            writeVolume(p.ct, tmp / "ct.nii.gz");
+            writeLabelMap(p.labels, tmp / "labels.nii.gz");
+        }
+        DatasetSpec spec;
+        spec.ct = tmp / "ct.nii.gz";
+        spec.labels = tmp / "labels.nii.gz";
+        Diagnostics diagnostics;
+        const auto t0 = Clock::now();
+        Data d{"phantom", loadDataset(spec, diagnostics)};
+        const double loadMs = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        const double rss = peakRssMb();
+        VolumeRenderer renderer;
+        renderer.setData(d.dataset.ct, &*d.dataset.labels);
+        OffscreenTarget target(256, 256);
+        const double ms = frameTimeMs(renderer, baseScene(d), target, o.quick ? 4 : o.frames / 2);
+        const auto voxels = static_cast<long long>(d.dataset.ct.grid.voxelCount());
+        voxelsCsv.row(fixed(mm, 1), voxels, fixed(ms));
+        loadCsv.row(fixed(mm, 1), voxels, fixed(loadMs, 1), fixed(rss, 1));
+        md << "| " << fixed(mm, 1) << " mm | " << voxels << " | " << fixed(ms, 1) << " | " << fixed(loadMs, 0) << " | "
+           << fixed(rss, 0) << " |\n";
+        std::cout << "  phantom " << mm << " mm: " << voxels << " voxels, " << fixed(ms, 1) << " ms/frame, load "
+                  << fixed(loadMs, 0) << " ms\n";
+    }
+    fs::remove_all(tmp);
+    md << "\nPeak RSS is the process's high-water mark after each load (sizes grow, so each row bounds its load).\n\n";
+
+    // Label layout time against the number of labels, on the phantom's ID map at 1280 x 800.
+    Csv labelsCsv(out / "labels_layout.csv", "labels,ms_median");
+    md << "| label requests | placed | ms per layout (1280 x 800) |\n| --- | --- | --- |\n";
+    Data& d = data.front();
+    VolumeRenderer renderer;
+    renderer.setData(d.dataset.ct, &*d.dataset.labels);
+    OffscreenTarget target(1280, 800);
+    Scene scene = baseScene(d);
+    renderer.render(scene, target.target(), {true});
+    const IdImage image = toIdImage(renderer.readIdMap());
+    std::vector<LabelRequest> all = labelRequests(scene, d.dataset.anatomy, "");
+    for (LabelRequest& r : all)
+        r.textSizePx = {7.0f * static_cast<float>(r.caption.size()), 16.0f};
+    for (std::size_t n : {5u, 10u, 20u, 40u, 60u}) {
+        if (n > all.size() && n != 60u)
+            continue;
+        const std::vector<LabelRequest> requests(all.begin(), all.begin() + static_cast<long>(std::min(n, all.size())));
+        std::vector<double> ms;
+        std::size_t placed = 0;
+        for (int i = 0; i < (o.quick ? 3 : 15); ++i) {
+            const auto t0 = Clock::now();
+            placed = layoutLabels(image, requests).labels.size();
+            ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+        }
+        labelsCsv.row(requests.size(), fixed(median(ms)));
+        md << "| " << requests.size() << " | " << placed << " | " << fixed(median(ms), 2) << " |\n";
+    }
+    md << "\n";
+}
+
+// 4. Scene-aware work: hiding context makes frames faster; compiling only what the scene needs.
+void sceneAware(const Options& o, std::vector<Data>& data, Csv& csv, std::ostream& md)
+{
+    md << "## 4. Scene-aware work (256 x 256)\n\n| data | configuration | ms/frame |\n| --- | --- | --- |\n";
+    for (Data& d : data) {
+        VolumeRenderer renderer;
+        renderer.setData(d.dataset.ct, d.dataset.labels ? &*d.dataset.labels : nullptr);
+        OffscreenTarget target(256, 256);
+        const Scene base = baseScene(d);
+        const auto hideContext = [&d](Scene& s) {
+            for (const char* group : {"Integumentary system", "Skeletal system", "Muscular system"})
+                try {
+                    for (std::size_t seg : segmentsMatching(d.dataset.anatomy, s, group))
+                        s.segments[seg].visibility = SegmentVisibility::Hidden;
+                } catch (const std::exception&) {
+                    // The group may not exist in this description.
+                }
+            s.segments[0].visibility = SegmentVisibility::Hidden;
+        };
+        // "Every effect on": every measure, the lens, darkening and the ID output compiled in
+        // but set so they change (almost) nothing: the cost of an uber-shader.
+        const auto everyEffect = [](Scene& s) {
+            s.settings.composition = CompositionMode::ImportanceAware;
+            s.settings.weights = {1e-6, 1e-6, 1e-6, 1e-6, 1e-6, 1e-6};
+            s.settings.silhouetteDarkening = 1e-6;
+            s.lens.enabled = true;
+            s.lens.radius = 5.0;
+        };
+        struct Row {
+            std::string name;
+            std::function<void(Scene&)> apply;
+            bool idMap;
+        };
+        const std::vector<Row> rows = {
+            {"everything visible", [](Scene&) {}, false},
+            {"context, skin, fat, muscles, skeleton hidden", hideContext, false},
+            {"same, empty-space skipping off",
+             [&](Scene& s) {
+                 hideContext(s);
+                 s.settings.emptySpaceSkipping = false;
+             },
+             false},
+            {"only what the scene needs (default variant)", [](Scene&) {}, false},
+            {"every effect compiled in, set to no effect", everyEffect, true},
+        };
+        for (const Row& r : rows) {
+            Scene s = base;
+            r.apply(s);
+            RenderOptions ro;
+            ro.idMap = r.idMap && d.dataset.labels;
+            const double ms = frameTimeMs(renderer, s, target, o.frames, ro);
+            csv.row(d.name, "\"" + r.name + "\"", fixed(ms));
+            md << "| " << d.name << " | " << r.name << " | " << fixed(ms, 1) << " |\n";
+            std::cout << "  " << d.name << ": " << r.name << ": " << fixed(ms, 1) << " ms\n";
+        }
+    }
+    md << "\n";
+}
+
+Options parse(int argc, char** argv)
+{
+    Options o;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        const auto value = [&]() -> std::string {
+            if (i + 1 >= argc) {
+                std::cerr << "vesalius-bench: " << a << " needs a value\n\n" << kUsage;
+                std::exit(2);
+            }
+            return argv[++i];
+        };
+        if (a == "--help" || a == "-h") {
+            std::cout << kUsage;
+            std::exit(0);
+        } else if (a == "--out-dir") {
+            o.outDir = value();
+        } else if (a == "--data") {
+            o.dataDir = value();
+        } else if (a == "--frames") {
+            o.frames = std::atoi(value().c_str());
+            if (o.frames < 1 || o.frames > 10000) {
+                std::cerr << "vesalius-bench: --frames must be in 1..10000\n";
+                std::exit(2);
+            }
+        } else if (a == "--quick") {
+            o.quick = true;
+        } else {
+            std::cerr << "vesalius-bench: unknown argument '" << a << "'\n\n" << kUsage;
+            std::exit(2);
+        }
+    }
+    if (o.quick)
+        o.frames = std::min(o.frames, 4);
+    return o;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    std::setlocale(LC_NUMERIC, "C");
+    const Options o = parse(argc, argv);
+    try {
+        fs::create_directories(o.outDir);
+        const EglContext context;
+        std::vector<Data> data;
+        {
+            PhantomData p = generatePhantom(o.quick ? 4.0 : 2.0);
+            data.push_back(
+                {"phantom", Dataset{"phantom", std::move(p.ct), std::move(p.labels), std::move(p.anatomy), {}}});
+        }
+        if (fs::exists(o.dataDir / "ct.nii.gz")) {
+            DatasetSpec spec;
+            spec.ct = o.dataDir / "ct.nii.gz";
+            spec.labels = o.dataDir / "labels.nii.gz";
+            spec.classes = o.dataDir / "classes.tsv";
+            Diagnostics diagnostics;
+            data.push_back({"ct", loadDataset(spec, diagnostics)});
+        } else {
+            std::cout << "real CT not found at " << o.dataDir << ": phantom only\n";
+        }
+        std::ofstream md(o.outDir / (o.quick ? "results-quick.md" : "results.md"));
+        md.imbue(std::locale::classic());
+        md << "# vesalius-bench results\n\nMachine: " << std::thread::hardware_concurrency()
+           << " CPU threads; renderer: " << context.rendererName() << "; " << o.frames
+           << " frames per measurement (median, 2 warm-up frames excluded)" << (o.quick ? "; quick set" : "")
+           << ".\n\n";
+        std::cout << "renderer: " << context.rendererName() << "\n1. thesis tables\n";
+        {
+            Csv csv(o.outDir / "thesis_tables.csv",
+                    "data,configuration,ms_median,ratio_to_ftb,thesis_ratio,thesis_ratio_hand");
+            thesisTables(o, data, csv, md);
+        }
+        std::cout << "2. accuracy\n";
+        {
+            Csv csv(o.outDir / "accuracy.csv",
+                    "data,knob,value,ms_median,delta_e_mean,delta_e_p99,psnr_db,is_default,spatial_delta_e_mean");
+            accuracy(o, data, csv, md);
+        }
+        std::cout << "3. scaling\n";
+        scaling(o, data, o.outDir, md);
+        std::cout << "4. scene-aware work\n";
+        {
+            Csv csv(o.outDir / "scene_aware.csv", "data,configuration,ms_median");
+            sceneAware(o, data, csv, md);
+        }
+        std::cout << "wrote " << o.outDir.string() << "\n";
+        return 0;
+    } catch (const std::exception& e) {
+        std::cerr << "vesalius-bench: " << e.what() << "\n";
+        return 1;
+    }
+}
