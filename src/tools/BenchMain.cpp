@@ -13,6 +13,7 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -38,7 +39,8 @@ namespace {
 const char* kUsage = R"(usage: vesalius-bench [options]
   --out-dir DIR   where CSV and Markdown go (default docs/benchmarks)
   --data DIR      the real CT folder (default ../shared/data/totalseg-abdomen; skipped if absent)
-  --frames N      frames per measurement (default 20)
+  --frames N      frames per measurement (default 12)
+  --rounds N      interleaved rounds per measurement; the median is reported (default 3)
   --quick         a reduced set in well under two minutes (CI smoke; no assertions)
   --help          this text
 )";
@@ -46,7 +48,8 @@ const char* kUsage = R"(usage: vesalius-bench [options]
 struct Options {
     fs::path outDir = "docs/benchmarks";
     fs::path dataDir = "../shared/data/totalseg-abdomen";
-    int frames = 20;
+    int frames = 12;
+    int rounds = 3;
     bool quick = false;
 };
 
@@ -80,6 +83,20 @@ double frameTimeMs(VolumeRenderer& renderer, Scene scene, OffscreenTarget& targe
             ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
     }
     return median(ms);
+}
+
+// Each case measured once per round, rounds interleaved, so that a burst of load on the shared
+// machine hits every case alike; per case the median over rounds.
+std::vector<double> interleaved(int rounds, std::size_t cases, const std::function<double(std::size_t)>& measure)
+{
+    std::vector<std::vector<double>> samples(cases);
+    for (int r = 0; r < rounds; ++r)
+        for (std::size_t c = 0; c < cases; ++c)
+            samples[c].push_back(measure(c));
+    std::vector<double> out;
+    for (const std::vector<double>& v : samples)
+        out.push_back(median(v));
+    return out;
 }
 
 std::vector<std::uint8_t> renderOnce(VolumeRenderer& renderer, const Scene& scene, OffscreenTarget& target,
@@ -168,15 +185,17 @@ void thesisTables(const Options& o, std::vector<Data>& data, Csv& csv, std::ostr
             {"Blinn-Phong", [](Scene& s) { s.settings.shading = ShadingMode::BlinnPhong; }, 1.0, 1.0, true},
             {"tone", [](Scene& s) { s.settings.shading = ShadingMode::Tone; }, 83.3 / 76.9, 71.4 / 66.7, true},
         };
-        double reference = 0.0, blinnPhong = 0.0;
+        std::vector<Scene> scenes;
         for (const Row& r : rows) {
-            Scene s = base;
-            r.apply(s);
-            const double ms = frameTimeMs(renderer, s, target, o.frames);
-            if (r.name == "front-to-back")
-                reference = ms;
-            if (r.name == "Blinn-Phong")
-                blinnPhong = ms;
+            scenes.push_back(base);
+            r.apply(scenes.back());
+        }
+        const std::vector<double> times = interleaved(
+            o.rounds, rows.size(), [&](std::size_t i) { return frameTimeMs(renderer, scenes[i], target, o.frames); });
+        const double reference = times[0], blinnPhong = times[5];
+        for (std::size_t i = 0; i < rows.size(); ++i) {
+            const Row& r = rows[i];
+            const double ms = times[i];
             const double ratio = ms / (r.shadingTable ? blinnPhong : reference);
             const std::string thesis =
                 r.thoraxRatio > 0 ? fixed(r.thoraxRatio, 2) + " / " + fixed(r.handRatio, 2) : std::string("-");
@@ -238,12 +257,21 @@ void accuracy(const Options& o, std::vector<Data>& data, Csv& csv, std::ostream&
                              ro.sampleScale = s.settings.interactionSamples;
                          },
                          false});
+        std::vector<Scene> scenes;
+        std::vector<RenderOptions> options;
         for (const Knob& k : knobs) {
-            Scene s = base;
-            RenderOptions ro;
-            k.apply(s, ro);
-            const ImageError e = compareImages(renderOnce(renderer, s, target, ro), referenceImage, 256, 256);
-            const double ms = frameTimeMs(renderer, s, target, o.frames, ro);
+            scenes.push_back(base);
+            options.emplace_back();
+            k.apply(scenes.back(), options.back());
+        }
+        const std::vector<double> times = interleaved(o.rounds, knobs.size(), [&](std::size_t i) {
+            return frameTimeMs(renderer, scenes[i], target, o.frames, options[i]);
+        });
+        for (std::size_t i = 0; i < knobs.size(); ++i) {
+            const Knob& k = knobs[i];
+            const ImageError e =
+                compareImages(renderOnce(renderer, scenes[i], target, options[i]), referenceImage, 256, 256);
+            const double ms = times[i];
             csv.row(d.name, k.knob, "\"" + k.value + "\"", fixed(ms), fixed(e.deltaEMean), fixed(e.deltaEP99),
                     fixed(std::min(e.psnrDb, 99.0)), k.isDefault ? 1 : 0, fixed(e.spatialDeltaEMean));
             md << "| " << d.name << " | " << k.knob << " | " << k.value << " | " << fixed(ms, 1) << " | "
@@ -273,12 +301,18 @@ void scaling(const Options& o, std::vector<Data>& data, const fs::path& out, std
         for (Data& d : data) {
             VolumeRenderer renderer;
             renderer.setData(d.dataset.ct, d.dataset.labels ? &*d.dataset.labels : nullptr);
-            for (int side : o.quick ? std::vector<int>{128, 256} : std::vector<int>{256, 512, 768, 1024}) {
-                OffscreenTarget target(side, side);
-                const double ms = frameTimeMs(renderer, baseScene(d), target, o.quick ? 4 : o.frames / 2);
-                csv.row(d.name, side * side, fixed(ms));
-                md << "| " << d.name << " | " << side << " x " << side << " | " << fixed(ms, 1) << " |\n";
-                std::cout << "  " << d.name << " " << side << "^2: " << fixed(ms, 1) << " ms\n";
+            const std::vector<int> sides = o.quick ? std::vector<int>{128, 256} : std::vector<int>{256, 512, 768, 1024};
+            std::vector<std::unique_ptr<OffscreenTarget>> targets;
+            for (int side : sides)
+                targets.push_back(std::make_unique<OffscreenTarget>(side, side));
+            const Scene scene = baseScene(d);
+            const std::vector<double> times = interleaved(o.rounds, sides.size(), [&](std::size_t i) {
+                return frameTimeMs(renderer, scene, *targets[i], o.quick ? 4 : std::max(4, o.frames / 2));
+            });
+            for (std::size_t i = 0; i < sides.size(); ++i) {
+                csv.row(d.name, sides[i] * sides[i], fixed(times[i]));
+                md << "| " << d.name << " | " << sides[i] << " x " << sides[i] << " | " << fixed(times[i], 1) << " |\n";
+                std::cout << "  " << d.name << " " << sides[i] << "^2: " << fixed(times[i], 1) << " ms\n";
             }
         }
         md << "\n";
@@ -394,15 +428,20 @@ void sceneAware(const Options& o, std::vector<Data>& data, Csv& csv, std::ostrea
             {"only what the scene needs (default variant)", [](Scene&) {}, false},
             {"every effect compiled in, set to no effect", everyEffect, true},
         };
+        std::vector<Scene> scenes;
         for (const Row& r : rows) {
-            Scene s = base;
-            r.apply(s);
+            scenes.push_back(base);
+            r.apply(scenes.back());
+        }
+        const std::vector<double> times = interleaved(o.rounds, rows.size(), [&](std::size_t i) {
             RenderOptions ro;
-            ro.idMap = r.idMap && d.dataset.labels;
-            const double ms = frameTimeMs(renderer, s, target, o.frames, ro);
-            csv.row(d.name, "\"" + r.name + "\"", fixed(ms));
-            md << "| " << d.name << " | " << r.name << " | " << fixed(ms, 1) << " |\n";
-            std::cout << "  " << d.name << ": " << r.name << ": " << fixed(ms, 1) << " ms\n";
+            ro.idMap = rows[i].idMap && d.dataset.labels;
+            return frameTimeMs(renderer, scenes[i], target, o.frames, ro);
+        });
+        for (std::size_t i = 0; i < rows.size(); ++i) {
+            csv.row(d.name, "\"" + rows[i].name + "\"", fixed(times[i]));
+            md << "| " << d.name << " | " << rows[i].name << " | " << fixed(times[i], 1) << " |\n";
+            std::cout << "  " << d.name << ": " << rows[i].name << ": " << fixed(times[i], 1) << " ms\n";
         }
     }
     md << "\n";
@@ -433,6 +472,12 @@ Options parse(int argc, char** argv)
                 std::cerr << "vesalius-bench: --frames must be in 1..10000\n";
                 std::exit(2);
             }
+        } else if (a == "--rounds") {
+            o.rounds = std::atoi(value().c_str());
+            if (o.rounds < 1 || o.rounds > 100) {
+                std::cerr << "vesalius-bench: --rounds must be in 1..100\n";
+                std::exit(2);
+            }
         } else if (a == "--quick") {
             o.quick = true;
         } else {
@@ -440,8 +485,10 @@ Options parse(int argc, char** argv)
             std::exit(2);
         }
     }
-    if (o.quick)
+    if (o.quick) {
         o.frames = std::min(o.frames, 4);
+        o.rounds = 1;
+    }
     return o;
 }
 
@@ -474,8 +521,8 @@ int main(int argc, char** argv)
         md.imbue(std::locale::classic());
         md << "# vesalius-bench results\n\nMachine: " << std::thread::hardware_concurrency()
            << " CPU threads; renderer: " << context.rendererName() << "; " << o.frames
-           << " frames per measurement (median, 2 warm-up frames excluded)" << (o.quick ? "; quick set" : "")
-           << ".\n\n";
+           << " frames per measurement (median, 2 warm-up frames excluded), " << o.rounds
+           << " interleaved rounds (median)" << (o.quick ? "; quick set" : "") << ".\n\n";
         std::cout << "renderer: " << context.rendererName() << "\n1. thesis tables\n";
         {
             Csv csv(o.outDir / "thesis_tables.csv",

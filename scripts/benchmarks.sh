@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# The whole benchmark suite, one command (issue 6): vesalius-bench (thesis tables, accuracy
+# against time, scaling, scene-aware work), the VTK peer side by side, then the plots. Writes
+# CSV, Markdown and PNG under docs/benchmarks/. Installs the Python benchmark packages
+# (python3-vtk9, python3-matplotlib, python3-numpy) first; they are never linked into the app.
+# Usage: scripts/benchmarks.sh [--quick]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+OUT=docs/benchmarks
+QUICK=()
+[ "${1:-}" = "--quick" ] && QUICK=(--quick)
+mkdir -p "$OUT"
+[ -x build/bin/vesalius-bench ] || make build
+scripts/bench/requirements.sh
+build/bin/vesalius-bench "${QUICK[@]}" --out-dir "$OUT"
+python3 scripts/bench/vtk_peer.py "${QUICK[@]}" --out-dir "$OUT"
+python3 scripts/bench/plots.py "$OUT"
+echo "benchmarks written to $OUT"
