@@ -48,8 +48,8 @@ void AnatomyTreeModel::rebuild(const Anatomy& anatomy, const std::string& langua
             item->setCheckable(true);
             item->setEditable(false);
             const int segment = m_scene.segmentOfLabel(label.id);
-            const bool visible = segment > 0 && m_scene.segments[static_cast<std::size_t>(segment)].visibility !=
-                                                    SegmentVisibility::Hidden;
+            const bool visible = segment >= 0 && m_scene.segments[static_cast<std::size_t>(segment)].visibility !=
+                                                     SegmentVisibility::Hidden;
             item->setCheckState(visible ? Qt::Checked : Qt::Unchecked);
             if (label.empty) {
                 item->setEnabled(false);
@@ -65,6 +65,21 @@ void AnatomyTreeModel::rebuild(const Anatomy& anatomy, const std::string& langua
         }
     };
     addGroup(invisibleRootItem(), anatomy.root);
+    if (m_scene.segmented && !m_scene.segments.empty()) {
+        // The voxels the label map leaves unnamed (segment 0): skin, fat, muscle and bone the
+        // segmentation does not cover. Context, ghosted by default; listed so it can be hidden.
+        auto* item = new QStandardItem(tr("Unlabelled tissue"));
+        item->setData(QVariant::fromValue<qlonglong>(m_scene.segments[0].labelValue), kLabelRole);
+        item->setData(tr("Tissue without a label in the segmentation: skin, fat, muscle and bone the label map "
+                         "does not name. Shown faintly (ghosted) as context for the labelled organs."),
+                      kInfoRole);
+        item->setData(QString("unlabelled tissue context other"), kSearchRole);
+        item->setCheckable(true);
+        item->setEditable(false);
+        item->setCheckState(m_scene.segments[0].visibility != SegmentVisibility::Hidden ? Qt::Checked : Qt::Unchecked);
+        styleLabelItem(item);
+        invisibleRootItem()->appendRow(item);
+    }
     settleGroups();
     m_building = false;
 }
@@ -98,7 +113,7 @@ void AnatomyTreeModel::styleLabelItem(QStandardItem* item)
 {
     // Ghosted structures read as context: italic, with the state in the tooltip.
     const int segment = m_scene.segmentOfLabel(item->data(kLabelRole).toLongLong());
-    if (segment <= 0 || !item->isEnabled())
+    if (segment < 0 || !item->isEnabled())
         return;
     const SegmentVisibility v = m_scene.segments[static_cast<std::size_t>(segment)].visibility;
     QFont font = item->font();
@@ -117,7 +132,7 @@ std::vector<std::size_t> AnatomyTreeModel::segmentsUnder(const QStandardItem* it
         return out;
     if (item->data(kLabelRole).isValid()) {
         const int segment = m_scene.segmentOfLabel(item->data(kLabelRole).toLongLong());
-        if (segment > 0)
+        if (segment >= 0)
             out.push_back(static_cast<std::size_t>(segment));
     }
     for (int r = 0; r < item->rowCount(); ++r) {
@@ -142,7 +157,7 @@ void AnatomyTreeModel::refreshStates()
     const std::function<void(QStandardItem*)> visit = [&](QStandardItem* item) {
         if (item->data(kLabelRole).isValid() && item->isEnabled()) {
             const int segment = m_scene.segmentOfLabel(item->data(kLabelRole).toLongLong());
-            if (segment > 0) {
+            if (segment >= 0) {
                 const bool visible =
                     m_scene.segments[static_cast<std::size_t>(segment)].visibility != SegmentVisibility::Hidden;
                 item->setCheckState(visible ? Qt::Checked : Qt::Unchecked);
@@ -169,11 +184,13 @@ void AnatomyTreeModel::onItemChanged(QStandardItem* item)
     if (m_building || !item->data(kLabelRole).isValid())
         return;
     const int segment = m_scene.segmentOfLabel(item->data(kLabelRole).toLongLong());
-    if (segment <= 0)
+    if (segment < 0)
         return;
     SegmentState& state = m_scene.segments[static_cast<std::size_t>(segment)];
+    // Ticking brings a structure back visible; the unlabelled context comes back as context.
+    const SegmentVisibility shown = segment == 0 ? SegmentVisibility::Ghosted : SegmentVisibility::Visible;
     const SegmentVisibility wanted = item->checkState() == Qt::Unchecked             ? SegmentVisibility::Hidden
-                                     : state.visibility == SegmentVisibility::Hidden ? SegmentVisibility::Visible
+                                     : state.visibility == SegmentVisibility::Hidden ? shown
                                                                                      : state.visibility;
     if (wanted == state.visibility)
         return;

@@ -703,8 +703,9 @@ void MainWindow::hideOthers()
             m_scene.segments[s].visibility = SegmentVisibility::Hidden;
         else if (m_scene.segments[s].visibility == SegmentVisibility::Hidden)
             m_scene.segments[s].visibility = SegmentVisibility::Visible;
-    // The unlabelled context would cover what the student asked to see alone.
-    if (!m_scene.segments.empty())
+    // The unlabelled context would cover what the student asked to see alone, unless it is what
+    // they asked to see.
+    if (!m_scene.segments.empty() && std::find(keep.begin(), keep.end(), std::size_t(0)) == keep.end())
         m_scene.segments[0].visibility = SegmentVisibility::Hidden;
     m_scene.touch();
     m_treeModel->refreshStates();

@@ -118,6 +118,23 @@ private slots:
         QCOMPARE(findItem("Skeletal system")->checkState(), Qt::Checked);
     }
 
+    void theUnlabelledTissueIsATreeItemToo()
+    {
+        QStandardItem* context = findItem("Unlabelled tissue");
+        QVERIFY(context);
+        Scene& scene = m_window->scene();
+        QVERIFY(scene.segments[0].visibility == SegmentVisibility::Ghosted);
+        QVERIFY(context->font().italic());
+        const QImage before = render();
+        context->setCheckState(Qt::Unchecked);
+        QVERIFY(scene.segments[0].visibility == SegmentVisibility::Hidden);
+        QVERIFY(changedPixels(before, render()) > 200);
+        context->setCheckState(Qt::Checked);
+        QVERIFY(scene.segments[0].visibility == SegmentVisibility::Ghosted); // back as context
+        m_window->showAll();
+        QVERIFY(scene.segments[0].visibility == SegmentVisibility::Ghosted);
+    }
+
     void theLensIsDrawnMovedAndResizedWithTheMouse()
     {
         SceneCanvas* canvas = m_window->canvas();
