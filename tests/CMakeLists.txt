@@ -17,3 +17,8 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gui/CMakeLists.txt)
   add_subdirectory(gui)
 endif()
+
+# The whole unit suite and a CLI render again under a comma-decimal locale (issue 7): numbers in
+# headers, descriptions and sessions must parse the same (install-deps.sh generates de_DE.UTF-8).
+add_test(NAME unit.all_in_german_locale COMMAND ves_unit_tests)
+set_tests_properties(unit.all_in_german_locale PROPERTIES LABELS unit ENVIRONMENT "LC_ALL=de_DE.UTF-8")

@@ -6,11 +6,13 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QColorDialog>
+#include <QCoreApplication>
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -19,6 +21,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QProcess>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
@@ -101,11 +104,50 @@ DatasetSpec specWithCompanions(const std::filesystem::path& path)
     return spec;
 }
 
+// Runs the readers on the data set in vesalius-probe first (next to the executable): if a reader
+// crashes on a file that slipped past our validators, only that process dies. Empty when the
+// probe loaded it, else the message for the user. Readers are deterministic, so a file the
+// probe survived is safe to load here.
+std::string probeInSeparateProcess(const DatasetSpec& spec)
+{
+    const QString probe = QCoreApplication::applicationDirPath() + "/vesalius-probe";
+    if (!QFileInfo(probe).isExecutable())
+        return {}; // not installed next to us: load in process, as before
+    QStringList args{"--ct", QString::fromStdString(spec.ct.string())};
+    const auto add = [&args](const char* option, const std::filesystem::path& path) {
+        if (!path.empty())
+            args << option << QString::fromStdString(path.string());
+    };
+    add("--labels", spec.labels);
+    add("--anatomy", spec.anatomy);
+    add("--classes", spec.classes);
+    add("--tf", spec.tf);
+    QProcess process;
+    process.start(probe, args);
+    if (!process.waitForStarted(10000))
+        return {}; // cannot start it: load in process
+    process.waitForFinished(-1);
+    const QString what = QString::fromStdString(spec.ct.string());
+    if (process.exitStatus() == QProcess::CrashExit)
+        return QObject::tr("Could not read %1: the reader crashed on it (the file is damaged or of a kind we do not "
+                           "support). Check the file, or convert it to NIfTI.")
+            .arg(what)
+            .toStdString();
+    if (process.exitCode() != 0)
+        return QString::fromUtf8(process.readAllStandardError()).trimmed().toStdString();
+    return {};
+}
+
 LoadResult loadInBackground(const DatasetSpec& spec)
 {
     LoadResult result;
     result.spec = spec;
     try {
+        if (!spec.phantom) {
+            result.error = probeInSeparateProcess(spec);
+            if (!result.error.empty())
+                return result;
+        }
         Diagnostics diagnostics;
         result.dataset = std::make_shared<Dataset>(loadDataset(spec, diagnostics));
         result.warnings = diagnostics.warnings;

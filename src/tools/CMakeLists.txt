@@ -7,3 +7,8 @@ target_link_libraries(vesalius-render PRIVATE ves_headless ves_core ves_warnings
 
 add_executable(vesalius-bench BenchMain.cpp)
 target_link_libraries(vesalius-bench PRIVATE ves_headless ves_core ves_warnings)
+
+# Loads a data set in a separate process for the application (a crashing reader cannot take the
+# window down); core only, no GL.
+add_executable(vesalius-probe ProbeMain.cpp)
+target_link_libraries(vesalius-probe PRIVATE ves_core ves_warnings)

@@ -20,3 +20,7 @@ set_tests_properties(cli.label_coherence_prints_figures PROPERTIES PASS_REGULAR_
 add_test(NAME cli.bench_quick COMMAND vesalius-bench --quick --out-dir ${CMAKE_CURRENT_BINARY_DIR}/bench-quick)
 set_tests_properties(cli.bench_quick PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*bench-quick" TIMEOUT 300)
 set_tests_properties(cli.bench_quick cli.renders_phantom cli.frames_prints_median cli.labels_overlay_and_layout_json cli.label_coherence_prints_figures PROPERTIES LABELS gpu)
+
+add_test(NAME cli.renders_in_german_locale COMMAND vesalius-render --phantom --phantom-voxel-mm 4 --size 64x64
+         --labels-overlay --out ${CMAKE_CURRENT_BINARY_DIR}/cli-de.png)
+set_tests_properties(cli.renders_in_german_locale PROPERTIES LABELS gpu ENVIRONMENT "LC_ALL=de_DE.UTF-8")

@@ -24,6 +24,7 @@
 #include "app/QuizPanel.hpp"
 #include "app/SceneCanvas.hpp"
 #include "core/SessionFile.hpp"
+#include "core/VolumeIO.hpp"
 
 using namespace ves;
 
@@ -315,6 +316,38 @@ private slots:
         QVERIFY(quiz->findChild<QListWidget*>("quizReview")->count() == 1);
         QVERIFY(!quiz->active());
         QVERIFY2(m_window->canvas()->labelLayout() != nullptr, "labels come back after the quiz");
+    }
+
+    void aReaderCrashIsReportedAndTheSceneSurvives()
+    {
+        // A small valid CT, so that only the injected crash can fail its load.
+        QTemporaryDir dir;
+        Volume ct;
+        ct.grid.dims = {6, 5, 4};
+        ct.grid.voxelToWorld = glm::dmat4(2.0);
+        ct.grid.voxelToWorld[3][3] = 1.0;
+        ct.values.assign(ct.grid.voxelCount(), 300.0f);
+        const std::string path = dir.filePath("small.nii").toStdString();
+        writeVolume(ct, path);
+        DatasetSpec spec;
+        spec.ct = path;
+        const std::size_t segments = m_window->scene().segments.size();
+        const std::string name = m_window->dataset()->name;
+        QSignalSpy finished(m_window.get(), &MainWindow::loadFinished);
+        qputenv("VES_PROBE_CRASH_FOR_TESTS", "1");
+        m_window->openDataset(spec);
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 20000);
+        qunsetenv("VES_PROBE_CRASH_FOR_TESTS");
+        QCOMPARE(finished.at(0).at(0).toBool(), false);
+        QVERIFY2(m_window->lastMessage().contains("crashed") && m_window->lastMessage().contains("small.nii"),
+                 qPrintable(m_window->lastMessage()));
+        QCOMPARE(m_window->scene().segments.size(), segments);
+        QCOMPARE(m_window->dataset()->name, name);
+        // Without the crash the same file opens.
+        m_window->openDataset(spec);
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 2, 20000);
+        QCOMPARE(finished.at(1).at(0).toBool(), true);
+        QVERIFY(m_window->dataset()->ct.grid.dims == glm::ivec3(6, 5, 4));
     }
 
     void cleanupTestCase() { m_window.reset(); }
