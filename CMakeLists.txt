@@ -10,6 +10,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(VES_STRICT "Treat warnings as errors" OFF)
 option(VES_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VES_BUILD_TESTS "Build the test suite" ON)
+option(VES_FUZZ "Build the libFuzzer targets (clang only); skips the app, the tools, the GL tests and the benchmarks" OFF)
 
 add_library(ves_warnings INTERFACE)
 target_compile_options(ves_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
@@ -17,6 +18,17 @@ target_compile_options(ves_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow 
 
 if(VES_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Fuzzing: every target (the core included) gets coverage instrumentation and ASan + UBSan, so
+# libFuzzer sees the edges of the code under test; only the fuzz executables link libFuzzer itself.
+if(VES_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "VES_FUZZ needs clang (libFuzzer); use the 'fuzz' preset")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -35,10 +47,12 @@ find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concu
 include(cmake/Embed.cmake)
 
 add_subdirectory(src/core)
-add_subdirectory(src/render)
-add_subdirectory(src/tools)
-add_subdirectory(src/app)
-add_subdirectory(bench)
+if(NOT VES_FUZZ)
+  add_subdirectory(src/render)
+  add_subdirectory(src/tools)
+  add_subdirectory(src/app)
+  add_subdirectory(bench)
+endif()
 
 if(VES_BUILD_TESTS)
   enable_testing()

@@ -3,6 +3,13 @@ include(GoogleTest)
 
 set(VES_TEST_DATA_DIR ${CMAKE_SOURCE_DIR}/../shared/data CACHE PATH "Real CT data for tests (skipped when absent)")
 
+# The fuzz build holds only the core and the fuzz targets (the sanitize preset runs the unit tests
+# under ASan + UBSan).
+if(VES_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
+
 # Unit tests: no GL, no display.
 file(GLOB VES_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(ves_unit_tests ${VES_UNIT_TESTS})

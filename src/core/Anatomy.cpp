@@ -27,13 +27,22 @@ int lineOfOffset(std::string_view text, std::ptrdiff_t offset)
     return 1 + static_cast<int>(std::count(text.begin(), end, '\n'));
 }
 
+// Trimmed copy of an element's text. CR and CRLF become LF, as XML does for literal line ends: a
+// CR can only come from a character reference (&#13;), and writeAnatomyXml writes it literally,
+// so without this it would read back as LF.
 std::string trimmed(std::string_view s)
 {
     const auto first = s.find_first_not_of(" \t\r\n");
     if (first == std::string_view::npos)
         return {};
     const auto last = s.find_last_not_of(" \t\r\n");
-    return std::string(s.substr(first, last - first + 1));
+    std::string out;
+    for (std::size_t i = first; i <= last; ++i)
+        if (s[i] != '\r')
+            out += s[i];
+        else if (s[i + 1] != '\n') // i < last here: s[last] is not whitespace
+            out += '\n';
+    return out;
 }
 
 struct Parser {

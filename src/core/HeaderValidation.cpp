@@ -399,8 +399,9 @@ ValidatedHeader validateNifti(const fs::path& path, const LoadLimits& limits)
         fail(path, "bitpix " + std::to_string(h.bitpix) + " disagrees with datatype " + std::to_string(h.datatype) +
                        " (" + std::to_string(bits) + " bits); the header is corrupt");
     out.bytesPerVoxel = bits / 8;
-    if (!std::isfinite(h.voxOffset) || h.voxOffset < 352.0f)
-        fail(path, "vox_offset " + std::to_string(h.voxOffset) + " is invalid (must be at least 352)");
+    // The upper bound keeps the conversion to an integer defined and voxOffset + dataBytes exact.
+    if (!std::isfinite(h.voxOffset) || h.voxOffset < 352.0f || h.voxOffset >= 0x1p62f)
+        fail(path, "vox_offset " + std::to_string(h.voxOffset) + " is invalid (must be at least 352 and below 2^62)");
     const auto voxOffset = static_cast<std::uint64_t>(h.voxOffset);
     const std::uint64_t dataBytes = dims.x * std::uint64_t(dims.y) * std::uint64_t(dims.z) * out.bytesPerVoxel;
     const bool gz = endsWith(lower(path.string()), ".gz");
@@ -576,6 +577,12 @@ ValidatedHeader validateNrrd(const fs::path& path, const LoadLimits& limits)
     std::string line;
     if (!std::getline(in, line) || line.rfind("NRRD000", 0) != 0)
         fail(path, "no 'NRRD000x' magic on the first line; not a NRRD file");
+    // VTK 9.1's NRRD reader loops forever on a header line cut short by a NUL byte.
+    const auto checkNoNul = [&](int lineNo) {
+        if (line.find('\0') != std::string::npos)
+            fail(path, "header line " + std::to_string(lineNo) + " contains a NUL byte; the header is corrupt");
+    };
+    checkNoNul(1);
     HeaderFields fields;
     std::uint64_t headerBytes = line.size() + 1;
     int lineNo = 1;
@@ -587,6 +594,7 @@ ValidatedHeader validateNrrd(const fs::path& path, const LoadLimits& limits)
             break;
         if (lineNo > 500 || line.size() > 8192)
             fail(path, "header is longer than 500 lines or has an over-long line");
+        checkNoNul(lineNo);
         if (line[0] == '#')
             continue;
         auto sep = line.find(": ");
@@ -597,10 +605,20 @@ ValidatedHeader validateNrrd(const fs::path& path, const LoadLimits& limits)
             continue; // key/value comment pair
         }
         const std::string key = lower(trim(line.substr(0, sep)));
+        // VTK 9.1 matches field names case-sensitively: a "Dimension" we accepted would be missing
+        // for it, and its reader then reads through a null stream.
+        if (key != trim(line.substr(0, sep)))
+            fail(path, "field name '" + trim(line.substr(0, sep)) + "' (line " + std::to_string(lineNo) +
+                           ") is not lowercase; NRRD field names are lowercase");
         if (key == "dimension")
             sawDimension = true;
         if (key == "sizes" && !sawDimension)
             fail(path, "'sizes' comes before 'dimension' (line " + std::to_string(lineNo) + ")");
+        // A field given twice (the spec forbids it) could mean one thing to us and another to VTK,
+        // e.g. a harmless "data file" after a file pattern VTK expands into millions of names.
+        const std::string alias = key == "datafile" ? "data file" : key == "data file" ? "datafile" : key;
+        if (fields.count(key) || fields.count(alias))
+            fail(path, "field '" + key + "' is given twice (line " + std::to_string(lineNo) + ")");
         fields[key] = trim(line.substr(sep + 2));
     }
     bool ok = false;

@@ -115,3 +115,16 @@ TEST(Anatomy, EmbeddedPhantomDescriptionParses)
     EXPECT_GE(a.labelCount(), 25u);
     EXPECT_GE(a.root.groups.size(), 6u);
 }
+
+TEST(Anatomy, ACarriageReturnReferenceSurvivesTheRoundTrip)
+{
+    // Found by fuzzing (tests/fuzz/regressions/anatomy): &#13; gave a CR that the writer wrote
+    // literally and XML reads back as LF, so a saved description read back differently.
+    const std::string xml = "<group><name>top</name><label><id>5</id><caption>Liver</caption>"
+                            "<info>line one&#13;line two</info></label></group>";
+    const Anatomy first = parseAnatomyXml(xml, "cr.xml");
+    const Anatomy second = parseAnatomyXml(writeAnatomyXml(first), "cr-again.xml");
+    ASSERT_NE(second.findLabel(5), nullptr);
+    EXPECT_EQ(localized(second.findLabel(5)->info, ""), localized(first.findLabel(5)->info, ""));
+    EXPECT_EQ(writeAnatomyXml(second), writeAnatomyXml(first));
+}

@@ -287,6 +287,12 @@ TEST(HostileInput, NrrdProblems)
         {"type: uchar\ndimension: 3\nsizes: 20 2 2\nencoding: raw\n\nabc", "truncated"},
         {"type: uchar\ndimension: 3\nsizes: 3 20 20\nencoding: raw\n\n", "vector components"},
         {"type: uchar\ndimension: 3\nsizes: 20 2 2\nencoding: bzip2\n\n", "encoding"},
+        // Found by fuzzing (tests/fuzz/regressions/volume): each made VTK 9.1 hang, run out of
+        // memory or crash behind a header we had accepted.
+        {"type: uchar\ndimension: 3\nsizes: 20 2 2\nencoding: raw\ndata file: a.raw\ndatafile: b.raw\n\n",
+         "given twice"},
+        {"type: uchar\ndimEnsion: 3\nsizes: 20 2 2\nencoding: raw\n\n", "dimEnsion"},
+        {std::string("type: uchar\ndimension: 3\nsiz\0es: 20 2 2\nencoding: raw\n\n", 55), "NUL"},
     };
     for (const auto& [header, fragment] : cases) {
         writeText(p, "NRRD0004\n" + header);

@@ -1,0 +1,1 @@
+<group><label><id>1</id><caption>Liver</caption></label></group>

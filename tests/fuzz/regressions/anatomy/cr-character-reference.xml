@@ -1,0 +1,2 @@
+<group>
+ <info>l&#13;.</info>ÿ</group>
