@@ -41,7 +41,7 @@ enum Label : std::uint8_t {
 namespace hu {
 constexpr float air = -1000, lung = -860, fat = -100, visceralFat = -90, fluid = 8, skin = 40, muscle = 50, soft = 40,
                 liver = 62, spleen = 50, kidneyCortex = 120, kidneyMedulla = 35, arterialBlood = 170, venousBlood = 110,
-                heartBlood = 150, myocardium = 45, cartilage = 130, disc = 85, cortical = 750, cancellous = 240;
+                heartBlood = 150, myocardium = 45, cartilage = 130, disc = 85, cortical = 750;
 } // namespace hu
 
 constexpr float kExtentMm[3] = {360.0f, 260.0f, 480.0f}; // grid size along x, y, z
