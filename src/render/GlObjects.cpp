@@ -11,6 +11,15 @@ Texture createTexture(GLenum target)
     return Texture(id);
 }
 
+Texture createNearestTexture3D(GLenum internalFormat, int width, int height, int depth)
+{
+    Texture t = createTexture(GL_TEXTURE_3D);
+    glTextureStorage3D(t.id(), 1, internalFormat, width, height, depth);
+    glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    return t;
+}
+
 Framebuffer createFramebuffer()
 {
     GLuint id = 0;

@@ -65,6 +65,9 @@ using VertexArray = Handle<deleteVertexArray>;
 using Program = Handle<deleteProgram>;
 
 Texture createTexture(GLenum target);
+// A 3D texture of one level with nearest filtering: per-voxel or per-block lookup tables
+// (labels, occupancy, importance bounds) that must never be interpolated.
+Texture createNearestTexture3D(GLenum internalFormat, int width, int height, int depth);
 Framebuffer createFramebuffer();
 Buffer createBuffer();
 VertexArray createVertexArray();

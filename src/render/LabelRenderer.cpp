@@ -65,15 +65,7 @@ void LabelRenderer::draw(const std::vector<LabelDrawItem>& items, const RenderTa
     if (items.empty() || target.width <= 0 || target.height <= 0)
         return;
     gl::StateGuard guard;
-    glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
-    glViewport(0, 0, target.width, target.height);
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_CULL_FACE);
-    glDisable(GL_SCISSOR_TEST);
-    glDisable(GL_STENCIL_TEST);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA); // premultiplied colours
+    beginOverlayPass(target);
     const glm::vec2 size(static_cast<float>(target.width), static_cast<float>(target.height));
 
     // Shapes: all halos first, then all lines and dots, so no halo covers another label's line.

@@ -31,6 +31,19 @@ std::vector<Capsule> ringCapsules(glm::vec2 centrePx, float radiusPx, float widt
     return out;
 }
 
+void beginOverlayPass(const RenderTarget& target)
+{
+    glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+    glViewport(0, 0, target.width, target.height);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_STENCIL_TEST); // a host painting with QPainter may leave it on
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA); // premultiplied colours
+}
+
 ShapeRenderer::ShapeRenderer()
 {
     m_program = buildProgram("labels/shape.vert", "labels/shape.frag", {});
@@ -77,15 +90,7 @@ void ShapeRenderer::draw(const std::vector<Capsule>& capsules, const RenderTarge
     if (capsules.empty() || target.width <= 0 || target.height <= 0)
         return;
     gl::StateGuard guard;
-    glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
-    glViewport(0, 0, target.width, target.height);
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_CULL_FACE);
-    glDisable(GL_SCISSOR_TEST);
-    glDisable(GL_STENCIL_TEST);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA); // premultiplied colours
+    beginOverlayPass(target);
     upload(capsules);
     drawRange(0, capsules.size(), {static_cast<float>(target.width), static_cast<float>(target.height)});
     glBlendFunc(GL_ONE, GL_ZERO);

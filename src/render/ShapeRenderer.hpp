@@ -20,6 +20,11 @@ struct Capsule {
 // The capsules of a circle outline of `radiusPx` around `centrePx`, `widthPx` wide.
 std::vector<Capsule> ringCapsules(glm::vec2 centrePx, float radiusPx, float widthPx, const glm::vec4& color);
 
+// State for drawing overlays over a finished frame: the target bound with its viewport, no depth,
+// culling, scissor or stencil, all colour channels written, premultiplied alpha blending. The
+// caller keeps a gl::StateGuard alive around it.
+void beginOverlayPass(const RenderTarget& target);
+
 class ShapeRenderer {
 public:
     ShapeRenderer();

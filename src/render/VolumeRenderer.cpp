@@ -149,12 +149,9 @@ void VolumeRenderer::setData(const Volume& ct, const LabelMap* labels, const Lim
     m_labelVoxels.clear();
     if (labels) {
         m_labelVoxels = segments; // for the smooth-boundary shares, built on first use
-        m_labels = gl::createTexture(GL_TEXTURE_3D);
-        glTextureStorage3D(m_labels.id(), 1, GL_R16UI, dims.x, dims.y, dims.z);
+        m_labels = gl::createNearestTexture3D(GL_R16UI, dims.x, dims.y, dims.z);
         glTextureSubImage3D(m_labels.id(), 0, 0, 0, 0, dims.x, dims.y, dims.z, GL_RED_INTEGER, GL_UNSIGNED_SHORT,
                             segments.data());
-        glTextureParameteri(m_labels.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        glTextureParameteri(m_labels.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
         gl::checkGlError("uploading the label texture");
     } else {
         m_labels.reset();
@@ -226,12 +223,8 @@ void VolumeRenderer::updateTf(const Scene& scene, double stepMm)
     const std::vector<std::uint8_t> visible = m_occupancyGrid.visibleBlocks(texels, rows, kTfWidth);
     m_emptyBlockFraction = OccupancyGrid::emptyFraction(visible);
     const glm::ivec3 blocks = m_occupancyGrid.blockDims();
-    if (!m_occupancy) {
-        m_occupancy = gl::createTexture(GL_TEXTURE_3D);
-        glTextureStorage3D(m_occupancy.id(), 1, GL_R8, blocks.x, blocks.y, blocks.z);
-        glTextureParameteri(m_occupancy.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        glTextureParameteri(m_occupancy.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    }
+    if (!m_occupancy)
+        m_occupancy = gl::createNearestTexture3D(GL_R8, blocks.x, blocks.y, blocks.z);
     glTextureSubImage3D(m_occupancy.id(), 0, 0, 0, 0, blocks.x, blocks.y, blocks.z, GL_RED, GL_UNSIGNED_BYTE,
                         visible.data());
     m_tfTexels = std::move(texels);
@@ -274,12 +267,8 @@ void VolumeRenderer::updateBlockImportance(const Scene& scene, const ShaderVaria
         return;
     const std::vector<float> bounds = m_occupancyGrid.importanceBounds(m_tfTexels, m_tfRows, kTfWidth, measure);
     const glm::ivec3 blocks = m_occupancyGrid.blockDims();
-    if (!m_blockImportance) {
-        m_blockImportance = gl::createTexture(GL_TEXTURE_3D);
-        glTextureStorage3D(m_blockImportance.id(), 1, GL_R32F, blocks.x, blocks.y, blocks.z);
-        glTextureParameteri(m_blockImportance.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        glTextureParameteri(m_blockImportance.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    }
+    if (!m_blockImportance)
+        m_blockImportance = gl::createNearestTexture3D(GL_R32F, blocks.x, blocks.y, blocks.z);
     glTextureSubImage3D(m_blockImportance.id(), 0, 0, 0, 0, blocks.x, blocks.y, blocks.z, GL_RED, GL_FLOAT,
                         bounds.data());
     m_blockImportanceMeasure = measure;
@@ -458,12 +447,9 @@ void VolumeRenderer::renderDirect(const Scene& scene, const RenderTarget& target
             std::vector<std::uint32_t> packed(share.size());
             for (std::size_t i = 0; i < packed.size(); ++i)
                 packed[i] = m_labelVoxels[i] | (static_cast<std::uint32_t>(share[i]) << 16);
-            m_labelShare = gl::createTexture(GL_TEXTURE_3D);
-            glTextureStorage3D(m_labelShare.id(), 1, GL_R32UI, m_dims.x, m_dims.y, m_dims.z);
+            m_labelShare = gl::createNearestTexture3D(GL_R32UI, m_dims.x, m_dims.y, m_dims.z);
             glTextureSubImage3D(m_labelShare.id(), 0, 0, 0, 0, m_dims.x, m_dims.y, m_dims.z, GL_RED_INTEGER,
                                 GL_UNSIGNED_INT, packed.data());
-            glTextureParameteri(m_labelShare.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-            glTextureParameteri(m_labelShare.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
             gl::checkGlError("uploading the smooth-boundary labels");
         }
         glBindTextureUnit(8, m_labelShare.id());

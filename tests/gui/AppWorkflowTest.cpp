@@ -19,6 +19,7 @@
 #include <QTreeView>
 #include <QtTest>
 
+#include "WindowTestSupport.hpp"
 #include "app/AnatomyTree.hpp"
 #include "app/MainWindow.hpp"
 #include "app/QuizPanel.hpp"
@@ -50,23 +51,7 @@ int changedPixels(const QImage& a, const QImage& b, int threshold = 30)
 class AppWorkflowTest : public QObject {
     Q_OBJECT
 private slots:
-    void initTestCase()
-    {
-        std::setlocale(LC_NUMERIC, "C");
-        QSettings().clear(); // start from the defaults, whatever an earlier run remembered
-        DatasetSpec spec;
-        spec.phantom = true;
-        spec.phantomVoxelMm = 4.0;
-        Diagnostics d;
-        m_window = std::make_unique<MainWindow>();
-        m_window->setDialogsEnabled(false);
-        m_window->showDataset(loadDataset(spec, d));
-        m_window->resize(900, 600);
-        m_window->show();
-        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
-        QTRY_VERIFY_WITH_TIMEOUT(m_window->canvas()->frameCount() > 0, 20000);
-        QVERIFY2(m_window->canvas()->lastError().isEmpty(), qPrintable(m_window->canvas()->lastError()));
-    }
+    void initTestCase() { test::openPhantomWindow(m_window); }
 
     void searchFiltersTheTreeByCaptionSynonymAndLatin()
     {
@@ -425,16 +410,7 @@ private:
 
 int main(int argc, char** argv)
 {
-    QStandardPaths::setTestModeEnabled(true); // QSettings and recent files stay out of the user's config
-    QSurfaceFormat format;
-    format.setVersion(4, 5);
-    format.setProfile(QSurfaceFormat::CoreProfile);
-    QSurfaceFormat::setDefaultFormat(format);
-    QApplication app(argc, argv);
-    // Settings of its own (test mode, own name): parallel test programs do not share them.
-    QApplication::setApplicationName("ves_gui_workflow_tests");
-    AppWorkflowTest test;
-    return QTest::qExec(&test, argc, argv);
+    return ves::test::runWindowTest<AppWorkflowTest>(argc, argv, "ves_gui_workflow_tests");
 }
 
 #include "AppWorkflowTest.moc"
