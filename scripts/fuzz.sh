@@ -6,6 +6,7 @@
 # fuzzes a corpus kept in build-fuzz/fuzz-runs/<target>/corpus (seeded from tests/fuzz/corpus/,
 # growing from run to run); crash inputs land in build-fuzz/fuzz-runs/<target>/artifacts/.
 # FUZZ_NO_BUILD=1 skips configure and build (for a second instance running other targets).
+# FUZZ_RUNS=N stops each target after N executions instead (SECONDS is then an upper bound).
 set -euo pipefail
 seconds=${1:-30}
 shift || true
@@ -42,6 +43,7 @@ for t in "${targets[@]}"; do
             status=1
         fi
     fi
+    [ -n "${FUZZ_RUNS:-}" ] && flags+=("-runs=$FUZZ_RUNS")
     rc=0
     "$bin" "${flags[@]}" -max_total_time="$seconds" -print_final_stats=1 "$dir/corpus" >"$dir/fuzz.log" 2>&1 || rc=$?
     [ $rc -eq 0 ] || status=1

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <utility>
@@ -11,6 +12,7 @@
 #include <pugixml.hpp>
 
 #include "Error.hpp"
+#include "TextFile.hpp"
 #include "Volume.hpp"
 
 namespace ves {
@@ -19,13 +21,25 @@ namespace {
 
 const std::string kEmpty;
 
-int lineOfOffset(std::string_view text, std::ptrdiff_t offset)
-{
-    if (offset < 0)
-        return 1;
-    const auto end = text.begin() + std::min<std::ptrdiff_t>(offset, static_cast<std::ptrdiff_t>(text.size()));
-    return 1 + static_cast<int>(std::count(text.begin(), end, '\n'));
-}
+// Line numbers of byte offsets, from one scan of the text: counting newlines per node made a
+// description of 10^5 labels take minutes (quadratic), a denial of service by file.
+class LineIndex {
+public:
+    explicit LineIndex(std::string_view text)
+    {
+        for (std::size_t i = text.find('\n'); i != std::string_view::npos; i = text.find('\n', i + 1))
+            m_breaks.push_back(static_cast<std::ptrdiff_t>(i));
+    }
+    int lineOf(std::ptrdiff_t offset) const
+    {
+        if (offset < 0)
+            return 1;
+        return 1 + static_cast<int>(std::lower_bound(m_breaks.begin(), m_breaks.end(), offset) - m_breaks.begin());
+    }
+
+private:
+    std::vector<std::ptrdiff_t> m_breaks; // offsets of '\n'
+};
 
 // Trimmed copy of an element's text. CR and CRLF become LF, as XML does for literal line ends: a
 // CR can only come from a character reference (&#13;), and writeAnatomyXml writes it literally,
@@ -46,11 +60,11 @@ std::string trimmed(std::string_view s)
 }
 
 struct Parser {
-    std::string_view text;
+    LineIndex lines;
     std::string sourceName;
     std::set<std::int64_t> seenIds;
 
-    int lineOf(const pugi::xml_node& node) const { return lineOfOffset(text, node.offset_debug()); }
+    int lineOf(const pugi::xml_node& node) const { return lines.lineOf(node.offset_debug()); }
 
     [[noreturn]] void fail(const pugi::xml_node& node, const std::string& problem) const
     {
@@ -104,10 +118,17 @@ struct Parser {
             fail(node, "<label> has no <id>; every label needs the integer value it has in the label map");
         const std::string idText = trimmed(idNode.text().get());
         const auto [ptr, ec] = std::from_chars(idText.data(), idText.data() + idText.size(), label.id);
+        if (ec == std::errc::result_out_of_range && ptr == idText.data() + idText.size())
+            fail(idNode, "label id " + idText + " is out of range; ids are label-map values 0.." +
+                             std::to_string(std::numeric_limits<std::int64_t>::max()));
         if (idText.empty() || ec != std::errc() || ptr != idText.data() + idText.size())
             fail(idNode, "label id '" + idText + "' is not an integer");
         if (label.id < 0)
             fail(idNode, "label id " + idText + " is negative; ids are label-map values >= 0");
+        if (seenIds.size() >= kMaxAnatomyLabels)
+            fail(node, "more than " + std::to_string(kMaxAnatomyLabels) +
+                           " labels; a label map holds at most that many structures, so this description "
+                           "cannot belong to one (split it, or remove the labels no data set uses)");
         if (!seenIds.insert(label.id).second)
             fail(idNode, "duplicate label id " + idText + "; each id may be described once");
         label.caption = readLocalized(node, "caption");
@@ -291,7 +312,7 @@ Anatomy parseAnatomyXml(std::string_view xml, const std::string& sourceName)
     const pugi::xml_parse_result result =
         doc.load_buffer(xml.data(), xml.size(), pugi::parse_default, pugi::encoding_utf8);
     if (!result)
-        throw LoadError(sourceName + ":" + std::to_string(lineOfOffset(xml, result.offset)) +
+        throw LoadError(sourceName + ":" + std::to_string(LineIndex(xml).lineOf(result.offset)) +
                         ": malformed XML: " + result.description());
     std::vector<pugi::xml_node> roots;
     for (const pugi::xml_node n : doc.children())
@@ -300,7 +321,7 @@ Anatomy parseAnatomyXml(std::string_view xml, const std::string& sourceName)
     if (roots.size() != 1)
         throw LoadError(sourceName + ": an anatomy description has exactly one root <group>, found " +
                         std::to_string(roots.size()) + " root elements");
-    Parser parser{xml, sourceName, {}};
+    Parser parser{LineIndex(xml), sourceName, {}};
     if (std::string(roots[0].name()) != "group")
         parser.fail(roots[0], std::string("root element is <") + roots[0].name() + ">, expected <group>");
     Anatomy anatomy;
@@ -310,12 +331,7 @@ Anatomy parseAnatomyXml(std::string_view xml, const std::string& sourceName)
 
 Anatomy readAnatomyFile(const std::filesystem::path& path)
 {
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw LoadError(path.string() + ": cannot open the anatomy description (missing or unreadable file)");
-    std::ostringstream content;
-    content << in.rdbuf();
-    return parseAnatomyXml(content.str(), path.string());
+    return parseAnatomyXml(readTextFile(path, "anatomy description", kMaxAnatomyFileBytes), path.string());
 }
 
 std::string writeAnatomyXml(const Anatomy& anatomy)
@@ -363,13 +379,17 @@ glm::vec3 distinctColor(std::size_t n)
 void reconcileAnatomyWithLabels(Anatomy& anatomy, const LabelMap& labels)
 {
     std::set<std::int64_t> present(labels.labelValues.begin() + 1, labels.labelValues.end());
-    anatomy.forEachLabel([&](AnatomyLabel& l) { l.empty = !present.count(l.id); });
+    std::set<std::int64_t> described; // findLabel per value would be quadratic for 65535 structures
+    anatomy.forEachLabel([&](AnatomyLabel& l) {
+        l.empty = !present.count(l.id);
+        described.insert(l.id);
+    });
     AnatomyGroup unnamed;
     unnamed.name[""] = "Unnamed structures";
     unnamed.info[""] = "Label values found in the label map that the anatomy description does not name.";
     std::size_t n = 0;
     for (const std::int64_t value : present) {
-        if (anatomy.findLabel(value))
+        if (described.count(value))
             continue;
         AnatomyLabel l;
         l.id = value;

@@ -64,9 +64,16 @@ struct Anatomy {
     std::vector<std::string> languages() const;
 };
 
+// A label map holds at most 65535 structures (segment indices are 16 bit), so no description
+// needs more labels; the file limit keeps a hostile file from exhausting memory in the parser.
+inline constexpr std::size_t kMaxAnatomyLabels = 65535;
+inline constexpr std::uintmax_t kMaxAnatomyFileBytes = std::uintmax_t(64) << 20;
+
 // Parses the XML text. `sourceName` is used in error messages ("FILE:LINE: problem").
-// Throws LoadError for malformed XML, duplicate ids, missing captions and non-integer ids.
+// Throws LoadError for malformed XML, duplicate ids, missing captions, non-integer or
+// out-of-range ids and more than kMaxAnatomyLabels labels.
 Anatomy parseAnatomyXml(std::string_view xml, const std::string& sourceName);
+// Also rejects files above kMaxAnatomyFileBytes before reading them.
 Anatomy readAnatomyFile(const std::filesystem::path& path);
 std::string writeAnatomyXml(const Anatomy& anatomy);
 

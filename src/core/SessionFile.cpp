@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "AtomicFile.hpp"
+#include "TextFile.hpp"
 
 namespace ves {
 
@@ -26,6 +27,18 @@ json vec(const glm::vec3& v)
     return {v.x, v.y, v.z};
 }
 
+// "PREFIXa, b, c" for up to five items, "PREFIXa, b, c, d, e and N more" beyond.
+std::string summarize(const std::vector<std::string>& items, const std::string& prefix)
+{
+    constexpr std::size_t kShown = 5;
+    std::string out = prefix;
+    for (std::size_t i = 0; i < items.size() && i < kShown; ++i)
+        out += (i ? ", " : "") + items[i];
+    if (items.size() > kShown)
+        out += " and " + std::to_string(items.size() - kShown) + " more";
+    return out;
+}
+
 // Reads values out of one JSON object, reporting "SOURCE: key PATH: problem".
 class Reader {
 public:
@@ -36,14 +49,18 @@ public:
         throw LoadError(m_source + ": \"" + path + "\" " + problem);
     }
 
+    // One warning per object, however many unknown keys a hostile file holds.
     void checkKeys(const json& object, const std::string& path, const std::set<std::string>& known) const
     {
         if (!object.is_object())
             fail(path, "must be an object");
+        std::vector<std::string> unknown;
         for (const auto& [key, value] : object.items())
             if (!known.count(key))
-                m_diagnostics.warn(m_source + ": unknown key \"" + (path.empty() ? key : path + "." + key) +
-                                   "\" ignored");
+                unknown.push_back("\"" + (path.empty() ? key : path + "." + key) + "\"");
+        if (!unknown.empty())
+            m_diagnostics.warn(m_source + ": unknown " + summarize(unknown, unknown.size() == 1 ? "key " : "keys ") +
+                               " ignored");
     }
 
     double number(const json& object, const std::string& key, const std::string& path, double lo, double hi,
@@ -169,7 +186,7 @@ void applySessionJson(Scene& scene, std::string_view text, const std::string& so
     json j;
     try {
         j = json::parse(text);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) { // parse_error, and out_of_range for numbers like 1e999
         throw LoadError(sourceName + ": not a valid session file (malformed JSON: " + std::string(e.what()) + ")");
     }
     Diagnostics local;
@@ -293,9 +310,11 @@ void applySessionJson(Scene& scene, std::string_view text, const std::string& so
         const json& segs = j["segments"];
         if (!segs.is_array())
             r.fail("segments", "must be an array");
-        if (segs.size() > 1'000'000)
-            r.fail("segments", "holds " + std::to_string(segs.size()) + " entries; at most 1000000 are allowed");
+        if (segs.size() > kMaxSessionSegments)
+            r.fail("segments", "holds " + std::to_string(segs.size()) + " entries; a scene has at most " +
+                                   std::to_string(kMaxSessionSegments) + " segments");
         std::size_t index = 0;
+        std::vector<std::string> absent; // label values not in the loaded data, reported once
         for (const json& s : segs) {
             const std::string path = "segments[" + std::to_string(index++) + "].";
             r.checkKeys(s, path.substr(0, path.size() - 1),
@@ -304,8 +323,7 @@ void applySessionJson(Scene& scene, std::string_view text, const std::string& so
                 r.fail(path + "label", "is missing or not an integer");
             const int segment = next.segmentOfLabel(s["label"].get<std::int64_t>());
             if (segment < 0) {
-                local.warn(sourceName + ": label " + s["label"].dump() +
-                           " is not in the loaded data; its state is ignored");
+                absent.push_back(s["label"].dump());
                 continue;
             }
             SegmentState& state = next.segments[static_cast<std::size_t>(segment)];
@@ -318,6 +336,9 @@ void applySessionJson(Scene& scene, std::string_view text, const std::string& so
             state.color = glm::vec3(r.vector3(s, "color", path, glm::dvec3(state.color), 0.0, 1.0));
             state.opacityPerMm = r.number(s, "opacity_per_mm", path, 0.0, 1.0, state.opacityPerMm);
         }
+        if (!absent.empty())
+            local.warn(sourceName + ": " + summarize(absent, absent.size() == 1 ? "label " : "labels ") +
+                       (absent.size() == 1 ? " is" : " are") + " not in the loaded data; ignored");
     }
     if (j.contains("selected_label")) {
         const json& sel = j["selected_label"];
@@ -341,12 +362,7 @@ void saveSessionFile(const Scene& scene, const std::filesystem::path& path)
 
 void loadSessionFile(Scene& scene, const std::filesystem::path& path, Diagnostics& diagnostics)
 {
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw LoadError(path.string() + ": cannot open the session file (missing or unreadable)");
-    std::ostringstream content;
-    content << in.rdbuf();
-    applySessionJson(scene, content.str(), path.string(), diagnostics);
+    applySessionJson(scene, readTextFile(path, "session file", kMaxSessionFileBytes), path.string(), diagnostics);
 }
 
 } // namespace ves

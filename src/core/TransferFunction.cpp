@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "Error.hpp"
+#include "TextFile.hpp"
 
 namespace ves {
 
@@ -58,7 +59,7 @@ TransferFunction parseTransferFunctionJson(std::string_view text, const std::str
     nlohmann::json json;
     try {
         json = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) { // parse_error, and out_of_range for numbers like 1e999
         throw LoadError(sourceName + ": malformed JSON (" + e.what() + ")");
     }
     const auto fail = [&](const std::string& problem) { throw LoadError(sourceName + ": " + problem); };
@@ -109,12 +110,8 @@ TransferFunction parseTransferFunctionJson(std::string_view text, const std::str
 
 TransferFunction readTransferFunctionFile(const std::filesystem::path& path)
 {
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw LoadError(path.string() + ": cannot open the transfer function file (missing or unreadable)");
-    std::ostringstream s;
-    s << in.rdbuf();
-    return parseTransferFunctionJson(s.str(), path.string());
+    return parseTransferFunctionJson(readTextFile(path, "transfer function file", kMaxTransferFunctionFileBytes),
+                                     path.string());
 }
 
 std::string writeTransferFunctionJson(const TransferFunction& tf)

@@ -2,6 +2,7 @@
 // Transfer functions: piecewise-linear colour and opacity over Hounsfield units. Opacity is per
 // millimetre of path (VTK's scalar opacity with unit distance 1 mm); the renderer corrects it for
 // its step length with a_step = 1 - (1 - a)^stepMm.
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -31,6 +32,8 @@ struct TransferFunction {
 // LoadError (with the source name) for malformed JSON, wrong shapes, values out of range or
 // unsorted points.
 TransferFunction parseTransferFunctionJson(std::string_view json, const std::string& sourceName);
+// A TF of thousands of points is a few hundred KiB; larger files are rejected before reading.
+inline constexpr std::uintmax_t kMaxTransferFunctionFileBytes = std::uintmax_t(16) << 20;
 TransferFunction readTransferFunctionFile(const std::filesystem::path& path);
 std::string writeTransferFunctionJson(const TransferFunction& tf);
 

@@ -162,6 +162,10 @@ Volume loadVolume(const fs::path& path, Diagnostics& diagnostics, const LoadLimi
             haveLowest = true;
         }
     }
+    if (nonFinite > 0 && !haveLowest)
+        throw LoadError(path.string() + ": all " + std::to_string(nonFinite) +
+                        " voxels are NaN or infinite; there is nothing to show (is this a broken export or a "
+                        "probability map instead of a CT?)");
     if (nonFinite > 0) {
         for (float& v : volume.values)
             if (!std::isfinite(v))

@@ -9,6 +9,7 @@
 
 #include "FuzzCheck.hpp"
 #include "core/Anatomy.hpp"
+#include "core/Error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
@@ -16,8 +17,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     ves::Anatomy anatomy;
     try {
         anatomy = ves::parseAnatomyXml(xml, "fuzz.xml");
-    } catch (const std::exception&) {
-        return 0; // the documented error path (LoadError)
+    } catch (const ves::LoadError&) {
+        return 0; // the documented error path
+    } catch (const std::exception& e) {
+        ves::fuzz::rejectedWithoutLoadError(e);
     }
     const std::string written = ves::writeAnatomyXml(anatomy);
     ves::Anatomy again;

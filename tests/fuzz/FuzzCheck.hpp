@@ -3,6 +3,7 @@
 // reports it as a crash and keeps the input.
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <string>
 
 namespace ves::fuzz {
@@ -11,6 +12,13 @@ namespace ves::fuzz {
 {
     std::fprintf(stderr, "fuzz invariant broken: %s\n", what.c_str());
     std::abort();
+}
+
+// Readers reject bad input with a LoadError only: any other exception (a library's own error
+// escaping, std::out_of_range, ...) means a path the reader did not validate.
+[[noreturn]] inline void rejectedWithoutLoadError(const std::exception& e)
+{
+    invariantBroken(std::string("rejected with an exception other than LoadError: ") + e.what());
 }
 
 inline void require(bool condition, const std::string& what)

@@ -61,8 +61,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string_view json(reinterpret_cast<const char*>(data), size);
     try {
         ves::applySessionJson(scene, json, "fuzz.json", diagnostics);
-    } catch (const std::exception&) {
-        // The documented error path (LoadError): nothing may have changed.
+    } catch (const std::exception& e) {
+        if (!dynamic_cast<const ves::LoadError*>(&e))
+            ves::fuzz::rejectedWithoutLoadError(e);
+        // The documented error path: nothing may have changed.
         require(ves::writeSessionJson(scene) == before, "a rejected session changed the scene");
         require(scene.revision == base.revision, "a rejected session bumped the revision");
         require(diagnostics.warnings.empty(), "a rejected session passed warnings on");

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "FuzzCheck.hpp"
+#include "core/Error.hpp"
 #include "core/TransferFunction.hpp"
 
 namespace {
@@ -51,8 +52,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     ves::TransferFunction tf;
     try {
         tf = ves::parseTransferFunctionJson(json, "fuzz.json");
-    } catch (const std::exception&) {
-        return 0; // the documented error path (LoadError)
+    } catch (const ves::LoadError&) {
+        return 0; // the documented error path
+    } catch (const std::exception& e) {
+        ves::fuzz::rejectedWithoutLoadError(e);
     }
     checkPromises(tf);
     const std::string written = ves::writeTransferFunctionJson(tf);

@@ -23,6 +23,7 @@
 #include <zlib.h>
 
 #include "FuzzCheck.hpp"
+#include "core/Error.hpp"
 #include "core/VolumeIO.hpp"
 
 namespace {
@@ -141,7 +142,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                 require(std::isfinite(v), "a loaded volume holds a non-finite value");
         }
     } catch (const std::exception& e) {
-        // The documented error path: LoadError for unusable files (std::exception from below).
+        if (!dynamic_cast<const ves::LoadError*>(&e))
+            ves::fuzz::rejectedWithoutLoadError(e);
+        // The documented error path: LoadError for unusable files.
         static const bool verbose = std::getenv("VES_FUZZ_VERBOSE") != nullptr; // to check seeds by hand
         if (verbose)
             std::fprintf(stderr, "rejected: %s\n", e.what());

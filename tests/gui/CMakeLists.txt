@@ -26,7 +26,13 @@ target_link_libraries(ves_gui_quiz_tests PRIVATE ves_app Qt6::Test ves_warnings)
 add_test(NAME gui.quiz_panel COMMAND ves_gui_quiz_tests -platform xcb)
 set_tests_properties(gui.quiz_panel PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 
+# The hostile-input catalogue opened in the window: messages shown, the scene kept.
+add_executable(ves_gui_hostile_tests HostileInputWindowTest.cpp)
+target_link_libraries(ves_gui_hostile_tests PRIVATE ves_app ves_hostile Qt6::Test ves_warnings)
+add_test(NAME gui.hostile_inputs COMMAND ves_gui_hostile_tests -platform xcb)
+set_tests_properties(gui.hostile_inputs PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb" TIMEOUT 900)
+
 # One X display is shared by all GUI tests: run them one at a time, so that no test's window
 # takes the keyboard focus or activation from another's.
 set_tests_properties(gui.main_window gui.main_window_hidpi gui.app_workflow gui.render_settings_panel gui.quiz_panel
-                     PROPERTIES RESOURCE_LOCK x_display)
+                     gui.hostile_inputs PROPERTIES RESOURCE_LOCK x_display)

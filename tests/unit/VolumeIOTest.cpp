@@ -6,12 +6,14 @@
 
 #include <zlib.h>
 
+#include "HostileFiles.hpp"
 #include "TestUtil.hpp"
 #include "core/Error.hpp"
 #include "core/VolumeIO.hpp"
 
 using namespace ves;
 using namespace ves::test;
+using ves::hostile::NiftiBytes;
 
 namespace {
 
@@ -34,38 +36,6 @@ void expectSameVolume(const Volume& a, const Volume& b)
     for (std::size_t i = 0; i < a.values.size(); ++i)
         ASSERT_FLOAT_EQ(a.values[i], b.values[i]) << "voxel " << i;
 }
-
-// A minimal NIfTI-1 header for hand-made (broken) files.
-struct NiftiBytes {
-    std::vector<char> bytes = std::vector<char>(352, 0);
-    template <typename T> void set(std::size_t offset, T value)
-    {
-        std::memcpy(bytes.data() + offset, &value, sizeof(T));
-    }
-    NiftiBytes(glm::ivec3 dims, std::int16_t datatype = 4, std::int16_t bitpix = 16)
-    {
-        set<std::int32_t>(0, 348);
-        set<std::int16_t>(40, 3);
-        set<std::int16_t>(42, static_cast<std::int16_t>(dims.x));
-        set<std::int16_t>(44, static_cast<std::int16_t>(dims.y));
-        set<std::int16_t>(46, static_cast<std::int16_t>(dims.z));
-        for (int d = 4; d < 8; ++d)
-            set<std::int16_t>(40 + 2 * static_cast<std::size_t>(d), 1);
-        set<std::int16_t>(70, datatype);
-        set<std::int16_t>(72, bitpix);
-        for (int d = 0; d < 4; ++d)
-            set<float>(76 + 4 * static_cast<std::size_t>(d), 1.0f);
-        set<float>(108, 352.0f);
-        std::memcpy(bytes.data() + 344, "n+1\0", 4);
-    }
-    void write(const std::filesystem::path& path, std::size_t dataBytes) const
-    {
-        std::ofstream out(path, std::ios::binary);
-        out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-        const std::vector<char> zeros(dataBytes, 0);
-        out.write(zeros.data(), static_cast<std::streamsize>(zeros.size()));
-    }
-};
 
 Volume load(const std::filesystem::path& path)
 {

@@ -1,0 +1,14 @@
+# The hostile-input catalogue (issue 7): one library that writes every case, used by the unit
+# test (core loaders), the CLI check (vesalius-render) and the GUI workflow test (the window).
+add_library(ves_hostile STATIC HostileCatalogue.cpp HostileFiles.cpp)
+target_include_directories(ves_hostile PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(ves_hostile SYSTEM PRIVATE /usr/include/gdcm-3.0)
+target_link_libraries(ves_hostile PUBLIC ves_core PRIVATE ves_warnings gdcmMSFF gdcmDSED gdcmCommon)
+
+# Runs vesalius-render on every case: rejected ones must exit non-zero with the message on
+# stderr, warned ones render and print the warning.
+add_executable(ves_hostile_cli_check HostileCliCheck.cpp)
+target_link_libraries(ves_hostile_cli_check PRIVATE ves_hostile ves_warnings)
+add_test(NAME cli.hostile_catalogue COMMAND ves_hostile_cli_check $<TARGET_FILE:vesalius-render>
+                                            ${CMAKE_CURRENT_BINARY_DIR}/cli-catalogue)
+set_tests_properties(cli.hostile_catalogue PROPERTIES LABELS gpu TIMEOUT 600)

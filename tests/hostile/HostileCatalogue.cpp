@@ -1,0 +1,531 @@
+#include "HostileCatalogue.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <set>
+#include <stdexcept>
+
+#include "HostileFiles.hpp"
+#include "core/Anatomy.hpp"
+#include "core/SessionFile.hpp"
+#include "core/TransferFunction.hpp"
+#include "core/VolumeIO.hpp"
+
+namespace fs = std::filesystem;
+
+namespace ves::hostile {
+
+namespace {
+
+Volume rampCt(glm::ivec3 dims)
+{
+    Volume v;
+    v.grid.dims = dims;
+    v.grid.voxelToWorld = glm::dmat4(1.5);
+    v.grid.voxelToWorld[3] = glm::dvec4(-6.0, -4.5, -3.0, 1.0);
+    v.values.resize(v.grid.voxelCount());
+    for (std::size_t i = 0; i < v.values.size(); ++i)
+        v.values[i] = static_cast<float>(i % 7) * 100.0f - 300.0f;
+    return v;
+}
+
+const char* kBaseAnatomy = R"(<?xml version="1.0" encoding="UTF-8"?>
+<group><name>Body</name>
+  <label><id>1</id><caption>Liver</caption></label>
+  <label><id>2</id><caption>Spleen</caption></label>
+</group>
+)";
+
+// An anatomy description with `body` inside the root group.
+std::string anatomyWith(const std::string& body)
+{
+    return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<group><name>Body</name>\n" + body + "</group>\n";
+}
+
+// Creates a file of `bytes` zero bytes without writing them (sparse where the file system can).
+void writeSparse(const fs::path& path, std::uintmax_t bytes)
+{
+    std::ofstream(path, std::ios::binary) << "{";
+    fs::resize_file(path, bytes);
+}
+
+class Builder {
+public:
+    explicit Builder(const fs::path& root) : m_root(root)
+    {
+        const fs::path base = root / "base";
+        fs::create_directories(base);
+        const Volume ct = rampCt({8, 6, 4});
+        writeVolume(ct, base / "ct.nii");
+        std::vector<std::int64_t> raw(ct.grid.voxelCount(), 0);
+        for (std::size_t i = 0; i < raw.size(); ++i)
+            raw[i] = (i % 8) < 3 ? 1 : (i % 8) > 5 ? 2 : 0;
+        writeLabelMap(makeLabelMap(ct.grid, ScalarType::UInt8, raw, "base"), base / "labels.nii");
+        writeBytes(base / "anatomy.xml", kBaseAnatomy);
+        m_base = baseSpec(root);
+    }
+
+    std::vector<HostileCase> take() { return std::move(m_cases); }
+    const DatasetSpec& base() const { return m_base; }
+
+    // A case whose files `write` puts into its folder; `configure` points the spec at them.
+    HostileCase& add(const std::string& name, const std::string& input, std::vector<std::string> fragments,
+                     Outcome outcome = Outcome::Rejected)
+    {
+        if (!m_names.insert(name).second)
+            throw std::logic_error("hostile case " + name + " given twice");
+        HostileCase c;
+        c.name = name;
+        c.input = input;
+        c.outcome = outcome;
+        c.fragments = std::move(fragments);
+        c.spec = m_base;
+        fs::create_directories(m_root / name);
+        m_cases.push_back(std::move(c));
+        return m_cases.back();
+    }
+    fs::path file(const HostileCase& c, const std::string& fileName) const { return m_root / c.name / fileName; }
+
+    // A CT on its own (no labels, no description), written by `write`.
+    void ct(const std::string& name, const std::string& input, const std::string& fileName,
+            const std::function<void(const fs::path&)>& write, std::vector<std::string> fragments,
+            Outcome outcome = Outcome::Rejected)
+    {
+        fragments.insert(fragments.begin(), fileName);
+        HostileCase& c = add(name, input, std::move(fragments), outcome);
+        c.spec = DatasetSpec{};
+        c.spec.ct = file(c, fileName);
+        write(c.spec.ct);
+    }
+    void ctText(const std::string& name, const std::string& input, const std::string& fileName,
+                const std::string& bytes, std::vector<std::string> fragments)
+    {
+        ct(
+            name, input, fileName, [&](const fs::path& p) { writeBytes(p, bytes); }, std::move(fragments));
+    }
+    void nifti(const std::string& name, const std::string& input, const std::function<void(NiftiBytes&)>& corrupt,
+               std::size_t dataBytes, std::vector<std::string> fragments)
+    {
+        ct(
+            name, input, "ct.nii",
+            [&](const fs::path& p) {
+                NiftiBytes h({4, 4, 4});
+                corrupt(h);
+                h.write(p, dataBytes);
+            },
+            std::move(fragments));
+    }
+    // A DICOM folder whose slices `write` puts into it.
+    void dicom(const std::string& name, const std::string& input, const std::function<void(const fs::path&)>& write,
+               std::vector<std::string> fragments, Outcome outcome = Outcome::Rejected)
+    {
+        HostileCase& c = add(name, input, std::move(fragments), outcome);
+        c.spec = DatasetSpec{};
+        c.spec.ct = m_root / c.name / "series";
+        fs::create_directories(c.spec.ct);
+        write(c.spec.ct);
+    }
+    // The base CT and labels with this description.
+    void anatomy(const std::string& name, const std::string& input, const std::function<void(const fs::path&)>& write,
+                 std::vector<std::string> fragments)
+    {
+        fragments.insert(fragments.begin(), "anatomy.xml");
+        HostileCase& c = add(name, input, std::move(fragments));
+        c.spec.anatomy = file(c, "anatomy.xml");
+        write(c.spec.anatomy);
+    }
+    void anatomyText(const std::string& name, const std::string& input, const std::string& xml,
+                     std::vector<std::string> fragments)
+    {
+        anatomy(
+            name, input, [&](const fs::path& p) { writeBytes(p, xml); }, std::move(fragments));
+    }
+    // The base CT (unsegmented) with this transfer function.
+    void tf(const std::string& name, const std::string& input, const std::function<void(const fs::path&)>& write,
+            std::vector<std::string> fragments)
+    {
+        fragments.insert(fragments.begin(), "tf.json");
+        HostileCase& c = add(name, input, std::move(fragments));
+        c.spec = DatasetSpec{};
+        c.spec.ct = m_base.ct;
+        c.spec.tf = file(c, "tf.json");
+        write(c.spec.tf);
+    }
+    // The base data set with this session applied.
+    void session(const std::string& name, const std::string& input, const std::function<void(const fs::path&)>& write,
+                 std::vector<std::string> fragments, Outcome outcome = Outcome::Rejected)
+    {
+        fragments.insert(fragments.begin(), "session.json");
+        HostileCase& c = add(name, input, std::move(fragments), outcome);
+        c.session = file(c, "session.json");
+        write(c.session);
+    }
+    void sessionText(const std::string& name, const std::string& input, const std::string& json,
+                     std::vector<std::string> fragments, Outcome outcome = Outcome::Rejected)
+    {
+        session(
+            name, input, [&](const fs::path& p) { writeBytes(p, json); }, std::move(fragments), outcome);
+    }
+
+private:
+    fs::path m_root;
+    DatasetSpec m_base;
+    std::vector<HostileCase> m_cases;
+    std::set<std::string> m_names;
+};
+
+std::string metaImage(const std::string& fields)
+{
+    return "ObjectType = Image\n" + fields;
+}
+
+std::string nrrd(const std::string& fields)
+{
+    return "NRRD0004\n" + fields;
+}
+
+void addVolumeCases(Builder& b)
+{
+    b.ct("ct_missing_file", "a CT path that does not exist", "nothing.nii", [](const fs::path&) {}, {"not found"});
+    b.ctText("ct_unknown_format", "a text file given as the CT", "notes.txt", "hello", {"unknown volume format"});
+    b.nifti("nifti_dim_zero", "NIfTI with 0 voxels along x", [](NiftiBytes& h) { h.set<std::int16_t>(42, 0); }, 0,
+            {"not all positive"});
+    b.nifti("nifti_dim_negative", "NIfTI with -4 voxels along y", [](NiftiBytes& h) { h.set<std::int16_t>(44, -4); }, 0,
+            {"not all positive"});
+    b.nifti("nifti_dims_beyond_limit", "NIfTI of 32767^3 voxels (3.5e13)",
+            [](NiftiBytes& h) {
+                for (std::size_t axis = 0; axis < 3; ++axis)
+                    h.set<std::int16_t>(42 + 2 * axis, 32767);
+            },
+            0, {"exceed the limit"});
+    b.nifti("nifti_bitpix_disagrees", "NIfTI int16 datatype with bitpix 32",
+            [](NiftiBytes& h) { h.set<std::int16_t>(72, 32); }, 128, {"bitpix 32 disagrees"});
+    b.nifti("nifti_unknown_datatype", "NIfTI datatype 1536 (float128)",
+            [](NiftiBytes& h) {
+                h.set<std::int16_t>(70, 1536);
+                h.set<std::int16_t>(72, 128);
+            },
+            1024, {"datatype 1536 is not supported"});
+    b.nifti("nifti_vox_offset_past_end", "NIfTI vox_offset 100000 in a 480-byte file",
+            [](NiftiBytes& h) { h.set<float>(108, 100000.0f); }, 128, {"truncated"});
+    b.nifti("nifti_vox_offset_huge", "NIfTI vox_offset 1e30", [](NiftiBytes& h) { h.set<float>(108, 1e30f); }, 128,
+            {"vox_offset"});
+    b.nifti("nifti_vox_offset_nan", "NIfTI vox_offset NaN", [](NiftiBytes& h) { h.set<float>(108, std::nanf("")); },
+            128, {"vox_offset"});
+    b.nifti("nifti_dim0_9", "NIfTI with dim[0] = 9", [](NiftiBytes& h) { h.set<std::int16_t>(40, 9); }, 128,
+            {"dim[0] = 9"});
+    b.nifti("nifti_bad_magic", "NIfTI magic 'abc'",
+            [](NiftiBytes& h) { std::memcpy(h.bytes.data() + 344, "abc\0", 4); }, 128, {"magic"});
+    b.nifti("nifti_truncated_data", "NIfTI with 10 of 128 data bytes", [](NiftiBytes&) {}, 10, {"truncated"});
+    b.ct("nifti_gzip_truncated", "gzip NIfTI cut in half", "ct.nii.gz",
+         [](const fs::path& p) {
+             writeVolume(rampCt({20, 20, 20}), p);
+             fs::resize_file(p, fs::file_size(p) / 2);
+         },
+         {});
+    b.ct("ct_all_nan", "float CT whose voxels are all NaN", "ct.nii",
+         [](const fs::path& p) {
+             Volume v = rampCt({6, 5, 4});
+             for (float& f : v.values)
+                 f = std::nanf("");
+             writeVolume(v, p);
+         },
+         {"all 120 voxels are NaN"});
+    b.ct(
+        "ct_some_nan", "float CT with one NaN and one infinite voxel", "ct.nii",
+        [](const fs::path& p) {
+            Volume v = rampCt({6, 5, 4});
+            v.values[3] = std::nanf("");
+            v.values[7] = INFINITY;
+            writeVolume(v, p);
+        },
+        {"2 voxels were NaN or infinite"}, Outcome::Warned);
+    // MetaImage and NRRD carry sizes as text, so they can name sizes NIfTI-1 cannot.
+    const std::string uchar = "ElementType = MET_UCHAR\nElementDataFile = LOCAL\n";
+    b.ctText("mha_axis_2pow31", "MetaImage with 2^31 voxels along x", "ct.mha",
+             metaImage("NDims = 3\nDimSize = 2147483648 1 1\n" + uchar), {"DimSize"});
+    b.ctText("mha_voxel_count_overflows_64bit", "MetaImage of 2^32 x 2^32 x 2^32 voxels (2^96)", "ct.mha",
+             metaImage("NDims = 3\nDimSize = 4294967296 4294967296 4294967296\n" + uchar), {"DimSize"});
+    b.ctText("mha_ndims_4", "MetaImage with NDims = 4", "ct.mha", metaImage("NDims = 4\nDimSize = 2 2 2 2\n" + uchar),
+             {"NDims"});
+    b.ctText("mha_unknown_element_type", "MetaImage ElementType MET_QUAD", "ct.mha",
+             metaImage("NDims = 3\nDimSize = 2 2 2\nElementType = MET_QUAD\nElementDataFile = LOCAL\n"),
+             {"ElementType"});
+    b.ctText("mha_file_pattern", "MetaImage data in a printf file pattern", "ct.mha",
+             metaImage("NDims = 3\nDimSize = 2 2 2\nElementType = MET_UCHAR\nElementDataFile = s%03d.raw 1 10 0\n"),
+             {"pattern"});
+    b.ctText("mha_no_data_file", "MetaImage without ElementDataFile", "ct.mha",
+             metaImage("NDims = 3\nDimSize = 2 2 2\nElementType = MET_UCHAR\n"), {"ElementDataFile"});
+    b.ctText("nrrd_axis_2pow31", "NRRD with 2^31 voxels along x", "ct.nrrd",
+             nrrd("type: uchar\ndimension: 3\nsizes: 2147483648 1 1\nencoding: raw\n\n"), {"sizes"});
+    b.ctText("nrrd_voxel_count_overflows_64bit", "NRRD of 2^32 x 2^32 x 2^32 voxels (2^96)", "ct.nrrd",
+             nrrd("type: uchar\ndimension: 3\nsizes: 4294967296 4294967296 4294967296\nencoding: raw\n\n"), {"sizes"});
+    b.ctText("nrrd_sizes_before_dimension", "NRRD with sizes before dimension", "ct.nrrd",
+             nrrd("type: uchar\nsizes: 20 2 2\ndimension: 3\nencoding: raw\n\n"), {"before 'dimension'"});
+    b.ctText("nrrd_bzip2", "NRRD with bzip2 encoding", "ct.nrrd",
+             nrrd("type: uchar\ndimension: 3\nsizes: 20 2 2\nencoding: bzip2\n\n"), {"encoding"});
+    b.ctText("nrrd_nul_byte", "NRRD header with a NUL byte (made VTK hang)", "ct.nrrd",
+             nrrd(std::string("type: uchar\ndimension: 3\nsiz\0es: 20 2 2\nencoding: raw\n\n", 55)), {"NUL"});
+    b.ctText("nrrd_field_twice", "NRRD 'data file' given twice (made VTK expand a pattern)", "ct.nrrd",
+             nrrd("type: uchar\ndimension: 3\nsizes: 20 2 2\nencoding: raw\ndata file: a.raw\ndatafile: b.raw\n\n"),
+             {"given twice"});
+    b.ctText("nrrd_miscased_field", "NRRD field 'dimEnsion' (crashed VTK)", "ct.nrrd",
+             nrrd("type: uchar\ndimEnsion: 3\nsizes: 20 2 2\nencoding: raw\n\n"), {"dimEnsion"});
+    std::string deep = "<?xml version=\"1.0\"?><VTKFile type=\"ImageData\"><ImageData WholeExtent=\"0 1 0 1 0 1\">";
+    for (int i = 0; i < 100000; ++i)
+        deep += "<a>";
+    b.ctText("vti_nested_1e5", "VTI with 10^5 nested elements", "ct.vti", deep, {"nested"});
+    b.ct("vti_truncated", "VTI with its appended data cut", "ct.vti",
+         [](const fs::path& p) {
+             writeVolume(rampCt({8, 8, 8}), p);
+             fs::resize_file(p, fs::file_size(p) - 200);
+         },
+         {});
+}
+
+void addDicomCases(Builder& b)
+{
+    b.dicom(
+        "dicom_mixed_series", "DICOM folder with slices of two series",
+        [](const fs::path& d) {
+            for (int s = 0; s < 3; ++s)
+                writeDicomSlice(d / ("a" + std::to_string(s) + ".dcm"), 2.0 * s, s, "1.1");
+            writeDicomSlice(d / "other.dcm", 0.0, 0, "9.9");
+        },
+        {"2 series"}, Outcome::Warned);
+    b.dicom("dicom_duplicate_positions", "DICOM slices at the same position",
+            [](const fs::path& d) {
+                writeDicomSlice(d / "a.dcm", 0.0, 0, "1");
+                writeDicomSlice(d / "b.dcm", 0.0, 1, "1");
+            },
+            {"duplicate slice"});
+    b.dicom("dicom_missing_slices", "DICOM series with a gap",
+            [](const fs::path& d) {
+                for (double z : {0.0, 2.0, 4.0, 8.0, 10.0})
+                    writeDicomSlice(d / ("s" + std::to_string(static_cast<int>(z)) + ".dcm"), z, 0, "1");
+            },
+            {"missing slices"});
+    b.dicom("dicom_non_parallel", "DICOM slices tilted against each other",
+            [](const fs::path& d) {
+                const double tilted[6] = {1, 0, 0, 0, 0.8, 0.6};
+                writeDicomSlice(d / "a.dcm", 0.0, 0, "1");
+                writeDicomSlice(d / "b.dcm", 2.0, 1, "1", 12, tilted);
+            },
+            {"non-parallel"});
+    b.dicom("dicom_different_sizes", "DICOM slices of 12 and 16 columns",
+            [](const fs::path& d) {
+                writeDicomSlice(d / "a.dcm", 0.0, 0, "1");
+                writeDicomSlice(d / "b.dcm", 2.0, 1, "1", 16);
+            },
+            {"pixels"});
+    b.dicom("dicom_no_images", "a folder of non-DICOM files given as the CT",
+            [](const fs::path& d) { writeBytes(d / "readme.txt", "no images here"); }, {"series"});
+}
+
+void addLabelCases(Builder& b)
+{
+    {
+        HostileCase& c = b.add("labels_other_grid", "label map on a 4 x 3 x 3 grid for an 8 x 6 x 4 CT",
+                               {"labels.nii", "different grid"});
+        const Volume other = rampCt({4, 3, 3});
+        writeLabelMap(makeLabelMap(other.grid, ScalarType::UInt8, std::vector<std::int64_t>(36, 1), "t"),
+                      b.file(c, "labels.nii"));
+        c.spec.labels = b.file(c, "labels.nii");
+        c.spec.anatomy.clear();
+    }
+    {
+        HostileCase& c =
+            b.add("labels_fractional", "label map with the value 0.5 (a probability map)", {"labels.nii", "integer"});
+        Volume v = rampCt({8, 6, 4});
+        for (float& f : v.values)
+            f = 1.0f;
+        v.values[2] = 0.5f;
+        writeVolume(v, b.file(c, "labels.nii"));
+        c.spec.labels = b.file(c, "labels.nii");
+        c.spec.anatomy.clear();
+    }
+    {
+        HostileCase& c =
+            b.add("labels_too_many_values", "label map with 70000 distinct values (16-bit segment indices)",
+                  {"labels.nii", "65535"});
+        const glm::ivec3 dims{50, 40, 35};
+        const Volume ct = rampCt(dims);
+        writeVolume(ct, b.file(c, "ct.nii"));
+        NiftiBytes h(dims, 8, 32); // int32
+        h.set<float>(76 + 4, 1.5f);
+        h.set<float>(80 + 4, 1.5f);
+        h.set<float>(84 + 4, 1.5f);
+        h.set<float>(76, 1.0f);
+        std::ofstream out(b.file(c, "labels.nii"), std::ios::binary);
+        out.write(h.bytes.data(), static_cast<std::streamsize>(h.bytes.size()));
+        for (std::int32_t i = 1; i <= dims.x * dims.y * dims.z; ++i)
+            out.write(reinterpret_cast<const char*>(&i), 4);
+        c.spec.ct = b.file(c, "ct.nii");
+        c.spec.labels = b.file(c, "labels.nii");
+        c.spec.anatomy.clear();
+    }
+}
+
+void addAnatomyCases(Builder& b)
+{
+    b.anatomyText("anatomy_not_well_formed", "XML with an unclosed element",
+                  "<group><name>Body</name><label><id>1</id></group>", {"malformed XML"});
+    b.anatomyText("anatomy_wrong_root", "XML whose root is not <group>", "<organs/>", {"expected <group>"});
+    b.anatomy("anatomy_nested_1e5", "10^5 nested groups",
+              [](const fs::path& p) {
+                  std::string xml;
+                  for (int i = 0; i < 100000; ++i)
+                      xml += "<group>";
+                  for (int i = 0; i < 100000; ++i)
+                      xml += "</group>";
+                  writeBytes(p, xml);
+              },
+              {"nested more than 64 levels"});
+    b.anatomy("anatomy_1e6_labels", "10^6 labels (a label map holds at most 65535 structures)",
+              [](const fs::path& p) {
+                  std::ofstream out(p, std::ios::binary);
+                  out << "<group><name>Body</name>\n";
+                  for (int i = 1; i <= 1000000; ++i)
+                      out << "<label><id>" << i << "</id><caption>S" << i << "</caption></label>\n";
+                  out << "</group>\n";
+              },
+              {"more than 65535 labels"});
+    b.anatomyText("anatomy_duplicate_ids", "two labels with id 1",
+                  anatomyWith("<label><id>1</id><caption>A</caption></label>\n"
+                              "<label><id>1</id><caption>B</caption></label>\n"),
+                  {":4:", "duplicate label id 1"});
+    b.anatomyText("anatomy_negative_id", "label id -3", anatomyWith("<label><id>-3</id><caption>A</caption></label>\n"),
+                  {"negative"});
+    b.anatomyText("anatomy_id_out_of_range", "label id 10^30",
+                  anatomyWith("<label><id>1000000000000000000000000000000</id><caption>A</caption></label>\n"),
+                  {"out of range"});
+    b.anatomyText("anatomy_id_not_integer", "label id 1.5",
+                  anatomyWith("<label><id>1.5</id><caption>A</caption></label>\n"), {"not an integer"});
+    b.anatomyText("anatomy_missing_caption", "label without a caption", anatomyWith("<label><id>1</id></label>\n"),
+                  {"no <caption>"});
+    b.anatomyText("anatomy_bad_colour", "label colour 'mauve'",
+                  anatomyWith("<label><id>1</id><caption>A</caption><color>mauve</color></label>\n"), {"colour"});
+    b.anatomyText("anatomy_bad_opacity", "label opacity 2",
+                  anatomyWith("<label><id>1</id><caption>A</caption><opacity>2</opacity></label>\n"), {"opacity"});
+    b.anatomy("anatomy_too_large", "a 65 MiB file given as the description",
+              [](const fs::path& p) { writeSparse(p, kMaxAnatomyFileBytes + (1u << 20)); }, {"at most 64 MiB"});
+}
+
+void addTransferFunctionCases(Builder& b)
+{
+    const auto text = [](std::string json) { return [json](const fs::path& p) { writeBytes(p, json); }; };
+    b.tf("tf_malformed", "TF JSON cut off", text("{\"color\": [[0,"), {"malformed JSON"});
+    b.tf("tf_wrong_shape", "TF colour point of three numbers", text(R"({"color": [[0,0,0]], "opacity": [[0,1]]})"),
+         {"array of 4"});
+    b.tf("tf_out_of_range", "TF opacity 1.5", text(R"({"color": [[0,0,0,0]], "opacity": [[0,1.5]]})"), {"0..1"});
+    b.tf("tf_number_overflow", "TF point at 1e999 HU", text(R"({"color": [[1e999,0,0,0]], "opacity": [[0,1]]})"),
+         {"number overflow"});
+    b.tf("tf_unsorted", "TF points out of order", text(R"({"color": [[5,0,0,0],[1,0,0,0]], "opacity": [[0,1]]})"),
+         {"sorted"});
+    b.tf("tf_too_large", "a 17 MiB file given as the TF",
+         [](const fs::path& p) { writeSparse(p, kMaxTransferFunctionFileBytes + (1u << 20)); }, {"at most 16 MiB"});
+}
+
+void addSessionCases(Builder& b)
+{
+    b.sessionText("session_malformed", "JSON cut off", "{\"version\": 1, \"camera\": {", {"malformed JSON"});
+    b.sessionText("session_not_object", "a JSON array", "[1, 2, 3]", {"must be an object"});
+    b.sessionText("session_version_string", "version as a string", R"({"version": "1"})", {"\"version\""});
+    b.sessionText("session_future_version", "version 99", R"({"version": 99})", {"update Vesalius"});
+    b.sessionText("session_distance_string", "camera distance as a string",
+                  R"({"version": 1, "camera": {"distance_mm": "far"}})", {"camera.distance_mm", "must be a number"});
+    b.sessionText("session_distance_overflow", "camera distance 1e999 (infinite)",
+                  R"({"version": 1, "camera": {"distance_mm": 1e999}})", {"number overflow", "1e999"});
+    b.sessionText("session_zero_quaternion", "camera orientation (0, 0, 0, 0)",
+                  R"({"version": 1, "camera": {"orientation_wxyz": [0, 0, 0, 0]}})", {"not a rotation"});
+    b.sessionText("session_settings_array", "settings as an array", R"({"version": 1, "settings": [1]})",
+                  {"settings", "must be an object"});
+    b.sessionText("session_bad_shading", "shading 'toon'", R"({"version": 1, "settings": {"shading": "toon"}})",
+                  {"expected none, blinn-phong or tone"});
+    b.sessionText("session_lens_strings", "lens centre of strings", R"({"version": 1, "lens": {"centre": ["a", "b"]}})",
+                  {"lens.centre"});
+    b.sessionText("session_segments_object", "segments as an object", R"({"version": 1, "segments": {"a": 1}})",
+                  {"segments", "must be an array"});
+    b.sessionText("session_label_string", "segment label as a string",
+                  R"({"version": 1, "segments": [{"label": "liver"}]})", {"segments[0].label"});
+    b.sessionText("session_bad_visibility", "segment visibility 'faint'",
+                  R"({"version": 1, "segments": [{"label": 1, "visibility": "faint"}]})",
+                  {"expected visible, ghosted or hidden"});
+    b.session("session_huge_segments", "70000 segment entries (a scene has at most 65536)",
+              [](const fs::path& p) {
+                  std::ofstream out(p, std::ios::binary);
+                  out << "{\"version\": 1, \"segments\": [";
+                  for (int i = 0; i < 70000; ++i)
+                      out << (i ? "," : "") << "{\"label\": " << i << "}";
+                  out << "]}";
+              },
+              {"holds 70000 entries"});
+    b.session("session_huge_vector", "a background colour of 10^6 numbers",
+              [](const fs::path& p) {
+                  std::ofstream out(p, std::ios::binary);
+                  out << "{\"version\": 1, \"settings\": {\"background\": [";
+                  for (int i = 0; i < 1000000; ++i)
+                      out << (i ? ",0" : "0");
+                  out << "]}}";
+              },
+              {"settings.background", "array of three numbers"});
+    b.session("session_nested_1e5", "segments nested 10^5 arrays deep",
+              [](const fs::path& p) {
+                  writeBytes(p, "{\"version\": 1, \"segments\": [" + std::string(100000, '[') +
+                                    std::string(100000, ']') + "]}");
+              },
+              {"segments[0]", "must be an object"});
+    b.session("session_too_large", "a 65 MiB file given as the session",
+              [](const fs::path& p) { writeSparse(p, kMaxSessionFileBytes + (1u << 20)); }, {"at most 64 MiB"});
+    b.session(
+        "session_many_unknown_labels", "10^5 segments whose labels the data lacks",
+        [](const fs::path& p) {
+            std::ofstream out(p, std::ios::binary);
+            out << "{\"version\": 1, \"segments\": [";
+            for (int i = 0; i < 60000; ++i)
+                out << (i ? "," : "") << "{\"label\": " << 1000000 + i << "}";
+            out << "]}";
+        },
+        {"labels 1000000", "and 59995 more are not in the loaded data"}, Outcome::Warned);
+    b.session(
+        "session_many_unknown_keys", "10^5 unknown keys",
+        [](const fs::path& p) {
+            std::ofstream out(p, std::ios::binary);
+            out << "{\"version\": 1";
+            for (int i = 0; i < 100000; ++i)
+                out << ", \"k" << i << "\": 0";
+            out << "}";
+        },
+        {"unknown keys", "and 99995 more ignored"}, Outcome::Warned);
+}
+
+} // namespace
+
+DatasetSpec baseSpec(const fs::path& dir)
+{
+    DatasetSpec spec;
+    spec.ct = dir / "base" / "ct.nii";
+    spec.labels = dir / "base" / "labels.nii";
+    spec.anatomy = dir / "base" / "anatomy.xml";
+    return spec;
+}
+
+std::vector<HostileCase> writeCatalogue(const fs::path& dir)
+{
+    Builder b(dir);
+    addVolumeCases(b);
+    addDicomCases(b);
+    addLabelCases(b);
+    addAnatomyCases(b);
+    addTransferFunctionCases(b);
+    addSessionCases(b);
+    return b.take();
+}
+
+const char* toString(Outcome outcome)
+{
+    return outcome == Outcome::Rejected ? "rejected" : "warned";
+}
+
+} // namespace ves::hostile

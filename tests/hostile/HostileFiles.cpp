@@ -1,0 +1,97 @@
+#include "HostileFiles.hpp"
+
+#include <fstream>
+#include <stdexcept>
+
+#include <gdcmAttribute.h>
+#include <gdcmImageWriter.h>
+#include <gdcmMediaStorage.h>
+#include <gdcmTrace.h>
+
+namespace ves::hostile {
+
+NiftiBytes::NiftiBytes(glm::ivec3 dims, std::int16_t datatype, std::int16_t bitpix)
+{
+    set<std::int32_t>(0, 348);
+    set<std::int16_t>(40, 3);
+    set<std::int16_t>(42, static_cast<std::int16_t>(dims.x));
+    set<std::int16_t>(44, static_cast<std::int16_t>(dims.y));
+    set<std::int16_t>(46, static_cast<std::int16_t>(dims.z));
+    for (int d = 4; d < 8; ++d)
+        set<std::int16_t>(40 + 2 * static_cast<std::size_t>(d), 1);
+    set<std::int16_t>(70, datatype);
+    set<std::int16_t>(72, bitpix);
+    for (int d = 0; d < 4; ++d)
+        set<float>(76 + 4 * static_cast<std::size_t>(d), 1.0f);
+    set<float>(108, 352.0f);
+    std::memcpy(bytes.data() + 344, "n+1\0", 4);
+}
+
+void NiftiBytes::write(const std::filesystem::path& path, std::size_t dataBytes) const
+{
+    std::ofstream out(path, std::ios::binary);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    const std::vector<char> zeros(dataBytes, 0);
+    out.write(zeros.data(), static_cast<std::streamsize>(zeros.size()));
+}
+
+void writeBytes(const std::filesystem::path& path, const std::string& bytes)
+{
+    std::ofstream(path, std::ios::binary) << bytes;
+}
+
+void writeDicomSlice(const std::filesystem::path& path, double zMm, int slice, const std::string& seriesUid,
+                     unsigned columns, const double* rowDir)
+{
+    gdcm::Trace::WarningOff(); // GDCM warns about the defaults it fills in for these minimal slices
+    gdcm::ImageWriter writer;
+    gdcm::Image& image = writer.GetImage();
+    image.SetNumberOfDimensions(2);
+    image.SetDimension(0, columns);
+    image.SetDimension(1, 8);
+    image.SetPixelFormat(gdcm::PixelFormat::INT16);
+    image.SetPhotometricInterpretation(gdcm::PhotometricInterpretation::MONOCHROME2);
+    image.SetSpacing(0, 0.7); // between columns
+    image.SetSpacing(1, 0.9); // between rows
+    image.SetSpacing(2, 1.0);
+    const double origin[3] = {-20.0, 30.0, zMm};
+    image.SetOrigin(origin);
+    image.SetOrigin(2, zMm); // SetOrigin(double*) keeps only NumberOfDimensions entries
+    const double defaultDir[6] = {1, 0, 0, 0, 1, 0};
+    image.SetDirectionCosines(rowDir ? rowDir : defaultDir);
+    image.SetIntercept(-1024.0);
+    image.SetSlope(1.0);
+    std::vector<std::int16_t> pixels(columns * 8);
+    for (unsigned r = 0; r < 8; ++r)
+        for (unsigned c = 0; c < columns; ++c)
+            pixels[r * columns + c] = static_cast<std::int16_t>(100 * slice + static_cast<int>(c) + 1024);
+    gdcm::DataElement pixelData(gdcm::Tag(0x7fe0, 0x0010));
+    pixelData.SetByteValue(reinterpret_cast<const char*>(pixels.data()), static_cast<std::uint32_t>(pixels.size() * 2));
+    image.SetDataElement(pixelData);
+    gdcm::DataSet& ds = writer.GetFile().GetDataSet();
+    gdcm::Attribute<0x0020, 0x000e> series;
+    series.SetValue(seriesUid);
+    ds.Replace(series.GetAsDataElement());
+    // Geometry written explicitly, as scanners do, whatever GDCM's defaults for the SOP class.
+    gdcm::Attribute<0x0008, 0x0016> sopClass;
+    sopClass.SetValue(gdcm::MediaStorage::GetMSString(gdcm::MediaStorage::CTImageStorage));
+    ds.Replace(sopClass.GetAsDataElement());
+    gdcm::Attribute<0x0020, 0x0032> position;
+    position.SetValues(origin, 3);
+    ds.Replace(position.GetAsDataElement());
+    gdcm::Attribute<0x0020, 0x0037> orientation;
+    orientation.SetValues(rowDir ? rowDir : defaultDir, 6);
+    ds.Replace(orientation.GetAsDataElement());
+    const double pixelSpacing[2] = {0.9, 0.7}; // between rows, between columns
+    gdcm::Attribute<0x0028, 0x0030> spacing;
+    spacing.SetValues(pixelSpacing, 2);
+    ds.Replace(spacing.GetAsDataElement());
+    gdcm::Attribute<0x0008, 0x0060> modality;
+    modality.SetValue("CT");
+    ds.Replace(modality.GetAsDataElement());
+    writer.SetFileName(path.string().c_str());
+    if (!writer.Write())
+        throw std::runtime_error("GDCM could not write " + path.string());
+}
+
+} // namespace ves::hostile

@@ -1,0 +1,34 @@
+#pragma once
+// Writers of hand-made (broken) files shared by the hostile-input catalogue and the unit tests:
+// raw NIfTI-1 headers whose fields a test corrupts, and DICOM slices written with GDCM.
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace ves::hostile {
+
+// A minimal NIfTI-1 header (int16 data by default, unit spacing, vox_offset 352).
+struct NiftiBytes {
+    std::vector<char> bytes = std::vector<char>(352, 0);
+    template <typename T> void set(std::size_t offset, T value)
+    {
+        std::memcpy(bytes.data() + offset, &value, sizeof(T));
+    }
+    explicit NiftiBytes(glm::ivec3 dims, std::int16_t datatype = 4, std::int16_t bitpix = 16);
+    // The header followed by `dataBytes` zero bytes.
+    void write(const std::filesystem::path& path, std::size_t dataBytes) const;
+};
+
+// Writes one 12 x 8 (or columns x 8) int16 CT slice at z = zMm (LPS) whose stored values are
+// 100 * slice + column, with rescale intercept -1024; rowDir (6 direction cosines) defaults to
+// axial. Throws std::runtime_error when GDCM cannot write it.
+void writeDicomSlice(const std::filesystem::path& path, double zMm, int slice, const std::string& seriesUid,
+                     unsigned columns = 12, const double* rowDir = nullptr);
+
+void writeBytes(const std::filesystem::path& path, const std::string& bytes);
+
+} // namespace ves::hostile
