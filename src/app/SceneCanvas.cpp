@@ -10,6 +10,7 @@
 
 #include <QMouseEvent>
 #include <QOpenGLFramebufferObject>
+#include <QPainter>
 #include <QToolTip>
 #include <QWheelEvent>
 
@@ -174,8 +175,10 @@ void SceneCanvas::initializeGL()
 
 void SceneCanvas::paintGL()
 {
-    if (!m_renderer)
+    if (!m_renderer) {
+        paintUnavailable();
         return;
+    }
     try {
         if (m_dataDirty && m_data) {
             m_renderer->setData(m_data->ct, m_data->labels ? &*m_data->labels : nullptr);
@@ -224,6 +227,19 @@ void SceneCanvas::paintGL()
         m_dataDirty = false;
         emit renderFailed(m_lastError);
     }
+}
+
+void SceneCanvas::paintUnavailable()
+{
+    QPainter painter(this);
+    painter.fillRect(rect(), QColor(40, 40, 44));
+    painter.setPen(QColor(235, 235, 235));
+    QFont font = painter.font();
+    font.setPointSizeF(font.pointSizeF() * 1.2);
+    painter.setFont(font);
+    const QString text = tr("The 3D view cannot be shown.\n\n%1")
+                             .arg(m_lastError.isEmpty() ? tr("OpenGL is not available.") : m_lastError);
+    painter.drawText(rect().adjusted(40, 40, -40, -40), Qt::AlignCenter | Qt::TextWordWrap, text);
 }
 
 void SceneCanvas::mousePressEvent(QMouseEvent* event)

@@ -107,6 +107,9 @@ private:
     Drag m_drag = Drag::None;
     Drag lensDragAt(QPointF positionLogical) const;
     void drawLens(const RenderTarget& target);
+    // Without a renderer (no OpenGL 4.5, a shader that failed to build) the view says why instead
+    // of staying black; QPainter needs only OpenGL 2.
+    void paintUnavailable();
     std::unique_ptr<ShapeRenderer> m_shapes;
     QVariantAnimation* m_animation = nullptr;
     Camera m_animationFrom, m_animationTo;

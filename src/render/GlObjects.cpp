@@ -41,6 +41,20 @@ VertexArray createVertexArray()
     return VertexArray(id);
 }
 
+void requireGl45(const std::string& who)
+{
+    // epoxy_gl_version() reads GL_VERSION, which every context version has.
+    const int version = epoxy_gl_version();
+    if (epoxy_is_desktop_gl() && version >= 45)
+        return;
+    const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    throw std::runtime_error(who + " needs OpenGL 4.5, but this context offers " +
+                             std::string(epoxy_is_desktop_gl() ? "OpenGL " : "OpenGL ES ") +
+                             std::to_string(version / 10) + "." + std::to_string(version % 10) + " (" +
+                             (renderer ? renderer : "unknown renderer") +
+                             "); update the graphics driver (Mesa 20 or later) or use a GPU with OpenGL 4.5");
+}
+
 void checkGlError(const std::string& what)
 {
     GLenum error = glGetError();
@@ -49,9 +63,10 @@ void checkGlError(const std::string& what)
     while (glGetError() != GL_NO_ERROR) {
     }
     if (error == GL_OUT_OF_MEMORY)
-        throw std::runtime_error(what +
-                                 ": the GPU is out of memory (GL_OUT_OF_MEMORY); load a smaller volume or lower the "
-                                 "GPU memory budget");
+        throw std::runtime_error(
+            what +
+            ": the GPU is out of memory (GL_OUT_OF_MEMORY); render a smaller image, load a smaller volume or lower the "
+            "GPU memory budget");
     throw std::runtime_error(what + ": OpenGL error 0x" + [&] {
         char buf[16];
         std::snprintf(buf, sizeof buf, "%04x", error);

@@ -76,6 +76,11 @@ VertexArray createVertexArray();
 // gets a message of its own).
 void checkGlError(const std::string& what);
 
+// Throws std::runtime_error naming the context's version and renderer when the current context
+// is not OpenGL 4.5 or later (direct state access and compute shaders are used throughout);
+// without it, the first GL 4.5 call would abort the process inside libepoxy.
+void requireGl45(const std::string& who);
+
 // Saves the GL state the renderer touches and restores it on destruction (Qt shares the context).
 class StateGuard {
 public:

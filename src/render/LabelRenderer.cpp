@@ -10,6 +10,7 @@ namespace ves {
 
 LabelRenderer::LabelRenderer(const std::string& fontFile, double pixelSize) : m_atlas(fontFile, pixelSize)
 {
+    gl::requireGl45("The label renderer");
     m_textProgram = buildProgram("labels/text.vert", "labels/text.frag", {});
     m_emptyVao = gl::createVertexArray();
     gl::checkGlError("creating the label renderer");

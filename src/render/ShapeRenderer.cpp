@@ -46,6 +46,7 @@ void beginOverlayPass(const RenderTarget& target)
 
 ShapeRenderer::ShapeRenderer()
 {
+    gl::requireGl45("The overlay renderer");
     m_program = buildProgram("labels/shape.vert", "labels/shape.frag", {});
     m_buffer = gl::createBuffer();
     m_vao = gl::createVertexArray();

@@ -56,6 +56,7 @@ void setUniform(GLuint program, const char* name, const glm::mat4& m)
 
 VolumeRenderer::VolumeRenderer()
 {
+    gl::requireGl45("The volume renderer");
     static const std::array<float, 24> corners = {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0,
                                                   0, 0, 1, 1, 0, 1, 0, 1, 1, 1, 1, 1};
     // Counter-clockwise seen from outside the unit cube.
@@ -186,9 +187,14 @@ void VolumeRenderer::ensureTargets(int width, int height, bool idMap)
         glNamedFramebufferTexture(m_idFbo.id(), GL_COLOR_ATTACHMENT1, m_id.id(), 0);
         const GLenum buffers[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
         glNamedFramebufferDrawBuffers(m_idFbo.id(), 2, buffers);
+        try {
+            gl::checkGlError("allocating the ID map");
+        } catch (...) { // GL_OUT_OF_MEMORY: allocate again next frame, never use a half-made map
+            m_idFbo.reset();
+            throw;
+        }
         m_idWidth = width;
         m_idHeight = height;
-        gl::checkGlError("allocating the ID map");
     }
     if (width == m_targetWidth && height == m_targetHeight && m_entry)
         return;
@@ -198,9 +204,15 @@ void VolumeRenderer::ensureTargets(int width, int height, bool idMap)
         glTextureParameteri(t->id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
         glTextureParameteri(t->id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     }
+    try {
+        gl::checkGlError("allocating entry/exit textures");
+    } catch (...) {
+        m_entry.reset();
+        m_exit.reset();
+        throw;
+    }
     m_targetWidth = width;
     m_targetHeight = height;
-    gl::checkGlError("allocating entry/exit textures");
 }
 
 void VolumeRenderer::updateTf(const Scene& scene, double stepMm)

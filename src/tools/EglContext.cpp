@@ -54,34 +54,44 @@ EglContext::EglContext()
         throw std::runtime_error("EGL is not available (install libegl1 and libegl-mesa0, or a GPU driver with EGL)");
     std::string tried;
     EGLDisplay display = openDisplay(tried);
+    if (tried.size() >= 2)
+        tried.resize(tried.size() - 2); // the last "; "
     if (display == EGL_NO_DISPLAY)
-        throw std::runtime_error("no headless EGL display could be opened; tried: " +
-                                 (tried.empty() ? std::string("no device or surfaceless platform offered") : tried));
-    m_display = display;
-    if (!eglBindAPI(EGL_OPENGL_API))
-        throw std::runtime_error("EGL cannot bind the desktop OpenGL API");
-    const EGLint configAttribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_NONE};
-    EGLConfig config = nullptr;
-    EGLint configs = 0;
-    if (!eglChooseConfig(display, configAttribs, &config, 1, &configs) || configs == 0) {
-        // Surfaceless displays may offer configs without pbuffer support.
-        const EGLint relaxed[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
-        if (!eglChooseConfig(display, relaxed, &config, 1, &configs) || configs == 0)
-            throw std::runtime_error("EGL offers no OpenGL configuration");
-    }
-    const EGLint contextAttribs[] = {
-        EGL_CONTEXT_MAJOR_VERSION,           4,       EGL_CONTEXT_MINOR_VERSION, 5, EGL_CONTEXT_OPENGL_PROFILE_MASK,
-        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
-    EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttribs);
-    if (context == EGL_NO_CONTEXT)
         throw std::runtime_error(
-            "EGL could not create an OpenGL 4.5 core context (the driver offers less than GL 4.5)");
-    m_context = context;
-    if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context))
-        throw std::runtime_error("EGL could not make the context current without a surface");
+            "no headless EGL display could be opened (tried: " +
+            (tried.empty() ? std::string("EGL offers no GPU device and no Mesa surfaceless platform") : tried) +
+            "); install Mesa's EGL (libegl-mesa0) or a GPU driver with EGL");
+    m_display = display;
+    try {
+        if (!eglBindAPI(EGL_OPENGL_API))
+            throw std::runtime_error("EGL cannot bind the desktop OpenGL API");
+        const EGLint configAttribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT,
+                                        EGL_NONE};
+        EGLConfig config = nullptr;
+        EGLint configs = 0;
+        if (!eglChooseConfig(display, configAttribs, &config, 1, &configs) || configs == 0) {
+            // Surfaceless displays may offer configs without pbuffer support.
+            const EGLint relaxed[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+            if (!eglChooseConfig(display, relaxed, &config, 1, &configs) || configs == 0)
+                throw std::runtime_error("EGL offers no OpenGL configuration");
+        }
+        const EGLint contextAttribs[] = {
+            EGL_CONTEXT_MAJOR_VERSION,           4,       EGL_CONTEXT_MINOR_VERSION, 5, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+            EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+        EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttribs);
+        if (context == EGL_NO_CONTEXT)
+            throw std::runtime_error("EGL could not create an OpenGL 4.5 core context (the driver offers less than "
+                                     "OpenGL 4.5; update Mesa or the GPU driver)");
+        m_context = context;
+        if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context))
+            throw std::runtime_error("EGL could not make the context current without a surface");
+    } catch (...) {
+        release(); // the destructor does not run for a constructor that throws
+        throw;
+    }
 }
 
-EglContext::~EglContext()
+void EglContext::release()
 {
     auto display = static_cast<EGLDisplay>(m_display);
     if (m_context) {
@@ -90,6 +100,13 @@ EglContext::~EglContext()
     }
     if (display)
         eglTerminate(display);
+    m_context = nullptr;
+    m_display = nullptr;
+}
+
+EglContext::~EglContext()
+{
+    release();
 }
 
 std::string EglContext::rendererName() const

@@ -18,6 +18,8 @@ public:
     std::string rendererName() const;
 
 private:
+    void release();
+
     void* m_display = nullptr;
     void* m_context = nullptr;
 };

@@ -21,6 +21,23 @@ add_test(NAME cli.bench_quick COMMAND vesalius-bench --quick --out-dir ${CMAKE_C
 set_tests_properties(cli.bench_quick PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*bench-quick" TIMEOUT 300)
 set_tests_properties(cli.bench_quick cli.renders_phantom cli.frames_prints_median cli.labels_overlay_and_layout_json cli.label_coherence_prints_figures PROPERTIES LABELS gpu)
 
+# GPU faults provoked for real (issue 7): a driver below OpenGL 4.5, no EGL vendor at all, and a
+# frame whose ray textures exceed what the driver can allocate (GL_OUT_OF_MEMORY from llvmpipe).
+set(VES_EXPECT_FAILURE ${CMAKE_CURRENT_SOURCE_DIR}/expect-failure.sh)
+add_test(NAME cli.gl_below_4_5_is_named
+         COMMAND ${VES_EXPECT_FAILURE} "OpenGL 4.5 core context" $<TARGET_FILE:vesalius-render> --phantom
+                 --phantom-voxel-mm 8 --size 32x32 --out ${CMAKE_CURRENT_BINARY_DIR}/cli-gl33.png)
+set_tests_properties(cli.gl_below_4_5_is_named PROPERTIES LABELS gpu ENVIRONMENT "MESA_GL_VERSION_OVERRIDE=3.3")
+add_test(NAME cli.missing_egl_is_named
+         COMMAND ${VES_EXPECT_FAILURE} "no headless EGL display" $<TARGET_FILE:vesalius-render> --phantom
+                 --phantom-voxel-mm 8 --size 32x32 --out ${CMAKE_CURRENT_BINARY_DIR}/cli-noegl.png)
+set_tests_properties(cli.missing_egl_is_named PROPERTIES LABELS gpu
+                     ENVIRONMENT "__EGL_VENDOR_LIBRARY_FILENAMES=${CMAKE_CURRENT_BINARY_DIR}/no-such-vendor.json")
+add_test(NAME cli.gpu_out_of_memory_is_named
+         COMMAND ${VES_EXPECT_FAILURE} "GL_OUT_OF_MEMORY" $<TARGET_FILE:vesalius-render> --phantom
+                 --phantom-voxel-mm 8 --size 16384x16384 --out ${CMAKE_CURRENT_BINARY_DIR}/cli-oom.png)
+set_tests_properties(cli.gpu_out_of_memory_is_named PROPERTIES LABELS gpu)
+
 add_test(NAME cli.renders_in_german_locale COMMAND vesalius-render --phantom --phantom-voxel-mm 4 --size 64x64
          --labels-overlay --out ${CMAKE_CURRENT_BINARY_DIR}/cli-de.png)
 set_tests_properties(cli.renders_in_german_locale PROPERTIES LABELS gpu ENVIRONMENT "LC_ALL=de_DE.UTF-8")

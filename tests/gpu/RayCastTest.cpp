@@ -203,3 +203,39 @@ TEST(RayCast, AShaderCompileFailureNamesTheVariantFileAndLine)
         EXPECT_NE(what.find("labelWord packed"), std::string::npos) << what;
     }
 }
+
+// GL_OUT_OF_MEMORY from the driver itself, not injected: llvmpipe refuses textures above 2^32
+// bytes without allocating them, and a 16384^2 frame needs two RGBA32F ray textures of 4 GiB.
+// The error names the step; the renderer stays usable and the next frame at a sane size is right.
+TEST(RayCast, OutOfGpuMemoryIsReportedAndTheNextFrameRenders)
+{
+    context();
+    const Synthetic box = uniformBox();
+    Anatomy anatomy;
+    Scene scene = Scene::forData(&box.labels, anatomy);
+    scene.settings.shading = ShadingMode::None;
+    scene.settings.background = {0.0f, 0.0f, 0.0f};
+    scene.camera = viewCamera(box.ct.grid, StandardView::Left);
+    scene.segments[1].opacityPerMm = 1.0;
+    scene.segments[1].color = {0.25f, 0.5f, 1.0f};
+    VolumeRenderer renderer;
+    renderer.setData(box.ct, &box.labels);
+    OffscreenTarget target(32, 32);
+    RenderTarget huge = target.target();
+    huge.width = huge.height = 16384;
+    RenderOptions noIdMap;
+    noIdMap.idMap = false;
+    try {
+        renderer.render(scene, huge, noIdMap);
+        FAIL() << "a 16384^2 frame fitted; this driver does not report GL_OUT_OF_MEMORY for 8 GiB of textures";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("GL_OUT_OF_MEMORY"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("entry/exit"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    renderer.render(scene, target.target());
+    const auto p = pixel(target.readPixels(), 32, 16, 16);
+    EXPECT_NEAR(p[0], 0.25, 1.0 / 255);
+    EXPECT_NEAR(p[1], 0.5, 1.0 / 255);
+    EXPECT_NEAR(p[2], 1.0, 1.0 / 255);
+}
