@@ -21,7 +21,7 @@ if [ "${FUZZ_NO_BUILD:-0}" != 1 ]; then
     cmake --build --preset fuzz -j 2
 fi
 export ASAN_OPTIONS=${ASAN_OPTIONS:-}
-export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/tests/fuzz/lsan.supp:print_suppressions=0}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/tests/lsan.supp:print_suppressions=0}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1:suppressions=$root/tests/ubsan.supp}
 
 rows=()

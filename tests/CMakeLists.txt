@@ -11,6 +11,9 @@ if(VES_FUZZ)
 endif()
 
 add_subdirectory(hostile)
+if(VES_SANITIZE)
+  add_subdirectory(sanitize)
+endif()
 
 # Unit tests: no GL, no display.
 file(GLOB VES_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)

@@ -550,7 +550,9 @@ ValidatedHeader validateMetaImage(const fs::path& path, const LoadLimits& limits
             fail(path, "CompressedDataSize '" + fields["CompressedDataSize"] + "' is invalid");
     }
     std::uint64_t available = 0;
-    if (lower(dataFile) == "local") {
+    // MetaIO reads inline data for exactly these spellings; any other (found by fuzz.volume:
+    // "lOCAL") names a data file, and VTK 9.1's MetaIO leaks a stream when it cannot open it.
+    if (dataFile == "LOCAL" || dataFile == "Local" || dataFile == "local") {
         available = fileSize(path) - std::min(fileSize(path), headerBytes);
     } else {
         const fs::path data = path.parent_path() / dataFile;

@@ -255,6 +255,9 @@ void addVolumeCases(Builder& b)
     b.ctText("mha_file_pattern", "MetaImage data in a printf file pattern", "ct.mha",
              metaImage("NDims = 3\nDimSize = 2 2 2\nElementType = MET_UCHAR\nElementDataFile = s%03d.raw 1 10 0\n"),
              {"pattern"});
+    b.ctText("mha_local_miscased", "MetaImage 'ElementDataFile = lOCAL' (MetaIO reads it as a file name)", "ct.mha",
+             metaImage("NDims = 3\nDimSize = 2 2 2\nElementType = MET_UCHAR\nElementDataFile = lOCAL\n"),
+             {"data file", "lOCAL", "is missing"});
     b.ctText("mha_no_data_file", "MetaImage without ElementDataFile", "ct.mha",
              metaImage("NDims = 3\nDimSize = 2 2 2\nElementType = MET_UCHAR\n"), {"ElementDataFile"});
     b.ctText("nrrd_axis_2pow31", "NRRD with 2^31 voxels along x", "ct.nrrd",
