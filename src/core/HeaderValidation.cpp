@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -454,6 +455,56 @@ ValidatedHeader validateNifti(const fs::path& path, const LoadLimits& limits)
 // ---------------------------------------------------------------------------------------------
 // MetaImage (.mha with the data inline, .mhd with a separate data file)
 
+// Inflates `size` bytes of `file` from `offset` (zlib or gzip, as MetaIO accepts) into a scratch
+// buffer and fails unless the stream is whole and holds exactly `expectedBytes`. VTK 9.1's MetaIO
+// loops forever on a stream that asks for a preset dictionary (found by fuzz.volume), and reads
+// corrupt or short streams without a word; this pass costs one extra decompression.
+void checkCompressedData(const fs::path& header, const fs::path& file, std::uint64_t offset, std::uint64_t size,
+                         std::uint64_t expectedBytes)
+{
+    std::ifstream in(file, std::ios::binary);
+    in.seekg(static_cast<std::streamoff>(offset));
+    z_stream z{};
+    if (inflateInit2(&z, 15 + 32) != Z_OK) // 15 + 32: zlib or gzip header, detected
+        fail(header, "cannot initialize zlib to check the compressed voxel data");
+    std::vector<unsigned char> input(1 << 16), output(1 << 16);
+    std::uint64_t produced = 0, remaining = size;
+    int status = Z_OK;
+    while (status != Z_STREAM_END) {
+        if (z.avail_in == 0 && remaining > 0) {
+            in.read(reinterpret_cast<char*>(input.data()),
+                    static_cast<std::streamsize>(std::min<std::uint64_t>(remaining, input.size())));
+            const auto got = static_cast<std::uint64_t>(in.gcount());
+            if (got == 0)
+                break;
+            remaining -= got;
+            z.next_in = input.data();
+            z.avail_in = static_cast<uInt>(got);
+        }
+        z.next_out = output.data();
+        z.avail_out = static_cast<uInt>(output.size());
+        status = inflate(&z, Z_NO_FLUSH);
+        produced += output.size() - z.avail_out;
+        if (status == Z_NEED_DICT || status == Z_DATA_ERROR || status == Z_MEM_ERROR || produced > expectedBytes ||
+            (status == Z_BUF_ERROR && z.avail_in == 0 && remaining == 0))
+            break;
+    }
+    inflateEnd(&z);
+    if (status == Z_NEED_DICT)
+        fail(header, "the compressed voxel data asks for a preset zlib dictionary, which MetaImage never uses; "
+                     "the data is corrupt");
+    if (status == Z_DATA_ERROR || status == Z_MEM_ERROR)
+        fail(header, "the compressed voxel data is corrupt (zlib: " + std::string(z.msg ? z.msg : "data error") + ")");
+    const std::string expected = std::to_string(expectedBytes) + " bytes DimSize and ElementType call for";
+    if (produced > expectedBytes)
+        fail(header, "the compressed voxel data holds more than the " + expected);
+    if (status != Z_STREAM_END)
+        fail(header, "the compressed voxel data is truncated: it ends after " + std::to_string(produced) + " of the " +
+                         expected);
+    if (produced < expectedBytes)
+        fail(header, "the compressed voxel data holds " + std::to_string(produced) + " of the " + expected);
+}
+
 ValidatedHeader validateMetaImage(const fs::path& path, const LoadLimits& limits)
 {
     requireReadableFile(path);
@@ -543,29 +594,35 @@ ValidatedHeader validateMetaImage(const fs::path& path, const LoadLimits& limits
     checkDataFileName(path, dataFile);
     const bool compressed = lower(fields["CompressedData"]) == "true";
     const std::uint64_t dataBytes = count * static_cast<std::uint64_t>(out.bytesPerVoxel);
-    if (compressed) {
+    std::uint64_t compressedSize = std::numeric_limits<std::uint64_t>::max(); // MetaIO reads this many
+    if (compressed && fields.count("CompressedDataSize")) {
         const auto csize = parseNumbers<long long>(fields["CompressedDataSize"], ok);
-        if (fields.count("CompressedDataSize") && (!ok || csize.size() != 1 || csize[0] <= 0 ||
-                                                   static_cast<std::uint64_t>(csize[0]) > (std::uint64_t(1) << 40)))
+        if (!ok || csize.size() != 1 || csize[0] <= 0 ||
+            static_cast<std::uint64_t>(csize[0]) > (std::uint64_t(1) << 40))
             fail(path, "CompressedDataSize '" + fields["CompressedDataSize"] + "' is invalid");
+        compressedSize = static_cast<std::uint64_t>(csize[0]);
     }
-    std::uint64_t available = 0;
+    std::uint64_t available = 0, dataOffset = 0;
+    fs::path dataPath = path;
     // MetaIO reads inline data for exactly these spellings; any other (found by fuzz.volume:
     // "lOCAL") names a data file, and VTK 9.1's MetaIO leaks a stream when it cannot open it.
     if (dataFile == "LOCAL" || dataFile == "Local" || dataFile == "local") {
-        available = fileSize(path) - std::min(fileSize(path), headerBytes);
+        dataOffset = std::min(fileSize(path), headerBytes);
+        available = fileSize(path) - dataOffset;
     } else {
-        const fs::path data = path.parent_path() / dataFile;
+        dataPath = path.parent_path() / dataFile;
         std::error_code ec;
-        if (!fs::is_regular_file(data, ec))
-            fail(path, "its data file '" + data.string() + "' is missing");
-        available = fileSize(data);
+        if (!fs::is_regular_file(dataPath, ec))
+            fail(path, "its data file '" + dataPath.string() + "' is missing");
+        available = fileSize(dataPath);
     }
     if (!compressed && available < dataBytes)
         fail(path, "the voxel data is truncated: " + std::to_string(available) + " of " + std::to_string(dataBytes) +
                        " bytes present");
     if (compressed && available == 0)
         fail(path, "the compressed voxel data is empty");
+    if (compressed)
+        checkCompressedData(path, dataPath, dataOffset, std::min(available, compressedSize), dataBytes);
     return out;
 }
 

@@ -6,6 +6,8 @@
 #include <set>
 #include <stdexcept>
 
+#include <zlib.h>
+
 #include "HostileFiles.hpp"
 #include "core/Anatomy.hpp"
 #include "core/SessionFile.hpp"
@@ -175,6 +177,17 @@ private:
     std::set<std::string> m_names;
 };
 
+std::string zlibCompressed(const std::string& bytes)
+{
+    uLongf size = compressBound(static_cast<uLong>(bytes.size()));
+    std::string out(size, '\0');
+    if (compress(reinterpret_cast<Bytef*>(out.data()), &size, reinterpret_cast<const Bytef*>(bytes.data()),
+                 static_cast<uLong>(bytes.size())) != Z_OK)
+        throw std::runtime_error("zlib could not compress the test data");
+    out.resize(size);
+    return out;
+}
+
 std::string metaImage(const std::string& fields)
 {
     return "ObjectType = Image\n" + fields;
@@ -255,6 +268,17 @@ void addVolumeCases(Builder& b)
     b.ctText("mha_file_pattern", "MetaImage data in a printf file pattern", "ct.mha",
              metaImage("NDims = 3\nDimSize = 2 2 2\nElementType = MET_UCHAR\nElementDataFile = s%03d.raw 1 10 0\n"),
              {"pattern"});
+    // Compressed inline data: 10 x 3 x 2 bytes called for.
+    const std::string zHeader = metaImage("NDims = 3\nDimSize = 10 3 2\nElementType = MET_UCHAR\n"
+                                          "CompressedData = True\nElementDataFile = LOCAL\n");
+    b.ctText("mha_zlib_preset_dictionary", "MetaImage zlib data asking for a preset dictionary (hung VTK)", "ct.mha",
+             zHeader + std::string("\x78\x20\x00\x00\x00\x01\x03\x00", 8), {"preset zlib dictionary"});
+    b.ctText("mha_zlib_corrupt", "MetaImage compressed data that is not zlib", "ct.mha", zHeader + "hello, world",
+             {"compressed voxel data is corrupt"});
+    b.ctText("mha_zlib_short", "MetaImage zlib data of 10 bytes where 60 are called for", "ct.mha",
+             zHeader + zlibCompressed(std::string(10, '\x05')), {"holds 10 of the 60 bytes"});
+    b.ctText("mha_zlib_truncated", "MetaImage zlib data cut short", "ct.mha",
+             zHeader + zlibCompressed(std::string(60, '\x05')).substr(0, 6), {"truncated"});
     b.ctText("mha_local_miscased", "MetaImage 'ElementDataFile = lOCAL' (MetaIO reads it as a file name)", "ct.mha",
              metaImage("NDims = 3\nDimSize = 2 2 2\nElementType = MET_UCHAR\nElementDataFile = lOCAL\n"),
              {"data file", "lOCAL", "is missing"});
