@@ -36,6 +36,17 @@ Synthetic uniformBox(std::int64_t label = 1)
     return s;
 }
 
+// The box seen from the left, unshaded, on black: pixel colours are the composited TF colours.
+Scene unshadedSideView(const Synthetic& box)
+{
+    static const Anatomy anatomy;
+    Scene scene = Scene::forData(&box.labels, anatomy);
+    scene.settings.shading = ShadingMode::None;
+    scene.settings.background = {0.0f, 0.0f, 0.0f};
+    scene.camera = viewCamera(box.ct.grid, StandardView::Left);
+    return scene;
+}
+
 std::array<double, 3> pixel(const std::vector<std::uint8_t>& rgba, int width, int x, int y)
 {
     const std::size_t i = (static_cast<std::size_t>(y) * width + x) * 4;
@@ -91,11 +102,7 @@ TEST(RayCast, HiddenSegmentShowsBackgroundAndOpaqueStopsAtFirstSample)
 {
     context();
     const Synthetic box = uniformBox();
-    Anatomy anatomy;
-    Scene scene = Scene::forData(&box.labels, anatomy);
-    scene.settings.shading = ShadingMode::None;
-    scene.settings.background = {0.0f, 0.0f, 0.0f};
-    scene.camera = viewCamera(box.ct.grid, StandardView::Left);
+    Scene scene = unshadedSideView(box);
     VolumeRenderer renderer;
     renderer.setData(box.ct, &box.labels);
     OffscreenTarget target(32, 32);
@@ -211,11 +218,7 @@ TEST(RayCast, OutOfGpuMemoryIsReportedAndTheNextFrameRenders)
 {
     context();
     const Synthetic box = uniformBox();
-    Anatomy anatomy;
-    Scene scene = Scene::forData(&box.labels, anatomy);
-    scene.settings.shading = ShadingMode::None;
-    scene.settings.background = {0.0f, 0.0f, 0.0f};
-    scene.camera = viewCamera(box.ct.grid, StandardView::Left);
+    Scene scene = unshadedSideView(box);
     scene.segments[1].opacityPerMm = 1.0;
     scene.segments[1].color = {0.25f, 0.5f, 1.0f};
     VolumeRenderer renderer;
