@@ -518,6 +518,10 @@ ValidatedHeader validateMetaImage(const fs::path& path, const LoadLimits& limits
         ++lineNo;
         if (lineNo > 200 || line.size() > 4096)
             fail(path, "no ElementDataFile line in the first 200 lines; not a MetaImage header");
+        // MetaIO reads header lines as C strings: after a NUL it sees another key than we do
+        // (found by fuzz.volume: "ElementDataFile\0... = x" named a data file to VTK only).
+        if (line.find('\0') != std::string::npos)
+            fail(path, "header line " + std::to_string(lineNo) + " contains a NUL byte; the header is corrupt");
         const auto eq = line.find('=');
         if (eq == std::string::npos) {
             if (trim(line).empty())

@@ -1,5 +1,5 @@
 # Runs one fuzz target as a test (see CMakeLists.txt): FUZZER, CORPUS, REGRESSIONS, WORK, SECONDS,
-# FLAGS ("|"-separated libFuzzer flags). Fails when a regression input or the fuzzing run crashes.
+# RUNS, FLAGS ("|"-separated libFuzzer flags). Fails when a regression input or the fuzzing run crashes.
 string(REPLACE "|" ";" flags "${FLAGS}")
 # Third-party leaks are suppressed (see tests/lsan.supp); anything else leaking fails the test.
 set(ENV{LSAN_OPTIONS} "suppressions=${CMAKE_CURRENT_LIST_DIR}/../lsan.supp:print_suppressions=0")
@@ -18,9 +18,9 @@ if(IS_DIRECTORY ${REGRESSIONS})
   endif()
 endif()
 
-# A fixed seed: every run walks the same sequence of mutations (a slower machine walks less of
-# it), so a test run in CI explores inputs the long runs by hand have already survived.
-execute_process(COMMAND ${FUZZER} ${flags} -seed=1 -max_total_time=${SECONDS} -print_final_stats=1
+# A fixed seed and a fixed number of executions: every run tries the same inputs, so CI replays
+# what passed on the development machine (a machine too slow for RUNS in SECONDS tries a prefix).
+execute_process(COMMAND ${FUZZER} ${flags} -seed=1 -runs=${RUNS} -max_total_time=${SECONDS} -print_final_stats=1
                         -artifact_prefix=${WORK}/artifacts/ ${WORK}/corpus RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "${FUZZER} found a crash (exit ${rc}); the input is in ${WORK}/artifacts")

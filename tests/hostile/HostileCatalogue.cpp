@@ -282,6 +282,12 @@ void addVolumeCases(Builder& b)
     b.ctText("mha_local_miscased", "MetaImage 'ElementDataFile = lOCAL' (MetaIO reads it as a file name)", "ct.mha",
              metaImage("NDims = 3\nDimSize = 2 2 2\nElementType = MET_UCHAR\nElementDataFile = lOCAL\n"),
              {"data file", "lOCAL", "is missing"});
+    b.ctText("mha_nul_byte", "MetaImage key with a NUL byte (MetaIO saw another key than we did)", "ct.mha",
+             metaImage(std::string("NDims = 3\nDimSize = 2 2 2\nElementType = MET_UCHAR\nElementDataFile\0 = x\n"
+                                   "ElementDataFile = LOCAL\n",
+                                   95) +
+                       std::string(8, '\0')),
+             {"NUL byte"});
     b.ctText("mha_no_data_file", "MetaImage without ElementDataFile", "ct.mha",
              metaImage("NDims = 3\nDimSize = 2 2 2\nElementType = MET_UCHAR\n"), {"ElementDataFile"});
     b.ctText("nrrd_axis_2pow31", "NRRD with 2^31 voxels along x", "ct.nrrd",
