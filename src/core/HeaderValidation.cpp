@@ -455,6 +455,9 @@ ValidatedHeader validateNifti(const fs::path& path, const LoadLimits& limits)
 // ---------------------------------------------------------------------------------------------
 // MetaImage (.mha with the data inline, .mhd with a separate data file)
 
+constexpr std::size_t kMaxMetaKeyChars = 64;
+constexpr std::size_t kMaxMetaPathChars = 255; // MetaIO's char[255] name and value buffers
+
 // Inflates `size` bytes of `file` from `offset` (zlib or gzip, as MetaIO accepts) into a scratch
 // buffer and fails unless the stream is whole and holds exactly `expectedBytes`. VTK 9.1's MetaIO
 // loops forever on a stream that asks for a preset dictionary (found by fuzz.volume), and reads
@@ -508,6 +511,11 @@ void checkCompressedData(const fs::path& header, const fs::path& file, std::uint
 ValidatedHeader validateMetaImage(const fs::path& path, const LoadLimits& limits)
 {
     requireReadableFile(path);
+    // MetaIO keeps file names in 255-byte buffers.
+    if (path.string().size() >= kMaxMetaPathChars)
+        fail(path, "the path is " + std::to_string(path.string().size()) +
+                       " characters long; VTK's MetaImage reader handles at most " +
+                       std::to_string(kMaxMetaPathChars - 1) + " (move the file to a shorter path)");
     std::ifstream in(path, std::ios::binary);
     HeaderFields fields;
     std::string line;
@@ -516,8 +524,13 @@ ValidatedHeader validateMetaImage(const fs::path& path, const LoadLimits& limits
     while (std::getline(in, line)) {
         headerBytes += line.size() + 1;
         ++lineNo;
-        if (lineNo > 200 || line.size() > 4096)
+        if (lineNo > 200)
             fail(path, "no ElementDataFile line in the first 200 lines; not a MetaImage header");
+        // MetaIO copies string values (Comment, Name, ElementDataFile, ...) into 255-byte
+        // buffers with strcpy; real header lines are far shorter.
+        if (line.size() >= kMaxMetaPathChars)
+            fail(path, "header line " + std::to_string(lineNo) + " is longer than " +
+                           std::to_string(kMaxMetaPathChars - 1) + " characters; the header is corrupt");
         // MetaIO reads header lines as C strings: after a NUL it sees another key than we do
         // (found by fuzz.volume: "ElementDataFile\0... = x" named a data file to VTK only).
         if (line.find('\0') != std::string::npos)
@@ -529,6 +542,11 @@ ValidatedHeader validateMetaImage(const fs::path& path, const LoadLimits& limits
             fail(path, "line " + std::to_string(lineNo) + " is not 'Key = Value'");
         }
         const std::string key = trim(line.substr(0, eq));
+        // MetaIO copies field names into 255-byte buffers with strcpy (found by fuzz.volume: a
+        // 355-byte key overflowed one); real keys are a few dozen characters.
+        if (key.size() > kMaxMetaKeyChars)
+            fail(path, "the key on header line " + std::to_string(lineNo) + " is longer than " +
+                           std::to_string(kMaxMetaKeyChars) + " characters; the header is corrupt");
         fields[key] = trim(line.substr(eq + 1));
         if (key == "ElementDataFile")
             break;
@@ -596,6 +614,11 @@ ValidatedHeader validateMetaImage(const fs::path& path, const LoadLimits& limits
 
     const std::string dataFile = fields["ElementDataFile"];
     checkDataFileName(path, dataFile);
+    if ((path.parent_path() / dataFile).string().size() >= kMaxMetaPathChars)
+        fail(path, "the data file name '" + dataFile.substr(0, 40) +
+                       "...' makes a path longer than VTK's MetaImage "
+                       "reader handles (" +
+                       std::to_string(kMaxMetaPathChars - 1) + " characters)");
     const bool compressed = lower(fields["CompressedData"]) == "true";
     const std::uint64_t dataBytes = count * static_cast<std::uint64_t>(out.bytesPerVoxel);
     std::uint64_t compressedSize = std::numeric_limits<std::uint64_t>::max(); // MetaIO reads this many

@@ -31,9 +31,9 @@ endfunction()
 
 set(VES_FUZZ_LIBS)
 # Executions: about 30 s each at the rates of docs/RELIABILITY.md.
-ves_add_fuzzer(anatomy FuzzAnatomy.cpp 150000)
-ves_add_fuzzer(transfer_function FuzzTransferFunction.cpp 200000)
-ves_add_fuzzer(label_layout FuzzLabelLayout.cpp 25000)
+ves_add_fuzzer(anatomy FuzzAnatomy.cpp 500000)
+ves_add_fuzzer(transfer_function FuzzTransferFunction.cpp 400000)
+ves_add_fuzzer(label_layout FuzzLabelLayout.cpp 35000)
 set(VES_FUZZ_LIBS nlohmann_json::nlohmann_json)
 ves_add_fuzzer(session FuzzSession.cpp 70000)
 # 2^16 voxels at 8 bytes are 512 KiB; the NIfTI extension scan may read 64 MiB; nothing needs more.

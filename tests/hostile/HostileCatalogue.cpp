@@ -288,6 +288,16 @@ void addVolumeCases(Builder& b)
                                    95) +
                        std::string(8, '\0')),
              {"NUL byte"});
+    b.ctText("mha_long_line", "MetaImage Comment of 300 characters (VTK copies values into 255-byte buffers)", "ct.mha",
+             metaImage("NDims = 3\nComment = " + std::string(300, 'c') +
+                       "\nDimSize = 2 2 2\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n" + std::string(8, '\0')),
+             {"longer than 254 characters"});
+    b.ctText("mha_long_key", "MetaImage key of 100 characters (a 355-byte one overflowed a buffer in VTK)", "ct.mha",
+             metaImage("NDims = 3\n" + std::string(100, 'B') +
+                       " = 1\nDimSize = 2 2 2\nElementType = MET_UCHAR\n"
+                       "ElementDataFile = LOCAL\n" +
+                       std::string(8, '\0')),
+             {"longer than 64 characters"});
     b.ctText("mha_no_data_file", "MetaImage without ElementDataFile", "ct.mha",
              metaImage("NDims = 3\nDimSize = 2 2 2\nElementType = MET_UCHAR\n"), {"ElementDataFile"});
     b.ctText("nrrd_axis_2pow31", "NRRD with 2^31 voxels along x", "ct.nrrd",
