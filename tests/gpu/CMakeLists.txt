@@ -36,7 +36,8 @@ set_tests_properties(cli.missing_egl_is_named PROPERTIES LABELS gpu
 add_test(NAME cli.gpu_out_of_memory_is_named
          COMMAND ${VES_EXPECT_FAILURE} "GL_OUT_OF_MEMORY" $<TARGET_FILE:vesalius-render> --phantom
                  --phantom-voxel-mm 8 --size 16384x16384 --out ${CMAKE_CURRENT_BINARY_DIR}/cli-oom.png)
-set_tests_properties(cli.gpu_out_of_memory_is_named PROPERTIES LABELS gpu)
+set_tests_properties(cli.gpu_out_of_memory_is_named PROPERTIES LABELS gpu SKIP_REGULAR_EXPRESSION "SKIPPED:"
+                     ENVIRONMENT "SKIP_IF_IT_SUCCEEDS=this GPU holds a 16384^2 frame (8 GiB of ray textures)")
 
 add_test(NAME cli.renders_in_german_locale COMMAND vesalius-render --phantom --phantom-voxel-mm 4 --size 64x64
          --labels-overlay --out ${CMAKE_CURRENT_BINARY_DIR}/cli-de.png)

@@ -230,7 +230,10 @@ TEST(RayCast, OutOfGpuMemoryIsReportedAndTheNextFrameRenders)
     noIdMap.idMap = false;
     try {
         renderer.render(scene, huge, noIdMap);
-        FAIL() << "a 16384^2 frame fitted; this driver does not report GL_OUT_OF_MEMORY for 8 GiB of textures";
+        // llvmpipe (CI) must refuse it; a GPU with more than 8 GiB free may hold it.
+        if (context().rendererName().find("llvmpipe") != std::string::npos)
+            FAIL() << "llvmpipe fitted a 16384^2 frame; it used to refuse textures above 4 GiB";
+        GTEST_SKIP() << context().rendererName() << " holds a 16384^2 frame; GL_OUT_OF_MEMORY cannot be provoked so";
     } catch (const std::runtime_error& e) {
         EXPECT_NE(std::string(e.what()).find("GL_OUT_OF_MEMORY"), std::string::npos) << e.what();
         EXPECT_NE(std::string(e.what()).find("entry/exit"), std::string::npos) << e.what();
