@@ -656,6 +656,14 @@ ValidatedHeader validateMetaImage(const fs::path& path, const LoadLimits& limits
 // ---------------------------------------------------------------------------------------------
 // NRRD (.nrrd attached, .nhdr detached)
 
+// Lowercase letters in words separated by single spaces, as every NRRD field name is.
+bool isNrrdFieldName(const std::string& name)
+{
+    if (name.empty() || name.front() == ' ' || name.back() == ' ' || name.find("  ") != std::string::npos)
+        return false;
+    return std::all_of(name.begin(), name.end(), [](char c) { return (c >= 'a' && c <= 'z') || c == ' '; });
+}
+
 ValidatedHeader validateNrrd(const fs::path& path, const LoadLimits& limits)
 {
     requireReadableFile(path);
@@ -683,19 +691,22 @@ ValidatedHeader validateNrrd(const fs::path& path, const LoadLimits& limits)
         checkNoNul(lineNo);
         if (line[0] == '#')
             continue;
-        auto sep = line.find(": ");
-        if (sep == std::string::npos) {
-            sep = line.find(":=");
-            if (sep == std::string::npos)
-                fail(path, "header line " + std::to_string(lineNo) + " is not 'field: value'");
+        const auto sep = line.find(": ");
+        const auto keyValue = line.find(":=");
+        if (keyValue != std::string::npos && (sep == std::string::npos || keyValue < sep))
             continue; // key/value comment pair
-        }
-        const std::string key = lower(trim(line.substr(0, sep)));
-        // VTK 9.1 matches field names case-sensitively: a "Dimension" we accepted would be missing
-        // for it, and its reader then reads through a null stream.
-        if (key != trim(line.substr(0, sep)))
-            fail(path, "field name '" + trim(line.substr(0, sep)) + "' (line " + std::to_string(lineNo) +
+        if (sep == std::string::npos)
+            fail(path, "header line " + std::to_string(lineNo) + " is not 'field: value'");
+        const std::string rawKey = line.substr(0, sep);
+        const std::string key = lower(trim(rawKey));
+        // VTK 9.1 matches field names exactly as written: a "Dimension" or "   sizes" we accepted
+        // would be missing for it, and its reader then reads through a null stream (SEGV).
+        if (key != trim(rawKey))
+            fail(path, "field name '" + trim(rawKey) + "' (line " + std::to_string(lineNo) +
                            ") is not lowercase; NRRD field names are lowercase");
+        if (!isNrrdFieldName(rawKey))
+            fail(path, "'" + rawKey.substr(0, 40) + "' (line " + std::to_string(lineNo) +
+                           ") is not a NRRD field name (lowercase words separated by single spaces)");
         if (key == "dimension")
             sawDimension = true;
         if (key == "sizes" && !sawDimension)

@@ -313,6 +313,8 @@ void addVolumeCases(Builder& b)
     b.ctText("nrrd_field_twice", "NRRD 'data file' given twice (made VTK expand a pattern)", "ct.nrrd",
              nrrd("type: uchar\ndimension: 3\nsizes: 20 2 2\nencoding: raw\ndata file: a.raw\ndatafile: b.raw\n\n"),
              {"given twice"});
+    b.ctText("nrrd_indented_field", "NRRD '   sizes' indented (VTK missed it and crashed)", "ct.nrrd",
+             nrrd("type: uchar\ndimension: 3\n   sizes: 20 2 2\nencoding: raw\n\n"), {"is not a NRRD field name"});
     b.ctText("nrrd_miscased_field", "NRRD field 'dimEnsion' (crashed VTK)", "ct.nrrd",
              nrrd("type: uchar\ndimEnsion: 3\nsizes: 20 2 2\nencoding: raw\n\n"), {"dimEnsion"});
     std::string deep = "<?xml version=\"1.0\"?><VTKFile type=\"ImageData\"><ImageData WholeExtent=\"0 1 0 1 0 1\">";
