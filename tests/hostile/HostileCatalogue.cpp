@@ -398,10 +398,8 @@ void addLabelCases(Builder& b)
         const Volume ct = rampCt(dims);
         writeVolume(ct, b.file(c, "ct.nii"));
         NiftiBytes h(dims, 8, 32); // int32
-        h.set<float>(76 + 4, 1.5f);
-        h.set<float>(80 + 4, 1.5f);
-        h.set<float>(84 + 4, 1.5f);
-        h.set<float>(76, 1.0f);
+        for (std::size_t pixdim = 1; pixdim <= 3; ++pixdim) // the CT's 1.5 mm spacing
+            h.set<float>(76 + 4 * pixdim, 1.5f);
         std::ofstream out(b.file(c, "labels.nii"), std::ios::binary);
         out.write(h.bytes.data(), static_cast<std::streamsize>(h.bytes.size()));
         for (std::int32_t i = 1; i <= dims.x * dims.y * dims.z; ++i)
