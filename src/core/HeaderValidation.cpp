@@ -808,6 +808,75 @@ ValidatedHeader validateNrrd(const fs::path& path, const LoadLimits& limits)
 // ---------------------------------------------------------------------------------------------
 // VTK XML image data (.vti)
 
+// Reads `count` bytes of appended data from `at`: raw, or base64 skipping white space. Returns
+// fewer when the file ends first.
+std::string readAppendedBytes(const std::string& text, const fs::path& path, std::uint64_t at, std::size_t count,
+                              bool base64)
+{
+    std::ifstream in(path, std::ios::binary);
+    in.seekg(static_cast<std::streamoff>(at));
+    std::string out;
+    if (!base64) {
+        out.resize(count);
+        in.read(out.data(), static_cast<std::streamsize>(count));
+        out.resize(static_cast<std::size_t>(in.gcount()));
+        return out;
+    }
+    (void)text;
+    static const std::string alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::uint32_t bits = 0;
+    int nbits = 0;
+    char c = 0;
+    while (out.size() < count && in.get(c)) {
+        if (c == ' ' || c == '\n' || c == '\r' || c == '\t')
+            continue;
+        const auto v = alphabet.find(c);
+        if (v == std::string::npos)
+            break; // '=' padding or the end of the section
+        bits = (bits << 6) | static_cast<std::uint32_t>(v);
+        nbits += 6;
+        if (nbits >= 8) {
+            nbits -= 8;
+            out += static_cast<char>((bits >> nbits) & 0xff);
+        }
+    }
+    return out;
+}
+
+// The block header VTK's zlib compressor writes before an array: block count, block size, last
+// block size, then each block's compressed size (integers of `wordBytes`). VTK allocates what it
+// claims before reading (found by fuzz.volume: a forged header made it allocate 1.2 GB for a
+// file of 700 bytes), so every size must fit the voxels and the file.
+void checkCompressedBlocks(const fs::path& path, const std::string& text, std::uint64_t at, std::uint64_t wordBytes,
+                           bool base64, std::uint64_t expectedBytes)
+{
+    const auto word = [&](const std::string& bytes, std::size_t i) {
+        std::uint64_t v = 0;
+        std::memcpy(&v, bytes.data() + i * wordBytes, static_cast<std::size_t>(wordBytes));
+        return v;
+    };
+    const std::string head = readAppendedBytes(text, path, at, static_cast<std::size_t>(3 * wordBytes), base64);
+    if (head.size() < 3 * wordBytes)
+        fail(path, "the compressed voxel data is truncated (no complete block header)");
+    const std::uint64_t blocks = word(head, 0), blockSize = word(head, 1), lastSize = word(head, 2);
+    const std::uint64_t fileBytes = fileSize(path);
+    if (blocks == 0 || blocks > expectedBytes + 1 || blockSize == 0 || blockSize > expectedBytes + (1u << 16) ||
+        lastSize > blockSize)
+        fail(path, "the compressed voxel data has an invalid block header (" + std::to_string(blocks) + " blocks of " +
+                       std::to_string(blockSize) + " bytes for " + std::to_string(expectedBytes) + " bytes of voxels)");
+    if (blocks * wordBytes > fileBytes)
+        fail(path, "the compressed voxel data is truncated (the block header lists more blocks than fit the file)");
+    const std::string all =
+        readAppendedBytes(text, path, at, static_cast<std::size_t>((3 + blocks) * wordBytes), base64);
+    if (all.size() < (3 + blocks) * wordBytes)
+        fail(path, "the compressed voxel data is truncated (the block header is cut off)");
+    for (std::uint64_t b = 0; b < blocks; ++b)
+        if (word(all, static_cast<std::size_t>(3 + b)) > fileBytes)
+            fail(path, "block " + std::to_string(b) + " of the compressed voxel data claims " +
+                           std::to_string(word(all, static_cast<std::size_t>(3 + b))) +
+                           " bytes, more than the file holds; the file is corrupt");
+}
+
 ValidatedHeader validateVti(const fs::path& path, const LoadLimits& limits)
 {
     requireReadableFile(path);
@@ -906,7 +975,13 @@ ValidatedHeader validateVti(const fs::path& path, const LoadLimits& limits)
         const std::uint64_t blockStart = underscore + 1 + static_cast<std::uint64_t>(offsetV[0]);
         if (fileSize(path) < blockStart + headerSize)
             fail(path, "the appended voxel data is truncated (the file ends before the data block)");
-        if (attribute("VTKFile", "compressor").empty() && attribute("AppendedData", "encoding") == "raw") {
+        const std::uint64_t expectedBytes = static_cast<std::uint64_t>(dims.x) * dims.y * dims.z * out.bytesPerVoxel;
+        // <AppendedData> lies beyond `header`, where attribute() looks.
+        const std::string appendedTag = text.substr(appended, text.find('>', appended) - appended);
+        const bool base64 = appendedTag.find("encoding=\"base64\"") != std::string::npos;
+        if (!attribute("VTKFile", "compressor").empty())
+            checkCompressedBlocks(path, text, blockStart, headerSize, base64, expectedBytes);
+        if (attribute("VTKFile", "compressor").empty() && appendedTag.find("encoding=\"raw\"") != std::string::npos) {
             std::ifstream data(path, std::ios::binary);
             data.seekg(static_cast<std::streamoff>(blockStart));
             std::uint64_t byteCount = 0;

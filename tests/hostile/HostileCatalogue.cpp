@@ -321,6 +321,21 @@ void addVolumeCases(Builder& b)
     for (int i = 0; i < 100000; ++i)
         deep += "<a>";
     b.ctText("vti_nested_1e5", "VTI with 10^5 nested elements", "ct.vti", deep, {"nested"});
+    {
+        // One zlib block of 60 bytes whose compressed size claims 1275068444 bytes.
+        std::string blockHeader(16, '\0');
+        const std::uint32_t words[4] = {1, 60, 60, 1275068444u};
+        std::memcpy(blockHeader.data(), words, sizeof words);
+        b.ctText("vti_compressed_block_huge",
+                 "VTI zlib block claiming 1.2 GB in a file of 600 bytes (VTK allocated it)", "ct.vti",
+                 "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"0.1\" byte_order=\"LittleEndian\" "
+                 "header_type=\"UInt32\" compressor=\"vtkZLibDataCompressor\">\n<ImageData WholeExtent=\"0 9 0 2 0 1\" "
+                 "Origin=\"0 0 0\" Spacing=\"1 1 1\">\n<Piece Extent=\"0 9 0 2 0 1\">\n<PointData Scalars=\"s\">\n"
+                 "<DataArray type=\"UInt8\" Name=\"s\" format=\"appended\" offset=\"0\"/>\n</PointData>\n</Piece>\n"
+                 "</ImageData>\n<AppendedData encoding=\"raw\">\n_" +
+                     blockHeader + "\n</AppendedData>\n</VTKFile>\n",
+                 {"claims 1275068444 bytes"});
+    }
     b.ct("vti_truncated", "VTI with its appended data cut", "ct.vti",
          [](const fs::path& p) {
              writeVolume(rampCt({8, 8, 8}), p);
@@ -397,7 +412,7 @@ void addLabelCases(Builder& b)
         const glm::ivec3 dims{50, 40, 35};
         const Volume ct = rampCt(dims);
         writeVolume(ct, b.file(c, "ct.nii"));
-        NiftiBytes h(dims, 8, 32); // int32
+        NiftiBytes h(dims, 8, 32);                          // int32
         for (std::size_t pixdim = 1; pixdim <= 3; ++pixdim) // the CT's 1.5 mm spacing
             h.set<float>(76 + 4 * pixdim, 1.5f);
         std::ofstream out(b.file(c, "labels.nii"), std::ios::binary);
