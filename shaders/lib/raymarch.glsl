@@ -66,59 +66,58 @@ vec3 worldGradient(vec3 p)
 }
 
 #ifdef SMOOTH_BOUNDARIES
-// Per voxel: dense label in bits 0-15, its blurred share of its own label (0..255) in bits 16-23
-// (core/LabelSmoothing.hpp), packed so that one fetch gives both.
+// Per voxel (core/LabelSmoothing.hpp): dense label in bits 0-15, its blurred share of its own label
+// (0..255) in bits 16-23, and in bit 24 the interior flag (the 5x5x5 neighbourhood is one label),
+// packed so that one fetch gives all three.
 layout(binding = 8) uniform usampler3D u_labelShare;
+const uint kLabelMask = 0xffffu;
+const uint kInteriorBit = 1u << 24;
 
-// A corner voxel's share of `segment`: its own share when it has that label, else 1 - its own
-// share (exact where two labels meet).
+// A voxel's share of `segment`: its own share when it has that label, else 1 - its own share
+// (exact where two labels meet).
 float shareOf(uint labelWord, uint segment)
 {
-    float own = float(labelWord >> 16u) / 255.0;
-    return (labelWord & 0xffffu) == segment ? own : 1.0 - own;
+    float own = float((labelWord >> 16u) & 0xffu) / 255.0;
+    return (labelWord & kLabelMask) == segment ? own : 1.0 - own;
 }
 
-// Membership of `segment` at p, 0..1: the trilinear blend of the corner voxels' shares of it.
-// Smooth across voxel faces, so the 0.5 surface has neither staircase nor terraces.
-float membershipOf(vec3 p, uint segment)
+float shareAt(ivec3 voxel, uint segment)
 {
-    vec3 c = p * vec3(u_dims) - 0.5;
-    ivec3 base = ivec3(floor(c));
-    vec3 f = c - vec3(base);
-    float weight = 0.0;
-    for (int j = 0; j < 8; ++j) {
-        ivec3 o = ivec3(j & 1, (j >> 1) & 1, (j >> 2) & 1);
-        uint labelWord = texelFetch(u_labelShare, clamp(base + o, ivec3(0), u_dims - 1), 0).r;
-        vec3 w = mix(1.0 - f, f, vec3(o));
-        weight += w.x * w.y * w.z * shareOf(labelWord, segment);
+    return shareOf(texelFetch(u_labelShare, clamp(voxel, ivec3(0), u_dims - 1), 0).r, segment);
+}
+
+// The label field around a sample: the segment with the largest trilinear weight among the 8
+// voxels around p, its membership there (0..1, the trilinear blend of the corner voxels' shares of
+// it: smooth across voxel faces, so the 0.5 surface has neither staircase nor terraces), and what
+// its gradient needs.
+struct LabelSample {
+    int segment;
+    float membership;
+    ivec3 base;         // lowest of the 8 corner voxels; 8 corners unknown when interior
+    vec3 f;             // trilinear weights towards base + 1
+    float corner[8];    // the corners' shares of `segment`, corner i at base + (i & 1, i >> 1 & 1, i >> 2)
+};
+
+LabelSample sampleLabels(vec3 p)
+{
+    LabelSample s;
+    // Inside a structure (the interior bit of the nearest voxel) the 8 corners all have its label
+    // with share 1: one fetch gives what the 8 would.
+    uint nearest = texelFetch(u_labelShare, clamp(ivec3(floor(p * vec3(u_dims))), ivec3(0), u_dims - 1), 0).r;
+    if ((nearest & kInteriorBit) != 0u) {
+        s.segment = int(nearest & kLabelMask);
+        s.membership = 1.0;
+        return s;
     }
-    return weight;
-}
-
-// Central differences of the membership over one voxel: smooth across cell faces, where the
-// analytic in-cell gradient of the trilinear field jumps and would show as terraces.
-vec3 membershipGradientOf(vec3 p, uint segment)
-{
-    vec3 h = 1.0 / vec3(u_dims);
-    return vec3(membershipOf(p + vec3(h.x, 0, 0), segment) - membershipOf(p - vec3(h.x, 0, 0), segment),
-                membershipOf(p + vec3(0, h.y, 0), segment) - membershipOf(p - vec3(0, h.y, 0), segment),
-                membershipOf(p + vec3(0, 0, h.z), segment) - membershipOf(p - vec3(0, 0, h.z), segment)) /
-           (2.0 * h);
-}
-
-// The segment with the largest trilinear weight among the 8 voxels around p, and its membership
-// there (as membershipOf, from the same 8 fetches).
-int smoothSegment(vec3 p, out float membership)
-{
     vec3 c = p * vec3(u_dims) - 0.5;
-    ivec3 base = ivec3(floor(c));
-    vec3 f = c - vec3(base);
+    s.base = ivec3(floor(c));
+    s.f = c - vec3(s.base);
     uint labelWord[8];
     float weights[8];
     for (int i = 0; i < 8; ++i) {
         ivec3 o = ivec3(i & 1, (i >> 1) & 1, (i >> 2) & 1);
-        labelWord[i] = texelFetch(u_labelShare, clamp(base + o, ivec3(0), u_dims - 1), 0).r;
-        vec3 w = mix(1.0 - f, f, vec3(o));
+        labelWord[i] = texelFetch(u_labelShare, clamp(s.base + o, ivec3(0), u_dims - 1), 0).r;
+        vec3 w = mix(1.0 - s.f, s.f, vec3(o));
         weights[i] = w.x * w.y * w.z;
     }
     float bestWeight = -1.0;
@@ -126,16 +125,46 @@ int smoothSegment(vec3 p, out float membership)
     for (int i = 0; i < 8; ++i) {
         float weight = 0.0;
         for (int j = 0; j < 8; ++j)
-            weight += (labelWord[j] & 0xffffu) == (labelWord[i] & 0xffffu) ? weights[j] : 0.0;
+            weight += (labelWord[j] & kLabelMask) == (labelWord[i] & kLabelMask) ? weights[j] : 0.0;
         if (weight > bestWeight) {
             bestWeight = weight;
-            best = labelWord[i] & 0xffffu;
+            best = labelWord[i] & kLabelMask;
         }
     }
-    membership = 0.0;
-    for (int i = 0; i < 8; ++i)
-        membership += weights[i] * shareOf(labelWord[i], best);
-    return int(best);
+    s.segment = int(best);
+    s.membership = 0.0;
+    for (int i = 0; i < 8; ++i) {
+        s.corner[i] = shareOf(labelWord[i], best);
+        s.membership += weights[i] * s.corner[i];
+    }
+    return s;
+}
+
+// Central differences of the membership over one voxel (texture-space gradient): smooth across
+// cell faces, where the analytic in-cell gradient of the trilinear field jumps and would show as
+// terraces. The membership one voxel further along an axis blends the same weights over the next
+// corners, so with the 8 corners known only the 8 voxels beyond them per axis are fetched
+// (24 instead of 48). Only for samples that are not interior.
+vec3 membershipGradient(LabelSample s)
+{
+    uint segment = uint(s.segment);
+    vec3 g = vec3(0.0);
+    for (int i = 0; i < 4; ++i) {
+        // The 4 lines of 4 voxels along each axis through the corners: before, the two corners, after.
+        ivec2 o = ivec2(i & 1, i >> 1);
+        vec2 fx = mix(1.0 - s.f.yz, s.f.yz, vec2(o)), fy = mix(1.0 - s.f.xz, s.f.xz, vec2(o)),
+             fz = mix(1.0 - s.f.xy, s.f.xy, vec2(o));
+        float x0 = s.corner[0 + 2 * o.x + 4 * o.y], x1 = s.corner[1 + 2 * o.x + 4 * o.y];
+        float xb = shareAt(s.base + ivec3(-1, o.x, o.y), segment), xa = shareAt(s.base + ivec3(2, o.x, o.y), segment);
+        g.x += fx.x * fx.y * ((1.0 - s.f.x) * (x1 - xb) + s.f.x * (xa - x0));
+        float y0 = s.corner[o.x + 0 + 4 * o.y], y1 = s.corner[o.x + 2 + 4 * o.y];
+        float yb = shareAt(s.base + ivec3(o.x, -1, o.y), segment), ya = shareAt(s.base + ivec3(o.x, 2, o.y), segment);
+        g.y += fy.x * fy.y * ((1.0 - s.f.y) * (y1 - yb) + s.f.y * (ya - y0));
+        float z0 = s.corner[o.x + 2 * o.y + 0], z1 = s.corner[o.x + 2 * o.y + 4];
+        float zb = shareAt(s.base + ivec3(o.x, o.y, -1), segment), za = shareAt(s.base + ivec3(o.x, o.y, 2), segment);
+        g.z += fz.x * fz.y * ((1.0 - s.f.z) * (z1 - zb) + s.f.z * (za - z0));
+    }
+    return g * 0.5 * vec3(u_dims);
 }
 #endif
 
@@ -219,8 +248,9 @@ RayResult marchRay(vec2 fragCoord)
 #endif
             float intensity = texture(u_intensity, p).r;
 #if defined(SEGMENTED) && defined(SMOOTH_BOUNDARIES)
-            float membership;
-            int segment = smoothSegment(p, membership);
+            LabelSample labelSample = sampleLabels(p);
+            int segment = labelSample.segment;
+            float membership = labelSample.membership;
 #elif defined(SEGMENTED)
             ivec3 voxel = clamp(ivec3(floor(p * vec3(u_dims))), ivec3(0), u_dims - 1);
             int segment = int(texelFetch(u_labels, voxel, 0).r);
@@ -242,7 +272,7 @@ RayResult marchRay(vec2 fragCoord)
             // On a segment boundary the membership gradient gives the surface normal; inside
             // (membership 1) the CT gradient does. Membership is scaled to read like intensity.
             vec3 g = membership < 0.999
-                         ? (u_gradientToWorld * membershipGradientOf(p, uint(segment))) * (u_gradientScale * 4.0)
+                         ? (u_gradientToWorld * membershipGradient(labelSample)) * (u_gradientScale * 4.0)
                          : worldGradient(p);
 #else
             vec3 g = worldGradient(p);

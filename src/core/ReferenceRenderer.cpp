@@ -6,11 +6,13 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "Composition.hpp"
+#include "LabelSmoothing.hpp"
 
 namespace ves {
 
@@ -88,6 +90,100 @@ double smoothstep(double edge0, double edge1, double x)
     return t * t * (3.0 - 2.0 * t);
 }
 
+// Smooth segment boundaries (R9) from their definition (core/LabelSmoothing.hpp), without the
+// GPU's shortcuts (the one-fetch interior path, the shared fetches of the gradient): a segment's
+// membership at p is the trilinear blend of the 8 nearest voxels' shares of it.
+class SmoothLabels {
+public:
+    SmoothLabels(const LabelMap& labels)
+        : m_dims(labels.grid.dims), m_labels(labels.segmentIndex), m_share(ownLabelShare(labels.segmentIndex, m_dims))
+    {
+    }
+
+    // A voxel's share of `segment` (clamped to the volume): its own share, or 1 - that for another label.
+    double share(glm::ivec3 v, int segment) const
+    {
+        v = glm::clamp(v, glm::ivec3(0), m_dims - 1);
+        const std::size_t i = static_cast<std::size_t>(v.x) +
+                              static_cast<std::size_t>(m_dims.x) *
+                                  (static_cast<std::size_t>(v.y) + static_cast<std::size_t>(m_dims.y) * v.z);
+        const double own = m_share[i] / 255.0;
+        return m_labels[i] == segment ? own : 1.0 - own;
+    }
+
+    double membership(const glm::dvec3& p, int segment) const
+    {
+        const Corners c = corners(p);
+        double m = 0.0;
+        for (int i = 0; i < 8; ++i)
+            m += c.weight[i] * share(c.voxel[i], segment);
+        return m;
+    }
+
+    // The segment with the largest summed trilinear weight among the 8 corners (the first corner's
+    // label wins a tie, as in the shader's loop).
+    int segmentAt(const glm::dvec3& p) const
+    {
+        const Corners c = corners(p);
+        double bestWeight = -1.0;
+        int best = 0;
+        for (int i = 0; i < 8; ++i) {
+            const int label = labelAt(c.voxel[i]);
+            double weight = 0.0;
+            for (int j = 0; j < 8; ++j)
+                weight += labelAt(c.voxel[j]) == label ? c.weight[j] : 0.0;
+            if (weight > bestWeight) {
+                bestWeight = weight;
+                best = label;
+            }
+        }
+        return best;
+    }
+
+    // Texture-space gradient by central differences over one voxel.
+    glm::dvec3 membershipGradient(const glm::dvec3& p, int segment) const
+    {
+        const glm::dvec3 h = 1.0 / glm::dvec3(m_dims);
+        glm::dvec3 g;
+        for (int a = 0; a < 3; ++a) {
+            glm::dvec3 d(0.0);
+            d[a] = h[a];
+            g[a] = (membership(p + d, segment) - membership(p - d, segment)) / (2.0 * h[a]);
+        }
+        return g;
+    }
+
+private:
+    struct Corners {
+        glm::ivec3 voxel[8];
+        double weight[8];
+    };
+    Corners corners(const glm::dvec3& p) const
+    {
+        const glm::dvec3 c = p * glm::dvec3(m_dims) - 0.5;
+        const glm::dvec3 base = glm::floor(c), f = c - base;
+        Corners out;
+        for (int i = 0; i < 8; ++i) {
+            const glm::ivec3 o(i & 1, (i >> 1) & 1, (i >> 2) & 1);
+            out.voxel[i] = glm::ivec3(base) + o;
+            const glm::dvec3 w = glm::mix(1.0 - f, f, glm::dvec3(o));
+            out.weight[i] = w.x * w.y * w.z;
+        }
+        return out;
+    }
+    int labelAt(glm::ivec3 v) const
+    {
+        v = glm::clamp(v, glm::ivec3(0), m_dims - 1);
+        return m_labels[static_cast<std::size_t>(v.x) +
+                        static_cast<std::size_t>(m_dims.x) *
+                            (static_cast<std::size_t>(v.y) + static_cast<std::size_t>(m_dims.y) * v.z)];
+    }
+
+    glm::ivec3 m_dims;
+    const std::vector<std::uint16_t>& m_labels;
+    std::vector<std::uint8_t> m_share;
+};
+
 // Per-frame constants: what VolumeRenderer::render sets as uniforms, in double.
 struct Frame {
     ShaderVariant effects;
@@ -153,7 +249,7 @@ bool entryExit(const Frame& f, const glm::dvec2& ndc, glm::dvec3& entry, glm::dv
 }
 
 glm::dvec3 castRay(const Frame& f, const Scene& scene, const IntensityTexture& intensity, const LabelMap* labels,
-                   int px, int py, int width, int height)
+                   const SmoothLabels* smooth, int px, int py, int width, int height)
 {
     const RenderSettings& rs = scene.settings;
     const ShaderVariant& e = f.effects;
@@ -177,19 +273,29 @@ glm::dvec3 castRay(const Frame& f, const Scene& scene, const IntensityTexture& i
             const glm::dvec3 p = entry + rayTexture * (tMm / lengthMm);
             const double value = intensity.sample(p);
             int segment = 0;
-            if (e.has(kSegmented)) {
+            double membership = 1.0;
+            if (smooth) {
+                segment = smooth->segmentAt(p);
+                membership = smooth->membership(p, segment);
+            } else if (e.has(kSegmented)) {
                 const glm::ivec3 voxel =
                     glm::clamp(glm::ivec3(glm::floor(p * glm::dvec3(f.dims))), glm::ivec3(0), f.dims - 1);
                 segment = labels->at(voxel.x, voxel.y, voxel.z);
             }
-            const glm::dvec4 classified = classify(f.tf, f.tfRows, value, segment);
+            glm::dvec4 classified = classify(f.tf, f.tfRows, value, segment);
+            if (smooth)
+                classified.a *= smoothstep(0.3, 0.7, membership); // the surface at membership 0.5
             if (classified.a <= 0.0)
                 continue; // only visible samples are shaded and composited
             glm::dvec3 color(classified);
             double gLength = 0.0, gradientMagnitude = 0.0;
             glm::dvec3 normal = viewDir;
             if (e.needsGradient()) {
-                const glm::dvec3 g = worldGradient(f, intensity, p);
+                // On a segment boundary the membership gradient, scaled to read like intensity.
+                const glm::dvec3 g =
+                    smooth && membership < 0.999
+                        ? f.gradientToWorld * smooth->membershipGradient(p, segment) * (f.gradientScale * 4.0)
+                        : worldGradient(f, intensity, p);
                 gLength = glm::length(g);
                 normal = gLength > 1e-6 ? -g / gLength : viewDir;
                 gradientMagnitude = std::min(gLength / f.gradientScale, 1.0);
@@ -263,8 +369,6 @@ ReferenceImage renderReference(const Volume& ct, const LabelMap* labels, const S
         throw std::invalid_argument("renderReference: segmented effects need a label map and vice versa");
     if (width <= 0 || height <= 0)
         throw std::invalid_argument("renderReference: empty image");
-    if (effects.has(kSmoothBoundaries))
-        throw std::invalid_argument("renderReference: smooth boundaries are not modelled");
     if (scene.settings.jitter)
         throw std::invalid_argument("renderReference: jitter is not modelled; set scene.settings.jitter = false");
 
@@ -299,6 +403,9 @@ ReferenceImage renderReference(const Volume& ct, const LabelMap* labels, const S
               scene.lens.softWidth * lensUnit};
 
     const IntensityTexture intensity(ct);
+    std::optional<SmoothLabels> smooth;
+    if (effects.has(kSmoothBoundaries))
+        smooth.emplace(*labels);
     ReferenceImage image;
     image.width = width;
     image.height = height;
@@ -306,7 +413,7 @@ ReferenceImage renderReference(const Volume& ct, const LabelMap* labels, const S
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x)
             image.rgb[static_cast<std::size_t>(y) * width + x] =
-                castRay(f, scene, intensity, labels, x, y, width, height);
+                castRay(f, scene, intensity, labels, smooth ? &*smooth : nullptr, x, y, width, height);
     return image;
 }
 

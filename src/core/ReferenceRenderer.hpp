@@ -7,7 +7,9 @@
 //
 // It shares with the GPU renderer, rather than re-deriving, what decides the image: the effect set
 // (ShaderVariant::forScene), the TF table (buildTfTexels, the very floats the GPU samples), the
-// importance bound and the composition and shading formulas (Composition.hpp).
+// importance bound and the composition and shading formulas (Composition.hpp). Smooth boundaries
+// (R9) are modelled from their definition (the label shares of core/LabelSmoothing), without the
+// shader's one-fetch interior path and shared gradient fetches, so tests see those shortcuts.
 #include <vector>
 
 #include <glm/glm.hpp>

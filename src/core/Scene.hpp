@@ -71,7 +71,7 @@ struct RenderSettings {
     double ertThreshold = 0.99;     // stop a ray once its accumulated opacity reaches this
     bool jitter = true;             // jittered ray starts against wood-grain artefacts
     bool emptySpaceSkipping = true; // jump over blocks with no visible sample (changes no pixel)
-    bool smoothBoundaries = false;  // R9: trilinear label membership instead of voxel staircases
+    bool smoothBoundaries = true;   // R9: trilinear label membership instead of voxel staircases
     // While the user drags (R10): fraction of the resolution and of the samples per voxel.
     double interactionResolution = 0.5, interactionSamples = 0.5;
     glm::vec3 background{0.12f, 0.13f, 0.16f};

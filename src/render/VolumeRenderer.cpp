@@ -455,10 +455,7 @@ void VolumeRenderer::renderDirect(const Scene& scene, const RenderTarget& target
     }
     if (variant.has(kSmoothBoundaries)) {
         if (!m_labelShare) {
-            const std::vector<std::uint8_t> share = ownLabelShare(m_labelVoxels, m_dims);
-            std::vector<std::uint32_t> packed(share.size());
-            for (std::size_t i = 0; i < packed.size(); ++i)
-                packed[i] = m_labelVoxels[i] | (static_cast<std::uint32_t>(share[i]) << 16);
+            const std::vector<std::uint32_t> packed = packSmoothLabels(m_labelVoxels, m_dims);
             m_labelShare = gl::createNearestTexture3D(GL_R32UI, m_dims.x, m_dims.y, m_dims.z);
             glTextureSubImage3D(m_labelShare.id(), 0, 0, 0, 0, m_dims.x, m_dims.y, m_dims.z, GL_RED_INTEGER,
                                 GL_UNSIGNED_INT, packed.data());
@@ -487,7 +484,7 @@ void VolumeRenderer::renderDirect(const Scene& scene, const RenderTarget& target
         glBindVertexArray(m_emptyVao.id());
         glDrawArrays(GL_TRIANGLES, 0, 3);
     }
-    for (GLuint unit = 0; unit <= 6; ++unit)
+    for (GLuint unit = 0; unit <= 8; ++unit)
         glBindTextureUnit(unit, 0);
     if (toIdFbo)
         glBlitNamedFramebuffer(m_idFbo.id(), target.framebuffer, 0, 0, target.width, target.height, 0, 0, target.width,

@@ -98,7 +98,7 @@ private:
 
     gl::Texture m_intensity, m_labels, m_tf, m_entry, m_exit;
     gl::Texture m_segmentImportance, m_idColor, m_id, m_occupancy;
-    gl::Texture m_labelShare;                 // R32UI per voxel: label | own share << 16, smooth boundaries only
+    gl::Texture m_labelShare;                 // R32UI per voxel: packSmoothLabels words, smooth boundaries only
     std::vector<std::uint16_t> m_labelVoxels; // the uploaded dense labels
     OccupancyGrid m_occupancyGrid;
     double m_emptyBlockFraction = 0.0;

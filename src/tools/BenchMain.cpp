@@ -42,6 +42,7 @@ const char* kUsage = R"(usage: vesalius-bench [options]
   --frames N      frames per measurement (default 12)
   --rounds N      interleaved rounds per measurement; the median is reported (default 3)
   --quick         a reduced set in well under two minutes (CI smoke; no assertions)
+  --only SECTION  run one section: thesis, accuracy, scaling, scene, boundaries
   --help          this text
 )";
 
@@ -51,6 +52,8 @@ struct Options {
     int frames = 12;
     int rounds = 3;
     bool quick = false;
+    std::string only; // empty: every section
+    bool runs(const std::string& section) const { return only.empty() || only == section; }
 };
 
 struct Data {
@@ -247,7 +250,7 @@ void accuracy(const Options& o, std::vector<Data>& data, Csv& csv, std::ostream&
         knobs.push_back({"jitter", "off", [](Scene& s, RenderOptions&) { s.settings.jitter = false; }, false});
         knobs.push_back({"jitter", "on", [](Scene& s, RenderOptions&) { s.settings.jitter = true; }, true});
         knobs.push_back(
-            {"smooth_boundaries", "on", [](Scene& s, RenderOptions&) { s.settings.smoothBoundaries = true; }, false});
+            {"boundaries", "voxel", [](Scene& s, RenderOptions&) { s.settings.smoothBoundaries = false; }, false});
         for (double r : o.quick ? std::vector<double>{0.5} : std::vector<double>{0.5, 0.25})
             knobs.push_back({"interaction_resolution", fixed(r, 2),
                              [r](Scene&, RenderOptions& ro) { ro.resolutionScale = r; }, false});
@@ -447,6 +450,70 @@ void sceneAware(const Options& o, std::vector<Data>& data, Csv& csv, std::ostrea
     md << "\n";
 }
 
+// 5. Smooth boundaries (R9, the default) against voxel boundaries: the cost side by side, and the
+// quality on a coarse grid: the phantom at 3 mm against the phantom at 1 mm, same camera.
+void boundaries(const Options& o, std::vector<Data>& data, const fs::path& out, std::ostream& md)
+{
+    Csv costCsv(out / "boundaries_cost.csv", "data,voxel_ms_median,smooth_ms_median,ratio");
+    Csv qualityCsv(out / "boundaries_quality.csv",
+                   "data,coarse_mm,fine_mm,boundaries,spatial_delta_e_mean,delta_e_mean,psnr_db");
+    md << "## 5. Smooth boundaries (256 x 256)\n\n"
+       << "| data | voxel boundaries ms/frame | smooth ms/frame (default) | ratio |\n| --- | --- | --- | --- |\n";
+    for (Data& d : data) {
+        if (!d.dataset.labels)
+            continue;
+        VolumeRenderer renderer;
+        renderer.setData(d.dataset.ct, &*d.dataset.labels);
+        OffscreenTarget target(256, 256);
+        Scene voxel = baseScene(d), smooth = baseScene(d);
+        voxel.settings.smoothBoundaries = false;
+        smooth.settings.smoothBoundaries = true;
+        const std::vector<double> times = interleaved(o.rounds, 2, [&](std::size_t i) {
+            return frameTimeMs(renderer, i == 0 ? voxel : smooth, target, o.frames);
+        });
+        const double ratio = times[1] / times[0];
+        costCsv.row(d.name, fixed(times[0]), fixed(times[1]), fixed(ratio));
+        md << "| " << d.name << " | " << fixed(times[0], 1) << " | " << fixed(times[1], 1) << " | " << fixed(ratio, 2)
+           << " |\n";
+        std::cout << "  " << d.name << ": voxel " << fixed(times[0], 1) << " ms, smooth " << fixed(times[1], 1)
+                  << " ms (" << fixed(ratio, 2) << "x)\n";
+    }
+    // Quality: what a coarse scan looks like against a fine one of the same body.
+    const double coarseMm = 3.0, fineMm = o.quick ? 2.0 : 1.0;
+    const auto phantomData = [](double mm) {
+        PhantomData p = generatePhantom(mm);
+        return Data{"phantom", Dataset{"phantom", std::move(p.ct), std::move(p.labels), std::move(p.anatomy), {}}};
+    };
+    const Data fine = phantomData(fineMm), coarse = phantomData(coarseMm);
+    const Scene fineScene = baseScene(fine);
+    const auto render = [&](const Data& d, bool smoothBoundaries) {
+        VolumeRenderer renderer;
+        renderer.setData(d.dataset.ct, &*d.dataset.labels);
+        OffscreenTarget target(256, 256);
+        Scene scene = baseScene(d);
+        scene.camera = fineScene.camera; // the same view of the same body
+        scene.settings.smoothBoundaries = smoothBoundaries;
+        return renderOnce(renderer, scene, target);
+    };
+    const std::vector<std::uint8_t> reference = render(fine, true);
+    md << "\nThe phantom at " << fixed(coarseMm, 0) << " mm against the phantom at " << fixed(fineMm, 0)
+       << " mm with smooth boundaries (defaults otherwise, anterior view, same camera): spatial dE is the mean CIE76 "
+          "delta-E after a 1-pixel blur of both images.\n\n"
+       << "| boundaries at " << fixed(coarseMm, 0)
+       << " mm | spatial dE | mean dE | PSNR dB |\n| --- | --- | --- | --- |\n";
+    for (bool smoothBoundaries : {false, true}) {
+        const ImageError e = compareImages(render(coarse, smoothBoundaries), reference, 256, 256);
+        const char* name = smoothBoundaries ? "smooth (default)" : "voxel";
+        qualityCsv.row("phantom", fixed(coarseMm, 1), fixed(fineMm, 1), smoothBoundaries ? "smooth" : "voxel",
+                       fixed(e.spatialDeltaEMean), fixed(e.deltaEMean), fixed(std::min(e.psnrDb, 99.0)));
+        md << "| " << name << " | " << fixed(e.spatialDeltaEMean, 2) << " | " << fixed(e.deltaEMean, 2) << " | "
+           << fixed(e.psnrDb, 1) << " |\n";
+        std::cout << "  phantom " << fixed(coarseMm, 0) << " mm vs " << fixed(fineMm, 0) << " mm, " << name
+                  << ": spatial dE " << fixed(e.spatialDeltaEMean, 2) << "\n";
+    }
+    md << "\n";
+}
+
 Options parse(int argc, char** argv)
 {
     Options o;
@@ -480,6 +547,13 @@ Options parse(int argc, char** argv)
             }
         } else if (a == "--quick") {
             o.quick = true;
+        } else if (a == "--only") {
+            o.only = value();
+            if (o.only != "thesis" && o.only != "accuracy" && o.only != "scaling" && o.only != "scene" &&
+                o.only != "boundaries") {
+                std::cerr << "vesalius-bench: --only must be thesis, accuracy, scaling, scene or boundaries\n";
+                std::exit(2);
+            }
         } else {
             std::cerr << "vesalius-bench: unknown argument '" << a << "'\n\n" << kUsage;
             std::exit(2);
@@ -517,30 +591,39 @@ int main(int argc, char** argv)
         } else {
             std::cout << "real CT not found at " << o.dataDir << ": phantom only\n";
         }
-        std::ofstream md(o.outDir / (o.quick ? "results-quick.md" : "results.md"));
+        std::ofstream md(o.outDir / (o.quick          ? "results-quick.md"
+                                     : o.only.empty() ? "results.md"
+                                                      : "results-" + o.only + ".md"));
         md.imbue(std::locale::classic());
         md << "# vesalius-bench results\n\nMachine: " << std::thread::hardware_concurrency()
            << " CPU threads; renderer: " << context.rendererName() << "; " << o.frames
            << " frames per measurement (median, 2 warm-up frames excluded), " << o.rounds
            << " interleaved rounds (median)" << (o.quick ? "; quick set" : "") << ".\n\n";
-        std::cout << "renderer: " << context.rendererName() << "\n1. thesis tables\n";
-        {
+        std::cout << "renderer: " << context.rendererName() << "\n";
+        if (o.runs("thesis")) {
+            std::cout << "1. thesis tables\n";
             Csv csv(o.outDir / "thesis_tables.csv",
                     "data,configuration,ms_median,ratio_to_ftb,thesis_ratio,thesis_ratio_hand");
             thesisTables(o, data, csv, md);
         }
-        std::cout << "2. accuracy\n";
-        {
+        if (o.runs("accuracy")) {
+            std::cout << "2. accuracy\n";
             Csv csv(o.outDir / "accuracy.csv",
                     "data,knob,value,ms_median,delta_e_mean,delta_e_p99,psnr_db,is_default,spatial_delta_e_mean");
             accuracy(o, data, csv, md);
         }
-        std::cout << "3. scaling\n";
-        scaling(o, data, o.outDir, md);
-        std::cout << "4. scene-aware work\n";
-        {
+        if (o.runs("scaling")) {
+            std::cout << "3. scaling\n";
+            scaling(o, data, o.outDir, md);
+        }
+        if (o.runs("scene")) {
+            std::cout << "4. scene-aware work\n";
             Csv csv(o.outDir / "scene_aware.csv", "data,configuration,ms_median");
             sceneAware(o, data, csv, md);
+        }
+        if (o.runs("boundaries")) {
+            std::cout << "5. smooth boundaries\n";
+            boundaries(o, data, o.outDir, md);
         }
         std::cout << "wrote " << o.outDir.string() << "\n";
         return 0;

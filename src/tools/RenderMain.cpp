@@ -36,6 +36,8 @@ options:
   --view NAME               anterior|posterior|left|right|superior|inferior (default anterior)
   --samples-per-voxel X     ray steps per voxel (default 1)
   --shading MODE            none|blinn-phong|tone
+  --boundaries MODE         smooth (default: surfaces on the blurred label field) | voxel (label
+                            voxels as they are, with their staircase)
   --composition MODE        dvr (front-to-back) | importance (importance-aware)
   --weights G,I,GR,S,SEG,BG importance weights: global, intensity, gradient, silhouette, segment,
                             background (e.g. 1,0,0,0,1,0)
@@ -70,6 +72,7 @@ struct Options {
     std::optional<ves::StandardView> view;
     std::optional<double> samplesPerVoxel;
     std::optional<ves::ShadingMode> shading;
+    std::optional<bool> smoothBoundaries;
     std::string out = "vesalius.png";
     int frames = 0;
     std::optional<ves::CompositionMode> composition;
@@ -166,6 +169,11 @@ Options parse(int argc, char** argv)
             o.shading = ves::shadingModeFromString(v);
             if (!o.shading)
                 usageError("unknown shading mode '" + v + "'");
+        } else if (arg == "--boundaries") {
+            const std::string v = value();
+            if (v != "smooth" && v != "voxel")
+                usageError("--boundaries must be smooth or voxel, got '" + v + "'");
+            o.smoothBoundaries = v == "smooth";
         } else if (arg == "--composition") {
             const std::string v = value();
             o.composition = ves::compositionModeFromString(v);
@@ -438,6 +446,8 @@ int main(int argc, char** argv)
             scene.settings.samplesPerVoxel = *options.samplesPerVoxel;
         if (options.shading)
             scene.settings.shading = *options.shading;
+        if (options.smoothBoundaries)
+            scene.settings.smoothBoundaries = *options.smoothBoundaries;
         applyOptions(options, data, scene);
         applySelection(options, data, scene);
         glm::dvec3 centre;

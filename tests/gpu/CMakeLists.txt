@@ -42,3 +42,13 @@ set_tests_properties(cli.gpu_out_of_memory_is_named PROPERTIES LABELS gpu SKIP_R
 add_test(NAME cli.renders_in_german_locale COMMAND vesalius-render --phantom --phantom-voxel-mm 4 --size 64x64
          --labels-overlay --out ${CMAKE_CURRENT_BINARY_DIR}/cli-de.png)
 set_tests_properties(cli.renders_in_german_locale PROPERTIES LABELS gpu ENVIRONMENT "LC_ALL=de_DE.UTF-8")
+# Smooth boundaries are the default: the default image is the smooth one, voxel boundaries differ,
+# and a wrong mode is refused with the choices.
+set(_b ${CMAKE_CURRENT_BINARY_DIR}/cli-boundaries)
+add_test(NAME cli.boundaries_default_is_smooth COMMAND sh -c "\
+R='$<TARGET_FILE:vesalius-render> --phantom --phantom-voxel-mm 4 --size 96x96' && \
+$R --out ${_b}-default.png && $R --boundaries smooth --out ${_b}-smooth.png && \
+$R --boundaries voxel --out ${_b}-voxel.png && \
+cmp -s ${_b}-default.png ${_b}-smooth.png && ! cmp -s ${_b}-default.png ${_b}-voxel.png && \
+! $R --boundaries round 2>${_b}-error.txt && grep -q 'smooth or voxel' ${_b}-error.txt")
+set_tests_properties(cli.boundaries_default_is_smooth PROPERTIES LABELS gpu)

@@ -252,6 +252,13 @@ Scene withShading(Scene scene, ShadingMode mode)
     return scene;
 }
 
+// Smooth boundaries are the default; the voxel model stays an option and is compared too.
+Scene withVoxelBoundaries(Scene scene)
+{
+    scene.settings.smoothBoundaries = false;
+    return scene;
+}
+
 } // namespace
 
 TEST(ReferenceImages, NestedSpheresWithLabels)
@@ -265,6 +272,8 @@ TEST(ReferenceImages, NestedSpheresWithLabels)
     Scene noSkipping = withShading(c.scene, ShadingMode::BlinnPhong);
     noSkipping.settings.emptySpaceSkipping = false;
     expectMatch(c, noSkipping, "spheres-phong-no-skipping");
+    expectMatch(c, withVoxelBoundaries(withShading(c.scene, ShadingMode::BlinnPhong)), "spheres-phong-voxel");
+    expectMatch(c, withVoxelBoundaries(withShading(c.scene, ShadingMode::None)), "spheres-none-voxel");
 
     // Importance-aware with the lens: segment and gradient measures.
     Scene importance = withShading(c.scene, ShadingMode::BlinnPhong);
@@ -272,6 +281,7 @@ TEST(ReferenceImages, NestedSpheresWithLabels)
     importance.settings.weights = {1.0, 0.0, 0.5, 0.0, 1.0, 0.0};
     importance.lens = {true, {0.55, 0.5}, 0.15, 0.05};             // its edge crosses the middle sphere
     expectMatch(c, importance, "spheres-importance-lens", 56, 40); // not square: aspect, lens units
+    expectMatch(c, withVoxelBoundaries(importance), "spheres-importance-lens-voxel", 56, 40);
 
     // Every measure, the background sample, silhouette darkening, tone shading.
     Scene all = withShading(c.scene, ShadingMode::Tone);
@@ -307,6 +317,12 @@ TEST(ReferenceImages, Box)
     expectMatch(c, withShading(c.scene, ShadingMode::None), "box-none");
     expectMatch(c, withShading(c.scene, ShadingMode::BlinnPhong), "box-phong");
     expectMatch(c, withShading(c.scene, ShadingMode::Tone), "box-tone");
+    expectMatch(c, withVoxelBoundaries(withShading(c.scene, ShadingMode::BlinnPhong)), "box-phong-voxel");
+    // Closer: most samples of the smooth boundary take the one-fetch interior path, the rest the
+    // 8 corners and the 24 extra fetches of the normal; the reference takes neither shortcut.
+    Scene close = withShading(c.scene, ShadingMode::Tone);
+    close.camera.distanceMm *= 0.6;
+    expectMatch(c, close, "box-tone-close", 64, 64);
 
     // Camera inside the volume: rays start on the near plane.
     Scene inside = withShading(c.scene, ShadingMode::BlinnPhong);
@@ -326,6 +342,7 @@ TEST(ReferenceImages, Phantom8mm)
     c.scene.camera = viewOf(c.ct.grid, StandardView::Anterior, 20.0, 10.0);
     c.upload();
     expectMatch(c, c.scene, "phantom-phong", 64, 64);
+    expectMatch(c, withVoxelBoundaries(c.scene), "phantom-phong-voxel", 64, 64);
     Scene importance = c.scene;
     importance.settings.composition = CompositionMode::ImportanceAware;
     importance.settings.weights = {1.0, 0.0, 0.5, 0.0, 1.0, 0.0};

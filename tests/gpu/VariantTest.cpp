@@ -67,6 +67,9 @@ TEST(Variants, SceneCallsOnlyForWhatItShows)
     Scene& s = n.scene;
     s.settings.shading = ShadingMode::None;
     s.settings.emptySpaceSkipping = false;
+    EXPECT_EQ(ShaderVariant::forScene(s, true, false).flags, kSegmented | kSmoothBoundaries); // the default
+    EXPECT_EQ(ShaderVariant::forScene(s, false, false).flags, 0u); // no labels: no smooth boundaries
+    s.settings.smoothBoundaries = false;
     EXPECT_EQ(ShaderVariant::forScene(s, true, false).flags, kSegmented);
     s.settings.composition = CompositionMode::ImportanceAware;
     s.settings.weights = {};
@@ -94,7 +97,7 @@ TEST(Variants, EveryValidVariantCompilesAndRenders)
         VolumeRenderer& r = v.has(kSegmented) ? segmented : plain;
         EXPECT_NO_THROW(r.program(v)) << v.name();
     }
-    // And a frame through the full pipeline with everything on.
+    // And a frame through the full pipeline with everything on (smooth boundaries are the default).
     n.scene.settings.composition = CompositionMode::ImportanceAware;
     n.scene.settings.weights = {1, 1, 1, 1, 1, 1};
     n.scene.settings.silhouetteDarkening = 1.0;
@@ -104,7 +107,7 @@ TEST(Variants, EveryValidVariantCompilesAndRenders)
     EXPECT_EQ(segmented.lastVariant().flags, kSegmented | kShadingBlinnPhong | kImportance | kMeasureIntensity |
                                                  kMeasureGradient | kMeasureSilhouette | kMeasureSegment |
                                                  kMeasureBackground | kLens | kIdOutput | kSilhouetteDarkening |
-                                                 kEmptySpaceSkipping);
+                                                 kEmptySpaceSkipping | kSmoothBoundaries);
 }
 
 TEST(IdMap, NamesTheFrontSegmentAndSeesTheInnerOneWhenTheOuterIsHidden)

@@ -68,7 +68,7 @@ private slots:
         QCOMPARE(combo("shadingMode")->currentData().toInt(), static_cast<int>(ShadingMode::BlinnPhong));
         QCOMPARE(combo("compositionMode")->currentData().toInt(), static_cast<int>(CompositionMode::FrontToBack));
         QVERIFY(check("jitter")->isChecked());
-        QVERIFY(!check("smoothBoundaries")->isChecked());
+        QVERIFY(check("smoothBoundaries")->isChecked()); // smooth boundaries are the default
         QVERIFY(near(ColorButton::toRgb(color("background")->color()), RenderSettings{}.background));
     }
 
@@ -157,12 +157,12 @@ private slots:
             check("emptySpaceSkipping")->setChecked(false);
         });
         expectOne([&] {
-            expected.smoothBoundaries = true;
-            check("smoothBoundaries")->setChecked(true);
+            expected.smoothBoundaries = false;
+            check("smoothBoundaries")->setChecked(false);
         });
         // A click toggles it back through the same path.
         expectOne([&] {
-            expected.smoothBoundaries = false;
+            expected.smoothBoundaries = true;
             check("smoothBoundaries")->click();
         });
         QCOMPARE(m_scene->revision, std::uint64_t{7});
@@ -219,7 +219,7 @@ private slots:
         s.samplesPerVoxel = 3.0;
         s.ertThreshold = 0.925;
         s.jitter = false;
-        s.smoothBoundaries = true;
+        s.smoothBoundaries = false;
         s.interactionSamples = 0.2;
         s.warmColor = {0.9f, 0.5f, 0.1f};
         s.background = {1.0f, 1.0f, 1.0f};
@@ -242,7 +242,7 @@ private slots:
         QCOMPARE(spin("ertThreshold")->value(), 0.925);
         QCOMPARE(spin("interactionSamples")->value(), 0.2);
         QVERIFY(!check("jitter")->isChecked());
-        QVERIFY(check("smoothBoundaries")->isChecked());
+        QVERIFY(!check("smoothBoundaries")->isChecked());
         QVERIFY(near(ColorButton::toRgb(color("warmColor")->color()), s.warmColor));
         QCOMPARE(color("background")->color(), QColor(Qt::white));
         // Enabled states follow the refreshed modes.
