@@ -1,6 +1,8 @@
 #include "app/AnatomyTree.hpp"
 
+#include <algorithm>
 #include <functional>
+#include <optional>
 
 namespace ves {
 
@@ -21,50 +23,73 @@ QString searchText(const LocalizedText& names, const std::vector<std::string>& s
     return all.join('\n').toLower();
 }
 
+// Whether the group holds a structure with voxels in the label map, at any depth.
+bool holdsPresentLabel(const AnatomyGroup& group)
+{
+    return std::any_of(group.labels.begin(), group.labels.end(), [](const AnatomyLabel& l) { return !l.empty; }) ||
+           std::any_of(group.groups.begin(), group.groups.end(), holdsPresentLabel);
+}
+
 } // namespace
 
-void AnatomyTreeModel::rebuild(const Anatomy& anatomy, const std::string& language)
+void AnatomyTreeModel::rebuild(const Anatomy& anatomy, const std::string& language, bool showAbsent)
 {
     m_building = true;
     clear();
     setHorizontalHeaderLabels({tr("Structure")});
-    const std::function<void(QStandardItem*, const AnatomyGroup&)> addGroup = [&](QStandardItem* parent,
-                                                                                  const AnatomyGroup& group) {
-        for (const AnatomyGroup& child : group.groups) {
-            auto* item = new QStandardItem(QString::fromStdString(localized(child.name, language)));
-            item->setData(QString::fromStdString(localized(child.info, language)), kInfoRole);
-            item->setData(searchText(child.name), kSearchRole);
-            item->setCheckable(true);
-            item->setAutoTristate(true);
-            item->setEditable(false);
-            parent->appendRow(item);
-            addGroup(item, child);
-        }
-        for (const AnatomyLabel& label : group.labels) {
-            auto* item = new QStandardItem(QString::fromStdString(localized(label.caption, language)));
-            item->setData(QVariant::fromValue<qlonglong>(label.id), kLabelRole);
-            item->setData(QString::fromStdString(localized(label.info, language)), kInfoRole);
-            item->setData(searchText(label.caption, label.synonyms), kSearchRole);
-            item->setCheckable(true);
-            item->setEditable(false);
-            const int segment = m_scene.segmentOfLabel(label.id);
-            const bool visible = segment >= 0 && m_scene.segments[static_cast<std::size_t>(segment)].visibility !=
-                                                     SegmentVisibility::Hidden;
-            item->setCheckState(visible ? Qt::Checked : Qt::Unchecked);
-            if (label.empty) {
-                item->setEnabled(false);
-                item->setToolTip(tr("Not present in this label map"));
+    const QString absentTip = tr("Not in this scan: the description names it, but the label map has no voxel of it");
+    const std::function<void(QStandardItem*, const AnatomyGroup&, const QString&)> addGroup =
+        [&](QStandardItem* parent, const AnatomyGroup& group, const QString& path) {
+            for (std::size_t g = 0; g < group.groups.size(); ++g) {
+                const AnatomyGroup& child = group.groups[g];
+                const bool present = holdsPresentLabel(child);
+                if (!present && !showAbsent)
+                    continue;
+                const QString childPath = path + (path.isEmpty() ? "" : "/") + QString::number(g);
+                auto* item = new QStandardItem(QString::fromStdString(localized(child.name, language)));
+                item->setData(QString::fromStdString(localized(child.info, language)), kInfoRole);
+                item->setData(searchText(child.name), kSearchRole);
+                item->setData("group:" + childPath, kKeyRole);
+                item->setCheckable(present);
+                item->setAutoTristate(present);
+                item->setEditable(false);
+                if (!present) {
+                    item->setEnabled(false);
+                    item->setToolTip(absentTip);
+                }
+                parent->appendRow(item);
+                addGroup(item, child, childPath);
             }
-            if (label.color) {
-                QPixmap swatch(12, 12);
-                swatch.fill(QColor::fromRgbF(label.color->r, label.color->g, label.color->b));
-                item->setIcon(QIcon(swatch));
+            for (const AnatomyLabel& label : group.labels) {
+                if (label.empty && !showAbsent)
+                    continue;
+                auto* item = new QStandardItem(QString::fromStdString(localized(label.caption, language)));
+                item->setData(QVariant::fromValue<qlonglong>(label.id), kLabelRole);
+                item->setData(QString::fromStdString(localized(label.info, language)), kInfoRole);
+                item->setData(searchText(label.caption, label.synonyms), kSearchRole);
+                item->setData("label:" + QString::number(label.id), kKeyRole);
+                item->setEditable(false);
+                const int segment = m_scene.segmentOfLabel(label.id);
+                if (label.empty || segment < 0) {
+                    // Greyed out, nothing to tick: there is nothing of it to show.
+                    item->setEnabled(false);
+                    item->setToolTip(absentTip);
+                } else {
+                    item->setCheckable(true);
+                    const bool visible =
+                        m_scene.segments[static_cast<std::size_t>(segment)].visibility != SegmentVisibility::Hidden;
+                    item->setCheckState(visible ? Qt::Checked : Qt::Unchecked);
+                }
+                if (label.color) {
+                    QPixmap swatch(12, 12);
+                    swatch.fill(QColor::fromRgbF(label.color->r, label.color->g, label.color->b));
+                    item->setIcon(QIcon(swatch));
+                }
+                styleLabelItem(item);
+                parent->appendRow(item);
             }
-            styleLabelItem(item);
-            parent->appendRow(item);
-        }
-    };
-    addGroup(invisibleRootItem(), anatomy.root);
+        };
+    addGroup(invisibleRootItem(), anatomy.root, {});
     if (m_scene.segmented && !m_scene.segments.empty()) {
         // The voxels the label map leaves unnamed (segment 0): skin, fat, muscle and bone the
         // segmentation does not cover. Context, ghosted by default; listed so it can be hidden.
@@ -74,6 +99,7 @@ void AnatomyTreeModel::rebuild(const Anatomy& anatomy, const std::string& langua
                          "does not name. Shown faintly (ghosted) as context for the labelled organs."),
                       kInfoRole);
         item->setData(QString("unlabelled tissue context other"), kSearchRole);
+        item->setData(QString("unlabelled"), kKeyRole);
         item->setCheckable(true);
         item->setEditable(false);
         item->setCheckState(m_scene.segments[0].visibility != SegmentVisibility::Hidden ? Qt::Checked : Qt::Unchecked);
@@ -88,19 +114,29 @@ void AnatomyTreeModel::settleGroups()
 {
     const bool wasBuilding = m_building;
     m_building = true;
-    // Groups start in the state their labels imply (auto-tristate only updates on changes).
-    const std::function<Qt::CheckState(QStandardItem*)> settle = [&](QStandardItem* item) -> Qt::CheckState {
+    // Groups start in the state their labels imply (auto-tristate only updates on changes). Items
+    // without a check box (absent structures, groups of only those) count for nothing.
+    const std::function<std::optional<Qt::CheckState>(QStandardItem*)> settle =
+        [&](QStandardItem* item) -> std::optional<Qt::CheckState> {
+        if (!item->isCheckable()) {
+            for (int r = 0; r < item->rowCount(); ++r)
+                settle(item->child(r));
+            return std::nullopt;
+        }
         if (!item->hasChildren())
             return item->checkState();
-        int checked = 0, unchecked = 0;
+        int checked = 0, unchecked = 0, counted = 0;
         for (int r = 0; r < item->rowCount(); ++r) {
-            const Qt::CheckState s = settle(item->child(r));
-            checked += s == Qt::Checked;
-            unchecked += s == Qt::Unchecked;
+            const std::optional<Qt::CheckState> s = settle(item->child(r));
+            if (!s)
+                continue;
+            ++counted;
+            checked += *s == Qt::Checked;
+            unchecked += *s == Qt::Unchecked;
         }
-        const Qt::CheckState state = unchecked == 0                                  ? Qt::Checked
-                                     : checked == 0 && unchecked == item->rowCount() ? Qt::Unchecked
-                                                                                     : Qt::PartiallyChecked;
+        const Qt::CheckState state = unchecked == 0                         ? Qt::Checked
+                                     : checked == 0 && unchecked == counted ? Qt::Unchecked
+                                                                            : Qt::PartiallyChecked;
         item->setCheckState(state);
         return state;
     };
@@ -155,7 +191,7 @@ void AnatomyTreeModel::refreshStates()
 {
     m_building = true;
     const std::function<void(QStandardItem*)> visit = [&](QStandardItem* item) {
-        if (item->data(kLabelRole).isValid() && item->isEnabled()) {
+        if (item->data(kLabelRole).isValid() && item->isCheckable()) {
             const int segment = m_scene.segmentOfLabel(item->data(kLabelRole).toLongLong());
             if (segment >= 0) {
                 const bool visible =
@@ -179,9 +215,17 @@ QStandardItem* AnatomyTreeModel::itemForLabel(std::int64_t labelValue) const
     return hits.isEmpty() ? nullptr : itemFromIndex(hits.first());
 }
 
+QStandardItem* AnatomyTreeModel::itemForKey(const QString& key) const
+{
+    if (key.isEmpty())
+        return nullptr;
+    const QModelIndexList hits = match(index(0, 0), kKeyRole, key, 1, Qt::MatchExactly | Qt::MatchRecursive);
+    return hits.isEmpty() ? nullptr : itemFromIndex(hits.first());
+}
+
 void AnatomyTreeModel::onItemChanged(QStandardItem* item)
 {
-    if (m_building || !item->data(kLabelRole).isValid())
+    if (m_building || !item->data(kLabelRole).isValid() || !item->isCheckable())
         return;
     const int segment = m_scene.segmentOfLabel(item->data(kLabelRole).toLongLong());
     if (segment < 0)

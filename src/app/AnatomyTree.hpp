@@ -1,6 +1,8 @@
 #pragma once
 // The organ tree: groups (body systems) and labels of the anatomy description as a checkable,
-// tri-state item model. Checking an item shows its segments, unchecking hides them.
+// tri-state item model. Checking an item shows its segments, unchecking hides them. Structures the
+// description names but the label map lacks (no voxels: the brain in an abdominal CT) are left out
+// unless asked for, and then shown greyed out, without a check box.
 #include <vector>
 
 #include <QStandardItemModel>
@@ -16,10 +18,18 @@ public:
     static constexpr int kLabelRole = Qt::UserRole + 1;  // label value of a label item
     static constexpr int kInfoRole = Qt::UserRole + 2;   // description text
     static constexpr int kSearchRole = Qt::UserRole + 3; // every caption, synonym and name, lower case
+    // Identity of an item that survives rebuilds in another language or with absent structures
+    // shown: "label:ID" for a label, "group:I/J/..." (indices in the description) for a group,
+    // "unlabelled" for the unlabelled tissue.
+    static constexpr int kKeyRole = Qt::UserRole + 4;
 
     AnatomyTreeModel(Scene& scene, QObject* parent = nullptr);
     // Builds the tree from the description, captions and info in `language` ("" = default).
-    void rebuild(const Anatomy& anatomy, const std::string& language = "");
+    // `showAbsent` lists the structures absent from the label map too (greyed out), and the groups
+    // holding only such structures.
+    void rebuild(const Anatomy& anatomy, const std::string& language = "", bool showAbsent = false);
+    // Item with this kKeyRole value, or nullptr.
+    QStandardItem* itemForKey(const QString& key) const;
     // Item of the label with this value, or nullptr.
     QStandardItem* itemForLabel(std::int64_t labelValue) const;
     // Dense segment indices of the label items at or under `item` (the item itself if a label).

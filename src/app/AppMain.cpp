@@ -1,5 +1,6 @@
 // vesalius: the anatomy application. Opens the embedded phantom, or the data named on the
-// command line: vesalius [CT] [--labels PATH] [--anatomy FILE] [--classes FILE] [--tf FILE].
+// command line: vesalius [CT] [--labels PATH] [--anatomy FILE] [--classes FILE] [--tf FILE]
+// [--session FILE]. A session given here overrides the render settings the window remembers.
 #include <clocale>
 
 #include <QApplication>
@@ -32,11 +33,15 @@ int main(int argc, char** argv)
     const QCommandLineOption anatomy("anatomy", "Anatomy description XML.", "file");
     const QCommandLineOption classes("classes", "TotalSegmentator class list.", "file");
     const QCommandLineOption tf("tf", "Transfer function JSON for an unsegmented CT.", "file");
+    const QCommandLineOption session("session",
+                                     "Session to apply once the data is shown (camera, structures, settings; "
+                                     "structures matched by name).",
+                                     "file.json");
     const QCommandLineOption screenshot("screenshot", "Save a screenshot of the window once it has drawn, then quit.",
                                         "file.png");
     const QCommandLineOption guide("guide-screenshots", "Take the user guide's screenshots into a folder, then quit.",
                                    "folder");
-    parser.addOptions({labels, anatomy, classes, tf, screenshot, guide});
+    parser.addOptions({labels, anatomy, classes, tf, session, screenshot, guide});
     parser.process(app);
 
     ves::DatasetSpec spec;
@@ -66,6 +71,8 @@ int main(int argc, char** argv)
             text += QString::fromStdString(w) + "\n";
         QMessageBox::warning(&window, QObject::tr("Warnings while loading"), text);
     }
+    if (parser.isSet(session))
+        window.openSession(parser.value(session)); // errors and warnings in a dialog; the scene kept on error
     window.show();
     if (parser.isSet(guide)) {
         window.setDialogsEnabled(false);

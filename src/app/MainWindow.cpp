@@ -1,6 +1,8 @@
 #include "app/MainWindow.hpp"
 
 #include <filesystem>
+#include <functional>
+#include <limits>
 
 #include <QActionGroup>
 #include <QApplication>
@@ -17,6 +19,7 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QInputDialog>
+#include <QLabel>
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -174,6 +177,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     addDockWidget(Qt::RightDockWidgetArea, settingsDock);
     settingsDock->hide(); // opened from the View menu
     connect(m_settingsPanel, &RenderSettingsPanel::settingsChanged, m_canvas, qOverload<>(&QWidget::update));
+    // Only what the student chose in the panel is remembered, not what a session brought.
+    connect(m_settingsPanel, &RenderSettingsPanel::settingsChanged, this, &MainWindow::rememberRenderSettings);
     m_quizPanel = new QuizPanel(m_scene, m_noAnatomy);
     m_quizPanel->setObjectName("quizPanel");
     m_quizPanel->setVisiblePixelsProvider([this] { return m_canvas->visiblePixelCounts(); });
@@ -185,9 +190,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     connect(m_quizPanel, &QuizPanel::highlightSegment, this, [this](int segment) {
         // Highlight only: no tree selection and no info text, which would give the name away.
         m_scene.selectedSegment = segment;
+        m_scene.highlightedSegments.clear();
         m_scene.touch();
         m_canvas->update();
     });
+    // After the quiz a mistake in the review is a structure to read about: selected in the tree.
+    connect(m_quizPanel, &QuizPanel::reviewSelected, this, &MainWindow::selectSegment);
     connect(m_quizPanel, &QuizPanel::quizActiveChanged, this, &MainWindow::onQuizActive);
     buildMenus();
     m_settingsDockAction = settingsDock->toggleViewAction();
@@ -257,11 +265,7 @@ void MainWindow::buildAnatomyDock()
     m_search->setPlaceholderText(tr("Search structures (name, synonym, Latin...)"));
     m_search->setClearButtonEnabled(true);
     m_search->setToolTip(tr("Filter the tree by caption, synonym or localized name (Ctrl+F)"));
-    connect(m_search, &QLineEdit::textChanged, this, [this](const QString& text) {
-        m_treeProxy->setFilterFixedString(text.trimmed());
-        if (!text.trimmed().isEmpty())
-            m_tree->expandAll();
-    });
+    connect(m_search, &QLineEdit::textChanged, this, &MainWindow::onSearchChanged);
 
     const auto button = [](const QString& text, const QString& tip, const char* name) {
         auto* b = new QPushButton(text);
@@ -312,8 +316,9 @@ void MainWindow::buildAnatomyDock()
 void MainWindow::buildMenus()
 {
     QMenu* file = menuBar()->addMenu(tr("&File"));
-    file->addAction(tr("&Open data set..."), QKeySequence::Open, this, &MainWindow::openDatasetDialog)
-        ->setToolTip(tr("Open a CT (file or DICOM folder) with its label map and description"));
+    QAction* open = file->addAction(tr("&Open data set..."), QKeySequence::Open, this, &MainWindow::openDatasetDialog);
+    open->setObjectName("openDatasetAction");
+    open->setToolTip(tr("Open a CT (file or DICOM folder) with its label map and description"));
     m_recentMenu = file->addMenu(tr("Open &recent"));
     file->addAction(tr("Open the torso &phantom"), this, [this] {
         DatasetSpec spec;
@@ -399,6 +404,13 @@ void MainWindow::buildMenus()
     connect(m_labelsAction, &QAction::toggled, m_canvas, &SceneCanvas::setLabelsVisible);
     toolbar->addAction(m_labelsAction);
     m_languageMenu = view->addMenu(tr("Caption &language"));
+    m_showAbsentAction = view->addAction(tr("Show &absent structures"));
+    m_showAbsentAction->setObjectName("showAbsentAction");
+    m_showAbsentAction->setCheckable(true);
+    m_showAbsentAction->setChecked(QSettings().value("showAbsentStructures", false).toBool());
+    m_showAbsentAction->setToolTip(tr("Also list, greyed out, the structures the description names but this scan "
+                                      "does not contain (e.g. the brain in an abdominal CT)"));
+    connect(m_showAbsentAction, &QAction::toggled, this, &MainWindow::setShowAbsentStructures);
     view->addSeparator();
     m_viewMenu = view;
 
@@ -474,28 +486,162 @@ void MainWindow::setLanguage(const std::string& language)
 {
     m_language = language;
     QSettings().setValue("language", QString::fromStdString(language));
-    const int selected = m_scene.selectedSegment;
-    if (m_data) {
-        m_treeModel->rebuild(m_data->anatomy, m_language);
-        m_tree->expandToDepth(0);
-    }
+    rebuildTree();
     m_canvas->setCaptionLanguage(m_language);
     m_quizPanel->setLanguage(m_language);
     rebuildLanguageMenu();
-    if (selected > 0)
+}
+
+void MainWindow::setShowAbsentStructures(bool show)
+{
+    QSettings().setValue("showAbsentStructures", show);
+    if (m_showAbsentAction->isChecked() != show) {
+        const QSignalBlocker block(m_showAbsentAction);
+        m_showAbsentAction->setChecked(show);
+    }
+    rebuildTree();
+}
+
+bool MainWindow::showAbsentStructures() const
+{
+    return m_showAbsentAction->isChecked();
+}
+
+void MainWindow::rebuildTree()
+{
+    if (!m_data)
+        return;
+    // The model is rebuilt from scratch: remember the current item and the expanded groups by key.
+    const QModelIndex current = m_tree->currentIndex();
+    const QString currentKey = current.isValid() ? current.data(AnatomyTreeModel::kKeyRole).toString() : QString();
+    const QStringList expanded = expandedKeys();
+    const QString search = m_search->text();
+    const int selected = m_scene.selectedSegment;
+    m_treeModel->rebuild(m_data->anatomy, m_language, m_showAbsentAction->isChecked());
+    m_treeProxy->setFilterFixedString(search.trimmed());
+    expandKeys(expanded);
+    if (QStandardItem* item = m_treeModel->itemForKey(currentKey)) {
+        // Selecting it again shows its info in the new language (showInfo), and keeps its highlight.
+        const QModelIndex index = m_treeProxy->mapFromSource(item->index());
+        m_tree->setCurrentIndex(index);
+        m_tree->scrollTo(index);
+    } else if (selected > 0) {
         selectSegment(selected);
+    } else {
+        m_info->setHtml(tr("<p><i>Select a structure to read about it.</i></p>"));
+    }
+}
+
+QStringList MainWindow::expandedKeys() const
+{
+    QStringList keys;
+    const std::function<void(const QModelIndex&)> visit = [&](const QModelIndex& parent) {
+        for (int r = 0; r < m_treeProxy->rowCount(parent); ++r) {
+            const QModelIndex index = m_treeProxy->index(r, 0, parent);
+            if (m_tree->isExpanded(index))
+                keys << index.data(AnatomyTreeModel::kKeyRole).toString();
+            visit(index);
+        }
+    };
+    visit({});
+    return keys;
+}
+
+void MainWindow::expandKeys(const QStringList& keys)
+{
+    m_tree->collapseAll();
+    for (const QString& key : keys)
+        if (QStandardItem* item = m_treeModel->itemForKey(key)) {
+            const QModelIndex index = m_treeProxy->mapFromSource(item->index());
+            if (index.isValid())
+                m_tree->expand(index);
+        }
+}
+
+void MainWindow::onSearchChanged(const QString& rawText)
+{
+    const QString text = rawText.trimmed();
+    if (!text.isEmpty() && !m_searching) {
+        m_expandedBeforeSearch = expandedKeys(); // given back when the search is cleared
+        m_searching = true;
+    }
+    m_treeProxy->setFilterFixedString(text);
+    if (!text.isEmpty()) {
+        m_tree->expandAll();
+        const QModelIndex best = bestSearchMatch(text);
+        if (best.isValid()) {
+            m_tree->setCurrentIndex(best); // shows its info and highlights it
+            m_tree->scrollTo(best);
+        }
+        return;
+    }
+    if (m_searching) {
+        m_searching = false;
+        expandKeys(m_expandedBeforeSearch);
+        if (m_tree->currentIndex().isValid())
+            m_tree->scrollTo(m_tree->currentIndex()); // the structure found stays in view
+    }
+}
+
+QModelIndex MainWindow::bestSearchMatch(const QString& text) const
+{
+    const QString query = text.toLower();
+    QModelIndex best;
+    int bestRank = std::numeric_limits<int>::max();
+    const auto rankItem = [&](const QModelIndex& index) {
+        if (!(index.flags() & Qt::ItemIsEnabled))
+            return; // an absent structure is nothing to look at
+        const QString caption = index.data(Qt::DisplayRole).toString().toLower();
+        const QStringList names = index.data(AnatomyTreeModel::kSearchRole).toString().split('\n');
+        int rank = 6;
+        if (caption == query)
+            rank = 0;
+        else if (names.contains(query))
+            rank = 1;
+        else if (caption.startsWith(query))
+            rank = 2;
+        else if (std::any_of(names.begin(), names.end(), [&](const QString& n) { return n.startsWith(query); }))
+            rank = 3;
+        else if (caption.contains(query))
+            rank = 4;
+        else if (std::any_of(names.begin(), names.end(), [&](const QString& n) { return n.contains(query); }))
+            rank = 5;
+        if (rank == 6)
+            return; // shown only because a system or a structure under it matches
+        rank = 2 * rank + (index.data(AnatomyTreeModel::kLabelRole).isValid() ? 0 : 1);
+        if (rank < bestRank) { // strictly: the first in document order wins a tie
+            bestRank = rank;
+            best = index;
+        }
+    };
+    const std::function<void(const QModelIndex&)> visit = [&](const QModelIndex& parent) {
+        for (int r = 0; r < m_treeProxy->rowCount(parent); ++r) {
+            const QModelIndex index = m_treeProxy->index(r, 0, parent);
+            rankItem(index);
+            visit(index);
+        }
+    };
+    visit({});
+    return best;
 }
 
 void MainWindow::showDataset(Dataset dataset)
 {
     m_data = std::make_unique<Dataset>(std::move(dataset));
     m_scene = makeInitialScene(*m_data);
+    restoreRenderSettings(); // the student's look on every data set; a session may override it
     const std::vector<std::string> languages = m_data->anatomy.languages();
     if (std::find(languages.begin(), languages.end(), m_language) == languages.end())
         m_language.clear();
-    m_treeModel->rebuild(m_data->anatomy, m_language);
+    {
+        // A new tree: nothing of the old one's search or expansion applies.
+        const QSignalBlocker block(m_search);
+        m_search->clear();
+        m_treeProxy->setFilterFixedString({});
+        m_searching = false;
+    }
+    m_treeModel->rebuild(m_data->anatomy, m_language, m_showAbsentAction->isChecked());
     m_tree->expandToDepth(0);
-    m_search->clear();
     m_info->setHtml(tr("<p><i>Select a structure to read about it.</i></p>"));
     m_canvas->setCaptionLanguage(m_language);
     m_canvas->setData(m_data.get());
@@ -576,7 +722,11 @@ void MainWindow::openDatasetDialog()
                     edit->setText(path);
             });
         }
-        form->addRow(label, line);
+        // A QLabel with the field as buddy: the mnemonic focuses it, and the "&" is not shown
+        // literally (QFormLayout only sets a buddy when the field is a widget, not a layout).
+        auto* caption = new QLabel(label);
+        caption->setBuddy(edit);
+        form->addRow(caption, line);
         return edit;
     };
     const QString volumes = tr("Volumes (*.nii *.nii.gz *.mha *.mhd *.nrrd *.nhdr *.vti);;All files (*)");
@@ -618,6 +768,25 @@ void MainWindow::openDatasetDialog()
     openDataset(spec);
 }
 
+void MainWindow::restoreRenderSettings()
+{
+    const QString remembered = QSettings().value(kRenderSettingsKey).toString();
+    if (remembered.isEmpty())
+        return; // nothing changed yet: the defaults
+    try {
+        Diagnostics ignored; // unknown keys: a later version's settings, the rest still applies
+        m_scene.settings = readRenderSettingsJson(remembered.toStdString(), "remembered render settings", ignored);
+    } catch (const std::exception& e) {
+        // A damaged entry must not keep the window from opening: the defaults, and say so.
+        statusBar()->showMessage(tr("Remembered render settings ignored: %1").arg(e.what()), 10000);
+    }
+}
+
+void MainWindow::rememberRenderSettings()
+{
+    QSettings().setValue(kRenderSettingsKey, QString::fromStdString(writeRenderSettingsJson(m_scene.settings)));
+}
+
 void MainWindow::dragEnterEvent(QDragEnterEvent* event)
 {
     if (event->mimeData()->hasUrls())
@@ -640,7 +809,7 @@ void MainWindow::dropEvent(QDropEvent* event)
 bool MainWindow::saveSession(const QString& path)
 {
     try {
-        saveSessionFile(m_scene, path.toStdString());
+        saveSessionFile(m_scene, path.toStdString(), m_data ? &m_data->anatomy : nullptr);
         statusBar()->showMessage(tr("Saved session %1").arg(path), 5000);
         return true;
     } catch (const std::exception& e) {
@@ -653,7 +822,8 @@ bool MainWindow::openSession(const QString& path)
 {
     try {
         Diagnostics diagnostics;
-        loadSessionFile(m_scene, path.toStdString(), diagnostics); // all or nothing
+        // All or nothing; structures matched by name, so a session saved on other data applies.
+        loadSessionFile(m_scene, path.toStdString(), diagnostics, m_data ? &m_data->anatomy : nullptr);
         m_treeModel->refreshStates();
         m_settingsPanel->refresh();
         {
@@ -858,8 +1028,10 @@ void MainWindow::onQuizActive(bool active)
     } else {
         m_labelsAction->setChecked(m_labelsBeforeQuiz);
         m_scene.selectedSegment = -1;
+        m_scene.highlightedSegments.clear();
         m_scene.touch();
         m_canvas->update();
+        m_info->setHtml(tr("<p><i>Select a structure to read about it.</i></p>"));
     }
     m_labelsAction->setEnabled(!active);
     m_canvas->setHoverCaptionsEnabled(!active);
@@ -887,6 +1059,10 @@ void MainWindow::showInfo(const QModelIndex& proxyIndex)
 {
     if (!proxyIndex.isValid()) {
         m_info->clear();
+        m_scene.selectedSegment = -1;
+        m_scene.highlightedSegments.clear();
+        m_scene.touch();
+        m_canvas->update();
         return;
     }
     const QModelIndex index = m_treeProxy->mapToSource(proxyIndex);
@@ -895,6 +1071,12 @@ void MainWindow::showInfo(const QModelIndex& proxyIndex)
     m_info->setHtml(QString("<h3>%1</h3><p>%2</p>").arg(title, info));
     const QVariant label = index.data(AnatomyTreeModel::kLabelRole);
     m_scene.selectedSegment = label.isValid() ? m_scene.segmentOfLabel(label.toLongLong()) : -1;
+    // A body system: its members are highlighted in the view (the unlabelled tissue is no member).
+    m_scene.highlightedSegments.clear();
+    if (!label.isValid())
+        for (std::size_t segment : m_treeModel->segmentsUnder(m_treeModel->itemFromIndex(index)))
+            if (segment > 0)
+                m_scene.highlightedSegments.push_back(static_cast<int>(segment));
     m_scene.touch();
     m_canvas->update();
 }

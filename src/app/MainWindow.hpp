@@ -1,7 +1,10 @@
 #pragma once
 // The main window: the canvas in the centre; docks for the organ tree with its info text and
 // actions (I1, I5); menus and a toolbar for data, sessions, export, views, lens and labels (I3,
-// I4, I7, I8); settings remembered between runs (QSettings).
+// I4, I7, I8); settings remembered between runs (QSettings): window layout, labels, caption
+// language, whether absent structures are listed, and the render settings (those that differ from
+// RenderSettings{}, saved whenever the Rendering panel changes them, applied to every data set
+// shown; a session opened afterwards overrides them).
 #include <memory>
 #include <string>
 
@@ -60,6 +63,11 @@ public:
     // Caption language for the tree, the labels and the info text ("" = English default).
     void setLanguage(const std::string& language);
     const std::string& language() const { return m_language; }
+    // Lists the structures absent from the label map in the tree (greyed out); off by default.
+    void setShowAbsentStructures(bool show);
+    bool showAbsentStructures() const;
+    // QSettings key of the remembered render settings (JSON, see writeRenderSettingsJson).
+    static constexpr const char* kRenderSettingsKey = "renderSettings";
 
     Scene& scene() { return m_scene; }
     const Dataset* dataset() const { return m_data.get(); }
@@ -109,6 +117,20 @@ private:
     void rebuildLanguageMenu();
     void onLoadFinished();
     void openDatasetDialog();
+    // Rebuilds the tree (language, absent structures) keeping the current item, the expanded
+    // groups and the search.
+    void rebuildTree();
+    // Keys (AnatomyTreeModel::kKeyRole) of the expanded groups, and back.
+    QStringList expandedKeys() const;
+    void expandKeys(const QStringList& keys);
+    // The search changed: filter, select the best match, keep the expansion of before the search.
+    void onSearchChanged(const QString& text);
+    // Best match of a search in the tree (proxy index): an exact caption first, then an exact
+    // synonym or localized name, then captions and names starting with the text, then containing
+    // it; structures before systems at equal rank, document order otherwise.
+    QModelIndex bestSearchMatch(const QString& text) const;
+    void restoreRenderSettings();
+    void rememberRenderSettings();
 
     Scene m_scene;
     std::unique_ptr<Dataset> m_data;
@@ -124,6 +146,9 @@ private:
     QAction* m_lensAction = nullptr;
     QAction* m_labelsAction = nullptr;
     QAction* m_settingsDockAction = nullptr;
+    QAction* m_showAbsentAction = nullptr;
+    QStringList m_expandedBeforeSearch; // the tree's expansion when a search began
+    bool m_searching = false;
     QMenu* m_viewMenu = nullptr;
     RenderSettingsPanel* m_settingsPanel = nullptr;
     QuizPanel* m_quizPanel = nullptr;

@@ -132,8 +132,10 @@ QuizPanel::QuizPanel(const Scene& scene, const Anatomy& anatomy, std::string lan
     connect(m_skip, &QPushButton::clicked, this, &QuizPanel::skip);
     connect(m_next, &QPushButton::clicked, this, &QuizPanel::next);
     connect(m_review, &QListWidget::currentItemChanged, this, [this](QListWidgetItem* item) {
-        if (item && !active())
+        if (item && !active()) {
             emit highlightSegment(item->data(Qt::UserRole).toInt());
+            emit reviewSelected(item->data(Qt::UserRole).toInt());
+        }
     });
 
     m_question->setText(tr("Test yourself on the structures in the view."));

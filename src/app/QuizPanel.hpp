@@ -5,6 +5,8 @@
 //                              selection, no info text); -1 clears the highlight.
 //   quizActiveChanged(on)   -> hide labels and hover captions while on, restore them when off.
 //   canvas segmentClicked   -> segmentClicked(s), used while a click question waits for an answer.
+//   reviewSelected(s)       -> after the quiz, a mistake chosen in the review: select segment s in
+//                              the tree and show its description (the names may be shown again).
 // A quiz is a snapshot of the scene and anatomy at start(); changing them later affects the next
 // quiz only.
 #include <cstdint>
@@ -64,6 +66,8 @@ public slots:
 
 signals:
     void highlightSegment(int segment);
+    // A mistake was chosen in the review of a finished quiz; `segment` is the right structure.
+    void reviewSelected(int segment);
     void quizActiveChanged(bool active);
     // Every question was answered; the review is shown.
     void quizFinished();

@@ -97,21 +97,31 @@ QFormLayout* makeForm(QGroupBox* box)
 
 RenderSettingsPanel::RenderSettingsPanel(Scene& scene, QWidget* parent) : QWidget(parent), m_scene(scene)
 {
-    auto* presets = new QHBoxLayout;
-    auto* thesis = new QPushButton(tr("&Thesis look"));
-    thesis->setObjectName("presetThesisLook");
-    thesis->setToolTip(tr("Tone shading with the default warm and cool tones, importance-aware composition with "
-                          "the structures' importance. Quality settings and the background are kept."));
-    auto* plain = new QPushButton(tr("&Plain DVR"));
-    plain->setObjectName("presetPlainDvr");
-    plain->setToolTip(tr("Blinn-Phong shading and plain front-to-back composition. Quality settings and the "
-                         "background are kept."));
-    auto* reset = new QPushButton(tr("R&eset to defaults"));
-    reset->setObjectName("resetDefaults");
-    reset->setToolTip(tr("Every render setting back to its default, quality and background included."));
-    presets->addWidget(thesis);
-    presets->addWidget(plain);
-    presets->addWidget(reset);
+    // Looks, named by what they look like; each changes only the look (see the header).
+    auto* presets = new QVBoxLayout;
+    const auto presetButton = [&](const char* name, const QString& text, const QString& tip) {
+        auto* b = new QPushButton(text);
+        b->setObjectName(name);
+        b->setToolTip(tip);
+        presets->addWidget(b);
+        return b;
+    };
+    QPushButton* textbook = presetButton(
+        "presetTextbook", tr("&Textbook: tone-shaded, outlined"),
+        tr("Like a textbook illustration: warm and cool tones instead of light and shadow, and dark outlines "
+           "along the edges of structures. Quality settings and the background are kept."));
+    QPushButton* plain =
+        presetButton("presetPlainDvr", tr("&Photographic: lit, glossy (Blinn-Phong)"),
+                     tr("Like a photograph: a lamp at your eye with glossy highlights, nearer structures hiding "
+                        "those behind. Quality settings and the background are kept."));
+    QPushButton* thesis = presetButton(
+        "presetThesisLook", tr("&Importance: organs show through (thesis)"),
+        tr("The thesis look: tone shading, and important structures showing through less important ones in "
+           "front of them (set a structure's importance by right-clicking it in the tree). Quality settings "
+           "and the background are kept."));
+    QPushButton* reset = presetButton("resetDefaults", tr("R&eset to defaults"),
+                                      tr("Every render setting back to its default, quality and background included."));
+    connect(textbook, &QPushButton::clicked, this, &RenderSettingsPanel::applyTextbookLook);
     connect(thesis, &QPushButton::clicked, this, &RenderSettingsPanel::applyThesisLook);
     connect(plain, &QPushButton::clicked, this, &RenderSettingsPanel::applyPlainDvr);
     connect(reset, &QPushButton::clicked, this, &RenderSettingsPanel::resetToDefaults);
@@ -233,14 +243,16 @@ bool RenderSettingsPanel::eventFilter(QObject* watched, QEvent* event)
 
 QWidget* RenderSettingsPanel::buildShadingGroup()
 {
-    auto* box = new QGroupBox(tr("Shading"));
+    auto* box = new QGroupBox(tr("Lighting"));
     QFormLayout* form = makeForm(box);
-    m_shadingMode = addCombo(form, "shadingMode", tr("&Shading"),
-                             tr("How samples are lit: none (the transfer-function colour only), Blinn-Phong "
-                                "(a headlight), or tone shading (Gooch warm and cool tones, as in the thesis)."));
-    m_shadingMode->addItem(tr("None"), static_cast<int>(ShadingMode::None));
-    m_shadingMode->addItem(tr("Blinn-Phong"), static_cast<int>(ShadingMode::BlinnPhong));
-    m_shadingMode->addItem(tr("Tone (Gooch)"), static_cast<int>(ShadingMode::Tone));
+    m_shadingMode = addCombo(form, "shadingMode", tr("&Lighting"),
+                             tr("How surfaces are lit. None: flat colours, no light or shadow. Blinn-Phong: lit "
+                                "by a lamp at your eye, with glossy highlights, like a photograph. Tone shading: "
+                                "warm colours where the light falls and cool ones where it does not, like a "
+                                "textbook illustration."));
+    m_shadingMode->addItem(tr("None (flat colours)"), static_cast<int>(ShadingMode::None));
+    m_shadingMode->addItem(tr("Blinn-Phong (photographic)"), static_cast<int>(ShadingMode::BlinnPhong));
+    m_shadingMode->addItem(tr("Tone shading (textbook)"), static_cast<int>(ShadingMode::Tone));
     connect(m_shadingMode, &QComboBox::currentIndexChanged, this, [this](int index) {
         if (index < 0)
             return;
@@ -250,54 +262,61 @@ QWidget* RenderSettingsPanel::buildShadingGroup()
 
     // Ranges: SessionFile.cpp (ambient, diffuse, specular 0..10; shininess 0..1000; factors 0..1).
     track(m_lightingControls, form,
-          addSpin(form, "ambient", tr("&Ambient"),
-                  tr("Ambient term: the share of the sample colour shown regardless of the light (factor, no unit)."),
+          addSpin(form, "ambient", tr("&Ambient light"),
+                  tr("Light that reaches every surface, even those facing away from the lamp: higher values "
+                     "flatten the image, lower ones deepen the shadows (ambient term, a factor)."),
                   0.0, 10.0, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.ambient; }));
     track(m_lightingControls, form,
-          addSpin(form, "diffuse", tr("&Diffuse"),
-                  tr("Diffuse term: the share of the colour lit by the headlight; in tone shading the weight of "
-                     "the warm-cool tone (factor, no unit)."),
+          addSpin(form, "diffuse", tr("&Direct light"),
+                  tr("How much brighter surfaces facing the lamp are than those turned away; with tone shading, "
+                     "how strongly the warm and cool tones show (diffuse term, a factor)."),
                   0.0, 10.0, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.diffuse; }));
     track(m_lightingControls, form,
-          addSpin(form, "specular", tr("Spec&ular"), tr("Strength of the white specular highlight (factor, no unit)."),
+          addSpin(form, "specular", tr("&Highlights"),
+                  tr("Brightness of the white glossy highlights that make surfaces look wet; 0 gives matt "
+                     "surfaces (specular term, a factor)."),
                   0.0, 10.0, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.specular; }));
     track(m_lightingControls, form,
-          addSpin(form, "shininess", tr("S&hininess"),
-                  tr("Blinn-Phong exponent of the highlight: larger values give a smaller, sharper highlight "
-                     "(no unit)."),
+          addSpin(form, "shininess", tr("Highlight &focus"),
+                  tr("Small values spread the highlights into broad soft sheens, large values shrink them to "
+                     "small sharp spots (shininess, the Blinn-Phong exponent)."),
                   0.0, 1000.0, 1.0, 1, {}, [](RenderSettings& s) -> double& { return s.shininess; }));
     track(m_toneControls, form,
           addColor(form, "warmColor", tr("&Warm tone"),
-                   tr("Gooch warm tone (RGB 0..1) on the side facing the light; the warm factor adds the sample "
-                      "colour to it."),
+                   tr("Tone shading: the colour mixed into surfaces facing the light (an orange by default)."),
                    [](RenderSettings& s) -> glm::vec3& { return s.warmColor; }));
     track(m_toneControls, form,
-          addSpin(form, "warmFactor", tr("Warm &factor (\u03b2)"),
-                  tr("Beta: the share of the sample colour added to the warm tone (0..1)."), 0.0, 1.0, 0.05, 2, {},
-                  [](RenderSettings& s) -> double& { return s.warmFactor; }));
+          addSpin(form, "warmFactor", tr("Warm side: own &colour"),
+                  tr("Tone shading: how much of the structure's own colour shows on the side facing the light; "
+                     "0 shows only the warm tone there (beta, 0..1)."),
+                  0.0, 1.0, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.warmFactor; }));
     track(m_toneControls, form,
-          addColor(form, "coolColor", tr("&Cool tone"),
-                   tr("Gooch cool tone (RGB 0..1) on the side facing away from the light; the cool factor adds the "
-                      "sample colour to it."),
+          addColor(form, "coolColor", tr("C&ool tone"),
+                   tr("Tone shading: the colour mixed into surfaces turned away from the light (a blue by "
+                      "default)."),
                    [](RenderSettings& s) -> glm::vec3& { return s.coolColor; }));
     track(m_toneControls, form,
-          addSpin(form, "coolFactor", tr("C&ool factor (\u03b1)"),
-                  tr("Alpha: the share of the sample colour added to the cool tone (0..1)."), 0.0, 1.0, 0.05, 2, {},
-                  [](RenderSettings& s) -> double& { return s.coolFactor; }));
+          addSpin(form, "coolFactor", tr("Cool side: own colo&ur"),
+                  tr("Tone shading: how much of the structure's own colour shows on the side turned away from "
+                     "the light; 0 shows only the cool tone there (alpha, 0..1)."),
+                  0.0, 1.0, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.coolFactor; }));
     return box;
 }
 
 QWidget* RenderSettingsPanel::buildCompositionGroup()
 {
-    auto* box = new QGroupBox(tr("Composition"));
+    auto* box = new QGroupBox(tr("Seeing through"));
     QFormLayout* form = makeForm(box);
     m_compositionMode =
-        addCombo(form, "compositionMode", tr("Co&mposition"),
-                 tr("Front to back: standard direct volume rendering. Importance-aware: important samples show "
-                    "through less important ones in front of them (Pinto and Freitas 2010), inside the focus "
-                    "lens when it is on."));
-    m_compositionMode->addItem(tr("Front to back"), static_cast<int>(CompositionMode::FrontToBack));
-    m_compositionMode->addItem(tr("Importance-aware"), static_cast<int>(CompositionMode::ImportanceAware));
+        addCombo(form, "compositionMode", tr("La&yering"),
+                 tr("Front to back: what is nearer hides what lies behind it, as in a photograph. "
+                    "Importance-aware: important structures show through less important ones in front of "
+                    "them (inside the focus lens when it is on), as in the thesis; the weights below say what "
+                    "counts as important."));
+    m_compositionMode->addItem(tr("Front to back (nearer hides farther)"),
+                               static_cast<int>(CompositionMode::FrontToBack));
+    m_compositionMode->addItem(tr("Importance-aware (important shows through)"),
+                               static_cast<int>(CompositionMode::ImportanceAware));
     connect(m_compositionMode, &QComboBox::currentIndexChanged, this, [this](int index) {
         if (index < 0)
             return;
@@ -313,29 +332,33 @@ QWidget* RenderSettingsPanel::buildCompositionGroup()
               addSpin(form, name, label, toolTip, 0.0, 1e4, 0.1, 2, {},
                       [member](RenderSettings& s) -> double& { return s.weights.*member; }));
     };
-    weight("weightGlobal", tr("&Global weight"),
-           tr("Scales every importance, the background's included; 0 renders exactly like front to back "
-              "(factor, no unit)."),
+    weight("weightGlobal", tr("Overall st&rength"),
+           tr("How strongly importance decides what shows through; 0 looks exactly like front to back "
+              "(global weight)."),
            &ImportanceWeights::global);
-    weight("weightIntensity", tr("&Intensity"),
-           tr("Weight of the sample's CT intensity (0..1 over -1024..3071 HU) in its importance."),
+    weight("weightIntensity", tr("By de&nsity"),
+           tr("Dense tissue (bone, contrast-filled vessels) counts as important and shows through "
+              "(intensity weight)."),
            &ImportanceWeights::intensity);
-    weight("weightGradient", tr("Gradie&nt"),
-           tr("Weight of the sample's gradient magnitude |g| (0..1, 1 at the gradient full scale) in its importance."),
+    weight("weightGradient", tr("By &jumps in density"),
+           tr("Places where the tissue changes abruptly, such as organ boundaries, count as important "
+              "(gradient weight)."),
            &ImportanceWeights::gradient);
-    weight("weightSilhouette", tr("Si&lhouette"),
-           tr("Weight of the sample's silhouetteness (0..1, see Silhouettes) in its importance."),
+    weight("weightSilhouette", tr("&By outline"),
+           tr("Outlines, surfaces seen edge-on, count as important, so contours show through (silhouette "
+              "weight; see Outlines)."),
            &ImportanceWeights::silhouette);
-    weight("weightSegment", tr("St&ructure"),
-           tr("Weight of the importance of the sample's structure (set per structure; needs a label map)."),
+    weight("weightSegment", tr("By &structure"),
+           tr("Each structure's own importance counts: right-click a structure in the tree to set it "
+              "(segment weight; needs a label map)."),
            &ImportanceWeights::segment);
     weight("weightBackground", tr("Bac&kground"),
-           tr("Importance of the background behind every ray; above 0 the background shows through "
-              "unimportant tissue."),
+           tr("How important the background behind the body is: above 0 it shows through unimportant "
+              "tissue (background weight)."),
            &ImportanceWeights::background);
 
-    m_importanceHint = new QLabel(tr("No importance measure is active (global weight 0 or every weight 0): "
-                                     "this renders like front to back."));
+    m_importanceHint = new QLabel(tr("Nothing counts as important (overall strength 0 or every weight 0): "
+                                     "this looks like front to back."));
     m_importanceHint->setObjectName("importanceHint");
     m_importanceHint->setWordWrap(true);
     form->addRow(m_importanceHint);
@@ -344,60 +367,69 @@ QWidget* RenderSettingsPanel::buildCompositionGroup()
 
 QWidget* RenderSettingsPanel::buildSilhouetteGroup()
 {
-    auto* box = new QGroupBox(tr("Silhouettes and gradients"));
+    auto* box = new QGroupBox(tr("Outlines"));
     QFormLayout* form = makeForm(box);
     // Silhouetteness |g|^p * smoothstep(s1, s2, 1 - |V.N|), darkening exp(-rho * sil); 0..100 as in
-    // SessionFile.cpp. Used by the silhouette measure and by darkening (in either composition).
-    addSpin(form, "silhouetteS1", tr("Edge &start (s1)"),
-            tr("Silhouetteness starts where 1 - |V.N| (0 facing the viewer, 1 edge-on) exceeds s1 (no unit)."), 0.0,
-            100.0, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.silhouetteS1; });
-    addSpin(form, "silhouetteS2", tr("Edge &end (s2)"),
-            tr("Silhouetteness is full where 1 - |V.N| reaches s2; above 1 it never is (no unit)."), 0.0, 100.0, 0.05,
-            2, {}, [](RenderSettings& s) -> double& { return s.silhouetteS2; });
-    addSpin(form, "silhouetteP", tr("E&xponent (p)"),
-            tr("Exponent of |g| in the silhouetteness: small values let weak edges count like strong ones "
-               "(no unit)."),
+    // SessionFile.cpp. Used by the outline measure and by darkening (in either layering).
+    addSpin(form, "silhouetteS1", tr("Outline s&tarts at"),
+            tr("How far a surface must turn away from you before it counts as outline: 0 counts every "
+               "surface, 1 only those seen exactly edge-on (s1, of 1 - |V.N|)."),
+            0.0, 100.0, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.silhouetteS1; });
+    addSpin(form, "silhouetteS2", tr("Outline &full at"),
+            tr("How far a surface must turn away before its outline is at full strength; above 1 it never "
+               "is, which keeps outlines faint (s2, of 1 - |V.N|)."),
+            0.0, 100.0, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.silhouetteS2; });
+    addSpin(form, "silhouetteP", tr("Edge &selectivity"),
+            tr("How much weaker boundaries count in outlines: near 0 soft boundaries are outlined as "
+               "strongly as sharp ones, higher values outline only sharp ones such as bone "
+               "(p, the exponent of the gradient)."),
             0.0, 100.0, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.silhouetteP; });
-    addSpin(form, "silhouetteDarkening", tr("&Darkening (\u03c1)"),
-            tr("Darkens silhouettes by exp(-rho * silhouetteness), in either composition; 0 is off (no unit)."), 0.0,
-            100.0, 0.5, 2, {}, [](RenderSettings& s) -> double& { return s.silhouetteDarkening; });
+    addSpin(form, "silhouetteDarkening", tr("Outline &darkness"),
+            tr("How dark outlines are drawn, with either layering; 0 draws none, about 4 draws them nearly "
+               "black (rho)."),
+            0.0, 100.0, 0.5, 2, {}, [](RenderSettings& s) -> double& { return s.silhouetteDarkening; });
     // 1e-3..1e5 HU/mm as in SessionFile.cpp; three decimals keep the minimum above 0.
-    addSpin(form, "gradientFullScale", tr("&Full scale |g|"),
-            tr("Gradient magnitude, in HU per mm, that counts as |g| = 1 in the gradient and silhouette measures "
-               "and in darkening."),
+    addSpin(form, "gradientFullScale", tr("S&harp edge at"),
+            tr("How abrupt a change of CT value counts as a fully sharp edge, in HU per millimetre: lower "
+               "values make more boundaries count as sharp, for outlines and for importance by jumps in "
+               "density."),
             1e-3, 1e5, 10.0, 3, tr(" HU/mm"), [](RenderSettings& s) -> double& { return s.gradientFullScaleHuPerMm; });
     return box;
 }
 
 QWidget* RenderSettingsPanel::buildQualityGroup()
 {
-    auto* box = new QGroupBox(tr("Quality"));
+    auto* box = new QGroupBox(tr("Quality and speed"));
     QFormLayout* form = makeForm(box);
     addSpin(form, "samplesPerVoxel", tr("Samples per &voxel"),
-            tr("Ray steps per voxel of the smallest voxel spacing: more is smoother and slower (0.05..64)."), 0.05,
-            64.0, 0.25, 2, {}, [](RenderSettings& s) -> double& { return s.samplesPerVoxel; });
+            tr("How finely each ray samples the scan: more gives smoother surfaces without rings or "
+               "banding, fewer is faster (0.05..64)."),
+            0.05, 64.0, 0.25, 2, {}, [](RenderSettings& s) -> double& { return s.samplesPerVoxel; });
     // The session file accepts 0..1; 0 would stop every ray at once, so the panel keeps it in (0, 1].
-    addSpin(form, "ertThreshold", tr("Early &ray termination"),
-            tr("A ray stops once its accumulated opacity reaches this value, 0..1 (1: only when fully opaque). "
-               "Lower is faster; the error per pixel is about 1 minus this value."),
+    addSpin(form, "ertThreshold", tr("Stop rays when &opaque"),
+            tr("A ray stops once what it passed is this opaque (0..1; 1: only when it lets nothing through). "
+               "Lower is faster, but may lose faint detail behind (early ray termination)."),
             0.001, 1.0, 0.005, 3, {}, [](RenderSettings& s) -> double& { return s.ertThreshold; });
     addCheck(form, "jitter", tr("&Jitter ray starts"),
-             tr("Offsets each ray's first sample by a per-pixel fraction of a step, against wood-grain rings."),
+             tr("Starts each pixel's ray at a slightly different depth, which turns wood-grain rings on "
+                "surfaces into fine, barely visible noise."),
              [](RenderSettings& s) -> bool& { return s.jitter; });
     addCheck(form, "emptySpaceSkipping", tr("Skip empty s&pace"),
-             tr("Jumps over blocks with no visible sample: faster, and changes no pixel."),
+             tr("Jumps over empty or hidden regions: faster, and changes no pixel."),
              [](RenderSettings& s) -> bool& { return s.emptySpaceSkipping; });
     addCheck(form, "smoothBoundaries", tr("Smooth structure &boundaries"),
-             tr("Structure surfaces from a smoothed label field instead of voxel staircases; needs a label map, "
-                "about 3 times slower."),
+             tr("Rounds off the blocky voxel steps on the surfaces of structures, which otherwise look "
+                "terraced; needs a label map, and costs some speed."),
              [](RenderSettings& s) -> bool& { return s.smoothBoundaries; });
     // Fractions while the view is dragged or zoomed (R10): 0.05..1 and 0.01..1 as in SessionFile.cpp.
-    addSpin(form, "interactionResolution", tr("Drag resol&ution"),
-            tr("Fraction of the window resolution rendered while the view is dragged or zoomed (0.05..1)."), 0.05, 1.0,
-            0.05, 2, {}, [](RenderSettings& s) -> double& { return s.interactionResolution; });
-    addSpin(form, "interactionSamples", tr("Drag sa&mples"),
-            tr("Fraction of the samples per voxel used while the view is dragged or zoomed (0.01..1)."), 0.01, 1.0,
-            0.05, 2, {}, [](RenderSettings& s) -> double& { return s.interactionSamples; });
+    addSpin(form, "interactionResolution", tr("Resol&ution while moving"),
+            tr("Share of the window's resolution drawn while you rotate, pan or zoom: lower keeps the view "
+               "moving smoothly, the full image follows when you stop (0.05..1)."),
+            0.05, 1.0, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.interactionResolution; });
+    addSpin(form, "interactionSamples", tr("Sa&mples while moving"),
+            tr("Share of the samples per voxel used while you rotate, pan or zoom: lower is faster and "
+               "coarser (0.01..1)."),
+            0.01, 1.0, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.interactionSamples; });
     return box;
 }
 
@@ -405,7 +437,7 @@ QWidget* RenderSettingsPanel::buildBackgroundGroup()
 {
     auto* box = new QGroupBox(tr("View"));
     QFormLayout* form = makeForm(box);
-    addColor(form, "background", tr("Back&ground"), tr("Colour behind the volume (RGB 0..1)."),
+    addColor(form, "background", tr("Back&ground"), tr("The colour behind the body."),
              [](RenderSettings& s) -> glm::vec3& { return s.background; });
     return box;
 }
@@ -473,6 +505,23 @@ RenderSettings RenderSettingsPanel::thesisLook(const RenderSettings& current)
     s.weights.segment = 1.0;
     s.weights.background = 0.0;
     return s;
+}
+
+RenderSettings RenderSettingsPanel::textbookLook(const RenderSettings& current)
+{
+    RenderSettings s = plainDvr(current);
+    s.shading = ShadingMode::Tone;
+    // Outlines: darkening from where a surface has turned 30 % away from the viewer, full when
+    // nearly edge-on; nearly black at full strength.
+    s.silhouetteS1 = kTextbookOutlineStart;
+    s.silhouetteS2 = kTextbookOutlineFull;
+    s.silhouetteDarkening = kTextbookOutlineDarkening;
+    return s;
+}
+
+void RenderSettingsPanel::applyTextbookLook()
+{
+    replaceSettings(textbookLook(m_scene.settings));
 }
 
 void RenderSettingsPanel::applyThesisLook()

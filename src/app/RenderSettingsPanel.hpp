@@ -2,7 +2,9 @@
 // The render-settings panel (I6): every field of `Scene::settings` as a control, for a dock about
 // 320 px wide. Shading (mode, Blinn-Phong terms, Gooch tones), composition (mode, importance
 // weights), silhouettes and gradients, quality (sampling, ERT, jitter, empty-space skipping, smooth
-// boundaries, interaction quality) and the background, plus presets.
+// boundaries, interaction quality) and the background, plus presets. The labels speak of what a
+// control does to the picture ("Outline darkness", not "rho"); each tooltip says it in plain words
+// and names the technical term last, in parentheses.
 //
 // Invariants:
 // - Each control writes exactly its own field of `scene.settings`, then bumps `scene.touch()` and
@@ -63,18 +65,27 @@ class RenderSettingsPanel : public QWidget {
 public:
     explicit RenderSettingsPanel(Scene& scene, QWidget* parent = nullptr);
 
-    // The look presets change only the look (shading, its terms and tones, composition, weights,
-    // silhouette and gradient parameters); quality settings and the background are kept.
-    // Thesis look: tone shading with the default warm and cool colours and factors, importance-aware
-    // composition with the segment measure (global 1, segment 1, the other measures 0).
+    // The look presets, named in the panel by what they look like, change only the look (shading,
+    // its terms and tones, composition, weights, silhouette and gradient parameters); quality settings
+    // and the background are kept. Each starts from the plain look's defaults for the look fields.
+    // Textbook ("tone-shaded, outlined"): tone shading, front-to-back composition, silhouette
+    // darkening with the outline parameters below.
+    static RenderSettings textbookLook(const RenderSettings& current);
+    // Thesis look ("Importance: organs show through"): tone shading with the default warm and cool
+    // colours and factors, importance-aware composition with the segment measure (global 1, segment
+    // 1, the other measures 0).
     static RenderSettings thesisLook(const RenderSettings& current);
-    // Plain DVR: Blinn-Phong shading and front-to-back composition (the RenderSettings{} look).
+    // Photographic ("lit, glossy (Blinn-Phong)"): Blinn-Phong shading and front-to-back composition,
+    // every look field at its RenderSettings{} value.
     static RenderSettings plainDvr(const RenderSettings& current);
+    // Textbook outlines: silhouetteness from 1 - |V.N| = 0.3 to full at 0.9, darkening rho = 4.
+    static constexpr double kTextbookOutlineStart = 0.3, kTextbookOutlineFull = 0.9, kTextbookOutlineDarkening = 4.0;
 
 public slots:
     // Re-reads every value from the scene (after it changed elsewhere, e.g. a session load);
     // writes nothing and emits nothing.
     void refresh();
+    void applyTextbookLook();
     void applyThesisLook();
     void applyPlainDvr();
     // Every setting back to RenderSettings{}.

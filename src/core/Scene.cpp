@@ -127,7 +127,10 @@ TransferFunction Scene::segmentTf(std::size_t segment) const
         tf.opacity = {{-300.0, 0.0}, {-150.0, state.effectiveOpacityPerMm()}};
         return tf;
     }
-    if (static_cast<int>(segment) == selectedSegment && state.visibility != SegmentVisibility::Hidden) {
+    const bool highlighted = static_cast<int>(segment) == selectedSegment ||
+                             std::find(highlightedSegments.begin(), highlightedSegments.end(),
+                                       static_cast<int>(segment)) != highlightedSegments.end();
+    if (highlighted && state.visibility != SegmentVisibility::Hidden) {
         // The selected structure is highlighted: tinted towards the selection colour and at
         // least as opaque as a visible one, so it stands out even when ghosted.
         const glm::vec3 tinted = glm::mix(state.color, kSelectionColor, 0.45f);

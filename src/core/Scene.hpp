@@ -95,6 +95,8 @@ struct Scene {
     bool segmented = false;
     TransferFunction globalTf = defaultCtTransferFunction();
     int selectedSegment = -1;
+    // Segments highlighted like the selected one: the members of a body system selected in the tree.
+    std::vector<int> highlightedSegments;
     RenderSettings settings;
     FocusLens lens;
     Camera camera;

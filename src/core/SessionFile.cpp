@@ -1,9 +1,12 @@
 #include "SessionFile.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <unordered_map>
 
 #include <nlohmann/json.hpp>
 
@@ -27,15 +30,14 @@ json vec(const glm::vec3& v)
     return {v.x, v.y, v.z};
 }
 
-// "PREFIXa, b, c" for up to five items, "PREFIXa, b, c, d, e and N more" beyond.
-std::string summarize(const std::vector<std::string>& items, const std::string& prefix)
+// "PREFIXa, b, c" for up to `shown` items (five by default), "PREFIXa, b, c, d, e and N more" beyond.
+std::string summarize(const std::vector<std::string>& items, const std::string& prefix, std::size_t shown = 5)
 {
-    constexpr std::size_t kShown = 5;
     std::string out = prefix;
-    for (std::size_t i = 0; i < items.size() && i < kShown; ++i)
+    for (std::size_t i = 0; i < items.size() && i < shown; ++i)
         out += (i ? ", " : "") + items[i];
-    if (items.size() > kShown)
-        out += " and " + std::to_string(items.size() - kShown) + " more";
+    if (items.size() > shown)
+        out += " and " + std::to_string(items.size() - shown) + " more";
     return out;
 }
 
@@ -123,9 +125,163 @@ private:
     Diagnostics& m_diagnostics;
 };
 
+json settingsJson(const RenderSettings& s)
+{
+    return {{"shading", toString(s.shading)},
+            {"samples_per_voxel", s.samplesPerVoxel},
+            {"empty_space_skipping", s.emptySpaceSkipping},
+            {"smooth_boundaries", s.smoothBoundaries},
+            {"interaction_resolution", s.interactionResolution},
+            {"interaction_samples", s.interactionSamples},
+            {"ert_threshold", s.ertThreshold},
+            {"jitter", s.jitter},
+            {"background", vec(s.background)},
+            {"ambient", s.ambient},
+            {"diffuse", s.diffuse},
+            {"specular", s.specular},
+            {"shininess", s.shininess},
+            {"warm_color", vec(s.warmColor)},
+            {"cool_color", vec(s.coolColor)},
+            {"warm_factor", s.warmFactor},
+            {"cool_factor", s.coolFactor},
+            {"composition", toString(s.composition)},
+            {"weights",
+             {{"global", s.weights.global},
+              {"intensity", s.weights.intensity},
+              {"gradient", s.weights.gradient},
+              {"silhouette", s.weights.silhouette},
+              {"segment", s.weights.segment},
+              {"background", s.weights.background}}},
+            {"silhouette", {s.silhouetteS1, s.silhouetteS2, s.silhouetteP}},
+            {"silhouette_darkening", s.silhouetteDarkening},
+            {"gradient_full_scale_hu_per_mm", s.gradientFullScaleHuPerMm}};
+}
+
+// Reads the "settings" object `s` onto `o`; throws (through `r`) before returning on a bad value, so
+// callers apply `o` only when this returns.
+void readSettings(const Reader& r, const json& s, RenderSettings& o)
+{
+    r.checkKeys(s, "settings",
+                {"shading",
+                 "samples_per_voxel",
+                 "ert_threshold",
+                 "jitter",
+                 "background",
+                 "ambient",
+                 "diffuse",
+                 "specular",
+                 "shininess",
+                 "warm_color",
+                 "cool_color",
+                 "warm_factor",
+                 "cool_factor",
+                 "empty_space_skipping",
+                 "smooth_boundaries",
+                 "interaction_resolution",
+                 "interaction_samples",
+                 "composition",
+                 "weights",
+                 "silhouette",
+                 "silhouette_darkening",
+                 "gradient_full_scale_hu_per_mm"});
+    const std::string shading = r.string(s, "shading", "settings.", toString(o.shading));
+    const auto mode = shadingModeFromString(shading);
+    if (!mode)
+        r.fail("settings.shading", "is \"" + shading + "\"; expected none, blinn-phong or tone");
+    o.shading = *mode;
+    o.samplesPerVoxel = r.number(s, "samples_per_voxel", "settings.", 0.05, 64.0, o.samplesPerVoxel);
+    o.ertThreshold = r.number(s, "ert_threshold", "settings.", 0.0, 1.0, o.ertThreshold);
+    o.jitter = r.boolean(s, "jitter", "settings.", o.jitter);
+    o.emptySpaceSkipping = r.boolean(s, "empty_space_skipping", "settings.", o.emptySpaceSkipping);
+    o.smoothBoundaries = r.boolean(s, "smooth_boundaries", "settings.", o.smoothBoundaries);
+    o.interactionResolution = r.number(s, "interaction_resolution", "settings.", 0.05, 1.0, o.interactionResolution);
+    o.interactionSamples = r.number(s, "interaction_samples", "settings.", 0.01, 1.0, o.interactionSamples);
+    o.background = glm::vec3(r.vector3(s, "background", "settings.", glm::dvec3(o.background), 0.0, 1.0));
+    o.ambient = r.number(s, "ambient", "settings.", 0.0, 10.0, o.ambient);
+    o.diffuse = r.number(s, "diffuse", "settings.", 0.0, 10.0, o.diffuse);
+    o.specular = r.number(s, "specular", "settings.", 0.0, 10.0, o.specular);
+    o.shininess = r.number(s, "shininess", "settings.", 0.0, 1000.0, o.shininess);
+    o.warmColor = glm::vec3(r.vector3(s, "warm_color", "settings.", glm::dvec3(o.warmColor), 0.0, 1.0));
+    o.coolColor = glm::vec3(r.vector3(s, "cool_color", "settings.", glm::dvec3(o.coolColor), 0.0, 1.0));
+    o.warmFactor = r.number(s, "warm_factor", "settings.", 0.0, 1.0, o.warmFactor);
+    o.coolFactor = r.number(s, "cool_factor", "settings.", 0.0, 1.0, o.coolFactor);
+    const std::string composition = r.string(s, "composition", "settings.", toString(o.composition));
+    const auto cmode = compositionModeFromString(composition);
+    if (!cmode)
+        r.fail("settings.composition", "is \"" + composition + "\"; expected dvr or importance");
+    o.composition = *cmode;
+    if (s.contains("weights")) {
+        const json& w = s["weights"];
+        r.checkKeys(w, "settings.weights", {"global", "intensity", "gradient", "silhouette", "segment", "background"});
+        const std::string at = "settings.weights.";
+        o.weights.global = r.number(w, "global", at, 0.0, 1e4, o.weights.global);
+        o.weights.intensity = r.number(w, "intensity", at, 0.0, 1e4, o.weights.intensity);
+        o.weights.gradient = r.number(w, "gradient", at, 0.0, 1e4, o.weights.gradient);
+        o.weights.silhouette = r.number(w, "silhouette", at, 0.0, 1e4, o.weights.silhouette);
+        o.weights.segment = r.number(w, "segment", at, 0.0, 1e4, o.weights.segment);
+        o.weights.background = r.number(w, "background", at, 0.0, 1e4, o.weights.background);
+    }
+    const glm::dvec3 sil =
+        r.vector3(s, "silhouette", "settings.", {o.silhouetteS1, o.silhouetteS2, o.silhouetteP}, 0.0, 100.0);
+    o.silhouetteS1 = sil.x;
+    o.silhouetteS2 = sil.y;
+    o.silhouetteP = sil.z;
+    o.silhouetteDarkening = r.number(s, "silhouette_darkening", "settings.", 0.0, 100.0, o.silhouetteDarkening);
+    o.gradientFullScaleHuPerMm =
+        r.number(s, "gradient_full_scale_hu_per_mm", "settings.", 1e-3, 1e5, o.gradientFullScaleHuPerMm);
+}
+
+// The structures of a data set by name, for matching a session saved on other data: lower-case
+// default caption first, then every localized caption and synonym (TotalSegmentator class names
+// are synonyms). Only structures present in the scene's label map are found.
+class StructureNames {
+public:
+    StructureNames(const Scene& scene, const Anatomy* anatomy)
+    {
+        if (!anatomy || !scene.segmented)
+            return;
+        std::unordered_map<std::int64_t, int> segmentOfValue;
+        for (std::size_t s = 1; s < scene.segments.size(); ++s)
+            segmentOfValue.emplace(scene.segments[s].labelValue, static_cast<int>(s));
+        const auto add = [&](const AnatomyLabel& label, const std::string& name) {
+            const auto it = segmentOfValue.find(label.id);
+            if (it != segmentOfValue.end() && !name.empty())
+                m_segments.emplace(lowered(name), it->second); // the first claim of a name wins
+        };
+        anatomy->forEachLabel([&](const AnatomyLabel& label) { add(label, label.defaultCaption()); });
+        anatomy->forEachLabel([&](const AnatomyLabel& label) {
+            for (const auto& [language, caption] : label.caption)
+                add(label, caption);
+            for (const std::string& synonym : label.synonyms)
+                add(label, synonym);
+        });
+        m_available = true;
+    }
+
+    // Whether the data names its structures (a description and a label map).
+    bool available() const { return m_available; }
+    // Segment of the structure called `name` (case-insensitive), or -1.
+    int segmentNamed(const std::string& name) const
+    {
+        const auto it = m_segments.find(lowered(name));
+        return it == m_segments.end() ? -1 : it->second;
+    }
+
+private:
+    static std::string lowered(std::string s)
+    {
+        std::transform(s.begin(), s.end(), s.begin(),
+                       [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        return s;
+    }
+
+    std::unordered_map<std::string, int> m_segments;
+    bool m_available = false;
+};
+
 } // namespace
 
-std::string writeSessionJson(const Scene& scene)
+std::string writeSessionJson(const Scene& scene, const Anatomy* anatomy)
 {
     json j;
     j["version"] = kVersion;
@@ -134,54 +290,41 @@ std::string writeSessionJson(const Scene& scene)
                    {"distance_mm", c.distanceMm},
                    {"orientation_wxyz", {c.orientation.w, c.orientation.x, c.orientation.y, c.orientation.z}},
                    {"fov_y_degrees", c.fovYDegrees}};
-    const RenderSettings& s = scene.settings;
-    j["settings"] = {{"shading", toString(s.shading)},
-                     {"samples_per_voxel", s.samplesPerVoxel},
-                     {"empty_space_skipping", s.emptySpaceSkipping},
-                     {"smooth_boundaries", s.smoothBoundaries},
-                     {"interaction_resolution", s.interactionResolution},
-                     {"interaction_samples", s.interactionSamples},
-                     {"ert_threshold", s.ertThreshold},
-                     {"jitter", s.jitter},
-                     {"background", vec(s.background)},
-                     {"ambient", s.ambient},
-                     {"diffuse", s.diffuse},
-                     {"specular", s.specular},
-                     {"shininess", s.shininess},
-                     {"warm_color", vec(s.warmColor)},
-                     {"cool_color", vec(s.coolColor)},
-                     {"warm_factor", s.warmFactor},
-                     {"cool_factor", s.coolFactor},
-                     {"composition", toString(s.composition)},
-                     {"weights",
-                      {{"global", s.weights.global},
-                       {"intensity", s.weights.intensity},
-                       {"gradient", s.weights.gradient},
-                       {"silhouette", s.weights.silhouette},
-                       {"segment", s.weights.segment},
-                       {"background", s.weights.background}}},
-                     {"silhouette", {s.silhouetteS1, s.silhouetteS2, s.silhouetteP}},
-                     {"silhouette_darkening", s.silhouetteDarkening},
-                     {"gradient_full_scale_hu_per_mm", s.gradientFullScaleHuPerMm}};
+    j["settings"] = settingsJson(scene.settings);
     j["lens"] = {{"enabled", scene.lens.enabled},
                  {"centre", {scene.lens.centre.x, scene.lens.centre.y}},
                  {"radius", scene.lens.radius},
                  {"soft_width", scene.lens.softWidth}};
+    // The structure's default caption, by which another data set finds it; none for the unlabelled
+    // tissue (label 0, the same in every label map) and for values the description does not name.
+    const auto nameOf = [&](const SegmentState& seg) -> const std::string* {
+        if (!anatomy || seg.labelValue == 0 || !scene.segmented)
+            return nullptr;
+        const AnatomyLabel* label = anatomy->findLabel(seg.labelValue);
+        return label && !label->defaultCaption().empty() ? &label->defaultCaption() : nullptr;
+    };
+    const bool selected = scene.selectedSegment >= 0 && scene.selectedSegment < static_cast<int>(scene.segments.size());
     j["selected_label"] =
-        (scene.selectedSegment >= 0 && scene.selectedSegment < static_cast<int>(scene.segments.size()))
-            ? json(scene.segments[static_cast<std::size_t>(scene.selectedSegment)].labelValue)
-            : json(nullptr);
+        selected ? json(scene.segments[static_cast<std::size_t>(scene.selectedSegment)].labelValue) : json(nullptr);
+    if (selected)
+        if (const std::string* name = nameOf(scene.segments[static_cast<std::size_t>(scene.selectedSegment)]))
+            j["selected_name"] = *name;
     j["segments"] = json::array();
-    for (const SegmentState& seg : scene.segments)
-        j["segments"].push_back({{"label", seg.labelValue},
-                                 {"visibility", toString(seg.visibility)},
-                                 {"importance", seg.importance},
-                                 {"color", vec(seg.color)},
-                                 {"opacity_per_mm", seg.opacityPerMm}});
+    for (const SegmentState& seg : scene.segments) {
+        json entry = {{"label", seg.labelValue},
+                      {"visibility", toString(seg.visibility)},
+                      {"importance", seg.importance},
+                      {"color", vec(seg.color)},
+                      {"opacity_per_mm", seg.opacityPerMm}};
+        if (const std::string* name = nameOf(seg))
+            entry["name"] = *name;
+        j["segments"].push_back(std::move(entry));
+    }
     return j.dump(2) + "\n";
 }
 
-void applySessionJson(Scene& scene, std::string_view text, const std::string& sourceName, Diagnostics& diagnostics)
+void applySessionJson(Scene& scene, std::string_view text, const std::string& sourceName, Diagnostics& diagnostics,
+                      const Anatomy* anatomy)
 {
     json j;
     try {
@@ -191,7 +334,7 @@ void applySessionJson(Scene& scene, std::string_view text, const std::string& so
     }
     Diagnostics local;
     const Reader r(sourceName, local);
-    r.checkKeys(j, "", {"version", "camera", "settings", "lens", "selected_label", "segments"});
+    r.checkKeys(j, "", {"version", "camera", "settings", "lens", "selected_label", "selected_name", "segments"});
     if (!j.contains("version") || !j["version"].is_number_integer())
         r.fail("version", "is missing or not an integer; not a Vesalius session file");
     if (j["version"].get<long long>() > kVersion)
@@ -216,80 +359,8 @@ void applySessionJson(Scene& scene, std::string_view text, const std::string& so
             next.camera.orientation = glm::normalize(quat);
         }
     }
-    if (j.contains("settings")) {
-        const json& s = j["settings"];
-        RenderSettings& o = next.settings;
-        r.checkKeys(s, "settings",
-                    {"shading",
-                     "samples_per_voxel",
-                     "ert_threshold",
-                     "jitter",
-                     "background",
-                     "ambient",
-                     "diffuse",
-                     "specular",
-                     "shininess",
-                     "warm_color",
-                     "cool_color",
-                     "warm_factor",
-                     "cool_factor",
-                     "empty_space_skipping",
-                     "smooth_boundaries",
-                     "interaction_resolution",
-                     "interaction_samples",
-                     "composition",
-                     "weights",
-                     "silhouette",
-                     "silhouette_darkening",
-                     "gradient_full_scale_hu_per_mm"});
-        const std::string shading = r.string(s, "shading", "settings.", toString(o.shading));
-        const auto mode = shadingModeFromString(shading);
-        if (!mode)
-            r.fail("settings.shading", "is \"" + shading + "\"; expected none, blinn-phong or tone");
-        o.shading = *mode;
-        o.samplesPerVoxel = r.number(s, "samples_per_voxel", "settings.", 0.05, 64.0, o.samplesPerVoxel);
-        o.ertThreshold = r.number(s, "ert_threshold", "settings.", 0.0, 1.0, o.ertThreshold);
-        o.jitter = r.boolean(s, "jitter", "settings.", o.jitter);
-        o.emptySpaceSkipping = r.boolean(s, "empty_space_skipping", "settings.", o.emptySpaceSkipping);
-        o.smoothBoundaries = r.boolean(s, "smooth_boundaries", "settings.", o.smoothBoundaries);
-        o.interactionResolution =
-            r.number(s, "interaction_resolution", "settings.", 0.05, 1.0, o.interactionResolution);
-        o.interactionSamples = r.number(s, "interaction_samples", "settings.", 0.01, 1.0, o.interactionSamples);
-        o.background = glm::vec3(r.vector3(s, "background", "settings.", glm::dvec3(o.background), 0.0, 1.0));
-        o.ambient = r.number(s, "ambient", "settings.", 0.0, 10.0, o.ambient);
-        o.diffuse = r.number(s, "diffuse", "settings.", 0.0, 10.0, o.diffuse);
-        o.specular = r.number(s, "specular", "settings.", 0.0, 10.0, o.specular);
-        o.shininess = r.number(s, "shininess", "settings.", 0.0, 1000.0, o.shininess);
-        o.warmColor = glm::vec3(r.vector3(s, "warm_color", "settings.", glm::dvec3(o.warmColor), 0.0, 1.0));
-        o.coolColor = glm::vec3(r.vector3(s, "cool_color", "settings.", glm::dvec3(o.coolColor), 0.0, 1.0));
-        o.warmFactor = r.number(s, "warm_factor", "settings.", 0.0, 1.0, o.warmFactor);
-        o.coolFactor = r.number(s, "cool_factor", "settings.", 0.0, 1.0, o.coolFactor);
-        const std::string composition = r.string(s, "composition", "settings.", toString(o.composition));
-        const auto cmode = compositionModeFromString(composition);
-        if (!cmode)
-            r.fail("settings.composition", "is \"" + composition + "\"; expected dvr or importance");
-        o.composition = *cmode;
-        if (s.contains("weights")) {
-            const json& w = s["weights"];
-            r.checkKeys(w, "settings.weights",
-                        {"global", "intensity", "gradient", "silhouette", "segment", "background"});
-            const std::string at = "settings.weights.";
-            o.weights.global = r.number(w, "global", at, 0.0, 1e4, o.weights.global);
-            o.weights.intensity = r.number(w, "intensity", at, 0.0, 1e4, o.weights.intensity);
-            o.weights.gradient = r.number(w, "gradient", at, 0.0, 1e4, o.weights.gradient);
-            o.weights.silhouette = r.number(w, "silhouette", at, 0.0, 1e4, o.weights.silhouette);
-            o.weights.segment = r.number(w, "segment", at, 0.0, 1e4, o.weights.segment);
-            o.weights.background = r.number(w, "background", at, 0.0, 1e4, o.weights.background);
-        }
-        const glm::dvec3 sil =
-            r.vector3(s, "silhouette", "settings.", {o.silhouetteS1, o.silhouetteS2, o.silhouetteP}, 0.0, 100.0);
-        o.silhouetteS1 = sil.x;
-        o.silhouetteS2 = sil.y;
-        o.silhouetteP = sil.z;
-        o.silhouetteDarkening = r.number(s, "silhouette_darkening", "settings.", 0.0, 100.0, o.silhouetteDarkening);
-        o.gradientFullScaleHuPerMm =
-            r.number(s, "gradient_full_scale_hu_per_mm", "settings.", 1e-3, 1e5, o.gradientFullScaleHuPerMm);
-    }
+    if (j.contains("settings"))
+        readSettings(r, j["settings"], next.settings);
     if (j.contains("lens")) {
         const json& l = j["lens"];
         r.checkKeys(l, "lens", {"enabled", "centre", "radius", "soft_width"});
@@ -306,6 +377,7 @@ void applySessionJson(Scene& scene, std::string_view text, const std::string& so
         next.lens.radius = r.number(l, "radius", "lens.", 0.0, 10.0, next.lens.radius);
         next.lens.softWidth = r.number(l, "soft_width", "lens.", 0.0, 1.0, next.lens.softWidth);
     }
+    const StructureNames names(next, anatomy);
     if (j.contains("segments")) {
         const json& segs = j["segments"];
         if (!segs.is_array())
@@ -314,16 +386,23 @@ void applySessionJson(Scene& scene, std::string_view text, const std::string& so
             r.fail("segments", "holds " + std::to_string(segs.size()) + " entries; a scene has at most " +
                                    std::to_string(kMaxSessionSegments) + " segments");
         std::size_t index = 0;
-        std::vector<std::string> absent; // label values not in the loaded data, reported once
+        // Structures not in the loaded data, reported once: by name, and label values of entries
+        // without one.
+        std::vector<std::string> absentNames, absentLabels;
         for (const json& s : segs) {
             const std::string path = "segments[" + std::to_string(index++) + "].";
             r.checkKeys(s, path.substr(0, path.size() - 1),
-                        {"label", "visibility", "importance", "color", "opacity_per_mm"});
+                        {"label", "name", "visibility", "importance", "color", "opacity_per_mm"});
             if (!s.contains("label") || !s["label"].is_number_integer())
                 r.fail(path + "label", "is missing or not an integer");
-            const int segment = next.segmentOfLabel(s["label"].get<std::int64_t>());
+            const std::string name = r.string(s, "name", path, "");
+            // By name when both the session and the data name their structures: label values
+            // differ between data sets (liver is 5 in one and 1 in another). Old sessions and the
+            // unlabelled tissue (label 0 everywhere) by value.
+            const bool byName = !name.empty() && names.available();
+            const int segment = byName ? names.segmentNamed(name) : next.segmentOfLabel(s["label"].get<std::int64_t>());
             if (segment < 0) {
-                absent.push_back(s["label"].dump());
+                (byName ? absentNames : absentLabels).push_back(byName ? name : s["label"].dump());
                 continue;
             }
             SegmentState& state = next.segments[static_cast<std::size_t>(segment)];
@@ -336,16 +415,23 @@ void applySessionJson(Scene& scene, std::string_view text, const std::string& so
             state.color = glm::vec3(r.vector3(s, "color", path, glm::dvec3(state.color), 0.0, 1.0));
             state.opacityPerMm = r.number(s, "opacity_per_mm", path, 0.0, 1.0, state.opacityPerMm);
         }
-        if (!absent.empty())
-            local.warn(sourceName + ": " + summarize(absent, absent.size() == 1 ? "label " : "labels ") +
-                       (absent.size() == 1 ? " is" : " are") + " not in the loaded data; ignored");
+        if (!absentNames.empty())
+            local.warn(sourceName + ": " +
+                       summarize(absentNames, absentNames.size() == 1 ? "structure " : "structures ", 12) +
+                       (absentNames.size() == 1 ? " is" : " are") + " not in the loaded data; ignored");
+        if (!absentLabels.empty())
+            local.warn(sourceName + ": " + summarize(absentLabels, absentLabels.size() == 1 ? "label " : "labels ") +
+                       (absentLabels.size() == 1 ? " is" : " are") + " not in the loaded data; ignored");
     }
-    if (j.contains("selected_label")) {
-        const json& sel = j["selected_label"];
-        if (sel.is_null())
-            next.selectedSegment = -1;
-        else if (!sel.is_number_integer())
+    if (j.contains("selected_label") || j.contains("selected_name")) {
+        const std::string name = r.string(j, "selected_name", "", "");
+        const json sel = j.contains("selected_label") ? j["selected_label"] : json(nullptr);
+        if (!sel.is_null() && !sel.is_number_integer())
             r.fail("selected_label", "must be an integer label value or null");
+        if (!name.empty() && names.available())
+            next.selectedSegment = names.segmentNamed(name);
+        else if (sel.is_null())
+            next.selectedSegment = -1;
         else
             next.selectedSegment = next.segmentOfLabel(sel.get<std::int64_t>());
     }
@@ -355,14 +441,43 @@ void applySessionJson(Scene& scene, std::string_view text, const std::string& so
         diagnostics.warn(std::move(w));
 }
 
-void saveSessionFile(const Scene& scene, const std::filesystem::path& path)
+void saveSessionFile(const Scene& scene, const std::filesystem::path& path, const Anatomy* anatomy)
 {
-    writeFileAtomically(path, writeSessionJson(scene));
+    writeFileAtomically(path, writeSessionJson(scene, anatomy));
 }
 
-void loadSessionFile(Scene& scene, const std::filesystem::path& path, Diagnostics& diagnostics)
+void loadSessionFile(Scene& scene, const std::filesystem::path& path, Diagnostics& diagnostics, const Anatomy* anatomy)
 {
-    applySessionJson(scene, readTextFile(path, "session file", kMaxSessionFileBytes), path.string(), diagnostics);
+    applySessionJson(scene, readTextFile(path, "session file", kMaxSessionFileBytes), path.string(), diagnostics,
+                     anatomy);
+}
+
+std::string writeRenderSettingsJson(const RenderSettings& settings)
+{
+    const json all = settingsJson(settings);
+    const json defaults = settingsJson(RenderSettings{});
+    json changed = json::object();
+    for (const auto& [key, value] : all.items())
+        if (!defaults.contains(key) || defaults[key] != value)
+            changed[key] = value;
+    return changed.dump();
+}
+
+RenderSettings readRenderSettingsJson(std::string_view text, const std::string& sourceName, Diagnostics& diagnostics)
+{
+    json j;
+    try {
+        j = json::parse(text);
+    } catch (const json::exception& e) {
+        throw LoadError(sourceName + ": not valid render settings (malformed JSON: " + std::string(e.what()) + ")");
+    }
+    Diagnostics local;
+    const Reader r(sourceName, local);
+    RenderSettings settings; // what the JSON leaves out stays at the defaults
+    readSettings(r, j, settings);
+    for (std::string& w : local.warnings)
+        diagnostics.warn(std::move(w));
+    return settings;
 }
 
 } // namespace ves

@@ -431,7 +431,7 @@ int main(int argc, char** argv)
         const ves::Dataset data = ves::loadDataset(options.data, diagnostics);
         ves::Scene scene = ves::makeInitialScene(data);
         if (!options.session.empty())
-            ves::loadSessionFile(scene, options.session, diagnostics);
+            ves::loadSessionFile(scene, options.session, diagnostics, &data.anatomy); // by name
         for (const std::string& w : diagnostics.warnings)
             std::cerr << "warning: " << w << "\n";
         if (options.samplesPerVoxel)

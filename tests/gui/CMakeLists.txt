@@ -38,7 +38,14 @@ target_link_libraries(ves_gui_gl_fault_tests PRIVATE ves_app Qt6::Test ves_warni
 add_test(NAME gui.gl_below_4_5 COMMAND ves_gui_gl_fault_tests -platform xcb)
 set_tests_properties(gui.gl_below_4_5 PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb;MESA_GL_VERSION_OVERRIDE=3.3")
 
+# Issue 12 items 5 and 6: remembered settings, presets, sessions across data sets, quiz, search,
+# language, the Open dialog, absent structures, system highlight.
+add_executable(ves_gui_papercut_tests PapercutsWindowTest.cpp)
+target_link_libraries(ves_gui_papercut_tests PRIVATE ves_app Qt6::Test ves_warnings)
+add_test(NAME gui.papercuts COMMAND ves_gui_papercut_tests -platform xcb)
+set_tests_properties(gui.papercuts PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+
 # One X display is shared by all GUI tests: run them one at a time, so that no test's window
 # takes the keyboard focus or activation from another's.
 set_tests_properties(gui.main_window gui.main_window_hidpi gui.app_workflow gui.render_settings_panel gui.quiz_panel
-                     gui.hostile_inputs gui.gl_below_4_5 PROPERTIES RESOURCE_LOCK x_display)
+                     gui.hostile_inputs gui.gl_below_4_5 gui.papercuts PROPERTIES RESOURCE_LOCK x_display)

@@ -10,6 +10,7 @@
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSignalSpy>
@@ -68,7 +69,7 @@ private slots:
         QCOMPARE(combo("shadingMode")->currentData().toInt(), static_cast<int>(ShadingMode::BlinnPhong));
         QCOMPARE(combo("compositionMode")->currentData().toInt(), static_cast<int>(CompositionMode::FrontToBack));
         QVERIFY(check("jitter")->isChecked());
-        QVERIFY(!check("smoothBoundaries")->isChecked());
+        QCOMPARE(check("smoothBoundaries")->isChecked(), RenderSettings{}.smoothBoundaries);
         QVERIFY(near(ColorButton::toRgb(color("background")->color()), RenderSettings{}.background));
     }
 
@@ -486,11 +487,67 @@ private slots:
             QVERIFY(!c->toolTip().isEmpty());
             QVERIFY2(c->text().contains('&'), qPrintable(c->text()));
         }
-        for (const char* name : {"presetThesisLook", "presetPlainDvr", "resetDefaults"}) {
+        for (const char* name : {"presetTextbook", "presetThesisLook", "presetPlainDvr", "resetDefaults"}) {
             QVERIFY2(button(name)->text().contains('&'), name);
             QVERIFY2(!button(name)->toolTip().isEmpty(), name);
         }
         QVERIFY(spin("gradientFullScale")->suffix().contains("HU/mm"));
+    }
+
+    void textbookPresetIsToneShadedAndOutlined()
+    {
+        m_scene->settings.samplesPerVoxel = 2.0; // quality is kept
+        m_scene->settings.ambient = 2.0;         // the look is reset
+        m_scene->settings = RenderSettingsPanel::thesisLook(m_scene->settings);
+        m_panel->refresh();
+        button("presetTextbook")->click();
+        QCOMPARE(m_spy->count(), 1);
+        const RenderSettings& s = m_scene->settings;
+        QVERIFY(s.shading == ShadingMode::Tone);
+        QVERIFY(s.composition == CompositionMode::FrontToBack);
+        QCOMPARE(s.silhouetteDarkening, RenderSettingsPanel::kTextbookOutlineDarkening);
+        QCOMPARE(s.silhouetteS1, RenderSettingsPanel::kTextbookOutlineStart);
+        QCOMPARE(s.silhouetteS2, RenderSettingsPanel::kTextbookOutlineFull);
+        QVERIFY(s.silhouetteS2 <= 1.0); // reaches full strength edge-on: outlines, not a faint tint
+        QCOMPARE(s.ambient, RenderSettings{}.ambient);
+        QCOMPARE(s.samplesPerVoxel, 2.0);
+        QCOMPARE(spin("silhouetteDarkening")->value(), RenderSettingsPanel::kTextbookOutlineDarkening);
+        QVERIFY(color("warmColor")->isEnabled());
+        QVERIFY(!spin("weightSegment")->isEnabled());
+    }
+
+    void thePanelSpeaksPlainly()
+    {
+        // Labels name what a control does to the picture, not a symbol of the formula.
+        const QRegularExpression symbol(QStringLiteral("\\((p|s1|s2|\u03b1|\u03b2|\u03c1)\\)|[\u03b1\u03b2\u03c1]|"
+                                                       "Exponent|\\|g\\||DVR"));
+        for (QLabel* label : m_panel->findChildren<QLabel*>()) {
+            if (!label->buddy())
+                continue;
+            const QString text = QString(label->text()).remove('&');
+            QVERIFY2(!symbol.match(text).hasMatch(), qPrintable(text));
+        }
+        for (QAbstractButton* b : m_panel->findChildren<QAbstractButton*>())
+            QVERIFY2(!symbol.match(QString(b->text()).remove('&')).hasMatch(), qPrintable(b->text()));
+        // Every knob explains itself in a sentence or more, in words before any formula term.
+        QList<QWidget*> knobs;
+        for (QWidget* w : m_panel->findChildren<QDoubleSpinBox*>())
+            knobs << w;
+        for (QWidget* w : m_panel->findChildren<QComboBox*>())
+            knobs << w;
+        for (QWidget* w : m_panel->findChildren<QCheckBox*>())
+            knobs << w;
+        for (QWidget* w : m_panel->findChildren<ColorButton*>())
+            knobs << w;
+        for (QWidget* w : knobs) {
+            const QString tip = w->toolTip();
+            QVERIFY2(tip.size() >= 25, qPrintable(w->objectName() + ": " + tip));
+            QVERIFY2(tip.at(0).isLetter(), qPrintable(w->objectName() + ": " + tip));
+            QVERIFY2(!tip.startsWith("Beta") && !tip.startsWith("Alpha") && !tip.contains("exp(") &&
+                         !tip.contains("smoothstep"),
+                     qPrintable(w->objectName() + ": " + tip));
+        }
+        QCOMPARE(labelFor(spin("silhouetteP"))->text().remove('&'), QString("Edge selectivity"));
     }
 
     void mnemonicFocusesItsControl()
