@@ -27,6 +27,7 @@
 #include <QProcess>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSettings>
 #include <QSortFilterProxyModel>
 #include <QSplitter>
@@ -592,15 +593,21 @@ QModelIndex MainWindow::bestSearchMatch(const QString& text) const
         if (!(index.flags() & Qt::ItemIsEnabled))
             return; // an absent structure is nothing to look at
         const QString caption = index.data(Qt::DisplayRole).toString().toLower();
+        // A word of the text starting with the query: "lung" in "right lung".
+        static const QRegularExpression separators("[^\\w]+");
+        const auto wordStarts = [&](const QString& t) {
+            const QStringList words = t.split(separators, Qt::SkipEmptyParts);
+            return std::any_of(words.begin(), words.end(), [&](const QString& w) { return w.startsWith(query); });
+        };
         const QStringList names = index.data(AnatomyTreeModel::kSearchRole).toString().split('\n');
         int rank = 6;
         if (caption == query)
             rank = 0;
         else if (names.contains(query))
             rank = 1;
-        else if (caption.startsWith(query))
+        else if (wordStarts(caption))
             rank = 2;
-        else if (std::any_of(names.begin(), names.end(), [&](const QString& n) { return n.startsWith(query); }))
+        else if (std::any_of(names.begin(), names.end(), wordStarts))
             rank = 3;
         else if (caption.contains(query))
             rank = 4;

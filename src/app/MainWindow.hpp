@@ -126,8 +126,8 @@ private:
     // The search changed: filter, select the best match, keep the expansion of before the search.
     void onSearchChanged(const QString& text);
     // Best match of a search in the tree (proxy index): an exact caption first, then an exact
-    // synonym or localized name, then captions and names starting with the text, then containing
-    // it; structures before systems at equal rank, document order otherwise.
+    // synonym or localized name, then captions and names with a word starting with the text, then
+    // those containing it; structures before systems at equal rank, document order otherwise.
     QModelIndex bestSearchMatch(const QString& text) const;
     void restoreRenderSettings();
     void rememberRenderSettings();

@@ -250,9 +250,9 @@ QWidget* RenderSettingsPanel::buildShadingGroup()
                                 "by a lamp at your eye, with glossy highlights, like a photograph. Tone shading: "
                                 "warm colours where the light falls and cool ones where it does not, like a "
                                 "textbook illustration."));
-    m_shadingMode->addItem(tr("None (flat colours)"), static_cast<int>(ShadingMode::None));
-    m_shadingMode->addItem(tr("Blinn-Phong (photographic)"), static_cast<int>(ShadingMode::BlinnPhong));
-    m_shadingMode->addItem(tr("Tone shading (textbook)"), static_cast<int>(ShadingMode::Tone));
+    m_shadingMode->addItem(tr("None (flat)"), static_cast<int>(ShadingMode::None));
+    m_shadingMode->addItem(tr("Blinn-Phong"), static_cast<int>(ShadingMode::BlinnPhong));
+    m_shadingMode->addItem(tr("Tone (textbook)"), static_cast<int>(ShadingMode::Tone));
     connect(m_shadingMode, &QComboBox::currentIndexChanged, this, [this](int index) {
         if (index < 0)
             return;
@@ -286,7 +286,7 @@ QWidget* RenderSettingsPanel::buildShadingGroup()
                    tr("Tone shading: the colour mixed into surfaces facing the light (an orange by default)."),
                    [](RenderSettings& s) -> glm::vec3& { return s.warmColor; }));
     track(m_toneControls, form,
-          addSpin(form, "warmFactor", tr("Warm side: own &colour"),
+          addSpin(form, "warmFactor", tr("Warm: own &colour"),
                   tr("Tone shading: how much of the structure's own colour shows on the side facing the light; "
                      "0 shows only the warm tone there (beta, 0..1)."),
                   0.0, 1.0, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.warmFactor; }));
@@ -296,7 +296,7 @@ QWidget* RenderSettingsPanel::buildShadingGroup()
                       "default)."),
                    [](RenderSettings& s) -> glm::vec3& { return s.coolColor; }));
     track(m_toneControls, form,
-          addSpin(form, "coolFactor", tr("Cool side: own colo&ur"),
+          addSpin(form, "coolFactor", tr("Cool: own colo&ur"),
                   tr("Tone shading: how much of the structure's own colour shows on the side turned away from "
                      "the light; 0 shows only the cool tone there (alpha, 0..1)."),
                   0.0, 1.0, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.coolFactor; }));
@@ -313,10 +313,8 @@ QWidget* RenderSettingsPanel::buildCompositionGroup()
                     "Importance-aware: important structures show through less important ones in front of "
                     "them (inside the focus lens when it is on), as in the thesis; the weights below say what "
                     "counts as important."));
-    m_compositionMode->addItem(tr("Front to back (nearer hides farther)"),
-                               static_cast<int>(CompositionMode::FrontToBack));
-    m_compositionMode->addItem(tr("Importance-aware (important shows through)"),
-                               static_cast<int>(CompositionMode::ImportanceAware));
+    m_compositionMode->addItem(tr("Front to back"), static_cast<int>(CompositionMode::FrontToBack));
+    m_compositionMode->addItem(tr("Importance-aware"), static_cast<int>(CompositionMode::ImportanceAware));
     connect(m_compositionMode, &QComboBox::currentIndexChanged, this, [this](int index) {
         if (index < 0)
             return;
@@ -340,7 +338,7 @@ QWidget* RenderSettingsPanel::buildCompositionGroup()
            tr("Dense tissue (bone, contrast-filled vessels) counts as important and shows through "
               "(intensity weight)."),
            &ImportanceWeights::intensity);
-    weight("weightGradient", tr("By &jumps in density"),
+    weight("weightGradient", tr("By &edges"),
            tr("Places where the tissue changes abruptly, such as organ boundaries, count as important "
               "(gradient weight)."),
            &ImportanceWeights::gradient);
@@ -391,7 +389,7 @@ QWidget* RenderSettingsPanel::buildSilhouetteGroup()
     // 1e-3..1e5 HU/mm as in SessionFile.cpp; three decimals keep the minimum above 0.
     addSpin(form, "gradientFullScale", tr("S&harp edge at"),
             tr("How abrupt a change of CT value counts as a fully sharp edge, in HU per millimetre: lower "
-               "values make more boundaries count as sharp, for outlines and for importance by jumps in "
+               "values make more boundaries count as sharp, for outlines and for importance by edges "
                "density."),
             1e-3, 1e5, 10.0, 3, tr(" HU/mm"), [](RenderSettings& s) -> double& { return s.gradientFullScaleHuPerMm; });
     return box;
@@ -406,7 +404,7 @@ QWidget* RenderSettingsPanel::buildQualityGroup()
                "banding, fewer is faster (0.05..64)."),
             0.05, 64.0, 0.25, 2, {}, [](RenderSettings& s) -> double& { return s.samplesPerVoxel; });
     // The session file accepts 0..1; 0 would stop every ray at once, so the panel keeps it in (0, 1].
-    addSpin(form, "ertThreshold", tr("Stop rays when &opaque"),
+    addSpin(form, "ertThreshold", tr("Stop rays at &opacity"),
             tr("A ray stops once what it passed is this opaque (0..1; 1: only when it lets nothing through). "
                "Lower is faster, but may lose faint detail behind (early ray termination)."),
             0.001, 1.0, 0.005, 3, {}, [](RenderSettings& s) -> double& { return s.ertThreshold; });
@@ -422,11 +420,11 @@ QWidget* RenderSettingsPanel::buildQualityGroup()
                 "terraced; needs a label map, and costs some speed."),
              [](RenderSettings& s) -> bool& { return s.smoothBoundaries; });
     // Fractions while the view is dragged or zoomed (R10): 0.05..1 and 0.01..1 as in SessionFile.cpp.
-    addSpin(form, "interactionResolution", tr("Resol&ution while moving"),
+    addSpin(form, "interactionResolution", tr("Drag resol&ution"),
             tr("Share of the window's resolution drawn while you rotate, pan or zoom: lower keeps the view "
                "moving smoothly, the full image follows when you stop (0.05..1)."),
             0.05, 1.0, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.interactionResolution; });
-    addSpin(form, "interactionSamples", tr("Sa&mples while moving"),
+    addSpin(form, "interactionSamples", tr("Drag sa&mples"),
             tr("Share of the samples per voxel used while you rotate, pan or zoom: lower is faster and "
                "coarser (0.01..1)."),
             0.01, 1.0, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.interactionSamples; });

@@ -276,7 +276,7 @@ private slots:
         QCOMPARE(currentCaption(), QString("Liver"));
         search->setText("respiratory"); // only a system matches
         QCOMPARE(currentCaption(), QString("Respiratory system"));
-        search->setText("lung"); // no exact match: the first caption holding it
+        search->setText("lung"); // no exact match: the first caption with a word starting so
         QCOMPARE(currentCaption(), QString("Right lung"));
         search->setText("heart");
         search->clear();
@@ -340,7 +340,7 @@ private slots:
         // The phantom with a brain in its description, in a system of its own, and no brain voxel.
         Dataset data = phantom();
         AnatomyGroup nervous;
-        nervous.name[""] = "Nervous system";
+        nervous.name[""] = "Head and neck";
         AnatomyLabel brain;
         brain.id = 900;
         brain.caption[""] = "Brain";
@@ -350,7 +350,7 @@ private slots:
         m_window->showDataset(std::move(data));
         QVERIFY(!m_window->showAbsentStructures());
         QVERIFY(!findItem("Brain"));
-        QVERIFY(!findItem("Nervous system"));
+        QVERIFY(!findItem("Head and neck"));
         QVERIFY(findItem("Liver") && findItem("Liver")->isCheckable());
         m_window->searchField()->setText("brain");
         QCOMPARE(m_window->treeView()->model()->rowCount(), 0);
@@ -365,7 +365,7 @@ private slots:
         QVERIFY(!item->isEnabled());   // greyed out
         QVERIFY(!item->isCheckable()); // nothing to show or hide
         QVERIFY(!item->toolTip().isEmpty());
-        QVERIFY(findItem("Nervous system") && !findItem("Nervous system")->isEnabled());
+        QVERIFY(findItem("Head and neck") && !findItem("Head and neck")->isEnabled());
         // The other systems keep their state: every present structure shown is still ticked.
         QCOMPARE(findItem("Digestive system")->checkState(), Qt::Checked);
         toggle->trigger();
