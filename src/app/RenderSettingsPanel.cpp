@@ -383,8 +383,8 @@ QWidget* RenderSettingsPanel::buildSilhouetteGroup()
                "(p, the exponent of the gradient)."),
             0.0, 100.0, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.silhouetteP; });
     addSpin(form, "silhouetteDarkening", tr("Outline &darkness"),
-            tr("How dark outlines are drawn, with either layering; 0 draws none, about 4 draws them nearly "
-               "black (rho)."),
+            tr("How dark outlines are drawn, with either layering; 0 draws none, about 8 draws them "
+               "nearly black (rho)."),
             0.0, 100.0, 0.5, 2, {}, [](RenderSettings& s) -> double& { return s.silhouetteDarkening; });
     // 1e-3..1e5 HU/mm as in SessionFile.cpp; three decimals keep the minimum above 0.
     addSpin(form, "gradientFullScale", tr("S&harp edge at"),
@@ -509,10 +509,10 @@ RenderSettings RenderSettingsPanel::textbookLook(const RenderSettings& current)
 {
     RenderSettings s = plainDvr(current);
     s.shading = ShadingMode::Tone;
-    // Outlines: darkening from where a surface has turned 30 % away from the viewer, full when
-    // nearly edge-on; nearly black at full strength.
+    // Outlines: dark lines where a surface turns edge-on to the viewer, at sharp boundaries only.
     s.silhouetteS1 = kTextbookOutlineStart;
     s.silhouetteS2 = kTextbookOutlineFull;
+    s.silhouetteP = kTextbookOutlineSharpness;
     s.silhouetteDarkening = kTextbookOutlineDarkening;
     return s;
 }

@@ -78,8 +78,10 @@ public:
     // Photographic ("lit, glossy (Blinn-Phong)"): Blinn-Phong shading and front-to-back composition,
     // every look field at its RenderSettings{} value.
     static RenderSettings plainDvr(const RenderSettings& current);
-    // Textbook outlines: silhouetteness from 1 - |V.N| = 0.3 to full at 0.9, darkening rho = 4.
-    static constexpr double kTextbookOutlineStart = 0.3, kTextbookOutlineFull = 0.9, kTextbookOutlineDarkening = 4.0;
+    // Textbook outlines: silhouetteness from 1 - |V.N| = 0.5 to full edge-on (1.0), only at sharp
+    // boundaries (|g|^2: the CT noise inside organs draws none), darkening rho = 8 (nearly black).
+    static constexpr double kTextbookOutlineStart = 0.5, kTextbookOutlineFull = 1.0, kTextbookOutlineSharpness = 2.0,
+                            kTextbookOutlineDarkening = 8.0;
 
 public slots:
     // Re-reads every value from the scene (after it changed elsewhere, e.g. a session load);

@@ -508,6 +508,7 @@ private slots:
         QCOMPARE(s.silhouetteDarkening, RenderSettingsPanel::kTextbookOutlineDarkening);
         QCOMPARE(s.silhouetteS1, RenderSettingsPanel::kTextbookOutlineStart);
         QCOMPARE(s.silhouetteS2, RenderSettingsPanel::kTextbookOutlineFull);
+        QCOMPARE(s.silhouetteP, RenderSettingsPanel::kTextbookOutlineSharpness);
         QVERIFY(s.silhouetteS2 <= 1.0); // reaches full strength edge-on: outlines, not a faint tint
         QCOMPARE(s.ambient, RenderSettings{}.ambient);
         QCOMPARE(s.samplesPerVoxel, 2.0);
