@@ -12,6 +12,7 @@
     <name lang="la">Integumentum commune</name>
     <name lang="sv">Hudsystemet</name>
     <info>The body's outer covering: skin and the fatty layer beneath it.</info>
+    <role>context</role>
     <label>
       <id>1</id>
       <caption>Skin</caption>
@@ -43,6 +44,7 @@
     <name lang="la">Systema musculare</name>
     <name lang="sv">Muskelsystemet</name>
     <info>Skeletal muscles of the trunk wall that move and stabilise the body and take part in breathing.</info>
+    <role>context</role>
     <label>
       <id>3</id>
       <caption>Chest wall muscles</caption>
@@ -117,6 +119,7 @@
     <name lang="la">Systema skeletale</name>
     <name lang="sv">Skelettet</name>
     <info>Bones and cartilage that support the trunk and protect the organs. Bone appears bright in CT: a dense cortex around a spongy interior.</info>
+    <role>context</role>
     <group>
       <name>Vertebral column</name>
       <name lang="la">Columna vertebralis</name>
@@ -306,6 +309,7 @@
     <name lang="la">Systema respiratorium</name>
     <name lang="sv">Andningsorganen</name>
     <info>The airways and lungs, where oxygen enters the blood and carbon dioxide leaves it.</info>
+    <role>focus</role>
     <label>
       <id>25</id>
       <caption>Right lung</caption>
@@ -344,6 +348,7 @@
     <name lang="la">Systema cardiovasculare</name>
     <name lang="sv">Cirkulationssystemet</name>
     <info>The heart and the great vessels. The phantom shows the blood with intravenous contrast, so the vessels are brighter than the organs.</info>
+    <role>focus</role>
     <label>
       <id>28</id>
       <caption>Heart</caption>
@@ -421,6 +426,7 @@
     <name lang="la">Systema lymphoideum</name>
     <name lang="sv">Lymfsystemet</name>
     <info>Organs of the immune system that filter lymph and blood.</info>
+    <role>focus</role>
     <label>
       <id>35</id>
       <caption>Spleen</caption>
@@ -437,6 +443,7 @@
     <name lang="la">Systema digestorium</name>
     <name lang="sv">Matsmältningsorganen</name>
     <info>The digestive tract from the oesophagus to the rectum, with the liver, gallbladder and pancreas that deliver digestive juices into it.</info>
+    <role>focus</role>
     <label>
       <id>36</id>
       <caption>Oesophagus</caption>
@@ -527,6 +534,7 @@
     <name lang="la">Systema urinarium</name>
     <name lang="sv">Urinorganen</name>
     <info>The kidneys filter the blood and make urine, which flows through the ureters into the bladder.</info>
+    <role>focus</role>
     <label>
       <id>44</id>
       <caption>Right kidney</caption>
@@ -570,6 +578,7 @@
     <name lang="la">Glandulae endocrinae</name>
     <name lang="sv">Endokrina systemet</name>
     <info>Glands that release hormones into the blood.</info>
+    <role>focus</role>
     <label>
       <id>48</id>
       <caption>Thyroid gland</caption>
@@ -595,6 +604,7 @@
     <name lang="la">Systema nervosum</name>
     <name lang="sv">Nervsystemet</name>
     <info>The central nervous system inside the trunk: the spinal cord in the vertebral canal.</info>
+    <role>focus</role>
     <label>
       <id>50</id>
       <caption>Spinal cord</caption>

@@ -186,6 +186,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
         // Highlight only: no tree selection and no info text, which would give the name away.
         m_scene.selectedSegment = segment;
         m_scene.touch();
+        m_canvas->revealSegment(segment); // framed and uncovered until it shows large enough
         m_canvas->update();
     });
     connect(m_quizPanel, &QuizPanel::quizActiveChanged, this, &MainWindow::onQuizActive);

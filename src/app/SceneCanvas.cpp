@@ -1,6 +1,7 @@
 // epoxy must come before any Qt header that pulls in GL/gl.h.
 #include "core/Quiz.hpp"
 #include "render/LabelOverlay.hpp"
+#include "render/SelectionOutline.hpp"
 #include "render/ShapeRenderer.hpp"
 #include "render/VolumeRenderer.hpp"
 
@@ -149,6 +150,7 @@ SceneCanvas::~SceneCanvas()
     makeCurrent();
     m_labels.reset();
     m_shapes.reset();
+    m_outline.reset();
     m_renderer.reset();
     doneCurrent();
 }
@@ -157,6 +159,9 @@ void SceneCanvas::setData(const Dataset* dataset)
 {
     m_data = dataset;
     m_dataDirty = true;
+    m_segmentBounds.clear();
+    m_revealed = -1;
+    m_revealGhosted.clear();
     if (m_labels)
         m_labels->reset();
     update();
@@ -167,6 +172,7 @@ void SceneCanvas::initializeGL()
     try {
         m_renderer = std::make_unique<VolumeRenderer>();
         m_shapes = std::make_unique<ShapeRenderer>();
+        m_outline = std::make_unique<SelectionOutline>();
     } catch (const std::exception& e) {
         m_lastError = QString::fromStdString(e.what());
         emit renderFailed(m_lastError);
@@ -195,10 +201,13 @@ void SceneCanvas::paintGL()
         options.idMap = segmented;
         const RenderTarget target{defaultFramebufferObject(), static_cast<int>(std::lround(width() * dpr)),
                                   static_cast<int>(std::lround(height() * dpr))};
-        m_renderer->render(m_scene, target, options);
+        m_renderer->render(shownScene(), target, options);
         m_frameSizePx = {target.width, target.height};
         if (segmented) {
             m_idMap = std::make_unique<IdMap>(m_renderer->readIdMap());
+            // The selection (or the quiz's highlight) outlined from the ID map, beneath the labels.
+            if (m_outline && m_scene.selectedSegment > 0)
+                m_outline->draw(*m_idMap, m_scene.selectedSegment, target, static_cast<float>(2.0 * dpr));
             if (m_labelsVisible) {
                 if (!m_labels || m_labelsDpr != dpr) {
                     try {
@@ -278,9 +287,9 @@ void SceneCanvas::setLensEnabled(bool enabled)
 {
     if (m_scene.lens.enabled == enabled)
         return;
+    // The composition setting stays as the user chose it: the lens composites importance-aware
+    // inside whatever it says (Scene::importanceCompositionActive).
     m_scene.lens.enabled = enabled;
-    if (enabled && m_scene.settings.composition == CompositionMode::FrontToBack)
-        m_scene.settings.composition = CompositionMode::ImportanceAware;
     m_scene.touch();
     emit lensChanged();
     update();
@@ -328,10 +337,13 @@ QImage SceneCanvas::renderImage(QSize sizePx)
         const bool segmented = m_data->labels.has_value();
         RenderOptions options;
         options.idMap = segmented;
-        m_renderer->render(m_scene, target, options);
+        m_renderer->render(shownScene(), target, options);
+        // Captions and the outline scale with the export as they would on a screen of that density.
+        const double scale = std::max(1.0, static_cast<double>(sizePx.width()) / std::max(1, width()));
+        if (segmented && m_outline && m_scene.selectedSegment > 0)
+            m_outline->draw(m_renderer->readIdMap(), m_scene.selectedSegment, target, static_cast<float>(2.0 * scale));
         if (segmented && m_labelsVisible) {
-            // Captions scale with the export as they would on a screen of that pixel density.
-            LabelOverlay overlay(13.0, std::max(1.0, static_cast<double>(sizePx.width()) / std::max(1, width())));
+            LabelOverlay overlay(13.0, scale);
             overlay.update(m_renderer->readIdMap(), m_scene, m_data->anatomy, m_language);
             overlay.draw(target);
         }
@@ -357,6 +369,138 @@ void SceneCanvas::animateTo(const Camera& target, int durationMs)
 bool SceneCanvas::animating() const
 {
     return m_animation->state() == QAbstractAnimation::Running;
+}
+
+void SceneCanvas::mouseDoubleClickEvent(QMouseEvent* event)
+{
+    // The first click of the pair already selected the organ (segmentClicked); the second frames it.
+    if (event->button() == Qt::LeftButton && lensDragAt(event->position()) == Drag::None)
+        frameSegment(segmentAt(event->position()));
+}
+
+Camera SceneCanvas::framingCamera(int segment) const
+{
+    if (!m_data || !m_data->labels || segment < 1 || static_cast<std::size_t>(segment) >= m_scene.segments.size())
+        return m_scene.camera;
+    if (m_segmentBounds.empty())
+        m_segmentBounds = segmentWorldBounds(*m_data->labels);
+    if (static_cast<std::size_t>(segment) >= m_segmentBounds.size())
+        return m_scene.camera;
+    const double aspect = static_cast<double>(std::max(1, width())) / std::max(1, height());
+    return frameBox(m_scene.camera, m_segmentBounds[static_cast<std::size_t>(segment)], aspect, 0.6);
+}
+
+bool SceneCanvas::frameSegment(int segment)
+{
+    if (!m_data || !m_data->labels || segment < 1 || static_cast<std::size_t>(segment) >= m_scene.segments.size())
+        return false;
+    if (m_segmentBounds.empty())
+        m_segmentBounds = segmentWorldBounds(*m_data->labels);
+    if (static_cast<std::size_t>(segment) >= m_segmentBounds.size() ||
+        m_segmentBounds[static_cast<std::size_t>(segment)].empty())
+        return false;
+    animateTo(framingCamera(segment));
+    return true;
+}
+
+int SceneCanvas::revealPixelTarget() const
+{
+    const qreal dpr = devicePixelRatioF();
+    return ves::revealPixelTarget(static_cast<int>(std::lround(width() * dpr)),
+                                  static_cast<int>(std::lround(height() * dpr)));
+}
+
+const Scene& SceneCanvas::shownScene()
+{
+    if (m_revealGhosted.empty())
+        return m_scene;
+    m_shownScene = m_scene;
+    for (const int s : m_revealGhosted) {
+        SegmentState& state = m_shownScene.segments.at(static_cast<std::size_t>(s));
+        if (state.visibility == SegmentVisibility::Visible)
+            state.visibility = SegmentVisibility::Ghosted;
+    }
+    return m_shownScene;
+}
+
+IdImage SceneCanvas::offscreenIdImage(const Scene& scene, const Camera& camera, QSize sizePx)
+{
+    QOpenGLFramebufferObjectFormat format;
+    format.setAttachment(QOpenGLFramebufferObject::NoAttachment);
+    format.setInternalTextureFormat(GL_RGBA8);
+    QOpenGLFramebufferObject fbo(sizePx, format);
+    Scene seen = scene;
+    seen.camera = camera;
+    RenderOptions options;
+    options.idMap = true;
+    m_renderer->render(seen, {fbo.handle(), sizePx.width(), sizePx.height()}, options);
+    return toIdImage(m_renderer->readIdMap());
+}
+
+void SceneCanvas::revealSegment(int segment)
+{
+    m_revealGhosted.clear();
+    m_revealed = -1;
+    if (!m_renderer || !m_data || !m_data->labels || segment < 1 ||
+        static_cast<std::size_t>(segment) >= m_scene.segments.size() ||
+        m_scene.segments[static_cast<std::size_t>(segment)].visibility == SegmentVisibility::Hidden) {
+        m_scene.touch();
+        update();
+        return;
+    }
+    m_revealed = segment;
+    // Small offscreen ID maps (at most 320 px on the longer side) stand in for the view: their
+    // pixel counts, scaled by the area ratio, estimate the view's.
+    const qreal dpr = devicePixelRatioF();
+    const QSize viewPx(std::max(1, static_cast<int>(std::lround(width() * dpr))),
+                       std::max(1, static_cast<int>(std::lround(height() * dpr))));
+    const double shrink = std::min(1.0, 320.0 / std::max(viewPx.width(), viewPx.height()));
+    const QSize probePx(std::max(8, static_cast<int>(std::lround(viewPx.width() * shrink))),
+                        std::max(8, static_cast<int>(std::lround(viewPx.height() * shrink))));
+    const double toView = (double(viewPx.width()) * viewPx.height()) / (double(probePx.width()) * probePx.height());
+    // A margin over the target, for the estimate and the full frame's jitter and edges.
+    const double wanted = 1.25 * revealPixelTarget();
+    const auto pixelsOf = [&](const IdImage& image) {
+        const std::map<int, int> counts = countVisiblePixels(image);
+        const auto it = counts.find(segment);
+        return it == counts.end() ? 0.0 : it->second * toView;
+    };
+    Scene alone = m_scene;
+    for (std::size_t s = 0; s < alone.segments.size(); ++s)
+        if (static_cast<int>(s) != segment)
+            alone.segments[s].visibility = SegmentVisibility::Hidden;
+    makeCurrent();
+    Camera camera = m_scene.camera;
+    try {
+        if (m_dataDirty) {
+            m_renderer->setData(m_data->ct, &*m_data->labels);
+            m_dataDirty = false;
+        }
+        IdImage isolated = offscreenIdImage(alone, camera, probePx);
+        if (pixelsOf(isolated) < wanted) {
+            // Too small from here even uncovered: frame it.
+            camera = framingCamera(segment);
+            isolated = offscreenIdImage(alone, camera, probePx);
+        }
+        // Ghost what covers it, in rounds: a ghosted structure can uncover another one behind it.
+        for (int round = 0; round < 3; ++round) {
+            const IdImage seen = offscreenIdImage(shownScene(), camera, probePx);
+            if (pixelsOf(seen) >= wanted)
+                break;
+            const std::vector<int> covering = occludersOf(isolated, seen, segment);
+            if (covering.empty())
+                break;
+            m_revealGhosted.insert(m_revealGhosted.end(), covering.begin(), covering.end());
+        }
+    } catch (const std::exception& e) {
+        m_lastError = QString::fromStdString(e.what());
+    }
+    doneCurrent();
+    m_scene.touch();
+    if (glm::length(camera.targetMm - m_scene.camera.targetMm) > 1e-9 ||
+        std::abs(camera.distanceMm - m_scene.camera.distanceMm) > 1e-9)
+        animateTo(camera);
+    update();
 }
 
 void SceneCanvas::mouseMoveEvent(QMouseEvent* event)

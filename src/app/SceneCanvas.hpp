@@ -16,12 +16,14 @@
 #include "core/Dataset.hpp"
 #include "core/LabelLayout.hpp"
 #include "core/Scene.hpp"
+#include "core/SegmentFraming.hpp"
 
 namespace ves {
 
 class VolumeRenderer;
 class LabelOverlay;
 class ShapeRenderer;
+class SelectionOutline;
 struct RenderTarget;
 struct IdMap;
 
@@ -58,7 +60,9 @@ public:
     std::map<int, int> visiblePixelCounts() const;
 
     // Focus lens (I3): drawn on the view plane; drag inside to move it, drag its rim to resize
-    // (or Ctrl + wheel). Enabling it switches to importance-aware composition, where it acts.
+    // (or Ctrl + wheel). Inside it the composition is importance-aware and outside it plain,
+    // whatever the composition setting, which is left as the user chose it and applies again when
+    // the lens is off (Scene::importanceCompositionActive).
     void setLensEnabled(bool enabled);
     // The lens in widget (logical) coordinates: centre and radius.
     QPointF lensCentre() const;
@@ -71,6 +75,26 @@ public:
     // Moves the camera to `target` in a short animation (I4); the last frame is full quality.
     void animateTo(const Camera& target, int durationMs = 350);
     bool animating() const;
+
+    // Frames a structure (a dense segment index): the camera keeps its direction and moves, in an
+    // animation, so that the structure's world bounding box (from the label map) fills the central
+    // 60 % of the view. Double-clicking an organ does this; the tree's "Show me" can call it.
+    // Returns false (and does nothing) for segment 0, an unknown one or one without voxels.
+    bool frameSegment(int segment);
+    // The camera frameSegment would move to (the current one when it would not move).
+    Camera framingCamera(int segment) const;
+
+    // Shows a highlighted structure (the quiz's) so that it covers at least revealPixelTarget()
+    // pixels: when it is smaller on screen it is framed (animated), and the structures that cover
+    // it in that view are ghosted while it is revealed (in what the view renders only: the scene's
+    // states, and so the tree, are left alone). -1 ends the reveal. Renders two or three small
+    // offscreen ID maps to find the covering structures; needs the data set shown.
+    void revealSegment(int segment);
+    int revealedSegment() const { return m_revealed; }
+    // The structures ghosted for the reveal (dense segment indices).
+    const std::vector<int>& revealGhosted() const { return m_revealGhosted; }
+    // revealPixelTarget of the view's device-pixel size.
+    int revealPixelTarget() const;
 
 signals:
     void renderFailed(const QString& message);
@@ -86,6 +110,7 @@ protected:
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;
+    void mouseDoubleClickEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
 
 private:
@@ -111,6 +136,16 @@ private:
     // of staying black; QPainter needs only OpenGL 2.
     void paintUnavailable();
     std::unique_ptr<ShapeRenderer> m_shapes;
+    std::unique_ptr<SelectionOutline> m_outline;
+    // The scene as the view renders it: m_scene, with the reveal's ghosting applied.
+    const Scene& shownScene();
+    Scene m_shownScene;
+    int m_revealed = -1;
+    std::vector<int> m_revealGhosted;
+    // ID map of `scene` seen through `camera`, offscreen at `sizePx`; needs the context current.
+    IdImage offscreenIdImage(const Scene& scene, const Camera& camera, QSize sizePx);
+    // World boxes of every segment, computed on first use for the data set shown.
+    mutable std::vector<WorldBox> m_segmentBounds;
     QVariantAnimation* m_animation = nullptr;
     Camera m_animationFrom, m_animationTo;
     void beginInteraction();

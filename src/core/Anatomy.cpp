@@ -109,6 +109,20 @@ struct Parser {
         return c;
     }
 
+    // <role> of a label or group; `what` names it in the message.
+    AnatomyRole readRole(const pugi::xml_node& node, const std::string& what)
+    {
+        const pugi::xml_node r = node.child("role");
+        if (!r)
+            return AnatomyRole::Unspecified;
+        const std::string text = trimmed(r.text().get());
+        if (text == "context")
+            return AnatomyRole::Context;
+        if (text == "focus")
+            return AnatomyRole::Focus;
+        fail(r, what + ": role '" + text + "' is not context or focus");
+    }
+
     AnatomyLabel readLabel(const pugi::xml_node& node)
     {
         AnatomyLabel label;
@@ -157,6 +171,7 @@ struct Parser {
             if (label.initialState != "visible" && label.initialState != "ghosted" && label.initialState != "hidden")
                 fail(st, "label " + idText + ": state '" + label.initialState + "' is not visible, ghosted or hidden");
         }
+        label.role = readRole(node, "label " + idText);
         for (const pugi::xml_node s : node.children("synonym"))
             if (const std::string t = trimmed(s.text().get()); !t.empty())
                 label.synonyms.push_back(t);
@@ -171,6 +186,7 @@ struct Parser {
         group.sourceLine = lineOf(node);
         group.name = readLocalized(node, "name");
         group.info = readLocalized(node, "info");
+        group.role = readRole(node, "group");
         for (const pugi::xml_node child : node.children()) {
             if (child.type() != pugi::node_element)
                 continue;
@@ -179,8 +195,9 @@ struct Parser {
                 group.groups.push_back(readGroup(child, depth + 1));
             else if (tag == "label")
                 group.labels.push_back(readLabel(child));
-            else if (tag != "name" && tag != "info")
-                fail(child, "unexpected element <" + tag + "> in <group>; expected <name>, <info>, <group> or <label>");
+            else if (tag != "name" && tag != "info" && tag != "role")
+                fail(child, "unexpected element <" + tag +
+                                "> in <group>; expected <name>, <info>, <role>, <group> or <label>");
         }
         return group;
     }
@@ -219,6 +236,8 @@ void writeGroup(pugi::xml_node node, const AnatomyGroup& group)
 {
     writeLocalized(node, "name", group.name);
     writeLocalized(node, "info", group.info);
+    if (group.role != AnatomyRole::Unspecified)
+        node.append_child("role").text().set(toString(group.role).c_str());
     for (const AnatomyGroup& child : group.groups)
         writeGroup(node.append_child("group"), child);
     for (const AnatomyLabel& label : group.labels) {
@@ -238,10 +257,72 @@ void writeGroup(pugi::xml_node node, const AnatomyGroup& group)
             l.append_child("synonym").text().set(s.c_str());
         if (!label.initialState.empty())
             l.append_child("state").text().set(label.initialState.c_str());
+        if (label.role != AnatomyRole::Unspecified)
+            l.append_child("role").text().set(toString(label.role).c_str());
     }
 }
 
 } // namespace
+
+std::string toString(AnatomyRole role)
+{
+    switch (role) {
+    case AnatomyRole::Context:
+        return "context";
+    case AnatomyRole::Focus:
+        return "focus";
+    case AnatomyRole::Unspecified:
+        break;
+    }
+    return {};
+}
+
+namespace {
+
+std::string lowerAscii(std::string s)
+{
+    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return s;
+}
+
+// Context by name: what covers and holds the organs (see resolveRoles).
+bool namesContext(const std::string& name)
+{
+    static const char* const kWords[] = {"skin",     "integument", "fat",     "adipose",  "muscle",  "muscular",
+                                         "skeleton", "skeletal",   "bone",    "vertebra", "rib",     "cartilage",
+                                         "disc",     "tendon",     "sternum", "clavicle", "scapula", "femur",
+                                         "humerus",  "sacrum",     "pelvis",  "skull"};
+    const std::string lower = lowerAscii(name);
+    return std::any_of(std::begin(kWords), std::end(kWords),
+                       [&](const char* w) { return lower.find(w) != std::string::npos; });
+}
+
+// `nameHints`: whether the group's name counts as a hint (not for the root, which names the whole
+// body or data set, never a tissue).
+void resolveGroupRoles(const AnatomyGroup& group, AnatomyRole inherited, bool contextByName, bool nameHints,
+                       std::map<std::int64_t, AnatomyRole>& out)
+{
+    if (group.role != AnatomyRole::Unspecified)
+        inherited = group.role;
+    contextByName = contextByName || (nameHints && namesContext(group.defaultName()));
+    for (const AnatomyLabel& label : group.labels) {
+        AnatomyRole role = label.role != AnatomyRole::Unspecified ? label.role : inherited;
+        if (role == AnatomyRole::Unspecified)
+            role = contextByName || namesContext(label.defaultCaption()) ? AnatomyRole::Context : AnatomyRole::Focus;
+        out[label.id] = role;
+    }
+    for (const AnatomyGroup& child : group.groups)
+        resolveGroupRoles(child, inherited, contextByName, true, out);
+}
+
+} // namespace
+
+std::map<std::int64_t, AnatomyRole> resolveRoles(const Anatomy& anatomy)
+{
+    std::map<std::int64_t, AnatomyRole> roles;
+    resolveGroupRoles(anatomy.root, AnatomyRole::Unspecified, false, false, roles);
+    return roles;
+}
 
 std::string localized(const LocalizedText& text, const std::string& language)
 {

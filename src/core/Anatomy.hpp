@@ -8,6 +8,11 @@
 //     </label>
 // <state> (visible, ghosted or hidden) is the state the structure starts in; default visible.
 //   </group>
+// <role>context</role> or <role>focus</role>, in a <group> or a <label>, says what the structure
+// is for the focus lens and importance-aware composition: context (skin, fat, muscle, bone: what
+// covers and surrounds) gets a low default importance, focus (organs, vessels) a high one. A
+// label without a role takes that of its nearest group with one; without any, resolveRoles
+// guesses from the names (see there).
 // A caption or name without `lang` is the default (English) text.
 #include <cstdint>
 #include <filesystem>
@@ -26,6 +31,10 @@ namespace ves {
 using LocalizedText = std::map<std::string, std::string>;
 std::string localized(const LocalizedText& text, const std::string& language);
 
+// What a structure is to the focus lens: see the <role> element above.
+enum class AnatomyRole { Unspecified, Context, Focus };
+std::string toString(AnatomyRole role); // "", "context" or "focus"
+
 struct AnatomyLabel {
     std::int64_t id = 0;
     LocalizedText caption;
@@ -34,8 +43,9 @@ struct AnatomyLabel {
     std::optional<float> opacity;   // 0..1
     std::vector<std::string> synonyms;
     std::string initialState; // "", "visible", "ghosted" or "hidden"
-    bool generated = false;   // created for a label value the description lacked
-    bool empty = false;       // described, but absent from the label map
+    AnatomyRole role = AnatomyRole::Unspecified;
+    bool generated = false; // created for a label value the description lacked
+    bool empty = false;     // described, but absent from the label map
     int sourceLine = 0;
 
     const std::string& defaultCaption() const;
@@ -46,6 +56,7 @@ struct AnatomyGroup {
     LocalizedText info;
     std::vector<AnatomyGroup> groups;
     std::vector<AnatomyLabel> labels;
+    AnatomyRole role = AnatomyRole::Unspecified; // for every structure inside that has none of its own
     int sourceLine = 0;
 
     const std::string& defaultName() const;
@@ -76,6 +87,13 @@ Anatomy parseAnatomyXml(std::string_view xml, const std::string& sourceName);
 // Also rejects files above kMaxAnatomyFileBytes before reading them.
 Anatomy readAnatomyFile(const std::filesystem::path& path);
 std::string writeAnatomyXml(const Anatomy& anatomy);
+
+// The role of every label (by id), never Unspecified: the label's own <role>, else that of its
+// nearest enclosing group with one, else a guess from the default-language names of the label and
+// its groups: skin, integument, fat, adipose, muscle, muscular, skeleton, skeletal, bone,
+// vertebra, rib, cartilage, disc or tendon make it context; anything else (organs, vessels,
+// glands, nerves, unnamed structures) is focus.
+std::map<std::int64_t, AnatomyRole> resolveRoles(const Anatomy& anatomy);
 
 struct LabelMap;
 // Reconciles a description with a label map: label values missing from the description get

@@ -289,10 +289,8 @@ ReferenceImage renderReference(const Volume& ct, const LabelMap* labels, const S
         f.tf[i] = glm::dvec4(texels[4 * i], texels[4 * i + 1], texels[4 * i + 2], texels[4 * i + 3]);
     f.tfRows = static_cast<int>(f.tf.size() / kTfWidth);
     f.gradientScale = rs.gradientFullScaleHuPerMm / kTfRangeHu;
-    f.segmentImportance.assign(std::max<std::size_t>(1, scene.segments.size()), 0.0);
-    for (std::size_t s = 0; s < scene.segments.size(); ++s)
-        if (scene.segments[s].visibility != SegmentVisibility::Hidden)
-            f.segmentImportance[s] = scene.segments[s].importance;
+    f.segmentImportance = scene.effectiveImportances();
+    f.segmentImportance.resize(std::max<std::size_t>(1, scene.segments.size()), 0.0);
     f.importanceBound = importanceBound(scene, effects);
     const double lensUnit = std::min(width, height);
     f.lens = {scene.lens.centre.x * width, scene.lens.centre.y * height, scene.lens.radius * lensUnit,

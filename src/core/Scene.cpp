@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <functional>
+#include <map>
 
 #include "Error.hpp"
 
@@ -92,10 +93,15 @@ Scene Scene::forData(const LabelMap* labels, const Anatomy& anatomy)
     context.visibility = SegmentVisibility::Ghosted;
     context.color = {0.93f, 0.78f, 0.67f};
     context.opacityPerMm = 0.5; // ghosted: 0.5 * kGhostOpacityFactor per mm
-    context.importance = 0.0;
+    context.importance = kContextImportance;
+    const std::map<std::int64_t, AnatomyRole> roles = resolveRoles(anatomy);
     for (std::size_t s = 1; s < labels->segmentCount(); ++s) {
         SegmentState& state = scene.segments[s];
         state.labelValue = labels->labelValues[s];
+        // Structures the description does not name are focus: they were segmented for a reason.
+        const auto role = roles.find(state.labelValue);
+        state.importance =
+            role != roles.end() && role->second == AnatomyRole::Context ? kContextImportance : kFocusImportance;
         if (const AnatomyLabel* label = anatomy.findLabel(state.labelValue)) {
             state.color = label->color.value_or(distinctColor(s));
             state.opacityPerMm = label->opacity.value_or(0.5);
@@ -128,12 +134,31 @@ TransferFunction Scene::segmentTf(std::size_t segment) const
         return tf;
     }
     if (static_cast<int>(segment) == selectedSegment && state.visibility != SegmentVisibility::Hidden) {
-        // The selected structure is highlighted: tinted towards the selection colour and at
-        // least as opaque as a visible one, so it stands out even when ghosted.
-        const glm::vec3 tinted = glm::mix(state.color, kSelectionColor, 0.45f);
-        return segmentTransferFunction(tinted, std::max(state.effectiveOpacityPerMm(), state.opacityPerMm));
+        // The selected structure keeps its hue, mildly brightened (the outline drawn from the ID
+        // map marks it), and is at least as opaque as a visible one, so it shows even when ghosted.
+        const glm::vec3 brightened = glm::mix(state.color, glm::vec3(1.0f), kSelectionBrightening);
+        return segmentTransferFunction(brightened, std::max(state.effectiveOpacityPerMm(), state.opacityPerMm));
     }
     return segmentTransferFunction(state.color, state.effectiveOpacityPerMm());
+}
+
+std::vector<double> Scene::effectiveImportances() const
+{
+    std::vector<double> out(segments.size(), 0.0);
+    double highestOther = 0.0;
+    for (std::size_t s = 0; s < segments.size(); ++s) {
+        if (segments[s].visibility == SegmentVisibility::Hidden)
+            continue;
+        out[s] = segments[s].importance;
+        if (static_cast<int>(s) != selectedSegment)
+            highestOther = std::max(highestOther, out[s]);
+    }
+    if (selectedSegment >= 0 && static_cast<std::size_t>(selectedSegment) < segments.size() &&
+        segments[static_cast<std::size_t>(selectedSegment)].visibility != SegmentVisibility::Hidden) {
+        double& selected = out[static_cast<std::size_t>(selectedSegment)];
+        selected = std::max(selected, highestOther + kSelectedImportanceMargin);
+    }
+    return out;
 }
 
 } // namespace ves

@@ -25,6 +25,17 @@ std::optional<SegmentVisibility> segmentVisibilityFromString(const std::string& 
 inline constexpr double kGhostOpacityFactor = 0.005;
 // Highlight of the selected structure in the view and of its label (linear RGB).
 inline constexpr glm::vec3 kSelectionColor{1.0f, 0.80f, 0.25f};
+// The selected structure keeps its own hue, brightened by mixing this much white into its colour
+// (mixing with white leaves the hue unchanged); the outline in kSelectionColor marks it.
+inline constexpr float kSelectionBrightening = 0.25f;
+// Default segment importances (importance-aware composition, the focus lens) by anatomical role
+// (AnatomyRole): context (skin, fat, muscle, bone, unlabelled tissue) low, focus (organs, vessels)
+// high, so that inside the lens the organs show through what covers them. With the segment weight
+// 1 a focus sample behind saturated context keeps 1 - exp(-3.5), about 97 %, of its visibility.
+inline constexpr double kContextImportance = 0.5;
+inline constexpr double kFocusImportance = 4.0;
+// The selected structure counts this much above the most important other visible structure.
+inline constexpr double kSelectedImportanceMargin = 4.0;
 
 struct SegmentState {
     std::int64_t labelValue = 0; // value in the label map (0 = unlabelled tissue)
@@ -107,6 +118,17 @@ struct Scene {
     int segmentOfLabel(std::int64_t labelValue) const;
     // TF of a segment with its state applied (hidden: all zero opacity).
     TransferFunction segmentTf(std::size_t segment) const;
+    // The importance the renderers use per segment: 0 when hidden; the selected structure (when
+    // shown) at least kSelectedImportanceMargin above every other one, so the lens reveals it.
+    std::vector<double> effectiveImportances() const;
+    // Whether frames use importance-aware composition: when the setting asks for it, and always
+    // while the focus lens is on (inside the lens it acts, outside it the composition is the
+    // plain one by definition), so turning the lens on always does something and the setting
+    // keeps what the user chose. Used by the shader variant, and so by every front end.
+    bool importanceCompositionActive() const
+    {
+        return settings.composition == CompositionMode::ImportanceAware || lens.enabled;
+    }
 };
 
 // Segments a name or id refers to: a label id, a caption, synonym or localized caption of a

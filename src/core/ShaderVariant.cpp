@@ -31,12 +31,12 @@ ShaderVariant ShaderVariant::forScene(const Scene& scene, bool segmented, bool i
     if (s.silhouetteDarkening > 0.0)
         v.flags |= kSilhouetteDarkening;
     const ImportanceWeights& w = s.weights;
-    if (s.composition == CompositionMode::ImportanceAware && w.global > 0.0 && w.anyMeasure()) {
+    // The lens always composites importance-aware inside (Scene::importanceCompositionActive).
+    if (scene.importanceCompositionActive() && w.global > 0.0 && w.anyMeasure()) {
         bool segmentMeasure = false;
         if (segmented && w.segment > 0.0)
-            for (const SegmentState& seg : scene.segments)
-                segmentMeasure =
-                    segmentMeasure || (seg.importance > 0.0 && seg.visibility != SegmentVisibility::Hidden);
+            for (const double importance : scene.effectiveImportances())
+                segmentMeasure = segmentMeasure || importance > 0.0;
         const std::uint32_t measures =
             (w.intensity > 0 ? kMeasureIntensity : 0u) | (w.gradient > 0 ? kMeasureGradient : 0u) |
             (w.silhouette > 0 ? kMeasureSilhouette : 0u) | (segmentMeasure ? kMeasureSegment : 0u) |

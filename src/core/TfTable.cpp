@@ -28,9 +28,8 @@ double importanceBound(const Scene& scene, const ShaderVariant& variant)
 {
     const ImportanceWeights& w = scene.settings.weights;
     double maxSegment = 0.0;
-    for (const SegmentState& seg : scene.segments)
-        if (seg.visibility != SegmentVisibility::Hidden)
-            maxSegment = std::max(maxSegment, seg.importance);
+    for (const double importance : scene.effectiveImportances())
+        maxSegment = std::max(maxSegment, importance);
     double bound = w.intensity + w.gradient + w.silhouette;
     if (variant.has(kMeasureSegment))
         bound += w.segment * maxSegment;
@@ -66,8 +65,7 @@ ImportanceMeasureBound importanceMeasureBound(const Scene& scene, const ShaderVa
     m.silhouetteWeight = variant.has(kMeasureSilhouette) ? w.silhouette : 0.0;
     m.segmentWeight = variant.has(kMeasureSegment) ? w.segment : 0.0;
     m.silhouetteP = scene.settings.silhouetteP;
-    for (const SegmentState& seg : scene.segments)
-        m.segmentImportance.push_back(seg.visibility == SegmentVisibility::Hidden ? 0.0 : seg.importance);
+    m.segmentImportance = scene.effectiveImportances();
     // With smooth boundaries normals come from the label membership: only |g| <= 1 holds.
     m.gradientPerDifference = variant.has(kSmoothBoundaries) ? HUGE_VAL : gradientPerDifference;
     return m;

@@ -613,9 +613,15 @@ Anatomy buildTotalSegmentatorAnatomy(const std::vector<SegmentClass>& classes)
         if (s != kOtherSystem && std::find(systemNames.begin(), systemNames.end(), s) == systemNames.end())
             systemNames.push_back(s);
     std::vector<AnatomyGroup> systems;
-    for (const std::string& s : systemNames)
+    for (const std::string& s : systemNames) {
         systems.push_back(makeGroup(s));
-    systems.push_back(makeGroup(kOtherGroup));
+        // The lens role (Anatomy.hpp): bones and muscles are context, the organ systems focus.
+        systems.back().role = s == "Skeletal system" || s == "Muscular system" ? AnatomyRole::Context
+                              : std::find(kSystemOrder.begin(), kSystemOrder.end(), s) != kSystemOrder.end()
+                                  ? AnatomyRole::Focus
+                                  : AnatomyRole::Unspecified;
+    }
+    systems.push_back(makeGroup(kOtherGroup)); // no role: guessed from each name
     systems.back().info[""] = "Structures outside the body systems, and class names the TotalSegmentator class "
                               "table does not know (captions made from the names).";
 

@@ -291,10 +291,9 @@ void VolumeRenderer::updateBlockImportance(const Scene& scene, const ShaderVaria
 void VolumeRenderer::updateSegmentImportance(const Scene& scene)
 {
     std::vector<float> importance(std::max<std::size_t>(1, scene.segments.size()), 0.0f);
-    for (std::size_t s = 0; s < scene.segments.size(); ++s)
-        importance[s] = scene.segments[s].visibility == SegmentVisibility::Hidden
-                            ? 0.0f
-                            : static_cast<float>(scene.segments[s].importance);
+    const std::vector<double> effective = scene.effectiveImportances(); // hidden 0, selection raised
+    for (std::size_t s = 0; s < effective.size(); ++s)
+        importance[s] = static_cast<float>(effective[s]);
     const auto n = static_cast<GLsizei>(importance.size());
     GLint current = 0;
     if (m_segmentImportance)

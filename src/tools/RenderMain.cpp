@@ -15,6 +15,7 @@
 #include "core/LabelCoherence.hpp"
 #include "core/SessionFile.hpp"
 #include "render/LabelOverlay.hpp"
+#include "render/SelectionOutline.hpp"
 #include "render/VolumeRenderer.hpp"
 #include "tools/EglContext.hpp"
 #include "tools/OffscreenTarget.hpp"
@@ -42,7 +43,8 @@ options:
   --silhouette S1,S2,P      silhouetteness parameters (default 0.4,3,0.5)
   --darkening RHO           silhouette darkening exp(-rho * sil) (default 0 = off)
   --lens X,Y,R              focus lens: centre in 0..1 viewport coordinates (0,0 = bottom left),
-                            radius relative to min(width, height)
+                            radius relative to min(width, height); inside it the composition is
+                            importance-aware (whatever --composition says), outside it plain
   --hide NAME|ID            hide a structure or group (repeatable)
   --ghost NAME|ID           ghost a structure or group (repeatable)
   --show NAME|ID            show a structure or group (repeatable)
@@ -53,7 +55,8 @@ options:
   --idmap-out FILE.json     write the ID map: per pixel the label of the largest contribution and its depth
   --labels-overlay          draw labels with leader lines (layout from the ID map)
   --layout-out FILE.json    write the label placement (segment, caption, anchor, box, leader line)
-  --select NAME|ID          the selected structure (highlighted, always labelled when visible)
+  --select NAME|ID          the selected structure: outlined in the selection colour, brightened,
+                            the most important one for the lens, always labelled when visible
   --language LANG           caption language of the description (e.g. la, sv; default English)
   --font-px N               caption size in pixels (default 13)
   --label-coherence DEG     orbit DEG degrees in 1-degree steps with labels; prints the mean label
@@ -481,8 +484,9 @@ int main(int argc, char** argv)
             return 0;
         }
         const bool labels = options.labelsOverlay || !options.layoutOut.empty() || options.labelCoherenceDegrees > 0;
-        const bool idMap = !options.idMapOut.empty() || labels;
-        if (idMap && !data.labels)
+        const bool outline = scene.selectedSegment > 0 && data.labels; // drawn from the ID map
+        const bool idMap = !options.idMapOut.empty() || labels || outline;
+        if ((!options.idMapOut.empty() || labels) && !data.labels)
             throw std::runtime_error(
                 "--idmap-out, --labels-overlay, --layout-out and --label-coherence need a label map");
         if (options.labelCoherenceDegrees > 0) {
@@ -495,6 +499,8 @@ int main(int argc, char** argv)
         renderer.render(scene, target.target(), renderOptions);
         if (!options.idMapOut.empty())
             writeIdMap(options.idMapOut, renderer.readIdMap(), scene);
+        if (outline)
+            ves::SelectionOutline().draw(renderer.readIdMap(), scene.selectedSegment, target.target());
         if (labels) {
             ves::LabelOverlay overlay(options.fontPx);
             const ves::LabelLayout& layout =

@@ -127,7 +127,9 @@ private slots:
         const QImage without = render();
         m_window->findChild<QAction*>("lensAction")->trigger();
         QVERIFY(m_window->scene().lens.enabled);
-        QVERIFY(m_window->scene().settings.composition == CompositionMode::ImportanceAware);
+        // The lens composites importance-aware inside; the composition setting stays the user's.
+        QVERIFY(m_window->scene().settings.composition == CompositionMode::FrontToBack);
+        QVERIFY(m_window->scene().importanceCompositionActive());
         const QImage with = render();
         QVERIFY(changedPixels(without, with) > 100); // the ring at least
         // Drag from inside the lens: it follows the mouse.

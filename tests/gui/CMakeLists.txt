@@ -38,7 +38,13 @@ target_link_libraries(ves_gui_gl_fault_tests PRIVATE ves_app Qt6::Test ves_warni
 add_test(NAME gui.gl_below_4_5 COMMAND ves_gui_gl_fault_tests -platform xcb)
 set_tests_properties(gui.gl_below_4_5 PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb;MESA_GL_VERSION_OVERRIDE=3.3")
 
+# Issue 12: the lens at the default settings, selection framing and quiz highlights in the window.
+add_executable(ves_gui_lens_selection_tests LensSelectionWindowTest.cpp)
+target_link_libraries(ves_gui_lens_selection_tests PRIVATE ves_app Qt6::Test ves_warnings)
+add_test(NAME gui.lens_and_selection COMMAND ves_gui_lens_selection_tests -platform xcb)
+set_tests_properties(gui.lens_and_selection PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb" TIMEOUT 600)
+
 # One X display is shared by all GUI tests: run them one at a time, so that no test's window
 # takes the keyboard focus or activation from another's.
 set_tests_properties(gui.main_window gui.main_window_hidpi gui.app_workflow gui.render_settings_panel gui.quiz_panel
-                     gui.hostile_inputs gui.gl_below_4_5 PROPERTIES RESOURCE_LOCK x_display)
+                     gui.hostile_inputs gui.gl_below_4_5 gui.lens_and_selection PROPERTIES RESOURCE_LOCK x_display)

@@ -1,0 +1,9 @@
+# Checks that run vesalius-render as a user does and measure its images.
+add_executable(ves_cli_lens_check LensCheck.cpp)
+target_link_libraries(ves_cli_lens_check PRIVATE ves_warnings PkgConfig::PNG)
+
+# Issue 12: the lens at the default settings changes the image inside the disc (PSNR < 25 dB against
+# the image without the lens) and keeps it outside (>= 35 dB), for the command the issue names.
+add_test(NAME cli.lens_changes_inside_keeps_outside
+         COMMAND ves_cli_lens_check $<TARGET_FILE:vesalius-render> ${CMAKE_CURRENT_BINARY_DIR}/lens 0.5,0.55,0.3)
+set_tests_properties(cli.lens_changes_inside_keeps_outside PROPERTIES LABELS gpu TIMEOUT 300)
