@@ -373,9 +373,15 @@ bool SceneCanvas::animating() const
 
 void SceneCanvas::mouseDoubleClickEvent(QMouseEvent* event)
 {
-    // The first click of the pair already selected the organ (segmentClicked); the second frames it.
-    if (event->button() == Qt::LeftButton && lensDragAt(event->position()) == Drag::None)
-        frameSegment(segmentAt(event->position()));
+    // Selects the organ (as the pair's first click did already, when a release came with it) and
+    // frames it.
+    if (event->button() != Qt::LeftButton || lensDragAt(event->position()) != Drag::None)
+        return;
+    const int segment = segmentAt(event->position());
+    if (segment > 0) {
+        emit segmentClicked(segment);
+        frameSegment(segment);
+    }
 }
 
 Camera SceneCanvas::framingCamera(int segment) const

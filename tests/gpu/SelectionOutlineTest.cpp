@@ -117,9 +117,9 @@ TEST_P(SelectionOutlineTest, OutlineInTheSelectionColourAndTheOrganKeepsItsHue)
     EXPECT_LT(hueError / interior, 4.0) << GetParam() << ": mean hue change in degrees";
 }
 
-INSTANTIATE_TEST_SUITE_P(Organs, SelectionOutlineTest, ::testing::Values("Urinary bladder", "Liver", "Aorta"),
-                         [](const auto& info) {
-                             std::string name = info.param;
+INSTANTIATE_TEST_SUITE_P(Organs, SelectionOutlineTest, ::testing::Values("Urinary bladder", "Liver", "Stomach"),
+                         [](const auto& param) {
+                             std::string name = param.param;
                              for (char& c : name)
                                  if (c == ' ')
                                      c = '_';
