@@ -193,6 +193,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
         m_scene.selectedSegment = segment;
         m_scene.highlightedSegments.clear();
         m_scene.touch();
+        m_canvas->revealSegment(segment); // framed and uncovered until it shows large enough
         m_canvas->update();
     });
     // After the quiz a mistake in the review is a structure to read about: selected in the tree.
