@@ -8,11 +8,12 @@ layout(rgba8, binding = 0) uniform writeonly image2D u_colorImage;
 #ifdef ID_OUTPUT
 layout(rg32ui, binding = 1) uniform writeonly uimage2D u_idImage;
 #endif
+uniform ivec4 u_tile; // x, y, width, height in pixels: the invocations cover this rectangle
 
 void main()
 {
-    ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
-    if (any(greaterThanEqual(pixel, textureSize(u_exit, 0))))
+    ivec2 pixel = ivec2(gl_GlobalInvocationID.xy) + u_tile.xy;
+    if (any(greaterThanEqual(pixel, min(u_tile.xy + u_tile.zw, textureSize(u_exit, 0)))))
         return;
     RayResult r = marchRay(vec2(pixel) + 0.5);
     imageStore(u_colorImage, pixel, r.color);

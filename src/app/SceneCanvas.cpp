@@ -7,15 +7,24 @@
 
 #include "app/SceneCanvas.hpp"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include <QMouseEvent>
 #include <QOpenGLFramebufferObject>
 #include <QPainter>
+#include <QTimer>
 #include <QToolTip>
 #include <QWheelEvent>
 
 namespace ves {
+
+struct SceneCanvas::ViewImage {
+    gl::Texture color;
+    gl::Framebuffer framebuffer;
+    glm::ivec2 sizePx{0};
+};
 
 SceneCanvas::SceneCanvas(Scene& scene, QWidget* parent) : QOpenGLWidget(parent), m_scene(scene)
 {
@@ -70,12 +79,14 @@ void SceneCanvas::mouseReleaseEvent(QMouseEvent* event)
 void SceneCanvas::setLabelsVisible(bool visible)
 {
     m_labelsVisible = visible;
+    m_labelsDirty = true;
     update();
 }
 
 void SceneCanvas::setCaptionLanguage(const std::string& language)
 {
     m_language = language;
+    m_labelsDirty = true;
     update();
 }
 
@@ -152,6 +163,7 @@ SceneCanvas::~SceneCanvas()
     m_shapes.reset();
     m_outline.reset();
     m_renderer.reset();
+    m_image.reset();
     doneCurrent();
 }
 
@@ -189,22 +201,21 @@ void SceneCanvas::paintGL()
         if (m_dataDirty && m_data) {
             m_renderer->setData(m_data->ct, m_data->labels ? &*m_data->labels : nullptr);
             m_dataDirty = false;
+            m_progress = {};
         }
         const qreal dpr = devicePixelRatioF();
-        RenderOptions options;
-        if (m_interacting) {
-            options.resolutionScale = m_scene.settings.interactionResolution;
-            options.sampleScale = m_scene.settings.interactionSamples;
-        }
-        // The ID map feeds labels, hover and picking (R8).
+        const glm::ivec2 sizePx(static_cast<int>(std::lround(width() * dpr)),
+                                static_cast<int>(std::lround(height() * dpr)));
         const bool segmented = m_data && m_data->labels;
-        options.idMap = segmented;
-        const RenderTarget target{defaultFramebufferObject(), static_cast<int>(std::lround(width() * dpr)),
-                                  static_cast<int>(std::lround(height() * dpr))};
-        m_renderer->render(shownScene(), target, options);
-        m_frameSizePx = {target.width, target.height};
-        if (segmented) {
-            m_idMap = std::make_unique<IdMap>(m_renderer->readIdMap());
+        const RenderTarget image{ensureImage(sizePx), sizePx.x, sizePx.y};
+        const bool newIdMap = renderWithinBudget(image, segmented);
+        m_frameSizePx = sizePx;
+
+        // What the image holds, then what is drawn over it from the last ID map.
+        const RenderTarget target{defaultFramebufferObject(), sizePx.x, sizePx.y};
+        glBlitNamedFramebuffer(image.framebuffer, target.framebuffer, 0, 0, sizePx.x, sizePx.y, 0, 0, sizePx.x,
+                               sizePx.y, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        if (segmented && m_idMap) {
             // The selection (or the quiz's highlight) outlined from the ID map, beneath the labels.
             if (m_outline && m_scene.selectedSegment > 0)
                 m_outline->draw(*m_idMap, m_scene.selectedSegment, target, static_cast<float>(2.0 * dpr));
@@ -213,6 +224,7 @@ void SceneCanvas::paintGL()
                     try {
                         m_labels = std::make_unique<LabelOverlay>(13.0, dpr);
                         m_labelsDpr = dpr;
+                        m_labelsDirty = true;
                     } catch (const std::exception& e) {
                         // No font: the view works without labels; say so once.
                         m_labelsVisible = false;
@@ -221,21 +233,148 @@ void SceneCanvas::paintGL()
                     }
                 }
                 if (m_labels && m_labelsVisible) {
-                    m_labels->update(*m_idMap, m_scene, m_data->anatomy, m_language, m_frameSizePx);
+                    // The layout follows the ID map; placing labels again on the same map would
+                    // only cost time while a frame is refined.
+                    if (newIdMap || m_labelsDirty)
+                        m_labels->update(*m_idMap, m_scene, m_data->anatomy, m_language, m_frameSizePx);
+                    m_labelsDirty = false;
                     m_labels->draw(target);
                 }
             }
-        } else {
+        } else if (!segmented) {
             m_idMap.reset();
         }
         if (m_scene.lens.enabled)
             drawLens(target);
-        ++m_frames;
+        if (m_progress.refining)
+            QTimer::singleShot(0, this, [this] { update(); }); // the next bands, after pending input
     } catch (const std::exception& e) {
         m_lastError = QString::fromStdString(e.what());
         m_dataDirty = false;
+        m_progress = {};
         emit renderFailed(m_lastError);
     }
+}
+
+unsigned SceneCanvas::ensureImage(glm::ivec2 sizePx)
+{
+    if (m_image && m_image->sizePx == sizePx)
+        return m_image->framebuffer.id();
+    m_image.reset();
+    auto image = std::make_unique<ViewImage>();
+    image->color = gl::createTexture(GL_TEXTURE_2D);
+    glTextureStorage2D(image->color.id(), 1, GL_RGBA8, sizePx.x, sizePx.y);
+    image->framebuffer = gl::createFramebuffer();
+    glNamedFramebufferTexture(image->framebuffer.id(), GL_COLOR_ATTACHMENT0, image->color.id(), 0);
+    gl::checkGlError("allocating the view's image");
+    image->sizePx = sizePx;
+    m_image = std::move(image);
+    m_progress = {};
+    return m_image->framebuffer.id();
+}
+
+bool SceneCanvas::renderWithinBudget(const RenderTarget& image, bool segmented)
+{
+    using Clock = std::chrono::steady_clock;
+    const auto elapsedMs = [](Clock::time_point t0) {
+        return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    };
+    const Scene& shown = shownScene();
+    const double pixels = static_cast<double>(image.width) * image.height;
+    RenderOptions options;
+    options.idMap = segmented;
+    const auto finish = [&](bool countsAsFrame) {
+        if (segmented)
+            m_idMap = std::make_unique<IdMap>(m_renderer->readIdMap());
+        if (countsAsFrame)
+            ++m_frames;
+        return true;
+    };
+    const auto renderReduced = [&](double scale) {
+        // The whole view at reduced quality, its resolution picked so that it fits the budget.
+        options.resolutionScale = scale;
+        options.sampleScale = m_scene.settings.interactionSamples;
+        m_lastResolutionScale = scale;
+        glFinish();
+        const auto t0 = Clock::now();
+        m_renderer->render(shown, image, options);
+        glFinish();
+        const double ms = elapsedMs(t0);
+        m_reducedMsPerPixel = ms / std::max(1.0, pixels * scale * scale);
+    };
+    const auto budgetScale = [&] {
+        const double byBudget = std::sqrt(m_frameBudgetMs / std::max(1e-9, m_reducedMsPerPixel * pixels));
+        return std::clamp(byBudget, kMinInteractionScale,
+                          std::max(kMinInteractionScale, m_scene.settings.interactionResolution));
+    };
+
+    const std::uint64_t key = m_scene.revision;
+    if (m_interacting) {
+        // While the user drags: one reduced frame per paint, within the budget.
+        renderReduced(m_reducedMsPerPixel > 0.0 ? budgetScale() : kFirstReducedScale);
+        m_progress = {};
+        m_progress.revision = key;
+        m_progress.reducedShown = true;
+        return finish(true);
+    }
+    if (!m_progress.refining && m_progress.complete && m_progress.revision == key)
+        return false; // the image is the full frame of this scene
+    if (m_fullFrameNow)
+        m_progress = {}; // a refinement under way is replaced by the whole frame
+    bool newIdMap = false;
+    if (m_progress.revision != key || (!m_progress.refining && !m_progress.reducedShown)) {
+        // A new state. Rendered whole when that fits the budget (measured on earlier frames), else
+        // a reduced preview now and the full frame in bands, one paint at a time.
+        m_progress = {};
+        m_progress.revision = key;
+        if (m_fullFrameNow || (m_fullMsPerPixel > 0.0 && m_fullMsPerPixel * pixels <= m_frameBudgetMs)) {
+            glFinish();
+            const auto t0 = Clock::now();
+            m_renderer->render(shown, image, options);
+            glFinish();
+            m_fullMsPerPixel = elapsedMs(t0) / std::max(1.0, pixels);
+            m_lastResolutionScale = 1.0;
+            m_progress.complete = true;
+            return finish(true);
+        }
+        renderReduced(m_reducedMsPerPixel > 0.0 ? budgetScale() : kFirstReducedScale);
+        m_progress.reducedShown = true;
+        newIdMap = finish(false);
+    }
+    if (!m_progress.refining) {
+        // The image shows a reduced frame of this state (a preview or the last interaction frame):
+        // refine it from the top of the view down.
+        m_progress.refining = true;
+        m_progress.nextRowTop = image.height;
+        m_bandMsPerPixel =
+            std::max(m_fullMsPerPixel, m_reducedMsPerPixel / std::max(0.05, m_scene.settings.interactionSamples));
+        if (newIdMap)
+            return true; // the preview was this paint's work
+    }
+    // Refinement: full-quality bands of about kBandMs each until this paint's budget is spent. The
+    // cost per pixel varies over the view (background is cheap): each band is sized by the dearest
+    // recent one, which decays slowly, so that no band overshoots by much.
+    const auto paintStart = Clock::now();
+    const double bandMs = std::min(kBandMs, 0.5 * m_frameBudgetMs);
+    do { // at least one band per paint
+        const double msPerRow = std::max(1e-6, m_bandMsPerPixel * image.width);
+        const int rows = std::min(std::max(static_cast<int>(bandMs / msPerRow), kMinBandRows), m_progress.nextRowTop);
+        const int bottom = m_progress.nextRowTop - rows;
+        options.tilePx = {0, bottom, image.width, rows};
+        glFinish();
+        const auto t0 = Clock::now();
+        m_renderer->render(shown, image, options);
+        glFinish();
+        const double msPerPixel = elapsedMs(t0) / std::max(1.0, static_cast<double>(rows) * image.width);
+        m_bandMsPerPixel = std::max(msPerPixel, 0.85 * m_bandMsPerPixel);
+        m_fullMsPerPixel = std::max(m_fullMsPerPixel * 0.9, msPerPixel);
+        m_progress.nextRowTop = bottom;
+    } while (m_progress.nextRowTop > 0 && elapsedMs(paintStart) < m_frameBudgetMs - bandMs);
+    if (m_progress.nextRowTop > 0)
+        return false;
+    m_progress.refining = false;
+    m_progress.complete = true;
+    return finish(true);
 }
 
 void SceneCanvas::paintUnavailable()
@@ -317,12 +456,17 @@ void SceneCanvas::drawLens(const RenderTarget& target)
 QImage SceneCanvas::renderImage(QSize sizePx)
 {
     if (sizePx.isEmpty()) {
+        // The view as shown, at full quality: this paint renders the whole frame, whatever it costs.
         m_interacting = false;
-        return grabFramebuffer();
+        m_fullFrameNow = true;
+        QImage shown = grabFramebuffer();
+        m_fullFrameNow = false;
+        return shown;
     }
     if (!m_renderer || !m_data)
         return {};
     QImage image;
+    m_progress = {}; // as above: the export reuses the renderer's targets
     makeCurrent();
     try {
         if (m_dataDirty) {
@@ -431,6 +575,7 @@ const Scene& SceneCanvas::shownScene()
 
 IdImage SceneCanvas::offscreenIdImage(const Scene& scene, const Camera& camera, QSize sizePx)
 {
+    m_progress = {}; // the renderer's ID map is reused here: a refinement under way starts again
     QOpenGLFramebufferObjectFormat format;
     format.setAttachment(QOpenGLFramebufferObject::NoAttachment);
     format.setInternalTextureFormat(GL_RGBA8);

@@ -1,6 +1,7 @@
 #pragma once
 // The OpenGL canvas: a QOpenGLWidget adapter that gives the renderer its context and framebuffer,
 // and turns mouse input into camera changes on the shared scene.
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <optional>
@@ -40,6 +41,14 @@ public:
     // True while the user drags or zooms: frames use the reduced interaction quality (R10).
     bool interacting() const { return m_interacting; }
     QString lastError() const { return m_lastError; }
+    // Ray-casting time one paint may spend (ms); tests shrink it to force the progressive path.
+    void setFrameBudgetMs(double ms) { m_frameBudgetMs = std::max(0.01, ms); }
+    double frameBudgetMs() const { return m_frameBudgetMs; }
+    // True while a full frame is being refined in bands (a reduced image is shown meanwhile).
+    bool refining() const { return m_progress.refining; }
+    // Resolution scale of the last frame rendered whole (1 = full resolution).
+    double lastResolutionScale() const { return m_lastResolutionScale; }
+    static constexpr double kMinInteractionScaleForTests() { return kMinInteractionScale; }
 
     // Labels with leader lines over the view (L1, L2); on by default for segmented data.
     void setLabelsVisible(bool visible);
@@ -153,6 +162,40 @@ private:
     bool m_interacting = false;
     QTimer m_idleTimer; // full quality once the user has paused this long
     int m_frames = 0;
+
+    // A window that never freezes (R10): each paint spends at most about kFrameBudgetMs ray
+    // casting. While the user drags, the view is rendered whole at the resolution that fits the
+    // budget (measured cost per pixel, at most the interaction resolution setting). A full frame
+    // that does not fit is shown as a reduced preview first and then refined in bands of rows, one
+    // paint each, the event loop running in between; frameCount() counts interaction frames and
+    // finished full frames, not previews. The image lives in a framebuffer of the canvas so that
+    // the overlays (outline, labels, lens) can be drawn over it anew on every paint.
+    static constexpr double kDefaultFrameBudgetMs = 40.0;
+    double m_frameBudgetMs = kDefaultFrameBudgetMs;
+    double m_lastResolutionScale = 1.0;
+    static constexpr double kMinInteractionScale = 0.15;
+    static constexpr double kFirstReducedScale = 0.25; // before any frame was measured
+    static constexpr int kMinBandRows = 4;
+    static constexpr double kBandMs = 12.0; // target ray-casting time of one band of a refinement
+    struct Progress {
+        std::uint64_t revision = 0; // scene revision the image is of
+        bool reducedShown = false;  // the image holds a reduced frame of this revision
+        bool refining = false;      // bands still to render
+        bool complete = false;      // the image is this revision's full frame
+        int nextRowTop = 0;         // device rows [0, nextRowTop) still to render (bottom-up rows)
+    };
+    Progress m_progress;
+    // Measured ray-casting cost per pixel, full and reduced quality (0 = not yet), and the estimate
+    // that sizes the next band.
+    double m_fullMsPerPixel = 0.0, m_reducedMsPerPixel = 0.0, m_bandMsPerPixel = 0.0;
+    bool m_labelsDirty = true;
+    bool m_fullFrameNow = false; // renderImage(): the next paint renders the full frame whole
+    struct ViewImage;            // framebuffer and colour texture (GL types stay out of this header)
+    std::unique_ptr<ViewImage> m_image;
+    // The view's image at `sizePx` device pixels (made anew when the size changes); its framebuffer.
+    unsigned ensureImage(glm::ivec2 sizePx);
+    // Renders what this paint can afford into `image`; true when a new ID map (m_idMap) came with it.
+    bool renderWithinBudget(const RenderTarget& image, bool segmented);
     QString m_lastError;
 };
 

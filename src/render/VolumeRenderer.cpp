@@ -399,7 +399,17 @@ void VolumeRenderer::renderDirect(const Scene& scene, const RenderTarget& target
     }
     glDisable(GL_CULL_FACE);
 
-    // Ray-casting pass.
+    // Ray-casting pass, over the tile only when one is given.
+    glm::ivec4 tile(0, 0, target.width, target.height);
+    if (options.tilePx.z > 0 && options.tilePx.w > 0) {
+        const glm::ivec2 low =
+            glm::clamp(glm::ivec2(options.tilePx), glm::ivec2(0), glm::ivec2(target.width, target.height));
+        const glm::ivec2 high = glm::clamp(glm::ivec2(options.tilePx) + glm::ivec2(options.tilePx.z, options.tilePx.w),
+                                           low, glm::ivec2(target.width, target.height));
+        tile = glm::ivec4(low, high - low);
+    }
+    if (tile.z <= 0 || tile.w <= 0)
+        return;
     gl::Program& prog = program(variant, compute);
     m_lastVariant = variant;
     const GLuint p = prog.id();
@@ -475,19 +485,23 @@ void VolumeRenderer::renderDirect(const Scene& scene, const RenderTarget& target
     if (compute) {
         glBindImageTexture(0, m_idColor.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
         glBindImageTexture(1, m_id.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RG32UI);
-        glDispatchCompute(static_cast<GLuint>((target.width + 7) / 8), static_cast<GLuint>((target.height + 7) / 8), 1);
+        glProgramUniform4i(p, glGetUniformLocation(p, "u_tile"), tile.x, tile.y, tile.z, tile.w);
+        glDispatchCompute(static_cast<GLuint>((tile.z + 7) / 8), static_cast<GLuint>((tile.w + 7) / 8), 1);
         glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
         glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
         glBindImageTexture(1, 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RG32UI);
     } else {
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(tile.x, tile.y, tile.z, tile.w);
         glBindVertexArray(m_emptyVao.id());
         glDrawArrays(GL_TRIANGLES, 0, 3);
+        glDisable(GL_SCISSOR_TEST);
     }
     for (GLuint unit = 0; unit <= 8; ++unit)
         glBindTextureUnit(unit, 0);
     if (toIdFbo)
-        glBlitNamedFramebuffer(m_idFbo.id(), target.framebuffer, 0, 0, target.width, target.height, 0, 0, target.width,
-                               target.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        glBlitNamedFramebuffer(m_idFbo.id(), target.framebuffer, tile.x, tile.y, tile.x + tile.z, tile.y + tile.w,
+                               tile.x, tile.y, tile.x + tile.z, tile.y + tile.w, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     gl::checkGlError("ray casting");
 }
 

@@ -33,6 +33,11 @@ struct RenderOptions {
     double resolutionScale = 1.0; // (0, 1]: render at this fraction of the target size, then upscale (R10)
     double sampleScale = 1.0;     // (0, 1]: fraction of the scene's samples per voxel (R10)
     RayMarchPath path = RayMarchPath::Auto;
+    // Progressive frames (R10): x, y, width, height in target pixels (origin bottom left); only the
+    // tile's pixels of the target and of the ID map are written, the rest keep what they had, so a
+    // frame can be built up tile by tile across calls with the same scene. Width or height 0: the
+    // whole target. Ignored at reduced resolution (resolutionScale < 1), which renders whole.
+    glm::ivec4 tilePx{0};
 };
 
 // Per pixel (bottom row first): the segment contributing most to the colour (0 = none) and the

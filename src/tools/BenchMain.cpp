@@ -20,6 +20,7 @@
 #include <thread>
 #include <vector>
 
+#include "app/InteractionBench.hpp"
 #include "core/Dataset.hpp"
 #include "core/ImageMetrics.hpp"
 #include "core/LabelLayout.hpp"
@@ -43,6 +44,10 @@ const char* kUsage = R"(usage: vesalius-bench [options]
   --rounds N      interleaved rounds per measurement; the median is reported (default 3)
   --quick         a reduced set in well under two minutes (CI smoke; no assertions)
   --only SECTION  run one section: thesis, accuracy, scaling, scene, boundaries
+  --interaction [--ct CT --labels L --classes C] [--seconds S]
+                  the real window (needs a display: xvfb-run) at 1280x800, dragged for S seconds
+                  (default 10) with probe events; last lines event_latency_p99_ms and
+                  drag_ms_per_frame_median
   --help          this text
 )";
 
@@ -570,6 +575,9 @@ Options parse(int argc, char** argv)
 
 int main(int argc, char** argv)
 {
+    for (int i = 1; i < argc; ++i)
+        if (std::string(argv[i]) == "--interaction")
+            return runInteractionBench(argc, argv);
     std::setlocale(LC_NUMERIC, "C");
     const Options o = parse(argc, argv);
     try {

@@ -6,7 +6,8 @@ add_executable(vesalius-render RenderMain.cpp)
 target_link_libraries(vesalius-render PRIVATE ves_headless ves_core ves_warnings)
 
 add_executable(vesalius-bench BenchMain.cpp)
-target_link_libraries(vesalius-bench PRIVATE ves_headless ves_core ves_warnings)
+# --interaction drives the real window (src/app), the rest is headless.
+target_link_libraries(vesalius-bench PRIVATE ves_headless ves_app ves_core ves_warnings)
 
 # Loads a data set in a separate process for the application (a crashing reader cannot take the
 # window down); core only, no GL.

@@ -44,6 +44,12 @@ add_executable(ves_gui_papercut_tests PapercutsWindowTest.cpp)
 target_link_libraries(ves_gui_papercut_tests PRIVATE ves_app Qt6::Test ves_warnings)
 add_test(NAME gui.papercuts COMMAND ves_gui_papercut_tests -platform xcb)
 set_tests_properties(gui.papercuts PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+# Issue 12 item 3: progressive full frames and budgeted drags.
+add_executable(ves_gui_responsive_tests ResponsiveWindowTest.cpp)
+target_link_libraries(ves_gui_responsive_tests PRIVATE ves_app Qt6::Test ves_warnings)
+add_test(NAME gui.responsive_window COMMAND ves_gui_responsive_tests -platform xcb)
+set_tests_properties(gui.responsive_window PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+
 # Issue 12: the lens at the default settings, selection framing and quiz highlights in the window.
 add_executable(ves_gui_lens_selection_tests LensSelectionWindowTest.cpp)
 target_link_libraries(ves_gui_lens_selection_tests PRIVATE ves_app Qt6::Test ves_warnings)
@@ -53,4 +59,10 @@ set_tests_properties(gui.lens_and_selection PROPERTIES LABELS gui ENVIRONMENT "Q
 # One X display is shared by all GUI tests: run them one at a time, so that no test's window
 # takes the keyboard focus or activation from another's.
 set_tests_properties(gui.main_window gui.main_window_hidpi gui.app_workflow gui.render_settings_panel gui.quiz_panel
-                     gui.hostile_inputs gui.gl_below_4_5 gui.papercuts gui.lens_and_selection PROPERTIES RESOURCE_LOCK x_display)
+                     gui.hostile_inputs gui.gl_below_4_5 gui.papercuts gui.lens_and_selection gui.responsive_window PROPERTIES RESOURCE_LOCK x_display)
+
+# The interaction benchmark runs (its figures are docs/BENCHMARKS.md's, not asserted here).
+add_test(NAME gui.bench_interaction_runs COMMAND vesalius-bench --interaction --seconds 1)
+set_tests_properties(gui.bench_interaction_runs PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb"
+                     RESOURCE_LOCK x_display
+                     PASS_REGULAR_EXPRESSION "event_latency_p99_ms: [0-9.]+\ndrag_ms_per_frame_median: [0-9.]+")

@@ -90,19 +90,20 @@ TEST(SessionMatching, StructuresAreMatchedByNameNotByLabelValue)
 TEST(SessionMatching, SynonymsAndOtherCaptionsMatchWhenNoDefaultCaptionDoes)
 {
     Data saved = makeData({label(3, "Kidney left"), label(4, "Gallbladder")});
-    saved.scene.segments[static_cast<std::size_t>(saved.segment("Kidney left"))].importance = 4.0;
+    saved.scene.segments[static_cast<std::size_t>(saved.segment("Kidney left"))].importance = 7.0;
     saved.scene.segments[static_cast<std::size_t>(saved.segment("Gallbladder"))].importance = 2.0;
     const std::string json = writeSessionJson(saved.scene, &saved.anatomy);
     // "Gallbladder" is another structure's synonym, and this data's own caption of a third: the
     // default caption wins.
     Data other = makeData(
         {label(10, "Left kidney", {"Kidney left"}), label(11, "Bile sac", {"gallbladder"}), label(12, "Gallbladder")});
+    const double bileSacDefault = other.scene.segments[static_cast<std::size_t>(other.segment("Bile sac"))].importance;
     Diagnostics d;
     applySessionJson(other.scene, json, "s.json", d, &other.anatomy);
     EXPECT_TRUE(d.warnings.empty()) << d.warnings.front();
-    EXPECT_EQ(other.scene.segments[static_cast<std::size_t>(other.segment("Left kidney"))].importance, 4.0);
+    EXPECT_EQ(other.scene.segments[static_cast<std::size_t>(other.segment("Left kidney"))].importance, 7.0);
     EXPECT_EQ(other.scene.segments[static_cast<std::size_t>(other.segment("Gallbladder"))].importance, 2.0);
-    EXPECT_EQ(other.scene.segments[static_cast<std::size_t>(other.segment("Bile sac"))].importance, 1.0);
+    EXPECT_EQ(other.scene.segments[static_cast<std::size_t>(other.segment("Bile sac"))].importance, bileSacDefault);
 }
 
 TEST(SessionMatching, AStructureAbsentFromTheLabelMapIsNotMatched)
@@ -111,12 +112,13 @@ TEST(SessionMatching, AStructureAbsentFromTheLabelMapIsNotMatched)
     saved.scene.segments[static_cast<std::size_t>(saved.segment("Heart"))].importance = 9.0;
     const std::string json = writeSessionJson(saved.scene, &saved.anatomy);
     Data other = makeData({label(2, "Aorta"), label(3, "Heart")}, {3}); // described, zero voxels
+    const double aortaDefault = other.scene.segments[static_cast<std::size_t>(other.segment("Aorta"))].importance;
     Diagnostics d;
     applySessionJson(other.scene, json, "s.json", d, &other.anatomy);
     ASSERT_EQ(d.warnings.size(), 1u);
     EXPECT_NE(d.warnings[0].find("structure Heart is"), std::string::npos) << d.warnings[0];
     // Label 2 (the session's heart) is this data's aorta: untouched.
-    EXPECT_EQ(other.scene.segments[static_cast<std::size_t>(other.segment("Aorta"))].importance, 1.0);
+    EXPECT_EQ(other.scene.segments[static_cast<std::size_t>(other.segment("Aorta"))].importance, aortaDefault);
 }
 
 TEST(SessionMatching, SessionsWithoutNamesApplyByLabelValue)
