@@ -15,4 +15,10 @@ scripts/bench/requirements.sh
 build/bin/vesalius-bench "${QUICK[@]}" --out-dir "$OUT"
 python3 scripts/bench/vtk_peer.py "${QUICK[@]}" --out-dir "$OUT"
 python3 scripts/bench/plots.py "$OUT"
+# The real window while dragging (section 7 of docs/BENCHMARKS.md): needs an X server.
+DATA=../shared/data/totalseg-abdomen
+INTERACTION=(--seconds 10)
+[ -f "$DATA/ct.nii.gz" ] && INTERACTION+=(--ct "$DATA/ct.nii.gz" --labels "$DATA/labels.nii.gz" --classes "$DATA/classes.tsv")
+[ ${#QUICK[@]} -gt 0 ] && INTERACTION=(--seconds 2)
+xvfb-run -a -s "-screen 0 1600x1000x24" build/bin/vesalius-bench --interaction "${INTERACTION[@]}" | tee "$OUT/interaction.txt"
 echo "benchmarks written to $OUT"

@@ -462,7 +462,7 @@ void boundaries(const Options& o, std::vector<Data>& data, const fs::path& out, 
     Csv costCsv(out / "boundaries_cost.csv", "data,voxel_ms_median,smooth_ms_median,ratio");
     Csv qualityCsv(out / "boundaries_quality.csv",
                    "data,coarse_mm,fine_mm,boundaries,spatial_delta_e_mean,delta_e_mean,psnr_db");
-    md << "## 5. Smooth boundaries (256 x 256)\n\n"
+    md << "## 6. Smooth boundaries (256 x 256)\n\n"
        << "| data | voxel boundaries ms/frame | smooth ms/frame (default) | ratio |\n| --- | --- | --- | --- |\n";
     for (Data& d : data) {
         if (!d.dataset.labels)
@@ -630,7 +630,7 @@ int main(int argc, char** argv)
             sceneAware(o, data, csv, md);
         }
         if (o.runs("boundaries")) {
-            std::cout << "5. smooth boundaries\n";
+            std::cout << "6. smooth boundaries\n";
             boundaries(o, data, o.outDir, md);
         }
         std::cout << "wrote " << o.outDir.string() << "\n";
