@@ -226,6 +226,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     connect(m_canvas, &SceneCanvas::lensChanged, this, [this] {
         const QSignalBlocker block(m_lensAction);
         m_lensAction->setChecked(m_scene.lens.enabled);
+        m_settingsPanel->refresh(); // the importance controls act while the lens is on
     });
 
     QSettings settings;
@@ -261,6 +262,12 @@ void MainWindow::buildAnatomyDock()
     m_tree->setContextMenuPolicy(Qt::CustomContextMenu);
     m_tree->setToolTip(tr("Tick to show, untick to hide; right-click for ghosting, importance, colour and opacity"));
     connect(m_tree, &QTreeView::customContextMenuRequested, this, &MainWindow::showTreeMenu);
+    // Double-click on a structure frames it (on a system it opens or closes the group, as trees do).
+    connect(m_tree, &QTreeView::doubleClicked, this, [this](const QModelIndex& index) {
+        const QStandardItem* item = m_treeModel->itemFromIndex(m_treeProxy->mapToSource(index));
+        if (item && !item->hasChildren())
+            showMe();
+    });
 
     m_search = new QLineEdit;
     m_search->setObjectName("anatomySearch");
@@ -425,6 +432,7 @@ void MainWindow::buildMenus()
         m_tree->addAction(a);
     };
     treeKey("S", &MainWindow::showCurrent);
+    treeKey("F", &MainWindow::showMe);
     treeKey("H", &MainWindow::hideCurrent);
     treeKey("O", &MainWindow::hideOthers);
     treeKey("A", &MainWindow::showAll);
@@ -948,6 +956,14 @@ void MainWindow::showAll()
     m_canvas->update();
 }
 
+void MainWindow::showMe()
+{
+    // The camera turns to the structure, or to the box around a system's members, in view.
+    const std::vector<std::size_t> segments = m_treeModel->segmentsUnder(currentItem());
+    if (!m_canvas->frameSegments(segments))
+        statusBar()->showMessage(tr("Nothing of this is in the scan to show."), 4000);
+}
+
 void MainWindow::showTreeMenu(const QPoint& position)
 {
     const QModelIndex index = m_tree->indexAt(position);
@@ -959,6 +975,7 @@ void MainWindow::showTreeMenu(const QPoint& position)
     menu.addAction(tr("&Ghosted"), this, [this] { setCurrentVisibility(SegmentVisibility::Ghosted); });
     menu.addAction(tr("&Hidden"), this, [this] { setCurrentVisibility(SegmentVisibility::Hidden); });
     menu.addSeparator();
+    menu.addAction(tr("Show &me (F)"), this, &MainWindow::showMe);
     menu.addAction(tr("Hide &others"), this, &MainWindow::hideOthers);
     menu.addSeparator();
     menu.addAction(tr("&Importance..."), this, &MainWindow::editImportance);

@@ -84,6 +84,8 @@ public:
     void showCurrent();
     void hideCurrent();
     void hideOthers();
+    // Frames the current structure or system in the view ("Show me", F, double-click).
+    void showMe();
     void showAll();
     void setCurrentVisibility(SegmentVisibility visibility);
     // The label item (source model) for the tree's current index, or the group item.

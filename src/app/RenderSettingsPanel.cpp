@@ -557,7 +557,9 @@ void RenderSettingsPanel::updateEnabledStates()
     const RenderSettings& s = m_scene.settings;
     const bool lit = s.shading != ShadingMode::None;
     const bool tone = s.shading == ShadingMode::Tone;
-    const bool importance = s.composition == CompositionMode::ImportanceAware;
+    // The lens makes frames importance-aware inside it whatever the composition setting: its
+    // weights then matter too.
+    const bool importance = m_scene.importanceCompositionActive();
     for (QWidget* w : m_lightingControls)
         w->setEnabled(lit);
     for (QWidget* w : m_toneControls)

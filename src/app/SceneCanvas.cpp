@@ -542,14 +542,27 @@ Camera SceneCanvas::framingCamera(int segment) const
 
 bool SceneCanvas::frameSegment(int segment)
 {
-    if (!m_data || !m_data->labels || segment < 1 || static_cast<std::size_t>(segment) >= m_scene.segments.size())
+    if (segment < 1)
+        return false;
+    return frameSegments({static_cast<std::size_t>(segment)});
+}
+
+bool SceneCanvas::frameSegments(const std::vector<std::size_t>& segments)
+{
+    if (!m_data || !m_data->labels)
         return false;
     if (m_segmentBounds.empty())
         m_segmentBounds = segmentWorldBounds(*m_data->labels);
-    if (static_cast<std::size_t>(segment) >= m_segmentBounds.size() ||
-        m_segmentBounds[static_cast<std::size_t>(segment)].empty())
+    WorldBox box;
+    for (const std::size_t s : segments)
+        if (s >= 1 && s < m_segmentBounds.size() && s < m_scene.segments.size() && !m_segmentBounds[s].empty()) {
+            box.extend(m_segmentBounds[s].min);
+            box.extend(m_segmentBounds[s].max);
+        }
+    if (box.empty())
         return false;
-    animateTo(framingCamera(segment));
+    const double aspect = static_cast<double>(std::max(1, width())) / std::max(1, height());
+    animateTo(frameBox(m_scene.camera, box, aspect, 0.6));
     return true;
 }
 

@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -89,6 +90,9 @@ public:
     // animation, so that the structure's world bounding box (from the label map) fills the central
     // 60 % of the view. Double-clicking an organ does this; the tree's "Show me" can call it.
     // Returns false (and does nothing) for segment 0, an unknown one or one without voxels.
+    // Frames several structures together (a system: the box around all of them); false when none
+    // has voxels.
+    bool frameSegments(const std::vector<std::size_t>& segments);
     bool frameSegment(int segment);
     // The camera frameSegment would move to (the current one when it would not move).
     Camera framingCamera(int segment) const;

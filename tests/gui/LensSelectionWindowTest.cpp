@@ -9,7 +9,11 @@
 #include <QPushButton>
 #include <QSpinBox>
 
+#include <QSortFilterProxyModel>
+#include <QTreeView>
+
 #include "WindowTestSupport.hpp"
+#include "app/AnatomyTree.hpp"
 #include "app/QuizPanel.hpp"
 #include "core/SegmentFraming.hpp"
 
@@ -129,6 +133,67 @@ private slots:
         QVERIFY(canvas()->frameSegment(kidney));
         settle();
         QVERIFY(pixelsOf(kidney) > 2 * before);
+    }
+
+    // The tree's "Show me" (F, the context menu, a double-click on a structure): a structure is
+    // framed on its own box, a system on the box around all its members.
+    void showMeInTheTreeFramesAStructureOrASystem()
+    {
+        const auto item = [&](const QString& caption) {
+            const QAbstractItemModel* shown = m_window->treeView()->model(); // the view's (filter) model
+            const QModelIndexList hits =
+                shown->match(shown->index(0, 0), Qt::DisplayRole, caption, 1, Qt::MatchExactly | Qt::MatchRecursive);
+            return hits.isEmpty() ? QModelIndex() : hits.first();
+        };
+        // The tree's F action (shortcuts need an active window, which Xvfb without a window manager
+        // does not give reliably: the action bound to F is triggered).
+        QAction* showMe = nullptr;
+        for (QAction* a : m_window->treeView()->actions())
+            if (a->shortcut() == QKeySequence(Qt::Key_F))
+                showMe = a;
+        QVERIFY(showMe);
+        const std::vector<WorldBox> bounds = segmentWorldBounds(*m_window->dataset()->labels);
+        const QModelIndex spleen = item("Spleen");
+        QVERIFY(spleen.isValid());
+        m_window->treeView()->setCurrentIndex(spleen);
+        showMe->trigger();
+        QVERIFY(canvas()->animating());
+        settle();
+        const WorldBox spleenBox = bounds[static_cast<std::size_t>(segmentOf("Spleen"))];
+        QVERIFY(glm::length(m_window->scene().camera.targetMm - spleenBox.centre()) < 1e-6);
+
+        // A system: the union of its members' boxes, through a double-click on a member first.
+        const QModelIndex kidney = item("Left kidney");
+        QVERIFY(kidney.isValid());
+        m_window->treeView()->expand(kidney.parent());
+        m_window->treeView()->scrollTo(kidney);
+        QCoreApplication::processEvents();
+        const QPoint onRow = m_window->treeView()->visualRect(kidney).center();
+        QVERIFY(m_window->treeView()->viewport()->rect().contains(onRow));
+        // A double-click as Qt delivers one: press, release, double-click press, release.
+        QTest::mouseClick(m_window->treeView()->viewport(), Qt::LeftButton, Qt::NoModifier, onRow);
+        QTest::mouseDClick(m_window->treeView()->viewport(), Qt::LeftButton, Qt::NoModifier, onRow);
+        QVERIFY(canvas()->animating());
+        settle();
+        const WorldBox kidneyBox = bounds[static_cast<std::size_t>(segmentOf("Left kidney"))];
+        QVERIFY(glm::length(m_window->scene().camera.targetMm - kidneyBox.centre()) < 1e-6);
+        const QModelIndex system = kidney.parent();
+        QVERIFY(system.isValid());
+        m_window->treeView()->setCurrentIndex(system);
+        showMe->trigger();
+        settle();
+        WorldBox members;
+        const auto* proxy = qobject_cast<const QSortFilterProxyModel*>(m_window->treeView()->model());
+        QVERIFY(proxy);
+        for (const std::size_t s :
+             m_window->treeModel()->segmentsUnder(m_window->treeModel()->itemFromIndex(proxy->mapToSource(system))))
+            if (s < bounds.size() && !bounds[s].empty()) {
+                members.extend(bounds[s].min);
+                members.extend(bounds[s].max);
+            }
+        QVERIFY(!members.empty());
+        QVERIFY(glm::length(m_window->scene().camera.targetMm - members.centre()) < 1e-6);
+        QVERIFY(glm::length(members.centre() - kidneyBox.centre()) > 1.0); // the system is more than the kidney
     }
 
     void revealedStructuresCoverAtLeastTheTarget()

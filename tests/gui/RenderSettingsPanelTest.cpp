@@ -249,6 +249,17 @@ private slots:
         // Enabled states follow the refreshed modes.
         QVERIFY(spin("warmFactor")->isEnabled());
         QVERIFY(spin("weightGlobal")->isEnabled());
+        // Front to back: the importance weights do nothing, unless the lens is on (it composites
+        // importance-aware inside itself whatever the setting).
+        s.composition = CompositionMode::FrontToBack;
+        m_panel->refresh();
+        QVERIFY(!spin("weightGlobal")->isEnabled());
+        m_scene->lens.enabled = true;
+        m_panel->refresh();
+        QVERIFY(spin("weightGlobal")->isEnabled());
+        m_scene->lens.enabled = false;
+        s.composition = CompositionMode::ImportanceAware;
+        m_panel->refresh();
         // A scene value the widget cannot show exactly (a session may hold it) is kept as it is.
         s.ertThreshold = 0.0;
         s.ambient = 0.123456;
