@@ -246,6 +246,10 @@ void SceneCanvas::paintGL()
         }
         if (m_scene.lens.enabled)
             drawLens(target);
+        // A paint that shows a complete image (a finished full frame, shown again or not, or an
+        // interaction frame) counts as a frame; a preview or a partly refined image does not.
+        if (!m_progress.refining)
+            ++m_frames;
         if (m_progress.refining)
             QTimer::singleShot(0, this, [this] { update(); }); // the next bands, after pending input
     } catch (const std::exception& e) {
@@ -283,11 +287,9 @@ bool SceneCanvas::renderWithinBudget(const RenderTarget& image, bool segmented)
     const double pixels = static_cast<double>(image.width) * image.height;
     RenderOptions options;
     options.idMap = segmented;
-    const auto finish = [&](bool countsAsFrame) {
+    const auto finish = [&](bool /*complete*/) {
         if (segmented)
             m_idMap = std::make_unique<IdMap>(m_renderer->readIdMap());
-        if (countsAsFrame)
-            ++m_frames;
         return true;
     };
     const auto renderReduced = [&](double scale) {

@@ -171,9 +171,9 @@ private:
     // casting. While the user drags, the view is rendered whole at the resolution that fits the
     // budget (measured cost per pixel, at most the interaction resolution setting). A full frame
     // that does not fit is shown as a reduced preview first and then refined in bands of rows, one
-    // paint each, the event loop running in between; frameCount() counts interaction frames and
-    // finished full frames, not previews. The image lives in a framebuffer of the canvas so that
-    // the overlays (outline, labels, lens) can be drawn over it anew on every paint.
+    // paint each, the event loop running in between; frameCount() counts the paints that show a
+    // complete image (interaction frames, finished full frames), not previews or partial ones. The image lives in a
+    // framebuffer of the canvas so that the overlays (outline, labels, lens) can be drawn over it anew on every paint.
     static constexpr double kDefaultFrameBudgetMs = 40.0;
     double m_frameBudgetMs = kDefaultFrameBudgetMs;
     double m_lastResolutionScale = 1.0;

@@ -47,10 +47,15 @@ private slots:
     void aFullFrameIsBuiltOverSeveralPaintsAndEqualsTheWholeFrame()
     {
         canvas()->setFrameBudgetMs(0.05); // far below any frame's cost: bands, a few rows each
-        int paints = 0, paintsWhileRefining = 0, timerTicksWhileRefining = 0;
+        int paintsWhileRefining = 0, timerTicksWhileRefining = 0, framesCountedWhileRefining = 0;
+        int framesAtRefinement = -1;
         connect(canvas(), &QOpenGLWidget::frameSwapped, this, [&] {
-            ++paints;
-            paintsWhileRefining += canvas()->refining() ? 1 : 0;
+            if (!canvas()->refining())
+                return;
+            ++paintsWhileRefining;
+            if (framesAtRefinement < 0)
+                framesAtRefinement = canvas()->frameCount();
+            framesCountedWhileRefining = canvas()->frameCount() - framesAtRefinement;
         });
         QTimer ticker;
         ticker.setInterval(0);
@@ -62,7 +67,7 @@ private slots:
         QCOMPARE(canvas()->frameCount(), frames); // the preview is not a frame
         QTRY_VERIFY_WITH_TIMEOUT(canvas()->frameCount() > frames, 60000);
         QVERIFY(!canvas()->refining());
-        QCOMPARE(canvas()->frameCount(), frames + 1);
+        QCOMPARE(framesCountedWhileRefining, 0); // previews and partial images are not frames
         QVERIFY2(paintsWhileRefining >= 3, qPrintable(QString::number(paintsWhileRefining)));
         QVERIFY2(timerTicksWhileRefining > 0, "the event loop did not run between the bands");
         QCOMPARE(canvas()->lastResolutionScale(),
