@@ -197,6 +197,9 @@ void SceneCanvas::paintGL()
                                   static_cast<int>(std::lround(height() * dpr))};
         m_renderer->render(m_scene, target, options);
         m_frameSizePx = {target.width, target.height};
+        // The lens ring goes beneath the labels, so that it never runs across their text.
+        if (m_scene.lens.enabled)
+            drawLens(target);
         if (segmented) {
             m_idMap = std::make_unique<IdMap>(m_renderer->readIdMap());
             if (m_labelsVisible) {
@@ -219,8 +222,6 @@ void SceneCanvas::paintGL()
         } else {
             m_idMap.reset();
         }
-        if (m_scene.lens.enabled)
-            drawLens(target);
         ++m_frames;
     } catch (const std::exception& e) {
         m_lastError = QString::fromStdString(e.what());
@@ -329,14 +330,14 @@ QImage SceneCanvas::renderImage(QSize sizePx)
         RenderOptions options;
         options.idMap = segmented;
         m_renderer->render(m_scene, target, options);
+        if (m_scene.lens.enabled)
+            drawLens(target); // beneath the labels, as on screen
         if (segmented && m_labelsVisible) {
             // Captions scale with the export as they would on a screen of that pixel density.
             LabelOverlay overlay(13.0, std::max(1.0, static_cast<double>(sizePx.width()) / std::max(1, width())));
             overlay.update(m_renderer->readIdMap(), m_scene, m_data->anatomy, m_language);
             overlay.draw(target);
         }
-        if (m_scene.lens.enabled)
-            drawLens(target);
         image = fbo.toImage();
     } catch (const std::exception& e) {
         m_lastError = QString::fromStdString(e.what());
