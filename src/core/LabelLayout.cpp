@@ -18,6 +18,7 @@ namespace {
 
 constexpr std::size_t kSides = 4;
 constexpr int kNoSide = -1;
+constexpr int kClearanceRounds = 40; // rounds of pushing leaders off other labels' anchors
 
 int sideIndex(LabelSide side)
 {
@@ -36,6 +37,7 @@ struct Candidate {
     std::uint32_t segment = 0;
     int previousSide = kNoSide; // side in the previous layout, kNoSide when it had no label there
     glm::dvec2 previousCentrePx{0.0};
+    glm::dvec2 previousAnchorPx{0.0};
 };
 
 // Strict weak order: selected first, then higher priority, larger area, smaller segment id.
@@ -95,6 +97,7 @@ struct Placement {
     std::vector<glm::dvec2> leaderEndPx;        // per candidate
     std::vector<int> sideOf;                    // per candidate, kNoSide when unplaced
     std::vector<int> overflow;                  // candidates that found no room
+    std::vector<double> shiftPx;                // per candidate, added to its desired position along its side
 };
 
 class Placer {
@@ -111,6 +114,7 @@ private:
     void orderSide(int side, Placement& p) const;
     bool spreadSide(int side, Placement& p) const;
     void untangle(Placement& p) const;
+    void clearAnchors(Placement& p) const;
     const Candidate& cand(int i) const { return m_cands[static_cast<std::size_t>(i)]; }
 
     const std::vector<Candidate>& m_cands;
@@ -270,9 +274,16 @@ bool Placer::spreadSide(int side, Placement& p) const
     sizes.reserve(members.size());
     for (int i : members) {
         const Candidate& c = cand(i);
-        const double target =
-            c.previousSide == side ? (1.0 - w) * c.anchorPx[axis] + w * c.previousCentrePx[axis] : c.anchorPx[axis];
-        desired.push_back(target);
+        // New on this side: level with the anchor. Kept: where the previous box was, moved as far
+        // as the anchor moved, and from there towards the anchor by at most (1 - w) times that
+        // motion. A still anchor keeps its box exactly where it was.
+        double target = c.anchorPx[axis];
+        if (c.previousSide == side) {
+            const double followed = c.previousCentrePx[axis] + (c.anchorPx[axis] - c.previousAnchorPx[axis]);
+            const double limit = (1.0 - w) * glm::length(c.anchorPx - c.previousAnchorPx);
+            target = followed + std::clamp(c.anchorPx[axis] - followed, -limit, limit);
+        }
+        desired.push_back(target + p.shiftPx[static_cast<std::size_t>(i)]);
         sizes.push_back(c.sizePx[axis]);
     }
     const double lo = axis == 1 ? m_frame.viewportPx.min.y : m_frame.rowLoPx;
@@ -332,12 +343,91 @@ void Placer::untangle(Placement& p) const
     }
 }
 
+// A leader that passes closer than the clearance to another label's anchor is turned away from it
+// by moving its box along its side (its anchor end stays). For a leader from anchor a to the end
+// (X, E) on its side's line (coordinates across and along the side, relative to a: dx = X - a,
+// u = E - a), a dot q = (qx, qy) lies within the clearance c of the leader's line when
+// (dx qy - u qx)^2 < c^2 (dx^2 + u^2), i.e. for u strictly between
+// dx (qx qy -+ c sqrt(qx^2 + qy^2 - c^2)) / (qx^2 - c^2) (where |qx| > c, the dot on the way to the
+// side). The end goes to the nearer edge of the union of these intervals around it (the same edge
+// in later rounds), through a shift of the box's desired position, and the side is spread again.
+// A few rounds; what remains (dots next to the anchor, a box held by the view's edge or its
+// neighbours) is left to the final check.
+void Placer::clearAnchors(Placement& p) const
+{
+    const double clearance = m_settings.anchorClearancePx;
+    if (clearance <= 0.0)
+        return;
+    std::vector<double> direction(m_cands.size(), 0.0); // -1 / +1 once a label was pushed
+    for (int round = 0; round < kClearanceRounds; ++round) {
+        std::array<bool, kSides> moved{};
+        for (std::size_t s = 0; s < kSides; ++s) {
+            const int along = s < 2 ? 1 : 0, across = 1 - along;
+            for (int i : p.order[s]) {
+                const std::size_t ui = static_cast<std::size_t>(i);
+                const glm::dvec2 a = m_cands[ui].anchorPx, e = p.leaderEndPx[ui];
+                const double dx = e[across] - a[across], u = e[along] - a[along];
+                std::vector<std::pair<double, double>> forbidden; // intervals of u
+                const double c = clearance + 0.25;
+                for (const std::vector<int>& others : p.order)
+                    for (int j : others) {
+                        if (j == i)
+                            continue;
+                        const glm::dvec2 q = m_cands[static_cast<std::size_t>(j)].anchorPx - a;
+                        const double qx = q[across], qy = q[along];
+                        if (qx * dx <= 0.0 || std::abs(qx) <= c || std::abs(qx) >= std::abs(dx))
+                            continue;
+                        const double root = c * std::sqrt(qx * qx + qy * qy - c * c);
+                        const double u1 = dx * (qx * qy - root) / (qx * qx - c * c);
+                        const double u2 = dx * (qx * qy + root) / (qx * qx - c * c);
+                        forbidden.emplace_back(std::min(u1, u2), std::max(u1, u2));
+                    }
+                if (forbidden.empty())
+                    continue;
+                // The connected stretch of forbidden positions around u, if any.
+                std::sort(forbidden.begin(), forbidden.end());
+                double lo = 0.0, hi = 0.0;
+                bool inside = false;
+                for (const auto& [from, to] : forbidden) {
+                    if (inside && from <= hi) {
+                        hi = std::max(hi, to);
+                        continue;
+                    }
+                    if (inside)
+                        break;
+                    if (from < u && u < to) {
+                        lo = from;
+                        hi = to;
+                        inside = true;
+                    }
+                }
+                if (!inside)
+                    continue;
+                double& dir = direction[ui];
+                if (dir == 0.0)
+                    dir = u - lo <= hi - u ? -1.0 : 1.0;
+                p.shiftPx[ui] += (dir < 0.0 ? lo - 0.5 : hi + 0.5) - u;
+                moved[s] = true;
+            }
+        }
+        bool any = false;
+        for (std::size_t s = 0; s < kSides; ++s)
+            if (moved[s]) {
+                spreadSide(static_cast<int>(s), p);
+                any = true;
+            }
+        if (!any)
+            return;
+    }
+}
+
 Placement Placer::place(const std::vector<int>& active)
 {
     Placement p;
     p.boxPx.assign(m_cands.size(), RectPx{});
     p.leaderEndPx.assign(m_cands.size(), glm::dvec2(0.0));
     p.sideOf.assign(m_cands.size(), kNoSide);
+    p.shiftPx.assign(m_cands.size(), 0.0);
     if (active.empty())
         return p;
     assignSides(active, p);
@@ -353,6 +443,8 @@ Placement Placer::place(const std::vector<int>& active)
             members.erase(least);
         }
     }
+    untangle(p);
+    clearAnchors(p);
     untangle(p);
     return p;
 }
@@ -371,8 +463,9 @@ void validate(const std::vector<LabelRequest>& requests, const LabelLayoutSettin
     }
     const auto nonNegative = [](double v) { return std::isfinite(v) && v >= 0.0; };
     if (!nonNegative(s.boxMarginPx) || !nonNegative(s.hullGapPx) || !nonNegative(s.boxPaddingPx) ||
-        !nonNegative(s.viewportPaddingPx) || !nonNegative(s.sideHysteresis) || !nonNegative(s.coherenceWeight) ||
-        !nonNegative(s.columnHysteresis) || !nonNegative(s.areaHysteresis) || s.areaHysteresis > 1.0)
+        !nonNegative(s.viewportPaddingPx) || !nonNegative(s.anchorClearancePx) || !nonNegative(s.sideHysteresis) ||
+        !nonNegative(s.coherenceWeight) || !nonNegative(s.columnHysteresis) || !nonNegative(s.areaHysteresis) ||
+        s.areaHysteresis > 1.0)
         throw std::invalid_argument("layoutLabels: distances, hysteresis and weights must be finite and >= 0");
     if (s.reductionFactor < 1 || s.reductionFactor > 64)
         throw std::invalid_argument("layoutLabels: reduction factor " + std::to_string(s.reductionFactor) +
@@ -440,6 +533,7 @@ LabelLayout layoutLabels(const IdImage& image, const std::vector<LabelRequest>& 
         if (const auto it = before.find(c.segment); it != before.end()) {
             c.previousSide = sideIndex(it->second->side);
             c.previousCentrePx = it->second->boxPx.centre();
+            c.previousAnchorPx = it->second->anchorPx;
         }
         cands.push_back(c);
     }
@@ -513,7 +607,7 @@ LabelLayout layoutLabels(const IdImage& image, const std::vector<LabelRequest>& 
             layout.labels.push_back(std::move(l));
             labelCandidate.push_back(i);
         }
-        const std::vector<LayoutViolation> violations = checkLabelLayout(image, layout, settings.boxMarginPx);
+        const std::vector<LayoutViolation> violations = checkLabelLayout(image, layout, settings);
         if (violations.empty())
             break;
         int victim = -1;

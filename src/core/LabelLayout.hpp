@@ -6,8 +6,9 @@
 //
 // Guarantees of every returned layout (checked by checkLabelLayout before it is returned; labels
 // are dropped until they hold): no two boxes closer than boxMarginPx; no box touching the hull
-// polygon; no box touching another label's leader; no two leaders sharing a point; every box
-// inside the image; every anchor pixel a pixel of its segment. A label is shown only for a segment
+// polygon; no box touching another label's leader; no two leaders sharing a point; no leader
+// closer than anchorClearancePx to another label's anchor; every box inside the image; every
+// anchor pixel a pixel of its segment. A label is shown only for a segment
 // with at least minVisibleAreaPx visible pixels, except the selected segment, which gets a label
 // whenever it is visible at all and a place for it exists. When there is no room, the least
 // important labels (not selected, then lowest priority, then smallest area) are dropped.
@@ -37,10 +38,16 @@ struct LabelLayoutSettings {
     double boxPaddingPx = 2.0;          // box = text size + this on every side, px
     double viewportPaddingPx = 8.0;     // boxes are placed this far inside the image border, px
     int reductionFactor = 2;            // anchors are searched on the ID map reduced by this (>= 1)
+    // Least distance from a leader to every other label's anchor, px: the dot's radius and halo
+    // (LabelStyle: 2.5 + 2) and half a line, so that no leader runs through another's dot.
+    double anchorClearancePx = 5.0;
     // Temporal coherence with a previous layout: a label keeps its left/right (top/bottom) side
-    // while its anchor is less than this fraction of the hull width (height) across the centre...
-    double sideHysteresis = 0.25;
-    // ...and its box aims at this blend of the previous box centre (1) and the anchor (0).
+    // while its anchor is less than this fraction of the hull width (height) across the centre
+    // (small: a label whose anchor has clearly moved to the other half changes side)...
+    double sideHysteresis = 0.05;
+    // ...and its box follows its anchor's motion since the previous layout, drifting back towards
+    // the anchor by at most (1 - coherenceWeight) times that motion: a box whose anchor keeps still
+    // (same camera, another selection) keeps its place, one whose anchor moves catches up with it.
     double coherenceWeight = 0.5;
     // ...and the left and right columns keep their x while the hull stays inside them and the
     // gap grows by less than this fraction of the hull width.

@@ -23,7 +23,8 @@ bool onBoundary(const glm::dvec2& p, const RectPx& box)
 }
 } // namespace
 
-std::vector<LayoutViolation> checkLabelLayout(const IdImage& image, const LabelLayout& layout, double boxMarginPx)
+std::vector<LayoutViolation> checkLabelLayout(const IdImage& image, const LabelLayout& layout, double boxMarginPx,
+                                              double anchorClearancePx)
 {
     validateIdImage(image, "checkLabelLayout");
     std::vector<LayoutViolation> violations;
@@ -64,6 +65,10 @@ std::vector<LayoutViolation> checkLabelLayout(const IdImage& image, const LabelL
                 continue;
             if (segmentIntersectsRect(labels[i].anchorPx, labels[i].leaderEndPx, labels[j].boxPx))
                 add(LayoutViolationKind::LeaderTouchesBox, i, j);
+            if (anchorClearancePx > 0.0 &&
+                pointSegmentDistance(labels[j].anchorPx, labels[i].anchorPx, labels[i].leaderEndPx) <
+                    anchorClearancePx + kGeometryEpsilonPx)
+                add(LayoutViolationKind::LeaderNearAnchor, i, j);
             if (j > i) {
                 if (rectsOverlap(labels[i].boxPx, labels[j].boxPx, boxMarginPx))
                     add(LayoutViolationKind::BoxesTooClose, i, j);
@@ -76,11 +81,24 @@ std::vector<LayoutViolation> checkLabelLayout(const IdImage& image, const LabelL
     return violations;
 }
 
+std::vector<LayoutViolation> checkLabelLayout(const IdImage& image, const LabelLayout& layout,
+                                              const LabelLayoutSettings& settings)
+{
+    return checkLabelLayout(image, layout, settings.boxMarginPx, settings.anchorClearancePx);
+}
+
 std::string toString(const LayoutViolation& violation)
 {
-    static const char* const names[] = {"not finite",       "box outside image",      "boxes too close",
-                                        "box touches hull", "leader touches box",     "leaders touch",
-                                        "leader off box",   "anchor outside segment", "duplicate segment"};
+    static const char* const names[] = {"not finite",
+                                        "box outside image",
+                                        "boxes too close",
+                                        "box touches hull",
+                                        "leader touches box",
+                                        "leaders touch",
+                                        "leader near another's anchor",
+                                        "leader off box",
+                                        "anchor outside segment",
+                                        "duplicate segment"};
     std::string s = names[static_cast<int>(violation.kind)];
     s += " (label " + std::to_string(violation.first);
     if (violation.second >= 0)

@@ -52,6 +52,14 @@ bool segmentsIntersect(const glm::dvec2& a0, const glm::dvec2& a1, const glm::dv
            (d4 == 0 && inBox(b1, a0, a1) && pointOnSegment(b1, a0, a1));
 }
 
+double pointSegmentDistance(const glm::dvec2& p, const glm::dvec2& a, const glm::dvec2& b)
+{
+    const glm::dvec2 ab = b - a;
+    const double len2 = glm::dot(ab, ab);
+    const double t = len2 > 0.0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+    return glm::length(a + t * ab - p);
+}
+
 bool rectInside(const RectPx& inner, const RectPx& outer)
 {
     return inner.min.x >= outer.min.x && inner.min.y >= outer.min.y && inner.max.x <= outer.max.x &&

@@ -26,6 +26,9 @@ struct RectPx {
 // endpoints; a degenerate segment is a point).
 bool segmentsIntersect(const glm::dvec2& a0, const glm::dvec2& a1, const glm::dvec2& b0, const glm::dvec2& b1);
 
+// Euclidean distance from p to the closed segment [a, b] (px; a degenerate segment is a point).
+double pointSegmentDistance(const glm::dvec2& p, const glm::dvec2& a, const glm::dvec2& b);
+
 // Closed segment and closed rectangle share a point.
 bool segmentIntersectsRect(const glm::dvec2& p0, const glm::dvec2& p1, const RectPx& rect);
 

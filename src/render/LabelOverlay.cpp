@@ -53,6 +53,7 @@ LabelOverlay::LabelOverlay(double fontPx, double devicePixelRatio)
     settings.hullGapPx *= dpr;
     settings.boxPaddingPx *= dpr;
     settings.viewportPaddingPx *= dpr;
+    settings.anchorClearancePx *= dpr;
 }
 
 const LabelLayout& LabelOverlay::update(const IdMap& map, const Scene& scene, const Anatomy& anatomy,
@@ -69,6 +70,7 @@ const LabelLayout& LabelOverlay::update(const IdMap& map, const Scene& scene, co
     scaled.hullGapPx *= scale;
     scaled.boxPaddingPx *= scale;
     scaled.viewportPaddingPx *= scale;
+    scaled.anchorClearancePx *= scale;
     // The previous layout in map pixels, so that coherence compares like with like.
     LabelLayout previous = std::move(m_layout);
     const auto toMap = [](LabelLayout& l, double f) {

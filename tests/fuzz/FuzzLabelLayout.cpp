@@ -168,7 +168,7 @@ ves::LabelLayout layoutAndCheck(const ves::IdImage& image, const std::vector<ves
     } catch (const std::exception& e) {
         ves::fuzz::invariantBroken(std::string("layoutLabels threw on a valid input: ") + e.what());
     }
-    const std::vector<ves::LayoutViolation> violations = ves::checkLabelLayout(image, layout, settings.boxMarginPx);
+    const std::vector<ves::LayoutViolation> violations = ves::checkLabelLayout(image, layout, settings);
     if (!violations.empty())
         ves::fuzz::invariantBroken("layout violates its guarantees: " + ves::toString(violations.front()));
     std::unordered_set<std::uint32_t> requested;

@@ -45,8 +45,7 @@ Frame renderLabelled(const Dataset& data, Scene scene, int width, int height, co
 void expectGuarantees(const Frame& f, const Scene& scene, const Anatomy& anatomy, std::size_t minLabels)
 {
     EXPECT_GE(f.layout.labels.size(), minLabels);
-    const std::vector<LayoutViolation> violations =
-        checkLabelLayout(f.ids, f.layout, LabelLayoutSettings{}.boxMarginPx);
+    const std::vector<LayoutViolation> violations = checkLabelLayout(f.ids, f.layout, LabelLayoutSettings{});
     for (const LayoutViolation& v : violations)
         ADD_FAILURE() << toString(v);
     for (const PlacedLabel& l : f.layout.labels) {

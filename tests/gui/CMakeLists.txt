@@ -49,3 +49,11 @@ set_tests_properties(gui.papercuts PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLA
 # takes the keyboard focus or activation from another's.
 set_tests_properties(gui.main_window gui.main_window_hidpi gui.app_workflow gui.render_settings_panel gui.quiz_panel
                      gui.hostile_inputs gui.gl_below_4_5 gui.papercuts PROPERTIES RESOURCE_LOCK x_display)
+
+# Issue 12 item 6, labels: every displayed layout keeps its guarantees while orbiting (checked by
+# the test's own arithmetic), selection changes keep the boxes, the bottom view uses both sides,
+# the lens ring lies beneath the labels.
+add_executable(ves_gui_labels_tests LabelsWindowTest.cpp)
+target_link_libraries(ves_gui_labels_tests PRIVATE ves_app Qt6::Test ves_warnings)
+add_test(NAME gui.labels COMMAND ves_gui_labels_tests -platform xcb)
+set_tests_properties(gui.labels PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb" TIMEOUT 600 RESOURCE_LOCK x_display)

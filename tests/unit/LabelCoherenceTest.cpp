@@ -29,7 +29,7 @@ SequenceStats runSequence(bool withPrevious, std::uint32_t seed, double stepDegr
     for (int f = 0; f < frames; ++f) {
         const IdImage image = render(scene, f * stepDegrees * 3.141592653589793 / 180.0);
         LabelLayout layout = layoutLabels(image, requests, settings, withPrevious && f > 0 ? &previous : nullptr);
-        EXPECT_TRUE(checkLabelLayout(image, layout, settings.boxMarginPx).empty());
+        EXPECT_TRUE(checkLabelLayout(image, layout, settings).empty());
         if (f > 0) {
             const LayoutDisplacement d = compareLayouts(previous, layout);
             sumPx += d.meanBoxDisplacementPx * d.labelsInBoth;
@@ -134,7 +134,7 @@ TEST(LabelCoherence, ColumnsStayWhileTheHullShrinksALittle)
     ASSERT_EQ(kept.labels.size(), 1u);
     EXPECT_EQ(kept.labels[0].side, wide.labels[0].side);
     EXPECT_DOUBLE_EQ(kept.labels[0].boxPx.min.x, wide.labels[0].boxPx.min.x);
-    EXPECT_TRUE(checkLabelLayout(narrower, kept, settings.boxMarginPx).empty());
+    EXPECT_TRUE(checkLabelLayout(narrower, kept, settings).empty());
     // Without the previous layout the column hugs the narrower hull.
     const LabelLayout fresh = layoutLabels(narrower, requests, settings);
     ASSERT_EQ(fresh.labels.size(), 1u);

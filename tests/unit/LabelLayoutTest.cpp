@@ -129,7 +129,7 @@ std::map<std::uint32_t, std::int64_t> areas(const IdImage& image)
 // Every guarantee, checked here independently of layoutLabels' own check where cheap.
 void expectGuarantees(const Case& c, const LabelLayout& layout)
 {
-    const auto violations = checkLabelLayout(c.image, layout, c.settings.boxMarginPx);
+    const auto violations = checkLabelLayout(c.image, layout, c.settings);
     for (const auto& v : violations)
         ADD_FAILURE() << toString(v);
     const auto area = areas(c.image);
@@ -223,7 +223,7 @@ TEST(LabelLayout, TextbookFigureKeepsEveryLabelWhenThereIsRoom)
     const IdImage image = render(organScene(800, 600, 12, 5));
     const auto requests = requestsFor(12, 5);
     const LabelLayout layout = layoutLabels(image, requests);
-    EXPECT_TRUE(checkLabelLayout(image, layout, LabelLayoutSettings{}.boxMarginPx).empty());
+    EXPECT_TRUE(checkLabelLayout(image, layout, LabelLayoutSettings{}).empty());
     int placedOrTooSmall = static_cast<int>(layout.labels.size());
     for (const auto& d : layout.dropped)
         placedOrTooSmall += d.reason != DropReason::NoRoom;
@@ -277,7 +277,7 @@ TEST(LabelLayout, DropsTheLeastImportantWhenThereIsNoRoom)
     LabelLayoutSettings settings;
     settings.minVisibleAreaPx = 1;
     const LabelLayout layout = layoutLabels(image, requests, settings);
-    EXPECT_TRUE(checkLabelLayout(image, layout, settings.boxMarginPx).empty());
+    EXPECT_TRUE(checkLabelLayout(image, layout, settings).empty());
     ASSERT_FALSE(layout.labels.empty());
     int noRoom = 0;
     for (const auto& d : layout.dropped)
