@@ -140,3 +140,79 @@ TEST(LabelCoherence, ColumnsStayWhileTheHullShrinksALittle)
     ASSERT_EQ(fresh.labels.size(), 1u);
     EXPECT_NE(fresh.labels[0].boxPx.min.x, wide.labels[0].boxPx.min.x);
 }
+
+TEST(LabelCoherence, ChangingOnlyTheSelectionKeepsTheOtherBoxes)
+{
+    // The figure has just turned (the previous frame is 3 degrees away), then only the selection
+    // changes, several times: every other label keeps its box within a pixel.
+    const Scene scene = organScene(800, 600, 14, 21);
+    std::vector<LabelRequest> requests = requestsFor(14, 21);
+    LabelLayoutSettings settings;
+    const LabelLayout turning = layoutLabels(render(scene, 0.0), requests, settings);
+    const IdImage image = render(scene, 3.0 * 3.141592653589793 / 180.0);
+    LabelLayout last = layoutLabels(image, requests, settings, &turning);
+    ASSERT_GE(last.labels.size(), 8u);
+    int compared = 0;
+    std::uint32_t previouslySelected = 0;
+    for (std::size_t pick = 0; pick < 4; ++pick) {
+        const std::uint32_t selected = last.labels[pick * 2].segment;
+        for (LabelRequest& r : requests) {
+            r.selected = r.segment == selected;
+            r.priority = std::floor(r.priority) + (r.selected ? 1e6 : 0.0) - (r.priority >= 1e6 ? 1e6 : 0.0);
+        }
+        const LabelLayout now = layoutLabels(image, requests, settings, &last);
+        EXPECT_TRUE(checkLabelLayout(image, now, settings).empty());
+        for (const PlacedLabel& before : last.labels) {
+            if (before.segment == selected || before.segment == previouslySelected)
+                continue;
+            const auto it = std::find_if(now.labels.begin(), now.labels.end(),
+                                         [&](const PlacedLabel& l) { return l.segment == before.segment; });
+            ASSERT_NE(it, now.labels.end()) << "selecting " << selected << " dropped " << before.segment;
+            EXPECT_LE(glm::length(it->boxPx.centre() - before.boxPx.centre()), 1.0)
+                << "selecting " << selected << " moved " << before.segment;
+            ++compared;
+        }
+        previouslySelected = selected;
+        last = now;
+    }
+    EXPECT_GT(compared, 20);
+}
+
+TEST(LabelCoherence, LabelsFollowTheirAnchorsSideAfterAViewChange)
+{
+    // A wide, flat figure as seen from below, its organs spread across it; the previous frame (a
+    // view from elsewhere) had every label in the left column. Labels go to their anchor's side
+    // (both sides used), except those within a small band around the centre.
+    Scene scene{800, 600, {}};
+    scene.ellipses.push_back({{0.0, 0.0}, {240.0, 100.0}, 0.0, 1000});
+    for (int i = 0; i < 12; ++i)
+        scene.ellipses.push_back(
+            {{-209.0 + 38.0 * i, (i % 3 - 1) * 30.0}, {14.0, 12.0}, 0.0, static_cast<std::uint32_t>(i + 1)});
+    const IdImage image = render(scene);
+    const auto requests = requestsFor(12, 3);
+    LabelLayoutSettings settings;
+    LabelLayout previous = layoutLabels(image, requests, settings);
+    ASSERT_EQ(previous.labels.size(), 12u);
+    for (PlacedLabel& l : previous.labels) {
+        l.side = LabelSide::Left;
+        l.boxPx = {{20.0, l.boxPx.min.y}, {20.0 + l.boxPx.width(), l.boxPx.max.y}};
+    }
+    const LabelLayout layout = layoutLabels(image, requests, settings, &previous);
+    EXPECT_TRUE(checkLabelLayout(image, layout, settings).empty());
+    double hullLeft = 800.0, hullRight = 0.0;
+    for (const glm::ivec2& v : layout.hullPx) {
+        hullLeft = std::min(hullLeft, double(v.x));
+        hullRight = std::max(hullRight, double(v.x));
+    }
+    int left = 0, right = 0;
+    for (const PlacedLabel& l : layout.labels) {
+        left += l.side == LabelSide::Left;
+        right += l.side == LabelSide::Right;
+        const double across = (l.anchorPx.x - 0.5 * (hullLeft + hullRight)) / (hullRight - hullLeft);
+        if (std::abs(across) > 0.1) {
+            EXPECT_EQ(l.side, across < 0 ? LabelSide::Left : LabelSide::Right) << l.caption;
+        }
+    }
+    EXPECT_GE(left, 5);
+    EXPECT_GE(right, 5);
+}

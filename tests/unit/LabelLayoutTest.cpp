@@ -318,3 +318,34 @@ TEST(LabelLayout, RejectsInvalidInput)
     ASSERT_EQ(layout.dropped.size(), 1u);
     EXPECT_EQ(layout.dropped[0].reason, DropReason::NotVisible);
 }
+
+TEST(LabelLayout, NoLeaderPassesThroughAnotherLabelsDot)
+{
+    // Organs in rows, each row's dots level with each other: a straight leader from an inner organ
+    // to its column runs through the outer organs' dots unless the layout turns it away.
+    Scene scene{800, 600, {}};
+    scene.ellipses.push_back({{0.0, 0.0}, {220.0, 250.0}, 0.0, 1000});
+    std::uint32_t segment = 1;
+    for (int row = 0; row < 4; ++row)
+        for (int k = 0; k < 3; ++k)
+            for (int side : {-1, 1})
+                scene.ellipses.push_back(
+                    {{side * (40.0 + 55.0 * k), -150.0 + 100.0 * row}, {14.0, 12.0}, 0.0, segment++});
+    const IdImage image = render(scene);
+    const int count = static_cast<int>(segment - 1);
+    const auto requests = requestsFor(count, 8);
+    LabelLayoutSettings settings;
+    const LabelLayout layout = layoutLabels(image, requests, settings);
+    EXPECT_TRUE(checkLabelLayout(image, layout, settings).empty());
+    EXPECT_GE(static_cast<int>(layout.labels.size()), count * 3 / 4) << "turned away, not dropped";
+    // Independently of the checker: every leader keeps the clearance from every other dot.
+    for (const PlacedLabel& a : layout.labels)
+        for (const PlacedLabel& b : layout.labels) {
+            if (&a == &b)
+                continue;
+            const glm::dvec2 d = a.leaderEndPx - a.anchorPx;
+            const double t = std::clamp(glm::dot(b.anchorPx - a.anchorPx, d) / glm::dot(d, d), 0.0, 1.0);
+            EXPECT_GE(glm::length(a.anchorPx + t * d - b.anchorPx), settings.anchorClearancePx)
+                << a.caption << "'s leader passes " << b.caption << "'s dot";
+        }
+}
