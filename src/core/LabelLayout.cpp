@@ -19,6 +19,7 @@ namespace {
 constexpr std::size_t kSides = 4;
 constexpr int kNoSide = -1;
 constexpr int kClearanceRounds = 40; // rounds of pushing leaders off other labels' anchors
+constexpr int kSettleRounds = 3;     // re-placements against the frame's own layout
 
 int sideIndex(LabelSide side)
 {
@@ -474,21 +475,14 @@ void validate(const std::vector<LabelRequest>& requests, const LabelLayoutSettin
         throw std::invalid_argument("layoutLabels: minimum area and swap budget must be >= 0");
 }
 
-} // namespace
-
-LabelLayout layoutLabels(const IdImage& image, const std::vector<LabelRequest>& requests,
-                         const LabelLayoutSettings& settings, const LabelLayout* previous)
+// One placement of every request from its anchor (hull and anchors computed once per frame), with
+// `previous` for coherence.
+LabelLayout placeLabels(const IdImage& image, const std::vector<LabelRequest>& requests,
+                        const LabelLayoutSettings& settings, const LabelLayout* previous,
+                        const std::vector<glm::ivec2>& hullPx, const std::vector<SegmentAnchor>& anchors)
 {
-    validateIdImage(image, "layoutLabels");
-    validate(requests, settings);
     LabelLayout layout;
-    layout.hullPx = foregroundHullPx(image.foreground, image.width, image.height);
-
-    std::vector<std::uint32_t> segments;
-    segments.reserve(requests.size());
-    for (const LabelRequest& r : requests)
-        segments.push_back(r.segment);
-    const std::vector<SegmentAnchor> anchors = findSegmentAnchors(image, segments, settings.reductionFactor);
+    layout.hullPx = hullPx;
 
     std::unordered_map<std::uint32_t, const PlacedLabel*> before;
     if (previous)
@@ -560,10 +554,21 @@ LabelLayout layoutLabels(const IdImage& image, const std::vector<LabelRequest>& 
                 else if (l.side == LabelSide::Right)
                     previousRight = std::min(previousRight, l.boxPx.min.x);
             }
+            const double freshLeft = frame.columnLineLeftPx, freshRight = frame.columnLineRightPx;
             if (previousLeft <= frame.columnLineLeftPx && previousLeft >= frame.columnLineLeftPx - slack)
                 frame.columnLineLeftPx = previousLeft;
             if (previousRight >= frame.columnLineRightPx && previousRight <= frame.columnLineRightPx + slack)
                 frame.columnLineRightPx = previousRight;
+            // A kept column must not push a caption that fits beside the hull off its side (it
+            // would go to the far column, its leader across the figure): then it hugs the hull.
+            for (const Candidate& c : cands) {
+                if (frame.columnLineLeftPx - c.sizePx.x < frame.viewportPx.min.x &&
+                    freshLeft - c.sizePx.x >= frame.viewportPx.min.x)
+                    frame.columnLineLeftPx = freshLeft;
+                if (frame.columnLineRightPx + c.sizePx.x > frame.viewportPx.max.x &&
+                    freshRight + c.sizePx.x <= frame.viewportPx.max.x)
+                    frame.columnLineRightPx = freshRight;
+            }
         }
         frame.rowLineTopPx = frame.hullBoxPx.min.y - gap;
         frame.rowLineBottomPx = frame.hullBoxPx.max.y + gap;
@@ -626,6 +631,48 @@ LabelLayout layoutLabels(const IdImage& image, const std::vector<LabelRequest>& 
     for (std::size_t r = 0; r < requests.size(); ++r)
         if (isDropped[r])
             layout.dropped.push_back(dropped[r]);
+    return layout;
+}
+
+// The same labels in the same boxes (within a tenth of a pixel).
+bool sameLayout(const LabelLayout& a, const LabelLayout& b)
+{
+    if (a.labels.size() != b.labels.size())
+        return false;
+    for (std::size_t i = 0; i < a.labels.size(); ++i)
+        if (a.labels[i].segment != b.labels[i].segment ||
+            glm::length(a.labels[i].boxPx.min - b.labels[i].boxPx.min) > 0.1 ||
+            glm::length(a.labels[i].boxPx.max - b.labels[i].boxPx.max) > 0.1)
+            return false;
+    return true;
+}
+
+} // namespace
+
+LabelLayout layoutLabels(const IdImage& image, const std::vector<LabelRequest>& requests,
+                         const LabelLayoutSettings& settings, const LabelLayout* previous)
+{
+    validateIdImage(image, "layoutLabels");
+    validate(requests, settings);
+    const std::vector<glm::ivec2> hullPx = foregroundHullPx(image.foreground, image.width, image.height);
+    std::vector<std::uint32_t> segments;
+    segments.reserve(requests.size());
+    for (const LabelRequest& r : requests)
+        segments.push_back(r.segment);
+    const std::vector<SegmentAnchor> anchors = findSegmentAnchors(image, segments, settings.reductionFactor);
+    LabelLayout layout = placeLabels(image, requests, settings, previous, hullPx, anchors);
+    if (!previous)
+        return layout;
+    // With a previous layout, place again against the result until it stays as it is: the next
+    // frame of a still camera (a selection changed, nothing else) then shows the same layout
+    // rather than retrying, one frame later, labels this frame dropped. A few rounds at most.
+    for (int round = 0; round < kSettleRounds; ++round) {
+        LabelLayout again = placeLabels(image, requests, settings, &layout, hullPx, anchors);
+        const bool settled = sameLayout(again, layout);
+        layout = std::move(again);
+        if (settled)
+            break;
+    }
     return layout;
 }
 

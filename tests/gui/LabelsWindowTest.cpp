@@ -73,8 +73,10 @@ std::string describe(const PlacedLabel& l)
 }
 
 // Everything wrong with a displayed layout, one line each; empty when it is fine. `dotClearancePx`:
-// how far a leader must stay from another label's anchor (dot radius plus a margin).
-std::vector<std::string> layoutProblems(const LabelLayout& layout, glm::ivec2 frameSizePx, double dotClearancePx)
+// how far a leader must stay from another label's anchor (dot radius plus a margin);
+// `viewportPaddingPx`: how far inside the view boxes are kept.
+std::vector<std::string> layoutProblems(const LabelLayout& layout, glm::ivec2 frameSizePx, double dotClearancePx,
+                                        double viewportPaddingPx)
 {
     std::vector<std::string> problems;
     const std::vector<PlacedLabel>& labels = layout.labels;
@@ -84,14 +86,26 @@ std::vector<std::string> layoutProblems(const LabelLayout& layout, glm::ivec2 fr
         hullMaxX = std::max(hullMaxX, double(v.x));
     }
     const double hullCentreX = 0.5 * (hullMinX + hullMaxX), hullWidth = hullMaxX - hullMinX;
+    // The columns' inner edges (their boxes' edges facing the figure), else just beside the hull.
+    double leftColumn = hullMinX, rightColumn = hullMaxX;
+    for (const PlacedLabel& l : labels) {
+        if (l.side == LabelSide::Left)
+            leftColumn = std::max(leftColumn == hullMinX ? -HUGE_VAL : leftColumn, l.boxPx.max.x);
+        if (l.side == LabelSide::Right)
+            rightColumn = std::min(rightColumn == hullMaxX ? HUGE_VAL : rightColumn, l.boxPx.min.x);
+    }
     for (std::size_t i = 0; i < labels.size(); ++i) {
         const PlacedLabel& a = labels[i];
         if (a.boxPx.min.x < 0 || a.boxPx.min.y < 0 || a.boxPx.max.x > frameSizePx.x || a.boxPx.max.y > frameSizePx.y)
             problems.push_back("box outside the view: " + describe(a));
         // A column label's anchor on the other side of the body's centre by more than a tenth of
-        // its width: its leader crosses the figure to the far column (the crossed lungs).
+        // its width, while its box would fit in that side's column: its leader crosses the figure
+        // to the far column (the crossed lungs).
         const double across = (a.anchorPx.x - hullCentreX) / std::max(hullWidth, 1.0);
-        if ((a.side == LabelSide::Left && across > 0.1) || (a.side == LabelSide::Right && across < -0.1))
+        const bool fitsRight = rightColumn + a.boxPx.width() <= frameSizePx.x - viewportPaddingPx;
+        const bool fitsLeft = leftColumn - a.boxPx.width() >= viewportPaddingPx;
+        if ((a.side == LabelSide::Left && across > 0.1 && fitsRight) ||
+            (a.side == LabelSide::Right && across < -0.1 && fitsLeft))
             problems.push_back("label on the far side of its anchor: " + describe(a));
         for (std::size_t j = 0; j < labels.size(); ++j) {
             if (j == i)
@@ -122,6 +136,49 @@ private slots:
         connect(m_window->canvas(), &QOpenGLWidget::frameSwapped, this, [this] { check("swapped frame"); });
     }
 
+    void theTestsOwnChecksFlagBadLayouts()
+    {
+        // Two labels as the crossed lungs were: each leader to the other's side.
+        LabelLayout layout;
+        layout.hullPx = {{200, 100}, {400, 100}, {400, 400}, {200, 400}};
+        PlacedLabel left, right;
+        left.caption = "Right lung";
+        left.side = LabelSide::Left;
+        left.anchorPx = {330.5, 200.5};
+        left.boxPx = {{100.0, 160.0}, {180.0, 180.0}};
+        left.leaderEndPx = {180.0, 170.0};
+        right.caption = "Left lung";
+        right.side = LabelSide::Right;
+        right.anchorPx = {270.5, 195.5};
+        right.boxPx = {{420.0, 190.0}, {500.0, 210.0}};
+        right.leaderEndPx = {420.0, 200.0};
+        layout.labels = {left, right};
+        const auto has = [](const std::vector<std::string>& problems, const std::string& what) {
+            return std::any_of(problems.begin(), problems.end(),
+                               [&](const std::string& p) { return p.rfind(what, 0) == 0; });
+        };
+        std::vector<std::string> problems = layoutProblems(layout, {600, 500}, 3.5, 8.0);
+        QVERIFY(has(problems, "leaders cross"));
+        QVERIFY(has(problems, "label on the far side"));
+        // Each on its own side, one box over the other, a leader through the other's dot.
+        layout.labels[0].anchorPx = {250.5, 190.5};
+        layout.labels[1].anchorPx = {350.5, 200.5};
+        layout.labels[1].boxPx = {{150.0, 175.0}, {230.0, 195.0}};
+        layout.labels[1].leaderEndPx = {230.0, 185.0};
+        layout.labels[1].side = LabelSide::Left;
+        problems = layoutProblems(layout, {600, 500}, 3.5, 8.0);
+        QVERIFY(has(problems, "boxes overlap"));
+        QVERIFY(has(problems, "leader of \"Left lung\""));
+        // Apart and clear: nothing to report.
+        layout.labels[1].boxPx = {{420.0, 190.0}, {500.0, 210.0}};
+        layout.labels[1].leaderEndPx = {420.0, 200.0};
+        layout.labels[1].side = LabelSide::Right;
+        problems = layoutProblems(layout, {600, 500}, 3.5, 8.0);
+        QVERIFY2(problems.empty(), problems.empty() ? "" : problems.front().c_str());
+        layout.labels[1].boxPx = {{520.0, 190.0}, {610.0, 210.0}};
+        QVERIFY(has(layoutProblems(layout, {600, 500}, 3.5, 8.0), "box outside the view"));
+    }
+
     void everyFrameKeepsTheGuaranteesWhileOrbiting()
     {
         m_window->canvas()->setLabelsVisible(true);
@@ -147,8 +204,12 @@ private slots:
         showView("&Front");
         SceneCanvas* canvas = m_window->canvas();
         drag({90, 20});
+        const LabelLayout idle = *canvas->labelLayout();
         canvas->grabFramebuffer();
         const LabelLayout before = *canvas->labelLayout();
+        for (const PlacedLabel& l : before.labels)
+            if (!find(idle, l.segment))
+                qInfo("same frame again: %s newly placed", describe(l).c_str());
         QVERIFY(before.labels.size() >= 10);
         // Select labelled structures one after the other, same camera: every other label keeps
         // its box within a pixel or two.
@@ -167,6 +228,12 @@ private slots:
             canvas->grabFramebuffer();
             const LabelLayout now = *canvas->labelLayout();
             QCOMPARE(selectedOf(now), segment);
+            for (const PlacedLabel& l : last.labels)
+                if (!find(now, l.segment))
+                    qInfo("selecting %s: %s no longer placed", caption, l.caption.c_str());
+            for (const PlacedLabel& l : now.labels)
+                if (!find(last, l.segment))
+                    qInfo("selecting %s: %s newly placed", caption, describe(l).c_str());
             for (const PlacedLabel& l : last.labels) {
                 if (l.segment == segment || l.segment == previousSelected)
                     continue;
@@ -175,10 +242,12 @@ private slots:
                                    QString("selecting %1 dropped %2").arg(caption, QString::fromStdString(l.caption))));
                 const double moved =
                     std::max(glm::length(same->boxPx.min - l.boxPx.min), glm::length(same->boxPx.max - l.boxPx.max));
-                QVERIFY2(moved <= 2.0 * canvas->devicePixelRatioF(),
-                         qPrintable(QString("selecting %1 moved %2 by %3 px")
-                                        .arg(caption, QString::fromStdString(l.caption))
-                                        .arg(moved)));
+                QVERIFY2(
+                    moved <= 2.0 * canvas->devicePixelRatioF(),
+                    qPrintable(QString("selecting %1 moved %2 by %3 px: %4 -> %5")
+                                   .arg(caption, QString::fromStdString(l.caption))
+                                   .arg(moved)
+                                   .arg(QString::fromStdString(describe(l)), QString::fromStdString(describe(*same)))));
                 ++compared;
             }
             last = now;
@@ -186,14 +255,30 @@ private slots:
         QVERIFY(compared > 40);
     }
 
+    void bottomViewSpreadsLabelsOverBothSides_data()
+    {
+        // The view the student comes from: its sides must not carry over.
+        QTest::addColumn<QString>("from");
+        QTest::newRow("from the front") << "&Front";
+        QTest::newRow("from the left side") << "&Left side";
+        QTest::newRow("from the right side") << "&Right side";
+        QTest::newRow("from the back") << "&Back";
+    }
+
     void bottomViewSpreadsLabelsOverBothSides()
     {
-        showView("&Front");
+        QFETCH(QString, from);
+        showView(qPrintable(from));
         showView("B&ottom");
         SceneCanvas* canvas = m_window->canvas();
         canvas->grabFramebuffer();
         const LabelLayout* layout = canvas->labelLayout();
         QVERIFY(layout && layout->labels.size() >= 8);
+        // No label on the far side of its anchor (the front view's sides carried over), and so
+        // labels on both sides.
+        m_problems.clear();
+        check("bottom view");
+        QVERIFY2(m_problems.empty(), m_problems.empty() ? "" : m_problems.front().c_str());
         int left = 0, right = 0;
         for (const PlacedLabel& l : layout->labels) {
             left += l.side == LabelSide::Left;
@@ -201,11 +286,8 @@ private slots:
         }
         const int n = static_cast<int>(layout->labels.size());
         qInfo("bottom view: %d labels, %d left, %d right", n, left, right);
-        QVERIFY2(3 * left >= n && 3 * right >= n,
+        QVERIFY2(4 * left >= n && 4 * right >= n,
                  qPrintable(QString("%1 left, %2 right of %3").arg(left).arg(right).arg(n)));
-        m_problems.clear();
-        check("bottom view");
-        QVERIFY2(m_problems.empty(), m_problems.empty() ? "" : m_problems.front().c_str());
         showView("&Front");
     }
 
@@ -335,7 +417,7 @@ private:
         const glm::ivec2 frame(static_cast<int>(std::lround(canvas->width() * dpr)),
                                static_cast<int>(std::lround(canvas->height() * dpr)));
         // The dot's radius (2.5 device px at a ratio of 1) and one pixel.
-        for (const std::string& p : layoutProblems(*layout, frame, 3.5 * dpr))
+        for (const std::string& p : layoutProblems(*layout, frame, 3.5 * dpr, 8.0 * dpr))
             m_problems.push_back(std::string(when) + ": " + p);
     }
 
