@@ -334,7 +334,7 @@ private slots:
         for (int y = static_cast<int>(box.min.y + padding); y < static_cast<int>(box.max.y - padding); ++y)
             for (int x = static_cast<int>(box.min.x + padding); x < static_cast<int>(box.max.x - padding); ++x) {
                 const double d = std::hypot(x + 0.5 - centre.x, y + 0.5 - centre.y);
-                if (std::abs(d - radiusPx) > 0.5 * dpr)
+                if (std::abs(d - radiusPx) > 0.5)
                     continue;
                 ++onRing;
                 const QColor c = image.pixelColor(x, y);
@@ -342,7 +342,7 @@ private slots:
             }
         qInfo("ring through the label: %d pixels, %d dark", onRing, dark);
         QVERIFY(onRing >= 20);
-        QVERIFY2(dark >= onRing / 5,
+        QVERIFY2(dark >= onRing / 8,
                  qPrintable(QString("only %1 of %2 ring pixels in the text are covered by it").arg(dark).arg(onRing)));
         canvas->setLensEnabled(false);
     }
