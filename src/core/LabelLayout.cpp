@@ -18,7 +18,7 @@ namespace {
 
 constexpr std::size_t kSides = 4;
 constexpr int kNoSide = -1;
-constexpr int kClearanceRounds = 40; // rounds of pushing leaders off other labels' anchors
+constexpr int kClearanceRounds = 16; // rounds of pushing leaders off other labels' anchors
 constexpr int kSettleRounds = 3;     // re-placements against the frame's own layout
 
 int sideIndex(LabelSide side)
@@ -411,13 +411,16 @@ void Placer::clearAnchors(Placement& p) const
                 moved[s] = true;
             }
         }
-        bool any = false;
+        // Re-spread; stop when nothing moved any more (boxes held by the view's edge or their
+        // neighbours).
+        const std::vector<glm::dvec2> endsBefore = p.leaderEndPx;
         for (std::size_t s = 0; s < kSides; ++s)
-            if (moved[s]) {
+            if (moved[s])
                 spreadSide(static_cast<int>(s), p);
-                any = true;
-            }
-        if (!any)
+        double progressPx = 0.0;
+        for (std::size_t i = 0; i < endsBefore.size(); ++i)
+            progressPx = std::max(progressPx, glm::length(p.leaderEndPx[i] - endsBefore[i]));
+        if (progressPx < 0.01)
             return;
     }
 }
@@ -661,8 +664,10 @@ LabelLayout layoutLabels(const IdImage& image, const std::vector<LabelRequest>& 
         segments.push_back(r.segment);
     const std::vector<SegmentAnchor> anchors = findSegmentAnchors(image, segments, settings.reductionFactor);
     LabelLayout layout = placeLabels(image, requests, settings, previous, hullPx, anchors);
-    if (!previous)
-        return layout;
+    const bool anyNoRoom = std::any_of(layout.dropped.begin(), layout.dropped.end(),
+                                       [](const DroppedLabel& d) { return d.reason == DropReason::NoRoom; });
+    if (!previous || !anyNoRoom)
+        return layout; // placing again would give the same boxes: nothing was dropped to retry
     // With a previous layout, place again against the result until it stays as it is: the next
     // frame of a still camera (a selection changed, nothing else) then shows the same layout
     // rather than retrying, one frame later, labels this frame dropped. A few rounds at most.
