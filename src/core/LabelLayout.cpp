@@ -115,7 +115,7 @@ private:
     void orderSide(int side, Placement& p) const;
     bool spreadSide(int side, Placement& p) const;
     void untangle(Placement& p) const;
-    void clearAnchors(Placement& p) const;
+    bool clearAnchors(Placement& p) const; // true when it moved a box
     const Candidate& cand(int i) const { return m_cands[static_cast<std::size_t>(i)]; }
 
     const std::vector<Candidate>& m_cands;
@@ -354,11 +354,12 @@ void Placer::untangle(Placement& p) const
 // in later rounds), through a shift of the box's desired position, and the side is spread again.
 // A few rounds; what remains (dots next to the anchor, a box held by the view's edge or its
 // neighbours) is left to the final check.
-void Placer::clearAnchors(Placement& p) const
+bool Placer::clearAnchors(Placement& p) const
 {
     const double clearance = m_settings.anchorClearancePx;
+    bool movedAny = false;
     if (clearance <= 0.0)
-        return;
+        return movedAny;
     std::vector<double> direction(m_cands.size(), 0.0); // -1 / +1 once a label was pushed
     for (int round = 0; round < kClearanceRounds; ++round) {
         std::array<bool, kSides> moved{};
@@ -368,8 +369,19 @@ void Placer::clearAnchors(Placement& p) const
                 const std::size_t ui = static_cast<std::size_t>(i);
                 const glm::dvec2 a = m_cands[ui].anchorPx, e = p.leaderEndPx[ui];
                 const double dx = e[across] - a[across], u = e[along] - a[along];
-                std::vector<std::pair<double, double>> forbidden; // intervals of u
                 const double c = clearance + 0.25;
+                // Most leaders are clear: a cheap test (no root) before the intervals.
+                bool near = false;
+                for (const std::vector<int>& others : p.order)
+                    for (int j : others) {
+                        const glm::dvec2 q = m_cands[static_cast<std::size_t>(j)].anchorPx - a;
+                        const double qx = q[across], qy = q[along], cross = dx * qy - u * qx;
+                        near = near || (j != i && qx * dx > 0.0 && std::abs(qx) > c && std::abs(qx) < std::abs(dx) &&
+                                        cross * cross < c * c * (dx * dx + u * u));
+                    }
+                if (!near)
+                    continue;
+                std::vector<std::pair<double, double>> forbidden; // intervals of u
                 for (const std::vector<int>& others : p.order)
                     for (int j : others) {
                         if (j == i)
@@ -421,8 +433,10 @@ void Placer::clearAnchors(Placement& p) const
         for (std::size_t i = 0; i < endsBefore.size(); ++i)
             progressPx = std::max(progressPx, glm::length(p.leaderEndPx[i] - endsBefore[i]));
         if (progressPx < 0.01)
-            return;
+            return movedAny;
+        movedAny = true;
     }
+    return movedAny;
 }
 
 Placement Placer::place(const std::vector<int>& active)
@@ -448,8 +462,8 @@ Placement Placer::place(const std::vector<int>& active)
         }
     }
     untangle(p);
-    clearAnchors(p);
-    untangle(p);
+    if (clearAnchors(p))
+        untangle(p);
     return p;
 }
 
