@@ -219,6 +219,11 @@ void SceneCanvas::paintGL()
             // The selection (or the quiz's highlight) outlined from the ID map, beneath the labels.
             if (m_outline && m_scene.selectedSegment > 0)
                 m_outline->draw(*m_idMap, m_scene.selectedSegment, target, static_cast<float>(2.0 * dpr));
+        }
+        // The lens ring goes beneath the labels, so that it never runs across their text.
+        if (m_scene.lens.enabled)
+            drawLens(target);
+        if (segmented && m_idMap) {
             if (m_labelsVisible) {
                 if (!m_labels || m_labelsDpr != dpr) {
                     try {
@@ -244,8 +249,6 @@ void SceneCanvas::paintGL()
         } else if (!segmented) {
             m_idMap.reset();
         }
-        if (m_scene.lens.enabled)
-            drawLens(target);
         // A paint that shows a complete image (a finished full frame, shown again or not, or an
         // interaction frame) counts as a frame; a preview or a partly refined image does not.
         if (!m_progress.refining)
@@ -488,13 +491,13 @@ QImage SceneCanvas::renderImage(QSize sizePx)
         const double scale = std::max(1.0, static_cast<double>(sizePx.width()) / std::max(1, width()));
         if (segmented && m_outline && m_scene.selectedSegment > 0)
             m_outline->draw(m_renderer->readIdMap(), m_scene.selectedSegment, target, static_cast<float>(2.0 * scale));
+        if (m_scene.lens.enabled)
+            drawLens(target); // beneath the labels, as on screen
         if (segmented && m_labelsVisible) {
             LabelOverlay overlay(13.0, scale);
             overlay.update(m_renderer->readIdMap(), m_scene, m_data->anatomy, m_language);
             overlay.draw(target);
         }
-        if (m_scene.lens.enabled)
-            drawLens(target);
         image = fbo.toImage();
     } catch (const std::exception& e) {
         m_lastError = QString::fromStdString(e.what());

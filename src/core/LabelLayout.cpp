@@ -18,6 +18,8 @@ namespace {
 
 constexpr std::size_t kSides = 4;
 constexpr int kNoSide = -1;
+constexpr int kClearanceRounds = 16; // rounds of pushing leaders off other labels' anchors
+constexpr int kSettleRounds = 3;     // re-placements against the frame's own layout
 
 int sideIndex(LabelSide side)
 {
@@ -36,6 +38,7 @@ struct Candidate {
     std::uint32_t segment = 0;
     int previousSide = kNoSide; // side in the previous layout, kNoSide when it had no label there
     glm::dvec2 previousCentrePx{0.0};
+    glm::dvec2 previousAnchorPx{0.0};
 };
 
 // Strict weak order: selected first, then higher priority, larger area, smaller segment id.
@@ -95,6 +98,7 @@ struct Placement {
     std::vector<glm::dvec2> leaderEndPx;        // per candidate
     std::vector<int> sideOf;                    // per candidate, kNoSide when unplaced
     std::vector<int> overflow;                  // candidates that found no room
+    std::vector<double> shiftPx;                // per candidate, added to its desired position along its side
 };
 
 class Placer {
@@ -111,6 +115,7 @@ private:
     void orderSide(int side, Placement& p) const;
     bool spreadSide(int side, Placement& p) const;
     void untangle(Placement& p) const;
+    bool clearAnchors(Placement& p) const; // true when it moved a box
     const Candidate& cand(int i) const { return m_cands[static_cast<std::size_t>(i)]; }
 
     const std::vector<Candidate>& m_cands;
@@ -270,9 +275,16 @@ bool Placer::spreadSide(int side, Placement& p) const
     sizes.reserve(members.size());
     for (int i : members) {
         const Candidate& c = cand(i);
-        const double target =
-            c.previousSide == side ? (1.0 - w) * c.anchorPx[axis] + w * c.previousCentrePx[axis] : c.anchorPx[axis];
-        desired.push_back(target);
+        // New on this side: level with the anchor. Kept: where the previous box was, moved as far
+        // as the anchor moved, and from there towards the anchor by at most (1 - w) times that
+        // motion. A still anchor keeps its box exactly where it was.
+        double target = c.anchorPx[axis];
+        if (c.previousSide == side) {
+            const double followed = c.previousCentrePx[axis] + (c.anchorPx[axis] - c.previousAnchorPx[axis]);
+            const double limit = (1.0 - w) * glm::length(c.anchorPx - c.previousAnchorPx);
+            target = followed + std::clamp(c.anchorPx[axis] - followed, -limit, limit);
+        }
+        desired.push_back(target + p.shiftPx[static_cast<std::size_t>(i)]);
         sizes.push_back(c.sizePx[axis]);
     }
     const double lo = axis == 1 ? m_frame.viewportPx.min.y : m_frame.rowLoPx;
@@ -332,12 +344,108 @@ void Placer::untangle(Placement& p) const
     }
 }
 
+// A leader that passes closer than the clearance to another label's anchor is turned away from it
+// by moving its box along its side (its anchor end stays). For a leader from anchor a to the end
+// (X, E) on its side's line (coordinates across and along the side, relative to a: dx = X - a,
+// u = E - a), a dot q = (qx, qy) lies within the clearance c of the leader's line when
+// (dx qy - u qx)^2 < c^2 (dx^2 + u^2), i.e. for u strictly between
+// dx (qx qy -+ c sqrt(qx^2 + qy^2 - c^2)) / (qx^2 - c^2) (where |qx| > c, the dot on the way to the
+// side). The end goes to the nearer edge of the union of these intervals around it (the same edge
+// in later rounds), through a shift of the box's desired position, and the side is spread again.
+// A few rounds; what remains (dots next to the anchor, a box held by the view's edge or its
+// neighbours) is left to the final check.
+bool Placer::clearAnchors(Placement& p) const
+{
+    const double clearance = m_settings.anchorClearancePx;
+    bool movedAny = false;
+    if (clearance <= 0.0)
+        return movedAny;
+    std::vector<double> direction(m_cands.size(), 0.0); // -1 / +1 once a label was pushed
+    for (int round = 0; round < kClearanceRounds; ++round) {
+        std::array<bool, kSides> moved{};
+        for (std::size_t s = 0; s < kSides; ++s) {
+            const int along = s < 2 ? 1 : 0, across = 1 - along;
+            for (int i : p.order[s]) {
+                const std::size_t ui = static_cast<std::size_t>(i);
+                const glm::dvec2 a = m_cands[ui].anchorPx, e = p.leaderEndPx[ui];
+                const double dx = e[across] - a[across], u = e[along] - a[along];
+                const double c = clearance + 0.25;
+                // Most leaders are clear: a cheap test (no root) before the intervals.
+                bool near = false;
+                for (const std::vector<int>& others : p.order)
+                    for (int j : others) {
+                        const glm::dvec2 q = m_cands[static_cast<std::size_t>(j)].anchorPx - a;
+                        const double qx = q[across], qy = q[along], cross = dx * qy - u * qx;
+                        near = near || (j != i && qx * dx > 0.0 && std::abs(qx) > c && std::abs(qx) < std::abs(dx) &&
+                                        cross * cross < c * c * (dx * dx + u * u));
+                    }
+                if (!near)
+                    continue;
+                std::vector<std::pair<double, double>> forbidden; // intervals of u
+                for (const std::vector<int>& others : p.order)
+                    for (int j : others) {
+                        if (j == i)
+                            continue;
+                        const glm::dvec2 q = m_cands[static_cast<std::size_t>(j)].anchorPx - a;
+                        const double qx = q[across], qy = q[along];
+                        if (qx * dx <= 0.0 || std::abs(qx) <= c || std::abs(qx) >= std::abs(dx))
+                            continue;
+                        const double root = c * std::sqrt(qx * qx + qy * qy - c * c);
+                        const double u1 = dx * (qx * qy - root) / (qx * qx - c * c);
+                        const double u2 = dx * (qx * qy + root) / (qx * qx - c * c);
+                        forbidden.emplace_back(std::min(u1, u2), std::max(u1, u2));
+                    }
+                if (forbidden.empty())
+                    continue;
+                // The connected stretch of forbidden positions around u, if any.
+                std::sort(forbidden.begin(), forbidden.end());
+                double lo = 0.0, hi = 0.0;
+                bool inside = false;
+                for (const auto& [from, to] : forbidden) {
+                    if (inside && from <= hi) {
+                        hi = std::max(hi, to);
+                        continue;
+                    }
+                    if (inside)
+                        break;
+                    if (from < u && u < to) {
+                        lo = from;
+                        hi = to;
+                        inside = true;
+                    }
+                }
+                if (!inside)
+                    continue;
+                double& dir = direction[ui];
+                if (dir == 0.0)
+                    dir = u - lo <= hi - u ? -1.0 : 1.0;
+                p.shiftPx[ui] += (dir < 0.0 ? lo - 0.5 : hi + 0.5) - u;
+                moved[s] = true;
+            }
+        }
+        // Re-spread; stop when nothing moved any more (boxes held by the view's edge or their
+        // neighbours).
+        const std::vector<glm::dvec2> endsBefore = p.leaderEndPx;
+        for (std::size_t s = 0; s < kSides; ++s)
+            if (moved[s])
+                spreadSide(static_cast<int>(s), p);
+        double progressPx = 0.0;
+        for (std::size_t i = 0; i < endsBefore.size(); ++i)
+            progressPx = std::max(progressPx, glm::length(p.leaderEndPx[i] - endsBefore[i]));
+        if (progressPx < 0.01)
+            return movedAny;
+        movedAny = true;
+    }
+    return movedAny;
+}
+
 Placement Placer::place(const std::vector<int>& active)
 {
     Placement p;
     p.boxPx.assign(m_cands.size(), RectPx{});
     p.leaderEndPx.assign(m_cands.size(), glm::dvec2(0.0));
     p.sideOf.assign(m_cands.size(), kNoSide);
+    p.shiftPx.assign(m_cands.size(), 0.0);
     if (active.empty())
         return p;
     assignSides(active, p);
@@ -354,6 +462,8 @@ Placement Placer::place(const std::vector<int>& active)
         }
     }
     untangle(p);
+    if (clearAnchors(p))
+        untangle(p);
     return p;
 }
 
@@ -371,8 +481,9 @@ void validate(const std::vector<LabelRequest>& requests, const LabelLayoutSettin
     }
     const auto nonNegative = [](double v) { return std::isfinite(v) && v >= 0.0; };
     if (!nonNegative(s.boxMarginPx) || !nonNegative(s.hullGapPx) || !nonNegative(s.boxPaddingPx) ||
-        !nonNegative(s.viewportPaddingPx) || !nonNegative(s.sideHysteresis) || !nonNegative(s.coherenceWeight) ||
-        !nonNegative(s.columnHysteresis) || !nonNegative(s.areaHysteresis) || s.areaHysteresis > 1.0)
+        !nonNegative(s.viewportPaddingPx) || !nonNegative(s.anchorClearancePx) || !nonNegative(s.sideHysteresis) ||
+        !nonNegative(s.coherenceWeight) || !nonNegative(s.columnHysteresis) || !nonNegative(s.areaHysteresis) ||
+        s.areaHysteresis > 1.0)
         throw std::invalid_argument("layoutLabels: distances, hysteresis and weights must be finite and >= 0");
     if (s.reductionFactor < 1 || s.reductionFactor > 64)
         throw std::invalid_argument("layoutLabels: reduction factor " + std::to_string(s.reductionFactor) +
@@ -381,21 +492,14 @@ void validate(const std::vector<LabelRequest>& requests, const LabelLayoutSettin
         throw std::invalid_argument("layoutLabels: minimum area and swap budget must be >= 0");
 }
 
-} // namespace
-
-LabelLayout layoutLabels(const IdImage& image, const std::vector<LabelRequest>& requests,
-                         const LabelLayoutSettings& settings, const LabelLayout* previous)
+// One placement of every request from its anchor (hull and anchors computed once per frame), with
+// `previous` for coherence.
+LabelLayout placeLabels(const IdImage& image, const std::vector<LabelRequest>& requests,
+                        const LabelLayoutSettings& settings, const LabelLayout* previous,
+                        const std::vector<glm::ivec2>& hullPx, const std::vector<SegmentAnchor>& anchors)
 {
-    validateIdImage(image, "layoutLabels");
-    validate(requests, settings);
     LabelLayout layout;
-    layout.hullPx = foregroundHullPx(image.foreground, image.width, image.height);
-
-    std::vector<std::uint32_t> segments;
-    segments.reserve(requests.size());
-    for (const LabelRequest& r : requests)
-        segments.push_back(r.segment);
-    const std::vector<SegmentAnchor> anchors = findSegmentAnchors(image, segments, settings.reductionFactor);
+    layout.hullPx = hullPx;
 
     std::unordered_map<std::uint32_t, const PlacedLabel*> before;
     if (previous)
@@ -440,6 +544,7 @@ LabelLayout layoutLabels(const IdImage& image, const std::vector<LabelRequest>& 
         if (const auto it = before.find(c.segment); it != before.end()) {
             c.previousSide = sideIndex(it->second->side);
             c.previousCentrePx = it->second->boxPx.centre();
+            c.previousAnchorPx = it->second->anchorPx;
         }
         cands.push_back(c);
     }
@@ -466,10 +571,21 @@ LabelLayout layoutLabels(const IdImage& image, const std::vector<LabelRequest>& 
                 else if (l.side == LabelSide::Right)
                     previousRight = std::min(previousRight, l.boxPx.min.x);
             }
+            const double freshLeft = frame.columnLineLeftPx, freshRight = frame.columnLineRightPx;
             if (previousLeft <= frame.columnLineLeftPx && previousLeft >= frame.columnLineLeftPx - slack)
                 frame.columnLineLeftPx = previousLeft;
             if (previousRight >= frame.columnLineRightPx && previousRight <= frame.columnLineRightPx + slack)
                 frame.columnLineRightPx = previousRight;
+            // A kept column must not push a caption that fits beside the hull off its side (it
+            // would go to the far column, its leader across the figure): then it hugs the hull.
+            for (const Candidate& c : cands) {
+                if (frame.columnLineLeftPx - c.sizePx.x < frame.viewportPx.min.x &&
+                    freshLeft - c.sizePx.x >= frame.viewportPx.min.x)
+                    frame.columnLineLeftPx = freshLeft;
+                if (frame.columnLineRightPx + c.sizePx.x > frame.viewportPx.max.x &&
+                    freshRight + c.sizePx.x <= frame.viewportPx.max.x)
+                    frame.columnLineRightPx = freshRight;
+            }
         }
         frame.rowLineTopPx = frame.hullBoxPx.min.y - gap;
         frame.rowLineBottomPx = frame.hullBoxPx.max.y + gap;
@@ -513,7 +629,7 @@ LabelLayout layoutLabels(const IdImage& image, const std::vector<LabelRequest>& 
             layout.labels.push_back(std::move(l));
             labelCandidate.push_back(i);
         }
-        const std::vector<LayoutViolation> violations = checkLabelLayout(image, layout, settings.boxMarginPx);
+        const std::vector<LayoutViolation> violations = checkLabelLayout(image, layout, settings);
         if (violations.empty())
             break;
         int victim = -1;
@@ -532,6 +648,50 @@ LabelLayout layoutLabels(const IdImage& image, const std::vector<LabelRequest>& 
     for (std::size_t r = 0; r < requests.size(); ++r)
         if (isDropped[r])
             layout.dropped.push_back(dropped[r]);
+    return layout;
+}
+
+// The same labels in the same boxes (within a tenth of a pixel).
+bool sameLayout(const LabelLayout& a, const LabelLayout& b)
+{
+    if (a.labels.size() != b.labels.size())
+        return false;
+    for (std::size_t i = 0; i < a.labels.size(); ++i)
+        if (a.labels[i].segment != b.labels[i].segment ||
+            glm::length(a.labels[i].boxPx.min - b.labels[i].boxPx.min) > 0.1 ||
+            glm::length(a.labels[i].boxPx.max - b.labels[i].boxPx.max) > 0.1)
+            return false;
+    return true;
+}
+
+} // namespace
+
+LabelLayout layoutLabels(const IdImage& image, const std::vector<LabelRequest>& requests,
+                         const LabelLayoutSettings& settings, const LabelLayout* previous)
+{
+    validateIdImage(image, "layoutLabels");
+    validate(requests, settings);
+    const std::vector<glm::ivec2> hullPx = foregroundHullPx(image.foreground, image.width, image.height);
+    std::vector<std::uint32_t> segments;
+    segments.reserve(requests.size());
+    for (const LabelRequest& r : requests)
+        segments.push_back(r.segment);
+    const std::vector<SegmentAnchor> anchors = findSegmentAnchors(image, segments, settings.reductionFactor);
+    LabelLayout layout = placeLabels(image, requests, settings, previous, hullPx, anchors);
+    const bool anyNoRoom = std::any_of(layout.dropped.begin(), layout.dropped.end(),
+                                       [](const DroppedLabel& d) { return d.reason == DropReason::NoRoom; });
+    if (!previous || !anyNoRoom)
+        return layout; // placing again would give the same boxes: nothing was dropped to retry
+    // With a previous layout, place again against the result until it stays as it is: the next
+    // frame of a still camera (a selection changed, nothing else) then shows the same layout
+    // rather than retrying, one frame later, labels this frame dropped. A few rounds at most.
+    for (int round = 0; round < kSettleRounds; ++round) {
+        LabelLayout again = placeLabels(image, requests, settings, &layout, hullPx, anchors);
+        const bool settled = sameLayout(again, layout);
+        layout = std::move(again);
+        if (settled)
+            break;
+    }
     return layout;
 }
 

@@ -66,3 +66,11 @@ add_test(NAME gui.bench_interaction_runs COMMAND vesalius-bench --interaction --
 set_tests_properties(gui.bench_interaction_runs PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb"
                      RESOURCE_LOCK x_display
                      PASS_REGULAR_EXPRESSION "event_latency_p99_ms: [0-9.]+\ndrag_ms_per_frame_median: [0-9.]+")
+
+# Issue 12 item 6, labels: every displayed layout keeps its guarantees while orbiting (checked by
+# the test's own arithmetic), selection changes keep the boxes, the bottom view uses both sides,
+# the lens ring lies beneath the labels.
+add_executable(ves_gui_labels_tests LabelsWindowTest.cpp)
+target_link_libraries(ves_gui_labels_tests PRIVATE ves_app Qt6::Test ves_warnings)
+add_test(NAME gui.labels COMMAND ves_gui_labels_tests -platform xcb)
+set_tests_properties(gui.labels PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb" TIMEOUT 600 RESOURCE_LOCK x_display)

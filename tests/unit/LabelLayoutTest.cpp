@@ -129,7 +129,7 @@ std::map<std::uint32_t, std::int64_t> areas(const IdImage& image)
 // Every guarantee, checked here independently of layoutLabels' own check where cheap.
 void expectGuarantees(const Case& c, const LabelLayout& layout)
 {
-    const auto violations = checkLabelLayout(c.image, layout, c.settings.boxMarginPx);
+    const auto violations = checkLabelLayout(c.image, layout, c.settings);
     for (const auto& v : violations)
         ADD_FAILURE() << toString(v);
     const auto area = areas(c.image);
@@ -223,7 +223,7 @@ TEST(LabelLayout, TextbookFigureKeepsEveryLabelWhenThereIsRoom)
     const IdImage image = render(organScene(800, 600, 12, 5));
     const auto requests = requestsFor(12, 5);
     const LabelLayout layout = layoutLabels(image, requests);
-    EXPECT_TRUE(checkLabelLayout(image, layout, LabelLayoutSettings{}.boxMarginPx).empty());
+    EXPECT_TRUE(checkLabelLayout(image, layout, LabelLayoutSettings{}).empty());
     int placedOrTooSmall = static_cast<int>(layout.labels.size());
     for (const auto& d : layout.dropped)
         placedOrTooSmall += d.reason != DropReason::NoRoom;
@@ -277,7 +277,7 @@ TEST(LabelLayout, DropsTheLeastImportantWhenThereIsNoRoom)
     LabelLayoutSettings settings;
     settings.minVisibleAreaPx = 1;
     const LabelLayout layout = layoutLabels(image, requests, settings);
-    EXPECT_TRUE(checkLabelLayout(image, layout, settings.boxMarginPx).empty());
+    EXPECT_TRUE(checkLabelLayout(image, layout, settings).empty());
     ASSERT_FALSE(layout.labels.empty());
     int noRoom = 0;
     for (const auto& d : layout.dropped)
@@ -317,4 +317,35 @@ TEST(LabelLayout, RejectsInvalidInput)
     EXPECT_TRUE(layout.labels.empty());
     ASSERT_EQ(layout.dropped.size(), 1u);
     EXPECT_EQ(layout.dropped[0].reason, DropReason::NotVisible);
+}
+
+TEST(LabelLayout, NoLeaderPassesThroughAnotherLabelsDot)
+{
+    // Organs in rows, each row's dots level with each other: a straight leader from an inner organ
+    // to its column runs through the outer organs' dots unless the layout turns it away.
+    Scene scene{800, 600, {}};
+    scene.ellipses.push_back({{0.0, 0.0}, {220.0, 250.0}, 0.0, 1000});
+    std::uint32_t segment = 1;
+    for (int row = 0; row < 4; ++row)
+        for (int k = 0; k < 3; ++k)
+            for (int side : {-1, 1})
+                scene.ellipses.push_back(
+                    {{side * (40.0 + 55.0 * k), -150.0 + 100.0 * row}, {14.0, 12.0}, 0.0, segment++});
+    const IdImage image = render(scene);
+    const int count = static_cast<int>(segment - 1);
+    const auto requests = requestsFor(count, 8);
+    LabelLayoutSettings settings;
+    const LabelLayout layout = layoutLabels(image, requests, settings);
+    EXPECT_TRUE(checkLabelLayout(image, layout, settings).empty());
+    EXPECT_GE(static_cast<int>(layout.labels.size()), count * 3 / 4) << "turned away, not dropped";
+    // Independently of the checker: every leader keeps the clearance from every other dot.
+    for (const PlacedLabel& a : layout.labels)
+        for (const PlacedLabel& b : layout.labels) {
+            if (&a == &b)
+                continue;
+            const glm::dvec2 d = a.leaderEndPx - a.anchorPx;
+            const double t = std::clamp(glm::dot(b.anchorPx - a.anchorPx, d) / glm::dot(d, d), 0.0, 1.0);
+            EXPECT_GE(glm::length(a.anchorPx + t * d - b.anchorPx), settings.anchorClearancePx)
+                << a.caption << "'s leader passes " << b.caption << "'s dot";
+        }
 }
