@@ -208,7 +208,7 @@ void SceneCanvas::paintGL()
                                 static_cast<int>(std::lround(height() * dpr)));
         const bool segmented = m_data && m_data->labels;
         const RenderTarget image{ensureImage(sizePx), sizePx.x, sizePx.y};
-        const bool newIdMap = renderWithinBudget(image, segmented);
+        const NewIdMap newIdMap = renderWithinBudget(image, segmented);
         m_frameSizePx = sizePx;
 
         // What the image holds, then what is drawn over it from the last ID map.
@@ -238,9 +238,11 @@ void SceneCanvas::paintGL()
                     }
                 }
                 if (m_labels && m_labelsVisible) {
-                    // The layout follows the ID map; placing labels again on the same map would
-                    // only cost time while a frame is refined.
-                    if (newIdMap || m_labelsDirty)
+                    // The layout follows complete ID maps (interaction frames and full frames):
+                    // a preview's map would move the labels twice for one change (and, through the
+                    // layout's memory of the last frame, leave them off their place); placing labels
+                    // again on the same map would only cost time while a frame is refined.
+                    if (newIdMap == NewIdMap::Complete || m_labelsDirty)
                         m_labels->update(*m_idMap, m_scene, m_data->anatomy, m_language, m_frameSizePx);
                     m_labelsDirty = false;
                     m_labels->draw(target);
@@ -280,7 +282,7 @@ unsigned SceneCanvas::ensureImage(glm::ivec2 sizePx)
     return m_image->framebuffer.id();
 }
 
-bool SceneCanvas::renderWithinBudget(const RenderTarget& image, bool segmented)
+SceneCanvas::NewIdMap SceneCanvas::renderWithinBudget(const RenderTarget& image, bool segmented)
 {
     using Clock = std::chrono::steady_clock;
     const auto elapsedMs = [](Clock::time_point t0) {
@@ -290,10 +292,10 @@ bool SceneCanvas::renderWithinBudget(const RenderTarget& image, bool segmented)
     const double pixels = static_cast<double>(image.width) * image.height;
     RenderOptions options;
     options.idMap = segmented;
-    const auto finish = [&](bool /*complete*/) {
+    const auto finish = [&](NewIdMap kind) {
         if (segmented)
             m_idMap = std::make_unique<IdMap>(m_renderer->readIdMap());
-        return true;
+        return kind;
     };
     const auto renderReduced = [&](double scale) {
         // The whole view at reduced quality, its resolution picked so that it fits the budget.
@@ -320,13 +322,13 @@ bool SceneCanvas::renderWithinBudget(const RenderTarget& image, bool segmented)
         m_progress = {};
         m_progress.revision = key;
         m_progress.reducedShown = true;
-        return finish(true);
+        return finish(NewIdMap::Complete);
     }
     if (!m_progress.refining && m_progress.complete && m_progress.revision == key)
-        return false; // the image is the full frame of this scene
+        return NewIdMap::None; // the image is the full frame of this scene
     if (m_fullFrameNow)
         m_progress = {}; // a refinement under way is replaced by the whole frame
-    bool newIdMap = false;
+    NewIdMap newIdMap = NewIdMap::None;
     if (m_progress.revision != key || (!m_progress.refining && !m_progress.reducedShown)) {
         // A new state. Rendered whole when that fits the budget (measured on earlier frames), else
         // a reduced preview now and the full frame in bands, one paint at a time.
@@ -340,11 +342,11 @@ bool SceneCanvas::renderWithinBudget(const RenderTarget& image, bool segmented)
             m_fullMsPerPixel = elapsedMs(t0) / std::max(1.0, pixels);
             m_lastResolutionScale = 1.0;
             m_progress.complete = true;
-            return finish(true);
+            return finish(NewIdMap::Complete);
         }
         renderReduced(m_reducedMsPerPixel > 0.0 ? budgetScale() : kFirstReducedScale);
         m_progress.reducedShown = true;
-        newIdMap = finish(false);
+        newIdMap = finish(NewIdMap::Preview);
     }
     if (!m_progress.refining) {
         // The image shows a reduced frame of this state (a preview or the last interaction frame):
@@ -353,8 +355,8 @@ bool SceneCanvas::renderWithinBudget(const RenderTarget& image, bool segmented)
         m_progress.nextRowTop = image.height;
         m_bandMsPerPixel =
             std::max(m_fullMsPerPixel, m_reducedMsPerPixel / std::max(0.05, m_scene.settings.interactionSamples));
-        if (newIdMap)
-            return true; // the preview was this paint's work
+        if (newIdMap != NewIdMap::None)
+            return newIdMap; // the preview was this paint's work
     }
     // Refinement: full-quality bands of about kBandMs each until this paint's budget is spent. The
     // cost per pixel varies over the view (background is cheap): each band is sized by the dearest
@@ -376,10 +378,10 @@ bool SceneCanvas::renderWithinBudget(const RenderTarget& image, bool segmented)
         m_progress.nextRowTop = bottom;
     } while (m_progress.nextRowTop > 0 && elapsedMs(paintStart) < m_frameBudgetMs - bandMs);
     if (m_progress.nextRowTop > 0)
-        return false;
+        return NewIdMap::None;
     m_progress.refining = false;
     m_progress.complete = true;
-    return finish(true);
+    return finish(NewIdMap::Complete);
 }
 
 void SceneCanvas::paintUnavailable()

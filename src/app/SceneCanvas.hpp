@@ -198,8 +198,10 @@ private:
     std::unique_ptr<ViewImage> m_image;
     // The view's image at `sizePx` device pixels (made anew when the size changes); its framebuffer.
     unsigned ensureImage(glm::ivec2 sizePx);
-    // Renders what this paint can afford into `image`; true when a new ID map (m_idMap) came with it.
-    bool renderWithinBudget(const RenderTarget& image, bool segmented);
+    // Renders what this paint can afford into `image`; says whether a new ID map (m_idMap) came
+    // with it, and whether that is a preview's or a complete image's.
+    enum class NewIdMap { None, Preview, Complete };
+    NewIdMap renderWithinBudget(const RenderTarget& image, bool segmented);
     QString m_lastError;
 };
 

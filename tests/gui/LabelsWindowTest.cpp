@@ -205,7 +205,7 @@ private slots:
         SceneCanvas* canvas = m_window->canvas();
         drag({90, 20});
         const LabelLayout idle = *canvas->labelLayout();
-        canvas->grabFramebuffer();
+        canvas->renderImage();
         const LabelLayout before = *canvas->labelLayout();
         for (const PlacedLabel& l : before.labels)
             if (!find(idle, l.segment))
@@ -225,7 +225,7 @@ private slots:
             const std::uint32_t segment = target->segment;
             m_window->selectSegment(static_cast<int>(segment));
             QCOMPARE(m_window->scene().selectedSegment, static_cast<int>(segment));
-            canvas->grabFramebuffer();
+            canvas->renderImage();
             const LabelLayout now = *canvas->labelLayout();
             QCOMPARE(selectedOf(now), segment);
             for (const PlacedLabel& l : last.labels)
@@ -271,7 +271,7 @@ private slots:
         showView(qPrintable(from));
         showView("B&ottom");
         SceneCanvas* canvas = m_window->canvas();
-        canvas->grabFramebuffer();
+        canvas->renderImage();
         const LabelLayout* layout = canvas->labelLayout();
         QVERIFY(layout && layout->labels.size() >= 8);
         // No label on the far side of its anchor (the front view's sides carried over), and so
@@ -296,7 +296,7 @@ private slots:
         SceneCanvas* canvas = m_window->canvas();
         Scene& scene = m_window->scene();
         canvas->setLensEnabled(true);
-        canvas->grabFramebuffer();
+        canvas->renderImage();
         const double dpr = canvas->devicePixelRatioF();
         // A left-column label in the middle of the column; the ring's top runs horizontally
         // through its text.
@@ -321,7 +321,7 @@ private slots:
             scene.lens.radius = radiusPx / (std::min(canvas->width(), canvas->height()) * dpr);
             scene.lens.centre = {centre.x / (canvas->width() * dpr), 1.0 - centre.y / (canvas->height() * dpr)};
             scene.touch();
-            image = canvas->grabFramebuffer();
+            image = canvas->renderImage();
             if (const PlacedLabel* moved = find(*canvas->labelLayout(), segment);
                 moved && glm::length(moved->boxPx.min - box.min) < 0.5)
                 break;
@@ -388,7 +388,7 @@ private:
         QTest::mouseRelease(canvas, Qt::LeftButton, Qt::NoModifier, at);
         if (!QTest::qWaitFor([canvas] { return !canvas->interacting(); }, 5000))
             m_problems.push_back("the interaction did not end");
-        canvas->grabFramebuffer(); // the idle frame at full resolution
+        canvas->renderImage(); // the idle frame at full resolution (rendered whole, not refined in bands)
         check("idle frame");
         return steps;
     }
