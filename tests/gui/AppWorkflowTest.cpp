@@ -340,7 +340,7 @@ private slots:
     void cleanupTestCase() { m_window.reset(); }
 
 private:
-    QImage render() { return m_window->canvas()->grabFramebuffer(); }
+    QImage render() { return m_window->canvas()->renderImage(); } // the full frame, never a preview
 
     void drag(QPoint from, QPoint to)
     {

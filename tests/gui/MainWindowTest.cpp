@@ -180,7 +180,8 @@ private:
                 item->setCheckState(Qt::Unchecked);
     }
 
-    QImage renderNow() { return m_window->canvas()->grabFramebuffer(); }
+    // The view at full quality now (one paint of the window may show a preview while a frame refines).
+    QImage renderNow() { return m_window->canvas()->renderImage(); }
 
     std::unique_ptr<MainWindow> m_window;
 };

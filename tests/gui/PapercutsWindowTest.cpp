@@ -406,7 +406,7 @@ private:
         return window;
     }
 
-    QImage render() { return m_window->canvas()->grabFramebuffer(); }
+    QImage render() { return m_window->canvas()->renderImage(); } // the full frame, never a preview
 
     QStandardItem* findItem(const QString& caption) const
     {
