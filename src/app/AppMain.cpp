@@ -6,7 +6,6 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QMessageBox>
-#include <QSurfaceFormat>
 #include <QTimer>
 
 #include "app/GuideTour.hpp"
@@ -15,10 +14,7 @@
 
 int main(int argc, char** argv)
 {
-    QSurfaceFormat format;
-    format.setVersion(4, 5);
-    format.setProfile(QSurfaceFormat::CoreProfile);
-    QSurfaceFormat::setDefaultFormat(format);
+    ves::useOpenGl45CoreByDefault();
     QApplication app(argc, argv);
     // VTK 9.1 parses numbers with the C library: keep them locale-independent (IO-HAZARDS.md).
     std::setlocale(LC_NUMERIC, "C");

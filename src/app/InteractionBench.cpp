@@ -15,7 +15,6 @@
 #include <QElapsedTimer>
 #include <QEvent>
 #include <QMouseEvent>
-#include <QSurfaceFormat>
 
 #include "app/MainWindow.hpp"
 #include "app/SceneCanvas.hpp"
@@ -196,10 +195,7 @@ int runInteractionBench(int argc, char** argv)
             std::exit(2);
         }
     }
-    QSurfaceFormat format;
-    format.setVersion(4, 5);
-    format.setProfile(QSurfaceFormat::CoreProfile);
-    QSurfaceFormat::setDefaultFormat(format);
+    useOpenGl45CoreByDefault();
     QApplication app(argc, argv);
     std::setlocale(LC_NUMERIC, "C");
     QApplication::setApplicationName("vesalius-bench-interaction"); // settings of its own

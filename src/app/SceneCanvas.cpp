@@ -14,11 +14,20 @@
 #include <QMouseEvent>
 #include <QOpenGLFramebufferObject>
 #include <QPainter>
+#include <QSurfaceFormat>
 #include <QTimer>
 #include <QToolTip>
 #include <QWheelEvent>
 
 namespace ves {
+
+void useOpenGl45CoreByDefault()
+{
+    QSurfaceFormat format;
+    format.setVersion(4, 5);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    QSurfaceFormat::setDefaultFormat(format);
+}
 
 struct SceneCanvas::ViewImage {
     gl::Texture color;

@@ -22,6 +22,9 @@
 
 namespace ves {
 
+// The context every canvas needs (OpenGL 4.5 core) as the default format; call before QApplication.
+void useOpenGl45CoreByDefault();
+
 class VolumeRenderer;
 class LabelOverlay;
 class ShapeRenderer;

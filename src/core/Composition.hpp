@@ -1,9 +1,8 @@
 #pragma once
-// The composition model of PRODUCT.md section 3, evaluated in a form that is stable for every
-// input (exact 0 and 1 opacities, importance differences of 1e4, accumulated opacity near 0 or 1).
-// Templated on the scalar so tests can run it in float (as the GPU does) and double (the
-// reference). The GLSL twin is shaders/lib/compositing.glsl; tests/gpu/StabilityTest.cpp checks
-// that both agree.
+// The composition model of docs/RENDERING.md ("Composition and its numerical form"), evaluated in a form that is stable
+// for every input (exact 0 and 1 opacities, importance differences of 1e4, accumulated opacity near 0 or 1). Templated
+// on the scalar so tests can run it in float (as the GPU does) and double (the reference). The GLSL twin is
+// shaders/lib/compositing.glsl; tests/gpu/StabilityTest.cpp checks that both agree.
 #include <algorithm>
 #include <cmath>
 

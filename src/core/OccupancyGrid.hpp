@@ -17,8 +17,8 @@
 
 namespace ves {
 
-// What the importance measure of a sample is made of (PRODUCT.md section 3), without the global
-// and focus factors, which the shader applies per ray.
+// What the importance measure of a sample is made of (docs/RENDERING.md, "Importance-aware composition"), without the
+// global and focus factors, which the shader applies per ray.
 struct ImportanceMeasureBound {
     double intensityWeight = 0.0, gradientWeight = 0.0, silhouetteWeight = 0.0, segmentWeight = 0.0;
     double silhouetteP = 1.0;

@@ -56,7 +56,7 @@ enum class CompositionMode { FrontToBack, ImportanceAware };
 std::string toString(CompositionMode mode); // "dvr" or "importance"
 std::optional<CompositionMode> compositionModeFromString(const std::string& name);
 
-// Weights of the importance measures (PRODUCT.md section 3): sample importance is
+// Weights of the importance measures (docs/RENDERING.md, "Importance-aware composition"): sample importance is
 // global * focus * (intensity * s + gradient * |g| + silhouette * sil + segment * importance(seg)),
 // and the background sample at the end of each ray has importance global * focus * background.
 struct ImportanceWeights {

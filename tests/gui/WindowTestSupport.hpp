@@ -7,7 +7,6 @@
 #include <QApplication>
 #include <QSettings>
 #include <QStandardPaths>
-#include <QSurfaceFormat>
 #include <QtTest>
 
 #include "app/MainWindow.hpp"
@@ -39,10 +38,7 @@ inline void openPhantomWindow(std::unique_ptr<MainWindow>& window)
 template <typename Test> int runWindowTest(int argc, char** argv, const char* applicationName)
 {
     QStandardPaths::setTestModeEnabled(true); // QSettings and recent files stay out of the user's config
-    QSurfaceFormat format;
-    format.setVersion(4, 5);
-    format.setProfile(QSurfaceFormat::CoreProfile);
-    QSurfaceFormat::setDefaultFormat(format);
+    useOpenGl45CoreByDefault();
     QApplication app(argc, argv);
     QApplication::setApplicationName(applicationName);
     Test test;
