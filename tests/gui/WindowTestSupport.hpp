@@ -12,7 +12,23 @@
 #include "app/MainWindow.hpp"
 #include "app/SceneCanvas.hpp"
 
+#if defined(__SANITIZE_ADDRESS__)
+#include <sanitizer/lsan_interface.h>
+#endif
+
 namespace ves::test {
+
+// Runs LeakSanitizer's check now, once, instead of at exit. At exit Mesa's and Qt's threads are
+// being torn down while LSan stops the world, and its tracer sometimes crashes on a thread that is
+// half gone ("Tracer caught signal 11", google/sanitizers#1353): a failure that says nothing about
+// our code. Here every thread is idle and everything still alive is reachable from the stack
+// (the application object) or globals, so the check reports exactly the leaks of the test's run.
+inline void checkForLeaksWhileThreadsAreIdle()
+{
+#if defined(__SANITIZE_ADDRESS__)
+    __lsan_do_leak_check(); // later calls and the at-exit check are then skipped
+#endif
+}
 
 // Opens the window on the phantom and waits for its first frame (QVERIFY fails the calling slot).
 inline void openPhantomWindow(std::unique_ptr<MainWindow>& window)
@@ -41,8 +57,14 @@ template <typename Test> int runWindowTest(int argc, char** argv, const char* ap
     useOpenGl45CoreByDefault();
     QApplication app(argc, argv);
     QApplication::setApplicationName(applicationName);
-    Test test;
-    return QTest::qExec(&test, argc, argv);
+    int status = 0;
+    {
+        Test test;
+        status = QTest::qExec(&test, argc, argv);
+    }
+    QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);
+    checkForLeaksWhileThreadsAreIdle();
+    return status;
 }
 
 } // namespace ves::test
