@@ -59,8 +59,13 @@ glm::dmat4 Camera::viewMatrix() const
 
 glm::dmat4 Camera::projectionMatrix(double aspect, double sceneRadiusMm) const
 {
-    const double farMm = distanceMm + 2.0 * sceneRadiusMm;
-    const double nearMm = std::max(1.0, std::max(distanceMm - 2.0 * sceneRadiusMm, farMm * 1e-4));
+    // Both planes follow the scene's extent, whatever its scale (1e-4 mm voxels as 1e4 mm ones):
+    // the sphere lies within 2 radii of the target (the target may sit on its rim), and a camera
+    // inside it gets a near plane of 1e-4 of the far one (no depth buffer depends on the ratio).
+    double farMm = distanceMm + 2.0 * sceneRadiusMm;
+    if (!(farMm > 0.0) || !std::isfinite(farMm))
+        farMm = 1.0; // an empty scene seen from its target: any valid frustum
+    const double nearMm = std::max(distanceMm - 2.0 * sceneRadiusMm, farMm * 1e-4);
     return glm::perspective(glm::radians(fovYDegrees), aspect, nearMm, farMm);
 }
 

@@ -167,8 +167,16 @@ void checkMatrix(const fs::path& path, const glm::dmat4& m)
         for (int r = 0; r < 4; ++r)
             if (!std::isfinite(m[c][r]))
                 fail(path, "the voxel-to-world matrix contains NaN or infinity");
-    const double det = glm::determinant(glm::dmat3(m));
-    if (!(std::abs(det) > 1e-12))
+    // Scale-free: the volume spanned by the unit axis directions (1 for orthogonal axes, 0 for
+    // coplanar ones), so that 1e-4 mm voxels pass and parallel axes fail at any spacing.
+    glm::dmat3 directions(0.0);
+    for (int a = 0; a < 3; ++a) {
+        const double lengthMm = glm::length(glm::dvec3(m[a]));
+        if (!(lengthMm >= std::numeric_limits<double>::min()) || !std::isfinite(lengthMm))
+            fail(path, "the voxel axes are degenerate (zero spacing or parallel directions)");
+        directions[a] = glm::dvec3(m[a]) / lengthMm;
+    }
+    if (!(std::abs(glm::determinant(directions)) > 1e-9))
         fail(path, "the voxel axes are degenerate (zero spacing or parallel directions)");
 }
 

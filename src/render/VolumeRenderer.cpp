@@ -378,7 +378,12 @@ void VolumeRenderer::renderDirect(const Scene& scene, const RenderTarget& target
     const glm::dmat4 worldToClip = scene.camera.projectionMatrix(aspect, m_radiusMm) * scene.camera.viewMatrix();
     const glm::dmat4 textureToClip = worldToClip * m_textureToWorld;
 
-    // Entry/exit pass: back faces into the exit texture, front faces into the entry texture.
+    // Entry/exit pass: back faces into the exit texture, front faces into the entry texture. The
+    // box's triangles wind counter-clockwise seen from outside in texture space; a left-handed
+    // voxel-to-world matrix (negative determinant) mirrors them, so front and back swap.
+    const bool mirrored = glm::determinant(glm::dmat3(m_textureToWorld)) < 0.0;
+    const GLenum exitCulled = mirrored ? GL_BACK : GL_FRONT;
+    const GLenum entryCulled = mirrored ? GL_FRONT : GL_BACK;
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m_entryExitFbo.id());
     glViewport(0, 0, target.width, target.height);
     glDisable(GL_DEPTH_TEST);
@@ -391,7 +396,7 @@ void VolumeRenderer::renderDirect(const Scene& scene, const RenderTarget& target
     setUniform(m_proxyProgram.id(), "u_textureToClip", toFloat(textureToClip));
     glBindVertexArray(m_boxVao.id());
     const float clearZero[4] = {0, 0, 0, 0};
-    for (const auto& [texture, culled] : {std::pair{m_exit.id(), GL_FRONT}, std::pair{m_entry.id(), GL_BACK}}) {
+    for (const auto& [texture, culled] : {std::pair{m_exit.id(), exitCulled}, std::pair{m_entry.id(), entryCulled}}) {
         glNamedFramebufferTexture(m_entryExitFbo.id(), GL_COLOR_ATTACHMENT0, texture, 0);
         glClearNamedFramebufferfv(m_entryExitFbo.id(), GL_COLOR, 0, clearZero);
         glCullFace(culled);

@@ -300,6 +300,15 @@ void addVolumeCases(Builder& b)
              {"longer than 64 characters"});
     b.ctText("mha_no_data_file", "MetaImage without ElementDataFile", "ct.mha",
              metaImage("NDims = 3\nDimSize = 2 2 2\nElementType = MET_UCHAR\n"), {"ElementDataFile"});
+    // Degenerate voxel axes are refused at any scale, and only degenerate ones (issue 13.3).
+    const std::string nrrdAxes = "type: uchar\ndimension: 3\nspace: right-anterior-superior\nsizes: 10 2 2\n";
+    const std::string nrrdData = "\nencoding: raw\n\n" + std::string(40, '\1');
+    b.ctText("nrrd_parallel_axes", "NRRD whose first two voxel axes are parallel", "ct.nrrd",
+             nrrd(nrrdAxes + "space directions: (1,0,0) (2,0,0) (0,0,1)" + nrrdData), {"degenerate"});
+    b.ctText("nrrd_zero_axis", "NRRD with a zero-length voxel axis", "ct.nrrd",
+             nrrd(nrrdAxes + "space directions: (1,0,0) (0,0,0) (0,0,1)" + nrrdData), {"degenerate"});
+    b.ctText("nrrd_tiny_coplanar_axes", "NRRD of 1e-4 mm voxels whose axes are coplanar to 1e-12", "ct.nrrd",
+             nrrd(nrrdAxes + "space directions: (1e-4,0,0) (0,1e-4,0) (1e-4,1e-4,1e-16)" + nrrdData), {"degenerate"});
     b.ctText("nrrd_axis_2pow31", "NRRD with 2^31 voxels along x", "ct.nrrd",
              nrrd("type: uchar\ndimension: 3\nsizes: 2147483648 1 1\nencoding: raw\n\n"), {"sizes"});
     b.ctText("nrrd_voxel_count_overflows_64bit", "NRRD of 2^32 x 2^32 x 2^32 voxels (2^96)", "ct.nrrd",

@@ -3,6 +3,7 @@
 #include <clocale>
 #include <cmath>
 #include <cstring>
+#include <sstream>
 
 #include <zlib.h>
 
@@ -107,6 +108,34 @@ TEST(VolumeIO, NrrdRasAndLpsSpacesGiveTheSameWorldPositions)
         EXPECT_NEAR(p.y, 6.25, 1e-9) << space;
         EXPECT_NEAR(p.z, 8.5, 1e-9) << space;
         EXPECT_FLOAT_EQ(v.at(11, 1, 1), 47.0f);
+    }
+}
+
+// The degenerate-axes check is scale-free (issue 13.3): tenth-of-a-micron and ten-metre voxels
+// load with their geometry, while parallel or zero axes are refused at any scale (the hostile
+// catalogue holds those).
+TEST(VolumeIO, TinyAndHugeVoxelsLoadWithTheirSpacing)
+{
+    TempDir dir;
+    for (const double voxelMm : {1e-4, 1e-6, 1e4}) {
+        glm::dmat4 m(voxelMm);
+        m[3] = glm::dvec4(1e-3, 2.0, -5.0, 1.0);
+        const Volume v = rampVolume({10, 3, 2}, m); // NRRD needs > 9 samples along x
+        writeVolume(v, dir / "v.nii");
+        const Volume fromNifti = load(dir / "v.nii");
+        expectSameVolume(fromNifti, v);
+        EXPECT_NEAR(fromNifti.grid.spacingMm().y / voxelMm, 1.0, 1e-6); // NIfTI stores float32
+        std::string nrrd = "NRRD0004\ntype: float\ndimension: 3\nspace: right-anterior-superior\nsizes: 10 3 2\n";
+        std::ostringstream axes;
+        axes.precision(17);
+        axes << "space directions: (" << voxelMm << ",0,0) (0," << voxelMm << ",0) (0,0," << voxelMm
+             << ")\nspace origin: (0,0,0)\nendian: little\nencoding: raw\n\n";
+        nrrd += axes.str();
+        nrrd.append(reinterpret_cast<const char*>(v.values.data()), v.values.size() * sizeof(float));
+        writeText(dir / "v.nrrd", nrrd);
+        const Volume fromNrrd = load(dir / "v.nrrd");
+        EXPECT_NEAR(fromNrrd.grid.spacingMm().x / voxelMm, 1.0, 1e-12);
+        EXPECT_NEAR(fromNrrd.grid.spacingMm().z / voxelMm, 1.0, 1e-12);
     }
 }
 
