@@ -40,5 +40,9 @@ float silhouetteness(float gradientMagnitude, float viewDotNormal, float s1, flo
     float x = 1.0 - abs(viewDotNormal);
     float t = s2 > s1 ? clamp((x - s1) / (s2 - s1), 0.0, 1.0) : (x >= s1 ? 1.0 : 0.0);
     t = t * t * (3.0 - 2.0 * t);
-    return pow(max(gradientMagnitude, 0.0), p) * t;
+    // GLSL leaves pow(0, p) undefined for p <= 0 (llvmpipe gives NaN for pow(0, 0)); C++ gives 1
+    // for p = 0 and 0 for p > 0 at |g| = 0, and so does this. p < 0 is outside its range.
+    float g = max(gradientMagnitude, 0.0);
+    float gp = g > 0.0 ? pow(g, p) : (p > 0.0 ? 0.0 : 1.0);
+    return gp * t;
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -18,6 +19,7 @@
 
 #include "app/MainWindow.hpp"
 #include "app/SceneCanvas.hpp"
+#include "core/SettingRanges.hpp"
 
 namespace ves {
 
@@ -184,12 +186,13 @@ int runInteractionBench(int argc, char** argv)
             spec.anatomy = value();
         } else if (a == "--seconds") {
             const std::string v = value();
-            char* end = nullptr;
-            seconds = std::strtod(v.c_str(), &end);
-            if (end == v.c_str() || *end != '\0' || !(seconds >= 0.5 && seconds <= 600.0)) {
-                std::cerr << "vesalius-bench: --seconds must be in 0.5..600, got '" << v << "'\n";
+            const std::optional<double> parsed = parseNumber(v);
+            if (!parsed || !ranges::kBenchSeconds.contains(*parsed)) {
+                std::cerr << "vesalius-bench: --seconds must be in " << ranges::kBenchSeconds.text() << ", got '" << v
+                          << "'\n";
                 std::exit(2);
             }
+            seconds = *parsed;
         } else {
             std::cerr << "vesalius-bench --interaction: unknown argument '" << a << "'\n";
             std::exit(2);

@@ -151,13 +151,14 @@ RenderSettingsPanel::RenderSettingsPanel(Scene& scene, QWidget* parent) : QWidge
 }
 
 QDoubleSpinBox* RenderSettingsPanel::addSpin(QFormLayout* form, const char* name, const QString& label,
-                                             const QString& toolTip, double lo, double hi, double step, int decimals,
-                                             const QString& suffix, std::function<double&(RenderSettings&)> field)
+                                             const QString& toolTip, const NumericRange& range, double step,
+                                             int decimals, const QString& suffix,
+                                             std::function<double&(RenderSettings&)> field)
 {
     auto* spin = new QDoubleSpinBox;
     spin->setObjectName(name);
     spin->setDecimals(decimals); // before the range: the range is rounded to the decimals
-    spin->setRange(lo, hi);
+    spin->setRange(range.lo, range.hi);
     spin->setSingleStep(step);
     spin->setSuffix(suffix);
     spin->setToolTip(toolTip);
@@ -260,27 +261,27 @@ QWidget* RenderSettingsPanel::buildShadingGroup()
         commit();
     });
 
-    // Ranges: SessionFile.cpp (ambient, diffuse, specular 0..10; shininess 0..1000; factors 0..1).
+    // Every range: core/SettingRanges.hpp, shared with the session files and the CLI.
     track(m_lightingControls, form,
           addSpin(form, "ambient", tr("&Ambient light"),
                   tr("Light that reaches every surface, even those facing away from the lamp: higher values "
                      "flatten the image, lower ones deepen the shadows (ambient term, a factor)."),
-                  0.0, 10.0, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.ambient; }));
+                  ranges::kLightFactor, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.ambient; }));
     track(m_lightingControls, form,
           addSpin(form, "diffuse", tr("&Direct light"),
                   tr("How much brighter surfaces facing the lamp are than those turned away; with tone shading, "
                      "how strongly the warm and cool tones show (diffuse term, a factor)."),
-                  0.0, 10.0, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.diffuse; }));
+                  ranges::kLightFactor, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.diffuse; }));
     track(m_lightingControls, form,
           addSpin(form, "specular", tr("&Highlights"),
                   tr("Brightness of the white glossy highlights that make surfaces look wet; 0 gives matt "
                      "surfaces (specular term, a factor)."),
-                  0.0, 10.0, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.specular; }));
+                  ranges::kLightFactor, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.specular; }));
     track(m_lightingControls, form,
           addSpin(form, "shininess", tr("Highlight &focus"),
                   tr("Small values spread the highlights into broad soft sheens, large values shrink them to "
                      "small sharp spots (shininess, the Blinn-Phong exponent)."),
-                  0.0, 1000.0, 1.0, 1, {}, [](RenderSettings& s) -> double& { return s.shininess; }));
+                  ranges::kShininess, 1.0, 1, {}, [](RenderSettings& s) -> double& { return s.shininess; }));
     track(m_toneControls, form,
           addColor(form, "warmColor", tr("&Warm tone"),
                    tr("Tone shading: the colour mixed into surfaces facing the light (an orange by default)."),
@@ -289,7 +290,7 @@ QWidget* RenderSettingsPanel::buildShadingGroup()
           addSpin(form, "warmFactor", tr("Warm: own &colour"),
                   tr("Tone shading: how much of the structure's own colour shows on the side facing the light; "
                      "0 shows only the warm tone there (beta, 0..1)."),
-                  0.0, 1.0, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.warmFactor; }));
+                  ranges::kToneFactor, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.warmFactor; }));
     track(m_toneControls, form,
           addColor(form, "coolColor", tr("C&ool tone"),
                    tr("Tone shading: the colour mixed into surfaces turned away from the light (a blue by "
@@ -299,7 +300,7 @@ QWidget* RenderSettingsPanel::buildShadingGroup()
           addSpin(form, "coolFactor", tr("Cool: own colo&ur"),
                   tr("Tone shading: how much of the structure's own colour shows on the side turned away from "
                      "the light; 0 shows only the cool tone there (alpha, 0..1)."),
-                  0.0, 1.0, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.coolFactor; }));
+                  ranges::kToneFactor, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.coolFactor; }));
     return box;
 }
 
@@ -322,12 +323,12 @@ QWidget* RenderSettingsPanel::buildCompositionGroup()
         commit();
     });
 
-    // Weights: 0..1e4 as in SessionFile.cpp. Sample importance is
+    // Sample importance is
     // global * focus * (intensity * s + gradient * |g| + silhouette * sil + segment * importance(segment)).
     const auto weight = [&](const char* name, const QString& label, const QString& toolTip,
                             double ImportanceWeights::*member) {
         track(m_importanceControls, form,
-              addSpin(form, name, label, toolTip, 0.0, 1e4, 0.1, 2, {},
+              addSpin(form, name, label, toolTip, ranges::kImportanceWeight, 0.1, 2, {},
                       [member](RenderSettings& s) -> double& { return s.weights.*member; }));
     };
     weight("weightGlobal", tr("Overall st&rength"),
@@ -367,31 +368,33 @@ QWidget* RenderSettingsPanel::buildSilhouetteGroup()
 {
     auto* box = new QGroupBox(tr("Outlines"));
     QFormLayout* form = makeForm(box);
-    // Silhouetteness |g|^p * smoothstep(s1, s2, 1 - |V.N|), darkening exp(-rho * sil); 0..100 as in
-    // SessionFile.cpp. Used by the outline measure and by darkening (in either layering).
+    // Silhouetteness |g|^p * smoothstep(s1, s2, 1 - |V.N|), darkening exp(-rho * sil).
+    // Used by the outline measure and by darkening (in either layering).
     addSpin(form, "silhouetteS1", tr("Outline s&tarts at"),
             tr("How far a surface must turn away from you before it counts as outline: 0 counts every "
                "surface, 1 only those seen exactly edge-on (s1, of 1 - |V.N|)."),
-            0.0, 100.0, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.silhouetteS1; });
+            ranges::kSilhouetteEdge, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.silhouetteS1; });
     addSpin(form, "silhouetteS2", tr("Outline &full at"),
             tr("How far a surface must turn away before its outline is at full strength; above 1 it never "
                "is, which keeps outlines faint (s2, of 1 - |V.N|)."),
-            0.0, 100.0, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.silhouetteS2; });
+            ranges::kSilhouetteEdge, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.silhouetteS2; });
     addSpin(form, "silhouetteP", tr("Edge &selectivity"),
             tr("How much weaker boundaries count in outlines: near 0 soft boundaries are outlined as "
                "strongly as sharp ones, higher values outline only sharp ones such as bone "
                "(p, the exponent of the gradient)."),
-            0.0, 100.0, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.silhouetteP; });
+            ranges::kSilhouetteExponent, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.silhouetteP; });
     addSpin(form, "silhouetteDarkening", tr("Outline &darkness"),
             tr("How dark outlines are drawn, with either layering; 0 draws none, about 8 draws them "
                "nearly black (rho)."),
-            0.0, 100.0, 0.5, 2, {}, [](RenderSettings& s) -> double& { return s.silhouetteDarkening; });
-    // 1e-3..1e5 HU/mm as in SessionFile.cpp; three decimals keep the minimum above 0.
+            ranges::kSilhouetteDarkening, 0.5, 2, {},
+            [](RenderSettings& s) -> double& { return s.silhouetteDarkening; });
+    // Three decimals keep the minimum above 0.
     addSpin(form, "gradientFullScale", tr("S&harp edge at"),
             tr("How abrupt a change of CT value counts as a fully sharp edge, in HU per millimetre: lower "
                "values make more boundaries count as sharp, for outlines and for importance by edges "
                "density."),
-            1e-3, 1e5, 10.0, 3, tr(" HU/mm"), [](RenderSettings& s) -> double& { return s.gradientFullScaleHuPerMm; });
+            ranges::kGradientFullScaleHuPerMm, 10.0, 3, tr(" HU/mm"),
+            [](RenderSettings& s) -> double& { return s.gradientFullScaleHuPerMm; });
     return box;
 }
 
@@ -402,12 +405,11 @@ QWidget* RenderSettingsPanel::buildQualityGroup()
     addSpin(form, "samplesPerVoxel", tr("Samples per &voxel"),
             tr("How finely each ray samples the scan: more gives smoother surfaces without rings or "
                "banding, fewer is faster (0.05..64)."),
-            0.05, 64.0, 0.25, 2, {}, [](RenderSettings& s) -> double& { return s.samplesPerVoxel; });
-    // The session file accepts 0..1; 0 would stop every ray at once, so the panel keeps it in (0, 1].
+            ranges::kSamplesPerVoxel, 0.25, 2, {}, [](RenderSettings& s) -> double& { return s.samplesPerVoxel; });
     addSpin(form, "ertThreshold", tr("Stop rays at &opacity"),
             tr("A ray stops once what it passed is this opaque (0..1; 1: only when it lets nothing through). "
                "Lower is faster, but may lose faint detail behind (early ray termination)."),
-            0.001, 1.0, 0.005, 3, {}, [](RenderSettings& s) -> double& { return s.ertThreshold; });
+            ranges::kErtThreshold, 0.005, 3, {}, [](RenderSettings& s) -> double& { return s.ertThreshold; });
     addCheck(form, "jitter", tr("&Jitter ray starts"),
              tr("Starts each pixel's ray at a slightly different depth, which turns wood-grain rings on "
                 "surfaces into fine, barely visible noise."),
@@ -419,15 +421,17 @@ QWidget* RenderSettingsPanel::buildQualityGroup()
              tr("Rounds off the blocky voxel steps on the surfaces of structures, which otherwise look "
                 "terraced; needs a label map, and costs some speed."),
              [](RenderSettings& s) -> bool& { return s.smoothBoundaries; });
-    // Fractions while the view is dragged or zoomed (R10): 0.05..1 and 0.01..1 as in SessionFile.cpp.
+    // Fractions while the view is dragged or zoomed (R10).
     addSpin(form, "interactionResolution", tr("Drag resol&ution"),
             tr("Share of the window's resolution drawn while you rotate, pan or zoom: lower keeps the view "
                "moving smoothly, the full image follows when you stop (0.05..1)."),
-            0.05, 1.0, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.interactionResolution; });
+            ranges::kInteractionResolution, 0.05, 2, {},
+            [](RenderSettings& s) -> double& { return s.interactionResolution; });
     addSpin(form, "interactionSamples", tr("Drag sa&mples"),
             tr("Share of the samples per voxel used while you rotate, pan or zoom: lower is faster and "
                "coarser (0.01..1)."),
-            0.01, 1.0, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.interactionSamples; });
+            ranges::kInteractionSamples, 0.05, 2, {},
+            [](RenderSettings& s) -> double& { return s.interactionSamples; });
     return box;
 }
 

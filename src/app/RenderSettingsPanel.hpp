@@ -20,6 +20,7 @@
 #include <QWidget>
 
 #include "core/Scene.hpp"
+#include "core/SettingRanges.hpp"
 
 class QCheckBox;
 class QComboBox;
@@ -122,10 +123,10 @@ private:
     QWidget* buildQualityGroup();
     QWidget* buildBackgroundGroup();
 
-    // Adds a labelled spin box bound to `field`; `label` carries the mnemonic, `decimals` and the
-    // range as the session file accepts them.
+    // Adds a labelled spin box bound to `field`; `label` carries the mnemonic, `range` is the
+    // setting's declared one (core/SettingRanges.hpp, as the session files and the CLI accept it).
     QDoubleSpinBox* addSpin(QFormLayout* form, const char* name, const QString& label, const QString& toolTip,
-                            double lo, double hi, double step, int decimals, const QString& suffix,
+                            const NumericRange& range, double step, int decimals, const QString& suffix,
                             std::function<double&(RenderSettings&)> field);
     QCheckBox* addCheck(QFormLayout* form, const char* name, const QString& text, const QString& toolTip,
                         std::function<bool&(RenderSettings&)> field);

@@ -1,6 +1,7 @@
 #include "SessionFile.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <fstream>
@@ -11,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "AtomicFile.hpp"
+#include "SettingRanges.hpp"
 #include "TextFile.hpp"
 
 namespace ves {
@@ -18,6 +20,8 @@ namespace ves {
 using nlohmann::json;
 
 namespace {
+
+const std::array<NumericRange, 3> kColor{ranges::kColorComponent, ranges::kColorComponent, ranges::kColorComponent};
 
 constexpr int kVersion = 1;
 
@@ -65,7 +69,7 @@ public:
                                " ignored");
     }
 
-    double number(const json& object, const std::string& key, const std::string& path, double lo, double hi,
+    double number(const json& object, const std::string& key, const std::string& path, const NumericRange& range,
                   double fallback) const
     {
         if (!object.contains(key))
@@ -74,8 +78,8 @@ public:
         if (!v.is_number())
             fail(path + key, "must be a number, got " + std::string(v.type_name()));
         const double d = v.get<double>();
-        if (!std::isfinite(d) || d < lo || d > hi)
-            fail(path + key, "is " + v.dump() + ", outside " + std::to_string(lo) + ".." + std::to_string(hi));
+        if (!range.contains(d))
+            fail(path + key, outsideRangeMessage(v.dump(), range));
         return d;
     }
 
@@ -98,8 +102,9 @@ public:
         return object[key].get<std::string>();
     }
 
+    // Three numbers, each in its own range.
     glm::dvec3 vector3(const json& object, const std::string& key, const std::string& path, const glm::dvec3& fallback,
-                       double lo = -1e9, double hi = 1e9) const
+                       const std::array<NumericRange, 3>& ranges) const
     {
         if (!object.contains(key))
             return fallback;
@@ -111,8 +116,10 @@ public:
             if (!v[static_cast<std::size_t>(i)].is_number())
                 fail(path + key, "must be an array of three numbers");
             out[i] = v[static_cast<std::size_t>(i)].get<double>();
-            if (!std::isfinite(out[i]) || out[i] < lo || out[i] > hi)
-                fail(path + key, "holds " + v.dump() + ", outside " + std::to_string(lo) + ".." + std::to_string(hi));
+            if (!ranges[static_cast<std::size_t>(i)].contains(out[i]))
+                fail(path + key, "holds " + v.dump() + "; element " + std::to_string(i + 1) + " " +
+                                     outsideRangeMessage(v[static_cast<std::size_t>(i)].dump(),
+                                                         ranges[static_cast<std::size_t>(i)]));
         }
         return out;
     }
@@ -189,22 +196,24 @@ void readSettings(const Reader& r, const json& s, RenderSettings& o)
     if (!mode)
         r.fail("settings.shading", "is \"" + shading + "\"; expected none, blinn-phong or tone");
     o.shading = *mode;
-    o.samplesPerVoxel = r.number(s, "samples_per_voxel", "settings.", 0.05, 64.0, o.samplesPerVoxel);
-    o.ertThreshold = r.number(s, "ert_threshold", "settings.", 0.0, 1.0, o.ertThreshold);
+    o.samplesPerVoxel = r.number(s, "samples_per_voxel", "settings.", ranges::kSamplesPerVoxel, o.samplesPerVoxel);
+    o.ertThreshold = r.number(s, "ert_threshold", "settings.", ranges::kErtThreshold, o.ertThreshold);
     o.jitter = r.boolean(s, "jitter", "settings.", o.jitter);
     o.emptySpaceSkipping = r.boolean(s, "empty_space_skipping", "settings.", o.emptySpaceSkipping);
     o.smoothBoundaries = r.boolean(s, "smooth_boundaries", "settings.", o.smoothBoundaries);
-    o.interactionResolution = r.number(s, "interaction_resolution", "settings.", 0.05, 1.0, o.interactionResolution);
-    o.interactionSamples = r.number(s, "interaction_samples", "settings.", 0.01, 1.0, o.interactionSamples);
-    o.background = glm::vec3(r.vector3(s, "background", "settings.", glm::dvec3(o.background), 0.0, 1.0));
-    o.ambient = r.number(s, "ambient", "settings.", 0.0, 10.0, o.ambient);
-    o.diffuse = r.number(s, "diffuse", "settings.", 0.0, 10.0, o.diffuse);
-    o.specular = r.number(s, "specular", "settings.", 0.0, 10.0, o.specular);
-    o.shininess = r.number(s, "shininess", "settings.", 0.0, 1000.0, o.shininess);
-    o.warmColor = glm::vec3(r.vector3(s, "warm_color", "settings.", glm::dvec3(o.warmColor), 0.0, 1.0));
-    o.coolColor = glm::vec3(r.vector3(s, "cool_color", "settings.", glm::dvec3(o.coolColor), 0.0, 1.0));
-    o.warmFactor = r.number(s, "warm_factor", "settings.", 0.0, 1.0, o.warmFactor);
-    o.coolFactor = r.number(s, "cool_factor", "settings.", 0.0, 1.0, o.coolFactor);
+    o.interactionResolution =
+        r.number(s, "interaction_resolution", "settings.", ranges::kInteractionResolution, o.interactionResolution);
+    o.interactionSamples =
+        r.number(s, "interaction_samples", "settings.", ranges::kInteractionSamples, o.interactionSamples);
+    o.background = glm::vec3(r.vector3(s, "background", "settings.", glm::dvec3(o.background), kColor));
+    o.ambient = r.number(s, "ambient", "settings.", ranges::kLightFactor, o.ambient);
+    o.diffuse = r.number(s, "diffuse", "settings.", ranges::kLightFactor, o.diffuse);
+    o.specular = r.number(s, "specular", "settings.", ranges::kLightFactor, o.specular);
+    o.shininess = r.number(s, "shininess", "settings.", ranges::kShininess, o.shininess);
+    o.warmColor = glm::vec3(r.vector3(s, "warm_color", "settings.", glm::dvec3(o.warmColor), kColor));
+    o.coolColor = glm::vec3(r.vector3(s, "cool_color", "settings.", glm::dvec3(o.coolColor), kColor));
+    o.warmFactor = r.number(s, "warm_factor", "settings.", ranges::kToneFactor, o.warmFactor);
+    o.coolFactor = r.number(s, "cool_factor", "settings.", ranges::kToneFactor, o.coolFactor);
     const std::string composition = r.string(s, "composition", "settings.", toString(o.composition));
     const auto cmode = compositionModeFromString(composition);
     if (!cmode)
@@ -214,21 +223,22 @@ void readSettings(const Reader& r, const json& s, RenderSettings& o)
         const json& w = s["weights"];
         r.checkKeys(w, "settings.weights", {"global", "intensity", "gradient", "silhouette", "segment", "background"});
         const std::string at = "settings.weights.";
-        o.weights.global = r.number(w, "global", at, 0.0, 1e4, o.weights.global);
-        o.weights.intensity = r.number(w, "intensity", at, 0.0, 1e4, o.weights.intensity);
-        o.weights.gradient = r.number(w, "gradient", at, 0.0, 1e4, o.weights.gradient);
-        o.weights.silhouette = r.number(w, "silhouette", at, 0.0, 1e4, o.weights.silhouette);
-        o.weights.segment = r.number(w, "segment", at, 0.0, 1e4, o.weights.segment);
-        o.weights.background = r.number(w, "background", at, 0.0, 1e4, o.weights.background);
+        o.weights.global = r.number(w, "global", at, ranges::kImportanceWeight, o.weights.global);
+        o.weights.intensity = r.number(w, "intensity", at, ranges::kImportanceWeight, o.weights.intensity);
+        o.weights.gradient = r.number(w, "gradient", at, ranges::kImportanceWeight, o.weights.gradient);
+        o.weights.silhouette = r.number(w, "silhouette", at, ranges::kImportanceWeight, o.weights.silhouette);
+        o.weights.segment = r.number(w, "segment", at, ranges::kImportanceWeight, o.weights.segment);
+        o.weights.background = r.number(w, "background", at, ranges::kImportanceWeight, o.weights.background);
     }
-    const glm::dvec3 sil =
-        r.vector3(s, "silhouette", "settings.", {o.silhouetteS1, o.silhouetteS2, o.silhouetteP}, 0.0, 100.0);
+    const glm::dvec3 sil = r.vector3(s, "silhouette", "settings.", {o.silhouetteS1, o.silhouetteS2, o.silhouetteP},
+                                     {ranges::kSilhouetteEdge, ranges::kSilhouetteEdge, ranges::kSilhouetteExponent});
     o.silhouetteS1 = sil.x;
     o.silhouetteS2 = sil.y;
     o.silhouetteP = sil.z;
-    o.silhouetteDarkening = r.number(s, "silhouette_darkening", "settings.", 0.0, 100.0, o.silhouetteDarkening);
-    o.gradientFullScaleHuPerMm =
-        r.number(s, "gradient_full_scale_hu_per_mm", "settings.", 1e-3, 1e5, o.gradientFullScaleHuPerMm);
+    o.silhouetteDarkening =
+        r.number(s, "silhouette_darkening", "settings.", ranges::kSilhouetteDarkening, o.silhouetteDarkening);
+    o.gradientFullScaleHuPerMm = r.number(s, "gradient_full_scale_hu_per_mm", "settings.",
+                                          ranges::kGradientFullScaleHuPerMm, o.gradientFullScaleHuPerMm);
 }
 
 // The structures of a data set by name, for matching a session saved on other data: lower-case
@@ -344,9 +354,12 @@ void applySessionJson(Scene& scene, std::string_view text, const std::string& so
     if (j.contains("camera")) {
         const json& c = j["camera"];
         r.checkKeys(c, "camera", {"target_mm", "distance_mm", "orientation_wxyz", "fov_y_degrees"});
-        next.camera.targetMm = r.vector3(c, "target_mm", "camera.", scene.camera.targetMm);
-        next.camera.distanceMm = r.number(c, "distance_mm", "camera.", 1e-3, 1e7, scene.camera.distanceMm);
-        next.camera.fovYDegrees = r.number(c, "fov_y_degrees", "camera.", 1.0, 170.0, scene.camera.fovYDegrees);
+        next.camera.targetMm = r.vector3(c, "target_mm", "camera.", scene.camera.targetMm,
+                                         {ranges::kCameraTargetMm, ranges::kCameraTargetMm, ranges::kCameraTargetMm});
+        next.camera.distanceMm =
+            r.number(c, "distance_mm", "camera.", ranges::kCameraDistanceMm, scene.camera.distanceMm);
+        next.camera.fovYDegrees =
+            r.number(c, "fov_y_degrees", "camera.", ranges::kFieldOfViewDegrees, scene.camera.fovYDegrees);
         if (c.contains("orientation_wxyz")) {
             const json& q = c["orientation_wxyz"];
             if (!q.is_array() || q.size() != 4 ||
@@ -370,12 +383,14 @@ void applySessionJson(Scene& scene, std::string_view text, const std::string& so
             if (!c.is_array() || c.size() != 2 || !c[0].is_number() || !c[1].is_number())
                 r.fail("lens.centre", "must be an array of two numbers");
             next.lens.centre = {c[0].get<double>(), c[1].get<double>()};
-            if (!std::isfinite(next.lens.centre.x) || !std::isfinite(next.lens.centre.y) ||
-                std::abs(next.lens.centre.x) > 10 || std::abs(next.lens.centre.y) > 10)
-                r.fail("lens.centre", "is outside -10..10");
+            for (int i = 0; i < 2; ++i)
+                if (!ranges::kLensCentre.contains(next.lens.centre[i]))
+                    r.fail("lens.centre",
+                           "holds " + c.dump() + "; element " + std::to_string(i + 1) + " " +
+                               outsideRangeMessage(c[static_cast<std::size_t>(i)].dump(), ranges::kLensCentre));
         }
-        next.lens.radius = r.number(l, "radius", "lens.", 0.0, 10.0, next.lens.radius);
-        next.lens.softWidth = r.number(l, "soft_width", "lens.", 0.0, 1.0, next.lens.softWidth);
+        next.lens.radius = r.number(l, "radius", "lens.", ranges::kLensRadius, next.lens.radius);
+        next.lens.softWidth = r.number(l, "soft_width", "lens.", ranges::kLensSoftWidth, next.lens.softWidth);
     }
     const StructureNames names(next, anatomy);
     if (j.contains("segments")) {
@@ -411,9 +426,9 @@ void applySessionJson(Scene& scene, std::string_view text, const std::string& so
             if (!v)
                 r.fail(path + "visibility", "is \"" + vis + "\"; expected visible, ghosted or hidden");
             state.visibility = *v;
-            state.importance = r.number(s, "importance", path, 0.0, 1e6, state.importance);
-            state.color = glm::vec3(r.vector3(s, "color", path, glm::dvec3(state.color), 0.0, 1.0));
-            state.opacityPerMm = r.number(s, "opacity_per_mm", path, 0.0, 1.0, state.opacityPerMm);
+            state.importance = r.number(s, "importance", path, ranges::kSegmentImportance, state.importance);
+            state.color = glm::vec3(r.vector3(s, "color", path, glm::dvec3(state.color), kColor));
+            state.opacityPerMm = r.number(s, "opacity_per_mm", path, ranges::kOpacityPerMm, state.opacityPerMm);
         }
         if (!absentNames.empty())
             local.warn(sourceName + ": " +

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <clocale>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -25,6 +26,7 @@
 #include "core/ImageMetrics.hpp"
 #include "core/LabelLayout.hpp"
 #include "core/Phantom.hpp"
+#include "core/SettingRanges.hpp"
 #include "core/VolumeIO.hpp"
 #include "render/LabelOverlay.hpp"
 #include "render/VolumeRenderer.hpp"
@@ -519,6 +521,18 @@ void boundaries(const Options& o, std::vector<Data>& data, const fs::path& out, 
     md << "\n";
 }
 
+// A whole number within its declared range (core/SettingRanges.hpp), or exit 2 with the range.
+double numberInRange(const std::string& option, const std::string& text, const NumericRange& range)
+{
+    const std::optional<double> v = parseNumber(text);
+    if (!v || !range.contains(*v) || *v != std::floor(*v)) {
+        std::cerr << "vesalius-bench: " << option << " must be a whole number in " << range.text() << ", got '" << text
+                  << "'\n";
+        std::exit(2);
+    }
+    return *v;
+}
+
 Options parse(int argc, char** argv)
 {
     Options o;
@@ -539,17 +553,9 @@ Options parse(int argc, char** argv)
         } else if (a == "--data") {
             o.dataDir = value();
         } else if (a == "--frames") {
-            o.frames = std::atoi(value().c_str());
-            if (o.frames < 1 || o.frames > 10000) {
-                std::cerr << "vesalius-bench: --frames must be in 1..10000\n";
-                std::exit(2);
-            }
+            o.frames = static_cast<int>(numberInRange(a, value(), ranges::kBenchFrames));
         } else if (a == "--rounds") {
-            o.rounds = std::atoi(value().c_str());
-            if (o.rounds < 1 || o.rounds > 100) {
-                std::cerr << "vesalius-bench: --rounds must be in 1..100\n";
-                std::exit(2);
-            }
+            o.rounds = static_cast<int>(numberInRange(a, value(), ranges::kBenchRounds));
         } else if (a == "--quick") {
             o.quick = true;
         } else if (a == "--only") {

@@ -14,6 +14,7 @@
 #include "core/Dataset.hpp"
 #include "core/LabelCoherence.hpp"
 #include "core/SessionFile.hpp"
+#include "core/SettingRanges.hpp"
 #include "render/LabelOverlay.hpp"
 #include "render/SelectionOutline.hpp"
 #include "render/VolumeRenderer.hpp"
@@ -99,23 +100,35 @@ struct Options {
 
 double parseNumber(const std::string& option, const std::string& text)
 {
-    std::istringstream in(text);
-    in.imbue(std::locale::classic());
-    double v = 0;
-    if (!(in >> v) || !in.eof())
+    const std::optional<double> v = ves::parseNumber(text);
+    if (!v)
         usageError(option + " needs a number, got '" + text + "'");
+    return *v;
+}
+
+// A number within its declared range (core/SettingRanges.hpp); `what` names it in the message.
+double parseNumber(const std::string& what, const std::string& text, const ves::NumericRange& range)
+{
+    const double v = parseNumber(what, text);
+    if (!range.contains(v))
+        usageError(what + " must be in " + range.text() + ", got '" + text + "'");
     return v;
 }
 
-std::vector<double> parseList(const std::string& option, const std::string& text, std::size_t count)
+// `ranges.size()` comma-separated numbers, each within its range; `names` names them in messages.
+std::vector<double> parseList(const std::string& option, const std::string& text,
+                              const std::vector<std::pair<const char*, ves::NumericRange>>& items)
 {
-    std::vector<double> values;
+    std::vector<std::string> texts;
     std::string item;
     std::istringstream in(text);
     while (std::getline(in, item, ','))
-        values.push_back(parseNumber(option, item));
-    if (values.size() != count)
-        usageError(option + " needs " + std::to_string(count) + " comma-separated numbers, got '" + text + "'");
+        texts.push_back(item);
+    if (texts.size() != items.size())
+        usageError(option + " needs " + std::to_string(items.size()) + " comma-separated numbers, got '" + text + "'");
+    std::vector<double> values;
+    for (std::size_t i = 0; i < items.size(); ++i)
+        values.push_back(parseNumber(option + " " + items[i].first, texts[i], items[i].second));
     return values;
 }
 
@@ -136,7 +149,7 @@ Options parse(int argc, char** argv)
         } else if (arg == "--phantom") {
             explicitPhantom = true;
         } else if (arg == "--phantom-voxel-mm") {
-            o.data.phantomVoxelMm = parseNumber(arg, value());
+            o.data.phantomVoxelMm = parseNumber(arg, value(), ves::ranges::kPhantomVoxelMm);
         } else if (arg == "--ct") {
             o.data.ct = value();
         } else if (arg == "--labels") {
@@ -154,8 +167,9 @@ Options parse(int argc, char** argv)
             int w = 0, h = 0;
             char x = 0;
             std::istringstream in(s);
-            if (!(in >> w >> x >> h) || x != 'x' || w < 1 || h < 1 || w > 16384 || h > 16384)
-                usageError("--size needs WxH with 1..16384 pixels, got '" + s + "'");
+            if (!(in >> w >> x >> h) || x != 'x' || !in.eof() || !ves::ranges::kImageSizePx.contains(w) ||
+                !ves::ranges::kImageSizePx.contains(h))
+                usageError("--size needs WxH, each in " + ves::ranges::kImageSizePx.text() + ", got '" + s + "'");
             o.width = w;
             o.height = h;
         } else if (arg == "--view") {
@@ -164,9 +178,7 @@ Options parse(int argc, char** argv)
             if (!o.view)
                 usageError("unknown view '" + v + "'");
         } else if (arg == "--samples-per-voxel") {
-            o.samplesPerVoxel = parseNumber(arg, value());
-            if (!(*o.samplesPerVoxel >= 0.05 && *o.samplesPerVoxel <= 64))
-                usageError("--samples-per-voxel must be in 0.05..64");
+            o.samplesPerVoxel = parseNumber(arg, value(), ves::ranges::kSamplesPerVoxel);
         } else if (arg == "--shading") {
             const std::string v = value();
             o.shading = ves::shadingModeFromString(v);
@@ -183,20 +195,19 @@ Options parse(int argc, char** argv)
             if (!o.composition)
                 usageError("unknown composition '" + v + "' (dvr or importance)");
         } else if (arg == "--weights") {
-            o.weights = parseList(arg, value(), 6);
-            for (double w : o.weights)
-                if (!(w >= 0 && w <= 1e4))
-                    usageError("--weights must be in 0..10000");
+            const ves::NumericRange w = ves::ranges::kImportanceWeight;
+            o.weights = parseList(arg, value(), {{"G", w}, {"I", w}, {"GR", w}, {"S", w}, {"SEG", w}, {"BG", w}});
         } else if (arg == "--silhouette") {
-            o.silhouette = parseList(arg, value(), 3);
+            o.silhouette = parseList(arg, value(),
+                                     {{"S1", ves::ranges::kSilhouetteEdge},
+                                      {"S2", ves::ranges::kSilhouetteEdge},
+                                      {"P", ves::ranges::kSilhouetteExponent}});
         } else if (arg == "--darkening") {
-            o.darkening = parseNumber(arg, value());
-            if (!(*o.darkening >= 0 && *o.darkening <= 100))
-                usageError("--darkening must be in 0..100");
+            o.darkening = parseNumber(arg, value(), ves::ranges::kSilhouetteDarkening);
         } else if (arg == "--lens") {
-            o.lens = parseList(arg, value(), 3);
-            if (!(o.lens[2] >= 0 && o.lens[2] <= 10))
-                usageError("--lens radius must be in 0..10");
+            o.lens = parseList(
+                arg, value(),
+                {{"X", ves::ranges::kLensCentre}, {"Y", ves::ranges::kLensCentre}, {"R", ves::ranges::kLensRadius}});
         } else if (arg == "--hide" || arg == "--ghost" || arg == "--show") {
             o.segmentEdits.emplace_back(arg.substr(2), value());
         } else if (arg == "--importance") {
@@ -204,9 +215,7 @@ Options parse(int argc, char** argv)
         } else if (arg == "--no-jitter") {
             o.noJitter = true;
         } else if (arg == "--ert") {
-            o.ert = parseNumber(arg, value());
-            if (!(*o.ert > 0 && *o.ert <= 1))
-                usageError("--ert must be in (0, 1]");
+            o.ert = parseNumber(arg, value(), ves::ranges::kErtThreshold);
         } else if (arg == "--path") {
             const std::string v = value();
             if (v == "auto")
@@ -228,19 +237,13 @@ Options parse(int argc, char** argv)
         } else if (arg == "--language") {
             o.language = value();
         } else if (arg == "--font-px") {
-            o.fontPx = parseNumber(arg, value());
-            if (!(o.fontPx >= 4 && o.fontPx <= 200))
-                usageError("--font-px must be in 4..200");
+            o.fontPx = parseNumber(arg, value(), ves::ranges::kFontPx);
         } else if (arg == "--label-coherence") {
-            o.labelCoherenceDegrees = static_cast<int>(parseNumber(arg, value()));
-            if (o.labelCoherenceDegrees < 1 || o.labelCoherenceDegrees > 360)
-                usageError("--label-coherence must be in 1..360 degrees");
+            o.labelCoherenceDegrees = static_cast<int>(parseNumber(arg, value(), ves::ranges::kLabelCoherenceDegrees));
         } else if (arg == "--out") {
             o.out = value();
         } else if (arg == "--frames") {
-            o.frames = static_cast<int>(parseNumber(arg, value()));
-            if (o.frames < 1 || o.frames > 100000)
-                usageError("--frames must be in 1..100000");
+            o.frames = static_cast<int>(parseNumber(arg, value(), ves::ranges::kFrameCount));
         } else {
             usageError("unknown argument '" + arg + "'");
         }
@@ -284,9 +287,7 @@ void applyOptions(const Options& o, const ves::Dataset& data, ves::Scene& scene)
             if (eq == std::string::npos)
                 usageError("--importance needs NAME=VALUE, got '" + query + "'");
             name = query.substr(0, eq);
-            importance = parseNumber("--importance", query.substr(eq + 1));
-            if (!(importance >= 0 && importance <= 1e6))
-                usageError("--importance value must be in 0..1e6");
+            importance = parseNumber("--importance value", query.substr(eq + 1), ves::ranges::kSegmentImportance);
         }
         for (const std::size_t seg : ves::segmentsMatching(data.anatomy, scene, name)) {
             ves::SegmentState& state = scene.segments[seg];

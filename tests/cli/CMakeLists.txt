@@ -7,3 +7,7 @@ target_link_libraries(ves_cli_lens_check PRIVATE ves_warnings PkgConfig::PNG)
 add_test(NAME cli.lens_changes_inside_keeps_outside
          COMMAND ves_cli_lens_check $<TARGET_FILE:vesalius-render> ${CMAKE_CURRENT_BINARY_DIR}/lens 0.5,0.55,0.3)
 set_tests_properties(cli.lens_changes_inside_keeps_outside PROPERTIES LABELS gpu TIMEOUT 300)
+
+# Issue 13.5: every numeric option refuses a value outside its declared range, with the range.
+add_test(NAME cli.options_outside_their_range_are_refused
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/out-of-range.sh $<TARGET_FILE:vesalius-render>)

@@ -188,14 +188,40 @@ TEST(Stability, SilhouettenessIsFiniteAtTheExtremes)
 {
     for (double g : {0.0, 1e-30, 0.5, 1.0})
         for (double vn : {-1.0, 0.0, 1.0})
-            for (double s2 : {0.4, 3.0}) {
-                const double v = silhouetteness(g, vn, 0.4, s2, 0.5);
-                EXPECT_TRUE(std::isfinite(v));
-                EXPECT_GE(v, 0.0);
-                EXPECT_LE(v, 1.0);
-            }
+            for (double s2 : {0.4, 3.0})
+                for (double p : {0.0, 0.5, 10.0}) { // the ends of the exponent's declared range
+                    const double v = silhouetteness(g, vn, 0.4, s2, p);
+                    EXPECT_TRUE(std::isfinite(v));
+                    EXPECT_GE(v, 0.0);
+                    EXPECT_LE(v, 1.0);
+                }
     EXPECT_EQ(silhouetteness(1.0, 1.0, 0.4, 3.0, 0.5), 0.0); // facing the viewer: no silhouette
     EXPECT_GT(silhouetteness(1.0, 0.0, 0.4, 3.0, 0.5), 0.0); // grazing: silhouette
+}
+
+// The GLSL silhouetteness at the ends of the exponent's declared range (0..10): pow(0, 0) is
+// undefined in GLSL (NaN on llvmpipe, black pixels once darkened); the shader must give what the
+// C++ twin gives: 1 for p = 0 and 0 for p > 0 at |g| = 0.
+TEST(Stability, SilhouetteExponentAtTheEndsOfItsRangeAgreesWithTheTwin)
+{
+    static double exponent = 0.0; // read by the uniform setter (a plain function pointer)
+    for (const double p : {0.0, 10.0}) {
+        exponent = p;
+        std::vector<float> in;
+        const double magnitudes[] = {0.0, 1e-30, 0.5, 1.0};
+        for (const double g : magnitudes) {
+            const float v[12] = {1, 0, 0, 0, 0, 1, 1, 1, 1, float(g), 0, 0}; // grazing: smoothstep > 0
+            in.insert(in.end(), v, v + 12);
+        }
+        const std::vector<float> out = runHarness("tests/shading_harness.comp", in, [](GLuint program) {
+            glProgramUniform3f(program, glGetUniformLocation(program, "u_silhouette"), 0.4f, 3.0f, float(exponent));
+        });
+        for (std::size_t i = 0; i < std::size(magnitudes); ++i) {
+            const double expected = silhouetteness(magnitudes[i], 0.0, 0.4, 3.0, p);
+            ASSERT_TRUE(std::isfinite(out[i * 8 + 6])) << "p " << p << ", |g| " << magnitudes[i];
+            EXPECT_NEAR(out[i * 8 + 6], expected, 1e-5) << "p " << p << ", |g| " << magnitudes[i];
+        }
+    }
 }
 
 namespace {

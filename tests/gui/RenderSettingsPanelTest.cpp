@@ -398,7 +398,7 @@ private slots:
 
     void outOfRangeValuesAreClamped_data()
     {
-        // Name, the session file's range (SessionFile.cpp); ERT is kept in (0, 1].
+        // Name, the declared range (core/SettingRanges.hpp), written out here as an oracle.
         QTest::addColumn<QString>("name");
         QTest::addColumn<double>("lo");
         QTest::addColumn<double>("hi");
@@ -411,8 +411,9 @@ private slots:
         for (const char* w : {"weightGlobal", "weightIntensity", "weightGradient", "weightSilhouette", "weightSegment",
                               "weightBackground"})
             QTest::newRow(w) << w << 0.0 << 1e4;
-        for (const char* n : {"silhouetteS1", "silhouetteS2", "silhouetteP", "silhouetteDarkening"})
+        for (const char* n : {"silhouetteS1", "silhouetteS2", "silhouetteDarkening"})
             QTest::newRow(n) << n << 0.0 << 100.0;
+        QTest::newRow("silhouetteP") << "silhouetteP" << 0.0 << 10.0; // the exponent of |g|
         QTest::newRow("gradientFullScale") << "gradientFullScale" << 1e-3 << 1e5;
         QTest::newRow("samplesPerVoxel") << "samplesPerVoxel" << 0.05 << 64.0;
         QTest::newRow("ertThreshold") << "ertThreshold" << 0.001 << 1.0;
