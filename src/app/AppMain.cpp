@@ -8,6 +8,7 @@
 #include <QMessageBox>
 #include <QTimer>
 
+#include "app/DatasetLoader.hpp"
 #include "app/GuideTour.hpp"
 #include "app/MainWindow.hpp"
 #include "app/SceneCanvas.hpp"
@@ -51,19 +52,26 @@ int main(int argc, char** argv)
     spec.tf = parser.value(tf).toStdString();
 
     ves::MainWindow window;
-    ves::Diagnostics diagnostics;
-    try {
-        window.showDataset(ves::loadDataset(spec, diagnostics));
-    } catch (const std::exception& e) {
+    // Through the crash-isolating probe, as File > Open does: a reader crashing on the file
+    // named here ends only the probe, and the student gets the message and the phantom.
+    ves::LoadResult loaded = ves::loadDatasetIsolated(spec);
+    if (!loaded.error.empty()) {
         QMessageBox::critical(nullptr, QObject::tr("Could not open the data"),
-                              QString::fromStdString(e.what()) + QObject::tr("\n\nShowing the torso phantom instead."));
+                              QString::fromStdString(loaded.error) +
+                                  QObject::tr("\n\nShowing the torso phantom instead."));
         ves::DatasetSpec phantom;
         phantom.phantom = true;
-        window.showDataset(ves::loadDataset(phantom, diagnostics));
+        loaded = ves::loadDatasetIsolated(phantom);
+        if (!loaded.dataset) { // the embedded phantom fails only short of memory; say so if it does
+            QMessageBox::critical(nullptr, QObject::tr("Could not open the phantom"),
+                                  QString::fromStdString(loaded.error));
+            return 1;
+        }
     }
-    if (!diagnostics.warnings.empty()) {
+    window.showDataset(std::move(*loaded.dataset));
+    if (!loaded.warnings.empty()) {
         QString text;
-        for (const std::string& w : diagnostics.warnings)
+        for (const std::string& w : loaded.warnings)
             text += QString::fromStdString(w) + "\n";
         QMessageBox::warning(&window, QObject::tr("Warnings while loading"), text);
     }

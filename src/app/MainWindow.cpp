@@ -10,12 +10,9 @@
 #include <QColorDialog>
 #include <QCoreApplication>
 #include <QDialog>
-#include <QDialogButtonBox>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QFileDialog>
-#include <QFileInfo>
-#include <QFormLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QInputDialog>
@@ -24,7 +21,6 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
-#include <QProcess>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QRegularExpression>
@@ -36,12 +32,13 @@
 #include <QToolBar>
 #include <QTreeView>
 #include <QVBoxLayout>
-#include <QtConcurrent>
 
 #include "app/AnatomyTree.hpp"
+#include "app/OpenDatasetDialog.hpp"
 #include "app/QuizPanel.hpp"
 #include "app/RenderSettingsPanel.hpp"
 #include "app/SceneCanvas.hpp"
+#include "core/DatasetCompanions.hpp"
 #include "core/SessionFile.hpp"
 
 namespace ves {
@@ -50,115 +47,9 @@ namespace {
 
 constexpr int kMaxRecent = 8;
 
-// Recent data sets are stored as "ct\nlabels\nanatomy\nclasses" ("phantom" for the phantom).
-QString encodeSpec(const DatasetSpec& spec)
-{
-    if (spec.phantom)
-        return "phantom";
-    return QStringList{QString::fromStdString(spec.ct.string()), QString::fromStdString(spec.labels.string()),
-                       QString::fromStdString(spec.anatomy.string()), QString::fromStdString(spec.classes.string())}
-        .join('\n');
-}
-
-DatasetSpec decodeSpec(const QString& text)
-{
-    DatasetSpec spec;
-    if (text == "phantom") {
-        spec.phantom = true;
-        return spec;
-    }
-    const QStringList parts = text.split('\n');
-    spec.ct = parts.value(0).toStdString();
-    spec.labels = parts.value(1).toStdString();
-    spec.anatomy = parts.value(2).toStdString();
-    spec.classes = parts.value(3).toStdString();
-    return spec;
-}
-
 QString describeSpec(const DatasetSpec& spec)
 {
     return spec.phantom ? QObject::tr("Torso phantom") : QString::fromStdString(spec.ct.string());
-}
-
-// A CT with the label map and names that sit next to it, as TotalSegmentator writes them: a
-// dropped or chosen folder holding ct.nii.gz, or a CT file, gets its labels.nii.gz (or a
-// segmentations/ folder of masks) and classes.tsv / anatomy.xml from the same folder.
-DatasetSpec specWithCompanions(const std::filesystem::path& path)
-{
-    namespace fs = std::filesystem;
-    DatasetSpec spec;
-    spec.ct = path;
-    std::error_code ec;
-    fs::path folder = fs::is_directory(path, ec) ? path : path.parent_path();
-    if (fs::is_directory(path, ec))
-        for (const char* name : {"ct.nii.gz", "ct.nii", "ct.mha", "ct.nrrd"})
-            if (fs::exists(path / name, ec)) {
-                spec.ct = path / name;
-                break;
-            }
-    for (const char* name : {"labels.nii.gz", "labels.nii", "segmentations.nii.gz", "segmentations"})
-        if (fs::exists(folder / name, ec) && folder / name != spec.ct) {
-            spec.labels = folder / name;
-            break;
-        }
-    if (fs::exists(folder / "anatomy.xml", ec))
-        spec.anatomy = folder / "anatomy.xml";
-    else if (fs::exists(folder / "classes.tsv", ec))
-        spec.classes = folder / "classes.tsv";
-    return spec;
-}
-
-// Runs the readers on the data set in vesalius-probe first (next to the executable): if a reader
-// crashes on a file that slipped past our validators, only that process dies. Empty when the
-// probe loaded it, else the message for the user. Readers are deterministic, so a file the
-// probe survived is safe to load here.
-std::string probeInSeparateProcess(const DatasetSpec& spec)
-{
-    const QString probe = QCoreApplication::applicationDirPath() + "/vesalius-probe";
-    if (!QFileInfo(probe).isExecutable())
-        return {}; // not installed next to us: load in process, as before
-    QStringList args{"--ct", QString::fromStdString(spec.ct.string())};
-    const auto add = [&args](const char* option, const std::filesystem::path& path) {
-        if (!path.empty())
-            args << option << QString::fromStdString(path.string());
-    };
-    add("--labels", spec.labels);
-    add("--anatomy", spec.anatomy);
-    add("--classes", spec.classes);
-    add("--tf", spec.tf);
-    QProcess process;
-    process.start(probe, args);
-    if (!process.waitForStarted(10000))
-        return {}; // cannot start it: load in process
-    process.waitForFinished(-1);
-    const QString what = QString::fromStdString(spec.ct.string());
-    if (process.exitStatus() == QProcess::CrashExit)
-        return QObject::tr("Could not read %1: the reader crashed on it (the file is damaged or of a kind we do not "
-                           "support). Check the file, or convert it to NIfTI.")
-            .arg(what)
-            .toStdString();
-    if (process.exitCode() != 0)
-        return QString::fromUtf8(process.readAllStandardError()).trimmed().toStdString();
-    return {};
-}
-
-LoadResult loadInBackground(const DatasetSpec& spec)
-{
-    LoadResult result;
-    result.spec = spec;
-    try {
-        if (!spec.phantom) {
-            result.error = probeInSeparateProcess(spec);
-            if (!result.error.empty())
-                return result;
-        }
-        Diagnostics diagnostics;
-        result.dataset = std::make_shared<Dataset>(loadDataset(spec, diagnostics));
-        result.warnings = diagnostics.warnings;
-    } catch (const std::exception& e) {
-        result.error = e.what();
-    }
-    return result;
 }
 
 } // namespace
@@ -217,8 +108,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     m_progress->setMaximumWidth(200);
     m_progress->setVisible(false);
     statusBar()->addPermanentWidget(m_progress);
-    m_loader = new QFutureWatcher<LoadResult>(this);
-    connect(m_loader, &QFutureWatcher<LoadResult>::finished, this, &MainWindow::onLoadFinished);
+    m_loader = new DatasetLoader(this);
+    connect(m_loader, &DatasetLoader::finished, this, &MainWindow::onLoadFinished);
 
     connect(m_canvas, &SceneCanvas::segmentClicked, this, &MainWindow::onCanvasClick);
     connect(m_canvas, &SceneCanvas::renderFailed, this,
@@ -239,11 +130,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     restoreState(settings.value("windowState").toByteArray());
 }
 
-MainWindow::~MainWindow()
-{
-    if (m_loader->isRunning())
-        m_loader->waitForFinished();
-}
+MainWindow::~MainWindow() = default; // the loader waits for a load still running
 
 void MainWindow::buildAnatomyDock()
 {
@@ -450,7 +337,7 @@ void MainWindow::rebuildRecentMenu()
     m_recentMenu->clear();
     const QStringList recent = QSettings().value("recentDatasets").toStringList();
     for (const QString& entry : recent) {
-        const DatasetSpec spec = decodeSpec(entry);
+        const DatasetSpec spec = decodeDatasetSpec(entry.toStdString());
         m_recentMenu->addAction(describeSpec(spec), this, [this, spec] { openDataset(spec); });
     }
     m_recentMenu->setEnabled(!recent.isEmpty());
@@ -460,7 +347,7 @@ void MainWindow::addRecent(const DatasetSpec& spec)
 {
     QSettings settings;
     QStringList recent = settings.value("recentDatasets").toStringList();
-    const QString entry = encodeSpec(spec);
+    const QString entry = QString::fromStdString(encodeDatasetSpec(spec));
     recent.removeAll(entry);
     recent.prepend(entry);
     while (recent.size() > kMaxRecent)
@@ -675,24 +562,22 @@ void MainWindow::showDataset(Dataset dataset)
 
 void MainWindow::openDataset(const DatasetSpec& spec)
 {
-    if (m_loader->isRunning()) {
+    if (!m_loader->start(spec)) {
         report(tr("Still loading"), tr("Another data set is being loaded; wait until it is done."), false);
         return;
     }
     m_progress->setVisible(true);
     statusBar()->showMessage(tr("Loading %1...").arg(describeSpec(spec)));
-    m_loader->setFuture(QtConcurrent::run(loadInBackground, spec));
 }
 
 bool MainWindow::loading() const
 {
-    return m_loader->isRunning();
+    return m_loader->running();
 }
 
-void MainWindow::onLoadFinished()
+void MainWindow::onLoadFinished(const LoadResult& result)
 {
     m_progress->setVisible(false);
-    const LoadResult result = m_loader->result();
     if (!result.error.empty()) {
         statusBar()->showMessage(tr("Loading failed"), 5000);
         report(tr("Could not open the data"),
@@ -714,74 +599,9 @@ void MainWindow::onLoadFinished()
 
 void MainWindow::openDatasetDialog()
 {
-    QDialog dialog(this);
-    dialog.setWindowTitle(tr("Open data set"));
-    auto* form = new QFormLayout;
-    const auto row = [&](const QString& label, const QString& tip, bool folderToo, const QString& filter) {
-        auto* edit = new QLineEdit;
-        edit->setToolTip(tip);
-        auto* fileButton = new QPushButton(tr("File..."));
-        auto* line = new QHBoxLayout;
-        line->addWidget(edit, 1);
-        line->addWidget(fileButton);
-        connect(fileButton, &QPushButton::clicked, &dialog, [&dialog, edit, filter] {
-            const QString path = QFileDialog::getOpenFileName(&dialog, {}, {}, filter);
-            if (!path.isEmpty())
-                edit->setText(path);
-        });
-        if (folderToo) {
-            auto* folderButton = new QPushButton(tr("Folder..."));
-            line->addWidget(folderButton);
-            connect(folderButton, &QPushButton::clicked, &dialog, [&dialog, edit] {
-                const QString path = QFileDialog::getExistingDirectory(&dialog);
-                if (!path.isEmpty())
-                    edit->setText(path);
-            });
-        }
-        // A QLabel with the field as buddy: the mnemonic focuses it, and the "&" is not shown
-        // literally (QFormLayout only sets a buddy when the field is a widget, not a layout).
-        auto* caption = new QLabel(label);
-        caption->setBuddy(edit);
-        form->addRow(caption, line);
-        return edit;
-    };
-    const QString volumes = tr("Volumes (*.nii *.nii.gz *.mha *.mhd *.nrrd *.nhdr *.vti);;All files (*)");
-    QLineEdit* ct =
-        row(tr("&CT:"), tr("A CT file, a DICOM folder, or a TotalSegmentator folder holding ct.nii.gz"), true, volumes);
-    QLineEdit* labels =
-        row(tr("&Label map:"), tr("A label map, or a folder of one-structure masks (optional)"), true, volumes);
-    QLineEdit* names =
-        row(tr("&Names:"), tr("An anatomy description (.xml) or a TotalSegmentator class list (optional)"), false,
-            tr("Descriptions (*.xml *.tsv *.txt);;All files (*)"));
-    connect(ct, &QLineEdit::editingFinished, &dialog, [ct, labels, names] {
-        // Fill in what lies next to the CT, as TotalSegmentator writes it.
-        const DatasetSpec guess = specWithCompanions(ct->text().toStdString());
-        if (labels->text().isEmpty() && !guess.labels.empty())
-            labels->setText(QString::fromStdString(guess.labels.string()));
-        if (names->text().isEmpty() && !(guess.anatomy.empty() && guess.classes.empty()))
-            names->setText(QString::fromStdString((guess.anatomy.empty() ? guess.classes : guess.anatomy).string()));
-        if (ct->text() != QString::fromStdString(guess.ct.string()))
-            ct->setText(QString::fromStdString(guess.ct.string()));
-    });
-    auto* box = new QDialogButtonBox(QDialogButtonBox::Open | QDialogButtonBox::Cancel);
-    connect(box, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
-    connect(box, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
-    auto* layout = new QVBoxLayout(&dialog);
-    layout->addLayout(form);
-    layout->addWidget(box);
-    dialog.resize(640, dialog.sizeHint().height());
-    if (dialog.exec() != QDialog::Accepted || ct->text().trimmed().isEmpty())
-        return;
-    DatasetSpec spec = specWithCompanions(ct->text().trimmed().toStdString());
-    spec.labels = labels->text().trimmed().toStdString();
-    spec.anatomy.clear();
-    spec.classes.clear();
-    const QString n = names->text().trimmed();
-    if (n.endsWith(".xml", Qt::CaseInsensitive))
-        spec.anatomy = n.toStdString();
-    else if (!n.isEmpty())
-        spec.classes = n.toStdString();
-    openDataset(spec);
+    OpenDatasetDialog dialog(this);
+    if (dialog.exec() == QDialog::Accepted && dialog.hasCt())
+        openDataset(dialog.spec());
 }
 
 void MainWindow::restoreRenderSettings()

@@ -8,10 +8,10 @@
 #include <memory>
 #include <string>
 
-#include <QFutureWatcher>
 #include <QMainWindow>
 #include <QStringList>
 
+#include "app/DatasetLoader.hpp"
 #include "core/Dataset.hpp"
 #include "core/Scene.hpp"
 
@@ -32,14 +32,6 @@ class AnatomyTreeModel;
 class QuizPanel;
 class RenderSettingsPanel;
 class SceneCanvas;
-
-// What a background load produces: the data set, or the error that stopped it.
-struct LoadResult {
-    std::shared_ptr<Dataset> dataset;
-    std::vector<std::string> warnings;
-    std::string error;
-    DatasetSpec spec;
-};
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -117,7 +109,7 @@ private:
     void addRecent(const DatasetSpec& spec);
     void rebuildRecentMenu();
     void rebuildLanguageMenu();
-    void onLoadFinished();
+    void onLoadFinished(const LoadResult& result);
     void openDatasetDialog();
     // Rebuilds the tree (language, absent structures) keeping the current item, the expanded
     // groups and the search.
@@ -160,7 +152,7 @@ private:
     void onQuizActive(bool active);
     void onCanvasClick(int segment);
     QProgressBar* m_progress = nullptr;
-    QFutureWatcher<LoadResult>* m_loader = nullptr;
+    DatasetLoader* m_loader = nullptr;
     QString m_lastMessage;
     bool m_dialogs = true;
 };

@@ -335,6 +335,16 @@ private slots:
         QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 2, 20000);
         QCOMPARE(finished.at(1).at(0).toBool(), true);
         QVERIFY(m_window->dataset()->ct.grid.dims == glm::ivec3(6, 5, 4));
+        // A data set named on the command line loads through the same probe (AppMain calls
+        // loadDatasetIsolated): the crash ends only the probe, and the result says so.
+        qputenv("VES_PROBE_CRASH_FOR_TESTS", "1");
+        const LoadResult crashed = loadDatasetIsolated(spec);
+        qunsetenv("VES_PROBE_CRASH_FOR_TESTS");
+        QVERIFY(!crashed.dataset);
+        QVERIFY2(QString::fromStdString(crashed.error).contains("crashed"), crashed.error.c_str());
+        const LoadResult loaded = loadDatasetIsolated(spec);
+        QVERIFY2(loaded.error.empty(), loaded.error.c_str());
+        QVERIFY(loaded.dataset && loaded.dataset->ct.grid.dims == glm::ivec3(6, 5, 4));
     }
 
     void cleanupTestCase() { m_window.reset(); }
