@@ -1,6 +1,11 @@
 #include "ShaderProgram.hpp"
 
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <initializer_list>
+#include <map>
+#include <mutex>
 #include <regex>
 #include <sstream>
 #include <stdexcept>
@@ -12,13 +17,39 @@ std::string_view shaderResource(std::string_view name);
 
 namespace {
 
+// The source of a shader file: the embedded copy, or, when the environment names a folder in
+// VES_SHADER_DIR, the file of that name there (scripts/mutate-shaders.sh runs the GPU tests on
+// mutated copies so, without rebuilding and without touching the source tree). Files read from
+// the folder are kept for the life of the process, so the views stay valid.
+std::string_view shaderSource(const std::string& name)
+{
+    const char* dir = std::getenv("VES_SHADER_DIR");
+    if (dir == nullptr || *dir == '\0')
+        return shaderResource(name);
+    static std::mutex mutex;
+    static std::map<std::string, std::string> loaded;
+    const std::lock_guard lock(mutex);
+    const std::filesystem::path path = std::filesystem::path(dir) / name;
+    auto it = loaded.find(path.string());
+    if (it == loaded.end()) {
+        std::ifstream in(path, std::ios::binary);
+        if (!in)
+            return {};
+        std::ostringstream content;
+        content << in.rdbuf();
+        it = loaded.emplace(path.string(), content.str()).first;
+    }
+    return it->second;
+}
+
 void expand(const std::string& name, std::vector<std::string>& fileNames, std::ostringstream& out, int depth)
 {
     if (depth > 16)
         throw std::runtime_error("shader include depth exceeded at " + name);
-    const std::string_view source = shaderResource(name);
+    const std::string_view source = shaderSource(name);
     if (source.empty())
-        throw std::runtime_error("shader file '" + name + "' is not embedded (add it to shaders/CMakeLists)");
+        throw std::runtime_error("shader file '" + name + "' is not embedded (add it to shaders/CMakeLists)" +
+                                 (std::getenv("VES_SHADER_DIR") ? " or missing from VES_SHADER_DIR" : ""));
     const int fileIndex = static_cast<int>(fileNames.size());
     fileNames.push_back(name);
     std::istringstream in{std::string(source)};
