@@ -124,6 +124,13 @@ TEST(EdgeCases, StepSizesFromAThousandthToTenVoxels)
     const double coarse = 1.0 - std::pow(1.0 - correctedOpacity(0.2, 2.0), 8.0);
     const double fine = 1.0 - std::pow(1.0 - correctedOpacity(0.2, 0.002), 8000.0);
     EXPECT_NEAR(coarse, fine, 1e-9);
+    // And rendered: 8000 samples per ray, each of opacity ~4.5e-4, in float, give the image of
+    // the coarse steps (and of the reference) within the 8-bit rounding and float accumulation.
+    Scene s = sceneFor(d, StandardView::Anterior);
+    s.settings.samplesPerVoxel = 1000.0;
+    int covered = 0;
+    EXPECT_LE(renderAndCompare(d, s, 8, &covered), 2.0) << "1000 samples per voxel";
+    EXPECT_GE(covered, 8) << "the box must be drawn at 1000 samples per voxel"; // 16 of the 64 pixels
 }
 
 TEST(EdgeCases, RaysAlongFacesEdgesAndCornersOfTheBox)

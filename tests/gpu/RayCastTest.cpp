@@ -139,9 +139,12 @@ TEST(RayCast, CameraInsideTheVolumeStillRenders)
     OffscreenTarget target(32, 32);
     renderer.render(scene, target.target());
     const auto p = pixel(target.readPixels(), 32, 16, 16);
-    // From 5 mm in front of the centre to the back face: about 20 mm of material.
-    const double expected = 1.0 - std::pow(1.0 - 0.05, 20.0);
-    EXPECT_NEAR(p[0], expected, 0.05);
+    // The camera is 10 mm inside the front face, 20 mm from the back face; the ray starts on the
+    // near plane, between 0 and 1 mm in front of the camera, so it crosses 19 to 20 mm of material.
+    // Steps of 1.5 mm (the smallest spacing): both lengths round to 13 whole steps (the ray ends are
+    // quantized, docs/RENDERING.md), 19.5 mm. Tolerance: 8-bit rounding and float texture error.
+    const double expected = 1.0 - std::pow(1.0 - 0.05, 13 * 1.5);
+    EXPECT_NEAR(p[0], expected, 2.5 / 255.0);
 }
 
 TEST(RayCast, GpuOutOfBudgetVolumesAreDownsampled)

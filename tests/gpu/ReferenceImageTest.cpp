@@ -37,13 +37,16 @@ namespace {
 //    reference with its filter weights rounded to 1/256 gives mean <= 0.34/255, p99 <= 0.9/255,
 //    but up to 11/255 on single pixels where a sample sits on a steep edge (a -1000 to 1200 HU
 //    step, a label boundary, the near-zero gradient of a flat region that switches lighting).
-// So no max bound: a mean bound (rounding plus margin) and a 99th-percentile bound that still
-// catch model differences, which shift whole regions: a ray start at 0.4 instead of 0.5 steps
-// gives p99 3.7 to 50/255, a half-texel offset p99 6 to 160/255, front-to-back in place of
-// importance-aware composition p99 6 to 150/255.
+// So a mean bound (rounding plus margin) and a 99th-percentile bound that still catch model
+// differences, which shift whole regions: a ray start at 0.4 instead of 0.5 steps gives p99 3.7
+// to 50/255, a half-texel offset p99 6 to 160/255, front-to-back in place of importance-aware
+// composition p99 6 to 150/255. And a maximum bound above the 11/255 that fixed-point filtering
+// can give a single pixel, which catches an error confined to a few pixels (an edge, a lens rim,
+// a corner of the box) that mean and percentile would average away.
 constexpr double kMeanTolerance = 0.45;
 constexpr double kPercentile = 0.99;
 constexpr double kPercentileTolerance = 2.0;
+constexpr double kMaxTolerance = 16.0;
 
 struct ImageError {
     double mean = 0.0, percentile = 0.0, max = 0.0; // in 1/255
@@ -240,9 +243,11 @@ void expectMatch(Case& c, const Scene& scene, const std::string& name, int width
               << kPercentile * 100 << " " << e.percentile << "/255, max " << e.max << "/255\n";
     EXPECT_LE(e.mean, kMeanTolerance) << name;
     EXPECT_LE(e.percentile, kPercentileTolerance) << name;
+    EXPECT_LE(e.max, kMaxTolerance) << name;
     // VES_REFERENCE_PNG=1 writes the pictures of passing cases too (to look at what is compared).
     const char* always = std::getenv("VES_REFERENCE_PNG");
-    if (e.mean > kMeanTolerance || e.percentile > kPercentileTolerance || (always && std::string(always) == "1"))
+    if (e.mean > kMeanTolerance || e.percentile > kPercentileTolerance || e.max > kMaxTolerance ||
+        (always && std::string(always) == "1"))
         writeDiffPng(name, gpu, ref);
 }
 

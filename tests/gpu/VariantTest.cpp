@@ -145,9 +145,19 @@ TEST(Composition, ZeroGlobalWeightRendersExactlyThePlainImage)
     OffscreenTarget target(48, 48);
     renderer.render(n.scene, target.target());
     const auto plain = target.readPixels();
+    EXPECT_FALSE(renderer.lastVariant().has(kImportance));
     n.scene.settings.composition = CompositionMode::ImportanceAware;
     n.scene.settings.weights = {0, 1, 1, 1, 1, 1};
     renderer.render(n.scene, target.target());
+    EXPECT_EQ(target.readPixels(), plain); // global weight 0 selects the plain program
+    // The importance program itself with every importance 0: a lens that covers no pixel centre
+    // (radius 0 at a corner, W_focus = 0 everywhere) compiles in the importance code and the lens,
+    // and must still give the plain image bit for bit.
+    n.scene.settings.weights = {1, 1, 1, 1, 1, 0};
+    n.scene.lens = {true, {0.0, 0.0}, 0.0, 0.0};
+    renderer.render(n.scene, target.target());
+    ASSERT_TRUE(renderer.lastVariant().has(kImportance));
+    ASSERT_TRUE(renderer.lastVariant().has(kLens));
     EXPECT_EQ(target.readPixels(), plain);
 }
 
