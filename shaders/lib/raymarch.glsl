@@ -10,12 +10,15 @@
 layout(binding = 0) uniform sampler2D u_entry;     // texture-space entry points (a = covered)
 layout(binding = 1) uniform sampler2D u_exit;      // texture-space exit points
 layout(binding = 2) uniform sampler3D u_intensity; // CT normalized to [0,1] over the TF domain
-layout(binding = 3) uniform sampler2D u_tf;        // row per segment; rgb colour, a = opacity per step
+// The TF table (core/TfTable.hpp): rows of rgb colour and opacity per step in the layers of an
+// array texture, and per segment its entry: rgb its colour (r < 0: the row's colour), a = its row.
+layout(binding = 3) uniform sampler2DArray u_tf;
+layout(binding = 9) uniform samplerBuffer u_tfSegments;
 #ifdef SEGMENTED
 layout(binding = 4) uniform usampler3D u_labels; // dense segment index per voxel
 #endif
 #ifdef MEASURE_SEGMENT
-layout(binding = 5) uniform sampler1D u_segmentImportance; // importance per segment
+layout(binding = 5) uniform samplerBuffer u_segmentImportance; // importance per segment
 #endif
 #ifdef EMPTY_SPACE_SKIPPING
 layout(binding = 6) uniform sampler3D u_occupancy; // per block: 1 = may hold visible samples
@@ -32,7 +35,7 @@ uniform ivec3 u_dims;
 uniform float u_stepMm;
 uniform float u_ertThreshold;
 uniform int u_jitter;
-uniform int u_tfRows;
+uniform int u_tfRowsPerLayer;
 uniform int u_tfWidth;
 uniform vec3 u_background;
 uniform Lighting u_lighting;
@@ -53,6 +56,21 @@ float jitterOffset(vec2 fragCoord)
         return 0.5;
     // Interleaved gradient noise: stable per pixel, no visible pattern at ray-step scale.
     return fract(52.9829189 * fract(dot(fragCoord, vec2(0.06711056, 0.00583715))));
+}
+
+// The classified sample of `segment` at normalized intensity: its row at the intensity, with the
+// segment's own colour where its entry has one. C++ twin: classifySample in core/TfTable.cpp.
+vec4 classify(float intensity, int segment)
+{
+    vec4 entry = texelFetch(u_tfSegments, clamp(segment, 0, textureSize(u_tfSegments) - 1));
+    int row = int(entry.a);
+    int layer = row / u_tfRowsPerLayer;
+    float tfX = (intensity * float(u_tfWidth - 1) + 0.5) / float(u_tfWidth);
+    float tfY = (float(row - layer * u_tfRowsPerLayer) + 0.5) / float(u_tfRowsPerLayer);
+    vec4 classified = texture(u_tf, vec3(tfX, tfY, float(layer)));
+    if (entry.r >= 0.0)
+        classified.rgb = entry.rgb;
+    return classified;
 }
 
 vec3 worldGradient(vec3 p)
@@ -257,8 +275,7 @@ RayResult marchRay(vec2 fragCoord)
 #else
             int segment = 0;
 #endif
-            float tfX = (intensity * float(u_tfWidth - 1) + 0.5) / float(u_tfWidth);
-            vec4 classified = texture(u_tf, vec2(tfX, (float(segment) + 0.5) / float(u_tfRows)));
+            vec4 classified = classify(intensity, segment);
 #ifdef SMOOTH_BOUNDARIES
             // The surface sits where the membership crosses 0.5, on the trilinear field, not on
             // voxel faces; a narrow ramp keeps the opacity smooth across it.
@@ -319,7 +336,7 @@ RayResult marchRay(vec2 fragCoord)
             measure += u_weights.z * sil;
 #endif
 #ifdef MEASURE_SEGMENT
-            measure += u_weights.w * texelFetch(u_segmentImportance, segment, 0).r;
+            measure += u_weights.w * texelFetch(u_segmentImportance, segment).r;
 #endif
             compositeImportanceAware(accumulated, accumulatedImportance, color, classified.a,
                                      importanceScale * measure);

@@ -139,26 +139,30 @@ std::vector<std::uint32_t> OccupancyGrid::opacityPrefix(const std::vector<float>
 
 template <typename F>
 void OccupancyGrid::forVisibleSegments(std::size_t b, const std::vector<std::uint32_t>& prefix, int rows, int width,
-                                       F&& f) const
+                                       const std::vector<std::uint32_t>& segmentRows, F&& f) const
 {
     // Texels the linear TF lookup may touch for intensities in [min, max], one texel of margin.
     const int lo = std::max(0, static_cast<int>(m_minIntensity[b] / 65535.0 * (width - 1)) - 1);
     const int hi = std::min(width - 1, static_cast<int>(m_maxIntensity[b] / 65535.0 * (width - 1)) + 2);
     for (std::uint32_t k = m_segmentStart[b]; k < m_segmentStart[b + 1]; ++k) {
-        const int row = std::min<int>(m_segments[k], rows - 1);
+        const std::uint32_t segment = m_segments[k];
+        const std::uint32_t mapped =
+            segmentRows.empty() ? segment : segmentRows[std::min<std::size_t>(segment, segmentRows.size() - 1)];
+        const int row = static_cast<int>(std::min<std::uint32_t>(mapped, static_cast<std::uint32_t>(rows - 1)));
         const std::size_t base = static_cast<std::size_t>(row) * (width + 1);
         if (prefix[base + static_cast<std::size_t>(hi) + 1] > prefix[base + static_cast<std::size_t>(lo)])
-            if (!f(row, k))
+            if (!f(k))
                 return;
     }
 }
 
-std::vector<std::uint8_t> OccupancyGrid::visibleBlocks(const std::vector<float>& tfTexels, int rows, int width) const
+std::vector<std::uint8_t> OccupancyGrid::visibleBlocks(const std::vector<float>& tfTexels, int rows, int width,
+                                                       const std::vector<std::uint32_t>& segmentRows) const
 {
     const std::vector<std::uint32_t> prefix = opacityPrefix(tfTexels, rows, width);
     std::vector<std::uint8_t> visible(m_minIntensity.size(), 0);
     for (std::size_t b = 0; b < visible.size(); ++b)
-        forVisibleSegments(b, prefix, rows, width, [&](int, std::uint32_t) {
+        forVisibleSegments(b, prefix, rows, width, segmentRows, [&](std::uint32_t) {
             visible[b] = 255;
             return false;
         });
@@ -166,14 +170,15 @@ std::vector<std::uint8_t> OccupancyGrid::visibleBlocks(const std::vector<float>&
 }
 
 std::vector<float> OccupancyGrid::importanceBounds(const std::vector<float>& tfTexels, int rows, int width,
-                                                   const ImportanceMeasureBound& measure) const
+                                                   const ImportanceMeasureBound& measure,
+                                                   const std::vector<std::uint32_t>& segmentRows) const
 {
     const std::vector<std::uint32_t> prefix = opacityPrefix(tfTexels, rows, width);
     std::vector<float> bounds(m_minIntensity.size(), 0.0f);
     for (std::size_t b = 0; b < bounds.size(); ++b) {
         double bound = -HUGE_VAL;
-        forVisibleSegments(b, prefix, rows, width, [&](int row, std::uint32_t k) {
-            const auto r = static_cast<std::size_t>(row);
+        forVisibleSegments(b, prefix, rows, width, segmentRows, [&](std::uint32_t k) {
+            const std::size_t segment = m_segments[k];
             const double gradient =
                 std::isfinite(measure.gradientPerDifference)
                     ? std::min(1.0, measure.gradientPerDifference * (m_segmentMaxDifference[k] / 65535.0))
@@ -182,8 +187,8 @@ std::vector<float> OccupancyGrid::importanceBounds(const std::vector<float>& tfT
                                   measure.gradientWeight * gradient +
                                   measure.silhouetteWeight * std::pow(gradient, measure.silhouetteP);
             if (measure.segmentWeight > 0.0)
-                segmentBound +=
-                    measure.segmentWeight * (r < measure.segmentImportance.size() ? measure.segmentImportance[r] : 0.0);
+                segmentBound += measure.segmentWeight *
+                                (segment < measure.segmentImportance.size() ? measure.segmentImportance[segment] : 0.0);
             bound = std::max(bound, segmentBound);
             return true;
         });

@@ -22,7 +22,7 @@ namespace ves {
 struct ImportanceMeasureBound {
     double intensityWeight = 0.0, gradientWeight = 0.0, silhouetteWeight = 0.0, segmentWeight = 0.0;
     double silhouetteP = 1.0;
-    std::vector<double> segmentImportance; // per TF row (segment); hidden segments 0
+    std::vector<double> segmentImportance; // per segment; hidden segments 0
     // Normalized gradient magnitude |g| (clamped to 1 in the shader) per normalized-intensity unit
     // of central difference along a voxel axis: |g| <= gradientPerDifference * |(dx, dy, dz)|.
     // Infinity (or smooth boundaries, where normals come from the label membership) bounds |g| by 1.
@@ -40,21 +40,26 @@ public:
     const glm::ivec3& blockDims() const { return m_blockDims; }
 
     // One byte per block (x fastest): 255 = may contain visible samples, 0 = empty. `tfTexels` is
-    // RGBA per texel, `rows` rows of `width` texels over the normalized intensity range.
-    std::vector<std::uint8_t> visibleBlocks(const std::vector<float>& tfTexels, int rows, int width) const;
+    // RGBA per texel, `rows` rows of `width` texels over the normalized intensity range;
+    // `segmentRows[s]` is segment s's row (TfTable::segmentRows), none = row s. A segment beyond
+    // the list (or the rows) takes the last one, as the shader clamps it.
+    std::vector<std::uint8_t> visibleBlocks(const std::vector<float>& tfTexels, int rows, int width,
+                                            const std::vector<std::uint32_t>& segmentRows = {}) const;
     // Per block (x fastest): no visible sample in the block has an importance measure above this
     // (a lower bound of the measure's range is not needed: weights are >= 0). Empty blocks get 0.
     std::vector<float> importanceBounds(const std::vector<float>& tfTexels, int rows, int width,
-                                        const ImportanceMeasureBound& measure) const;
+                                        const ImportanceMeasureBound& measure,
+                                        const std::vector<std::uint32_t>& segmentRows = {}) const;
     // Fraction of blocks that are empty under the given TFs (for reports and tests).
     static double emptyFraction(const std::vector<std::uint8_t>& visible);
 
 private:
     glm::ivec3 m_blockDims{0};
-    // Calls f(row, k) for the segments of block b visible under the TFs (their row has a non-zero
+    // Calls f(k) for the segments of block b visible under the TFs (their row has a non-zero
     // opacity in the block's intensity range), k their index into m_segments; stops when f is false.
     template <typename F>
-    void forVisibleSegments(std::size_t b, const std::vector<std::uint32_t>& prefix, int rows, int width, F&& f) const;
+    void forVisibleSegments(std::size_t b, const std::vector<std::uint32_t>& prefix, int rows, int width,
+                            const std::vector<std::uint32_t>& segmentRows, F&& f) const;
     static std::vector<std::uint32_t> opacityPrefix(const std::vector<float>& tfTexels, int rows, int width);
 
     std::vector<std::uint16_t> m_minIntensity, m_maxIntensity;

@@ -20,21 +20,6 @@ namespace {
 
 constexpr double kTfRangeHu = kTfMaxHu - kTfMinHu;
 
-// GL's linear filter along one axis of n texels for coordinate u (texel centres at (i + 0.5) / n,
-// clamp-to-edge): the two texels and the weight of the second.
-struct LinearTaps {
-    int i0, i1;
-    double weight;
-};
-
-LinearTaps linearTaps(double u, int n)
-{
-    const double x = u * n - 0.5;
-    const double base = std::floor(x);
-    const int i = static_cast<int>(base);
-    return {std::clamp(i, 0, n - 1), std::clamp(i + 1, 0, n - 1), x - base};
-}
-
 // The CT as the GPU stores it: R16 normalized over the TF domain (twin of normalizedHu in
 // VolumeRenderer.cpp), the quantization to 1/65535 included.
 class IntensityTexture {
@@ -70,18 +55,6 @@ private:
     glm::ivec3 m_dims;
     std::vector<double> m_values;
 };
-
-// texture(u_tf, vec2(tfX, (segment + 0.5) / rows)) with GL_LINEAR and GL_CLAMP_TO_EDGE.
-glm::dvec4 classify(const std::vector<glm::dvec4>& table, int rows, double intensity, int segment)
-{
-    const double tfX = (intensity * (kTfWidth - 1) + 0.5) / kTfWidth;
-    const LinearTaps x = linearTaps(tfX, kTfWidth);
-    const LinearTaps y = linearTaps((segment + 0.5) / rows, rows);
-    const auto texel = [&](int i, int j) { return table[static_cast<std::size_t>(j) * kTfWidth + i]; };
-    const glm::dvec4 r0 = glm::mix(texel(x.i0, y.i0), texel(x.i1, y.i0), x.weight);
-    const glm::dvec4 r1 = glm::mix(texel(x.i0, y.i1), texel(x.i1, y.i1), x.weight);
-    return glm::mix(r0, r1, y.weight);
-}
 
 // GLSL smoothstep.
 double smoothstep(double edge0, double edge1, double x)
@@ -192,8 +165,7 @@ struct Frame {
     glm::dmat3 textureToWorldDir{1.0};
     glm::dmat3 gradientToWorld{1.0};
     double stepMm = 1.0;
-    std::vector<glm::dvec4> tf;
-    int tfRows = 1;
+    TfTable tf;                            // the floats the GPU samples
     std::vector<double> segmentImportance; // u_segmentImportance: 0 for hidden segments
     double gradientScale = 1.0;            // normalized gradient per mm that counts as |g| = 1
     double importanceBound = 0.0;
@@ -282,7 +254,7 @@ glm::dvec3 castRay(const Frame& f, const Scene& scene, const IntensityTexture& i
                     glm::clamp(glm::ivec3(glm::floor(p * glm::dvec3(f.dims))), glm::ivec3(0), f.dims - 1);
                 segment = labels->at(voxel.x, voxel.y, voxel.z);
             }
-            glm::dvec4 classified = classify(f.tf, f.tfRows, value, segment);
+            glm::dvec4 classified = classifySample(f.tf, value, segment);
             if (smooth)
                 classified.a *= smoothstep(0.3, 0.7, membership); // the surface at membership 0.5
             if (classified.a <= 0.0)
@@ -387,11 +359,7 @@ ReferenceImage renderReference(const Volume& ct, const LabelMap* labels, const S
     f.textureToWorldDir = glm::dmat3(textureToWorld);
     f.gradientToWorld = glm::transpose(glm::inverse(f.textureToWorldDir));
     f.stepMm = referenceStepMm(ct, scene);
-    const std::vector<float> texels = buildTfTexels(scene, f.stepMm); // the floats the GPU samples
-    f.tf.resize(texels.size() / 4);
-    for (std::size_t i = 0; i < f.tf.size(); ++i)
-        f.tf[i] = glm::dvec4(texels[4 * i], texels[4 * i + 1], texels[4 * i + 2], texels[4 * i + 3]);
-    f.tfRows = static_cast<int>(f.tf.size() / kTfWidth);
+    f.tf = buildTfTable(scene, f.stepMm);
     f.gradientScale = rs.gradientFullScaleHuPerMm / kTfRangeHu;
     f.segmentImportance = scene.effectiveImportances();
     f.segmentImportance.resize(std::max<std::size_t>(1, scene.segments.size()), 0.0);

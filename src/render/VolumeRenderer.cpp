@@ -169,7 +169,7 @@ void VolumeRenderer::setData(const Volume& ct, const LabelMap* labels, const Lim
     m_radiusMm = 0.5 * glm::length(glm::dmat3(m_textureToWorld) * glm::dvec3(1.0));
     m_tfRevision = ~std::uint64_t(0);
     m_tfStepMm = -1.0;
-    m_tfTexels.clear(); // forces the TFs and the occupancy to be rebuilt for the new data
+    m_tfTable = {}; // forces the TFs and the occupancy to be rebuilt for the new data
     m_occupancy.reset();
     m_blockImportance.reset();
     m_blockImportanceTfUploads = ~std::uint64_t(0);
@@ -217,31 +217,65 @@ void VolumeRenderer::ensureTargets(int width, int height, bool idMap)
 
 void VolumeRenderer::updateTf(const Scene& scene, double stepMm)
 {
-    std::vector<float> texels = buildTfTexels(scene, stepMm);
-    const int rows = static_cast<int>(texels.size() / (kTfWidth * 4));
-    if (texels == m_tfTexels && rows == m_tfRows && m_tf)
+    TfTable table = buildTfTable(scene, stepMm);
+    if (m_tf && m_tfSegments && table == m_tfTable)
         return;
-    if (rows != m_tfRows || !m_tf) {
-        m_tf = gl::createTexture(GL_TEXTURE_2D);
-        glTextureStorage2D(m_tf.id(), 1, GL_RGBA32F, kTfWidth, rows);
+    GLint maxLayers = 2048, maxBufferTexels = 65536;
+    glGetIntegerv(GL_MAX_ARRAY_TEXTURE_LAYERS, &maxLayers);
+    glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxBufferTexels);
+    if (table.layers > maxLayers || table.segments.size() > static_cast<std::size_t>(maxBufferTexels))
+        throw std::runtime_error("the transfer functions of " + std::to_string(table.segments.size()) +
+                                 " segments need " + std::to_string(table.layers) +
+                                 " layers; this OpenGL driver holds " + std::to_string(maxLayers) + " layers and " +
+                                 std::to_string(maxBufferTexels) + " segments");
+    while (glGetError() != GL_NO_ERROR) {
+    }
+    const std::string what = "uploading the transfer functions (" + std::to_string(table.rows) + " rows for " +
+                             std::to_string(table.segments.size()) + " segments, " +
+                             std::to_string(table.bytes() >> 10) + " KiB)";
+    if (!m_tf || table.rowsPerLayer != m_tfRowsPerLayer || table.layers != m_tfLayers) {
+        m_tfRowsPerLayer = 0; // until the new storage exists
+        m_tf = gl::createTexture(GL_TEXTURE_2D_ARRAY);
+        glTextureStorage3D(m_tf.id(), 1, GL_RGBA32F, kTfWidth, table.rowsPerLayer, table.layers);
         glTextureParameteri(m_tf.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
         glTextureParameteri(m_tf.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
         glTextureParameteri(m_tf.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
         glTextureParameteri(m_tf.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-        m_tfRows = rows;
+        gl::checkGlError(what);
+        m_tfRowsPerLayer = table.rowsPerLayer;
+        m_tfLayers = table.layers;
     }
-    glTextureSubImage2D(m_tf.id(), 0, 0, 0, kTfWidth, rows, GL_RGBA, GL_FLOAT, texels.data());
+    glTextureSubImage3D(m_tf.id(), 0, 0, 0, 0, kTfWidth, table.rowsPerLayer, table.layers, GL_RGBA, GL_FLOAT,
+                        table.texels.data());
+    const auto entryBytes = static_cast<GLsizeiptr>(table.segments.size() * sizeof(glm::vec4));
+    if (!m_tfSegments || m_tfSegmentCount != table.segments.size()) {
+        m_tfSegmentCount = 0;
+        m_tfSegments.reset();
+        m_tfSegmentBuffer = gl::createBuffer();
+        glNamedBufferStorage(m_tfSegmentBuffer.id(), entryBytes, nullptr, GL_DYNAMIC_STORAGE_BIT);
+        m_tfSegments = gl::createTexture(GL_TEXTURE_BUFFER);
+        glTextureBuffer(m_tfSegments.id(), GL_RGBA32F, m_tfSegmentBuffer.id());
+        gl::checkGlError(what);
+        m_tfSegmentCount = table.segments.size();
+    }
+    glNamedBufferSubData(m_tfSegmentBuffer.id(), 0, entryBytes, table.segments.data());
     // The occupancy follows the TFs and segment visibility, so it is redone exactly when they change.
-    const std::vector<std::uint8_t> visible = m_occupancyGrid.visibleBlocks(texels, rows, kTfWidth);
+    const std::vector<std::uint8_t> visible =
+        m_occupancyGrid.visibleBlocks(table.texels, table.rows, kTfWidth, table.segmentRows());
     m_emptyBlockFraction = OccupancyGrid::emptyFraction(visible);
     const glm::ivec3 blocks = m_occupancyGrid.blockDims();
     if (!m_occupancy)
         m_occupancy = gl::createNearestTexture3D(GL_R8, blocks.x, blocks.y, blocks.z);
     glTextureSubImage3D(m_occupancy.id(), 0, 0, 0, 0, blocks.x, blocks.y, blocks.z, GL_RED, GL_UNSIGNED_BYTE,
                         visible.data());
-    m_tfTexels = std::move(texels);
+    gl::checkGlError(what);
+    m_tfTable = std::move(table);
     ++m_tfUploads;
-    gl::checkGlError("uploading the transfer functions");
+}
+
+std::size_t VolumeRenderer::tfTextureBytes() const
+{
+    return m_tf && m_tfSegments ? m_tfTable.bytes() : 0;
 }
 
 std::string toString(RayMarchPath path)
@@ -277,7 +311,8 @@ void VolumeRenderer::updateBlockImportance(const Scene& scene, const ShaderVaria
         scene, variant, gradientPerDifference(m_textureToWorld, m_dims, scene.settings.gradientFullScaleHuPerMm));
     if (m_blockImportance && measure == m_blockImportanceMeasure && m_blockImportanceTfUploads == m_tfUploads)
         return;
-    const std::vector<float> bounds = m_occupancyGrid.importanceBounds(m_tfTexels, m_tfRows, kTfWidth, measure);
+    const std::vector<float> bounds =
+        m_occupancyGrid.importanceBounds(m_tfTable.texels, m_tfTable.rows, kTfWidth, measure, m_tfTable.segmentRows());
     const glm::ivec3 blocks = m_occupancyGrid.blockDims();
     if (!m_blockImportance)
         m_blockImportance = gl::createNearestTexture3D(GL_R32F, blocks.x, blocks.y, blocks.z);
@@ -290,21 +325,23 @@ void VolumeRenderer::updateBlockImportance(const Scene& scene, const ShaderVaria
 
 void VolumeRenderer::updateSegmentImportance(const Scene& scene)
 {
+    // A buffer texture: a map may hold more segments than a 1D texture has texels (16384 on llvmpipe).
     std::vector<float> importance(std::max<std::size_t>(1, scene.segments.size()), 0.0f);
     const std::vector<double> effective = scene.effectiveImportances(); // hidden 0, selection raised
     for (std::size_t s = 0; s < effective.size(); ++s)
         importance[s] = static_cast<float>(effective[s]);
-    const auto n = static_cast<GLsizei>(importance.size());
-    GLint current = 0;
-    if (m_segmentImportance)
-        glGetTextureLevelParameteriv(m_segmentImportance.id(), 0, GL_TEXTURE_WIDTH, &current);
-    if (current != n) {
-        m_segmentImportance = gl::createTexture(GL_TEXTURE_1D);
-        glTextureStorage1D(m_segmentImportance.id(), 1, GL_R32F, n);
-        glTextureParameteri(m_segmentImportance.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        glTextureParameteri(m_segmentImportance.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    const auto bytes = static_cast<GLsizeiptr>(importance.size() * sizeof(float));
+    if (!m_segmentImportance || m_segmentImportanceCount != importance.size()) {
+        m_segmentImportanceCount = 0;
+        m_segmentImportance.reset();
+        m_segmentImportanceBuffer = gl::createBuffer();
+        glNamedBufferStorage(m_segmentImportanceBuffer.id(), bytes, nullptr, GL_DYNAMIC_STORAGE_BIT);
+        m_segmentImportance = gl::createTexture(GL_TEXTURE_BUFFER);
+        glTextureBuffer(m_segmentImportance.id(), GL_R32F, m_segmentImportanceBuffer.id());
+        gl::checkGlError("allocating the segment importances");
+        m_segmentImportanceCount = importance.size();
     }
-    glTextureSubImage1D(m_segmentImportance.id(), 0, 0, n, GL_RED, GL_FLOAT, importance.data());
+    glNamedBufferSubData(m_segmentImportanceBuffer.id(), 0, bytes, importance.data());
 }
 
 IdMap VolumeRenderer::readIdMap() const
@@ -425,7 +462,7 @@ void VolumeRenderer::renderDirect(const Scene& scene, const RenderTarget& target
     setUniform(p, "u_stepMm", static_cast<float>(stepMm));
     setUniform(p, "u_ertThreshold", static_cast<float>(scene.settings.ertThreshold));
     setUniform(p, "u_jitter", scene.settings.jitter ? 1 : 0);
-    setUniform(p, "u_tfRows", m_tfRows);
+    setUniform(p, "u_tfRowsPerLayer", m_tfRowsPerLayer);
     setUniform(p, "u_tfWidth", kTfWidth);
     setUniform(p, "u_background", bg);
     setUniform(p, "u_lighting.ambient", static_cast<float>(scene.settings.ambient));
@@ -480,6 +517,7 @@ void VolumeRenderer::renderDirect(const Scene& scene, const RenderTarget& target
     glBindTextureUnit(1, m_exit.id());
     glBindTextureUnit(2, m_intensity.id());
     glBindTextureUnit(3, m_tf.id());
+    glBindTextureUnit(9, m_tfSegments.id());
     if (m_segmented)
         glBindTextureUnit(4, m_labels.id());
     if (compute) {
@@ -497,7 +535,7 @@ void VolumeRenderer::renderDirect(const Scene& scene, const RenderTarget& target
         glDrawArrays(GL_TRIANGLES, 0, 3);
         glDisable(GL_SCISSOR_TEST);
     }
-    for (GLuint unit = 0; unit <= 8; ++unit)
+    for (GLuint unit = 0; unit <= 9; ++unit)
         glBindTextureUnit(unit, 0);
     if (toIdFbo)
         glBlitNamedFramebuffer(m_idFbo.id(), target.framebuffer, tile.x, tile.y, tile.x + tile.z, tile.y + tile.w,

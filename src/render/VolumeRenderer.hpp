@@ -70,6 +70,11 @@ public:
     void render(const Scene& scene, const RenderTarget& target, const RenderOptions& options = {});
     // The ID map of the last render that asked for one.
     IdMap readIdMap() const;
+    // Bytes the GPU holds for the TF table of the last frame (rows and per-segment entries,
+    // core/TfTable.hpp): proportional to the segments present, a few rows when they share opacities.
+    std::size_t tfTextureBytes() const;
+    // Rows and layers of that table (for tests).
+    const TfTable& tfTable() const { return m_tfTable; }
     // Fraction of occupancy blocks the current TFs and visibility leave empty.
     double emptyBlockFraction() const { return m_emptyBlockFraction; }
     // The variant the last frame used (for tests and benchmarks).
@@ -103,6 +108,9 @@ private:
 
     gl::Texture m_intensity, m_labels, m_tf, m_entry, m_exit;
     gl::Texture m_segmentImportance, m_idColor, m_id, m_occupancy;
+    gl::Texture m_tfSegments;                                // buffer texture over m_tfSegmentBuffer
+    gl::Buffer m_tfSegmentBuffer, m_segmentImportanceBuffer; // RGBA32F entries, R32F importances
+    std::size_t m_tfSegmentCount = 0, m_segmentImportanceCount = 0;
     gl::Texture m_labelShare;                 // R32UI per voxel: packSmoothLabels words, smooth boundaries only
     std::vector<std::uint16_t> m_labelVoxels; // the uploaded dense labels
     OccupancyGrid m_occupancyGrid;
@@ -124,10 +132,10 @@ private:
     RayMarchPath m_autoPath = RayMarchPath::Fragment;
     RayMarchPath m_lastPath = RayMarchPath::Fragment;
     int m_targetWidth = 0, m_targetHeight = 0;
-    int m_tfRows = 0;
+    int m_tfRowsPerLayer = 0, m_tfLayers = 0; // the storage of m_tf
     std::uint64_t m_tfRevision = ~std::uint64_t(0);
     double m_tfStepMm = -1.0;
-    std::vector<float> m_tfTexels;
+    TfTable m_tfTable; // what m_tf and m_tfSegments hold
 };
 
 } // namespace ves

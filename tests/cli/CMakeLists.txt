@@ -7,3 +7,11 @@ target_link_libraries(ves_cli_lens_check PRIVATE ves_warnings PkgConfig::PNG)
 add_test(NAME cli.lens_changes_inside_keeps_outside
          COMMAND ves_cli_lens_check $<TARGET_FILE:vesalius-render> ${CMAKE_CURRENT_BINARY_DIR}/lens 0.5,0.55,0.3)
 set_tests_properties(cli.lens_changes_inside_keeps_outside PROPERTIES LABELS gpu TIMEOUT 300)
+
+# Issue 13 item 4: a label map of 65535 distinct values (the most the loader accepts) renders
+# through the CLI, and its labels show.
+add_executable(ves_cli_many_labels ManyLabelsCheck.cpp)
+target_link_libraries(ves_cli_many_labels PRIVATE ves_core ves_warnings PkgConfig::PNG)
+add_test(NAME cli.renders_65535_labels
+         COMMAND ves_cli_many_labels $<TARGET_FILE:vesalius-render> ${CMAKE_CURRENT_BINARY_DIR}/many-labels)
+set_tests_properties(cli.renders_65535_labels PROPERTIES LABELS gpu TIMEOUT 300)
