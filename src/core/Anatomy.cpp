@@ -355,6 +355,13 @@ const AnatomyLabel* Anatomy::findLabel(std::int64_t id) const
     return found;
 }
 
+std::unordered_map<std::int64_t, const AnatomyLabel*> Anatomy::labelIndex() const
+{
+    std::unordered_map<std::int64_t, const AnatomyLabel*> index;
+    forEachLabel([&](const AnatomyLabel& l) { index.try_emplace(l.id, &l); });
+    return index;
+}
+
 AnatomyLabel* Anatomy::findLabel(std::int64_t id)
 {
     return const_cast<AnatomyLabel*>(std::as_const(*this).findLabel(id));

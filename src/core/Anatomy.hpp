@@ -21,6 +21,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -67,6 +68,9 @@ struct Anatomy {
 
     const AnatomyLabel* findLabel(std::int64_t id) const;
     AnatomyLabel* findLabel(std::int64_t id);
+    // findLabel for every id at once (one walk, not one per segment: a map may hold 65535
+    // labels): the first label of each id in document order. Valid while the tree is unchanged.
+    std::unordered_map<std::int64_t, const AnatomyLabel*> labelIndex() const;
     // Visits every label depth-first, in document order.
     void forEachLabel(const std::function<void(const AnatomyLabel&)>& visit) const;
     void forEachLabel(const std::function<void(AnatomyLabel&)>& visit);

@@ -95,6 +95,7 @@ Scene Scene::forData(const LabelMap* labels, const Anatomy& anatomy)
     context.opacityPerMm = 0.5; // ghosted: 0.5 * kGhostOpacityFactor per mm
     context.importance = kContextImportance;
     const std::map<std::int64_t, AnatomyRole> roles = resolveRoles(anatomy);
+    const auto described = anatomy.labelIndex();
     for (std::size_t s = 1; s < labels->segmentCount(); ++s) {
         SegmentState& state = scene.segments[s];
         state.labelValue = labels->labelValues[s];
@@ -102,7 +103,8 @@ Scene Scene::forData(const LabelMap* labels, const Anatomy& anatomy)
         const auto role = roles.find(state.labelValue);
         state.importance =
             role != roles.end() && role->second == AnatomyRole::Context ? kContextImportance : kFocusImportance;
-        if (const AnatomyLabel* label = anatomy.findLabel(state.labelValue)) {
+        if (const auto it = described.find(state.labelValue); it != described.end()) {
+            const AnatomyLabel* label = it->second;
             state.color = label->color.value_or(distinctColor(s));
             state.opacityPerMm = label->opacity.value_or(0.5);
             state.visibility = segmentVisibilityFromString(label->initialState).value_or(SegmentVisibility::Visible);

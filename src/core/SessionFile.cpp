@@ -297,10 +297,12 @@ std::string writeSessionJson(const Scene& scene, const Anatomy* anatomy)
                  {"soft_width", scene.lens.softWidth}};
     // The structure's default caption, by which another data set finds it; none for the unlabelled
     // tissue (label 0, the same in every label map) and for values the description does not name.
+    const auto described = anatomy ? anatomy->labelIndex() : std::unordered_map<std::int64_t, const AnatomyLabel*>{};
     const auto nameOf = [&](const SegmentState& seg) -> const std::string* {
         if (!anatomy || seg.labelValue == 0 || !scene.segmented)
             return nullptr;
-        const AnatomyLabel* label = anatomy->findLabel(seg.labelValue);
+        const auto it = described.find(seg.labelValue);
+        const AnatomyLabel* label = it != described.end() ? it->second : nullptr;
         return label && !label->defaultCaption().empty() ? &label->defaultCaption() : nullptr;
     };
     const bool selected = scene.selectedSegment >= 0 && scene.selectedSegment < static_cast<int>(scene.segments.size());

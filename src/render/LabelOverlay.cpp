@@ -29,11 +29,13 @@ IdImage toIdImage(const IdMap& map)
 std::vector<LabelRequest> labelRequests(const Scene& scene, const Anatomy& anatomy, const std::string& language)
 {
     std::vector<LabelRequest> requests;
+    const auto described = anatomy.labelIndex();
     for (std::size_t s = 1; s < scene.segments.size(); ++s) {
         const SegmentState& seg = scene.segments[s];
         if (seg.visibility != SegmentVisibility::Visible)
             continue;
-        const AnatomyLabel* label = anatomy.findLabel(seg.labelValue);
+        const auto it = described.find(seg.labelValue);
+        const AnatomyLabel* label = it != described.end() ? it->second : nullptr;
         LabelRequest r;
         r.segment = static_cast<std::uint32_t>(s);
         r.caption = label ? localized(label->caption, language) : "Label " + std::to_string(seg.labelValue);

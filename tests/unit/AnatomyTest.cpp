@@ -2,6 +2,7 @@
 #include "TestUtil.hpp"
 #include "core/Error.hpp"
 #include "core/Resources.hpp"
+#include "core/Scene.hpp"
 
 using namespace ves;
 using namespace ves::test;
@@ -127,4 +128,33 @@ TEST(Anatomy, ACarriageReturnReferenceSurvivesTheRoundTrip)
     ASSERT_NE(second.findLabel(5), nullptr);
     EXPECT_EQ(localized(second.findLabel(5)->info, ""), localized(first.findLabel(5)->info, ""));
     EXPECT_EQ(writeAnatomyXml(second), writeAnatomyXml(first));
+}
+
+// Scene::forData, label requests and session files look every segment up through labelIndex (one
+// walk for 65535 labels instead of one per segment): it must agree with findLabel, also for ids
+// held twice (the parser refuses them, a tree built in code may not: the first in document order
+// wins), and forData must take the described colours.
+TEST(Anatomy, LabelIndexAgreesWithFindLabel)
+{
+    const char* xml = R"(<group><name>A</name><label><id>3</id><caption>first</caption></label>
+      <group><name>B</name><label><id>7</id><caption>seven</caption><color>#ff0000</color></label>
+      </group></group>)";
+    Anatomy a = parseAnatomyXml(xml, "index.xml");
+    AnatomyLabel duplicate;
+    duplicate.id = 3;
+    duplicate.caption[""] = "duplicate";
+    ASSERT_EQ(a.root.groups.size(), 1u); // group B, after label 3 in document order
+    a.root.groups.back().labels.push_back(duplicate);
+    const auto index = a.labelIndex();
+    EXPECT_EQ(index.size(), 2u);
+    for (const std::int64_t id : {3, 7, 9})
+        EXPECT_EQ(index.contains(id) ? index.at(id) : nullptr, a.findLabel(id)) << id;
+    EXPECT_EQ(index.at(3)->defaultCaption(), "first");
+
+    VolumeGrid grid;
+    grid.dims = {4, 1, 1};
+    const LabelMap map = makeLabelMap(grid, ScalarType::UInt8, {0, 3, 7, 8}, "m");
+    const Scene scene = Scene::forData(&map, a);
+    EXPECT_EQ(scene.segments[2].color, *a.findLabel(7)->color);
+    EXPECT_EQ(scene.segments[3].color, distinctColor(3)); // 8 is not described
 }
