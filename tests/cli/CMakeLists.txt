@@ -11,3 +11,11 @@ set_tests_properties(cli.lens_changes_inside_keeps_outside PROPERTIES LABELS gpu
 # Issue 13.5: every numeric option refuses a value outside its declared range, with the range.
 add_test(NAME cli.options_outside_their_range_are_refused
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/out-of-range.sh $<TARGET_FILE:vesalius-render>)
+
+# Issue 13 item 4: a label map of 65535 distinct values (the most the loader accepts) renders
+# through the CLI, and its labels show.
+add_executable(ves_cli_many_labels ManyLabelsCheck.cpp)
+target_link_libraries(ves_cli_many_labels PRIVATE ves_core ves_warnings PkgConfig::PNG)
+add_test(NAME cli.renders_65535_labels
+         COMMAND ves_cli_many_labels $<TARGET_FILE:vesalius-render> ${CMAKE_CURRENT_BINARY_DIR}/many-labels)
+set_tests_properties(cli.renders_65535_labels PROPERTIES LABELS gpu TIMEOUT 300)
