@@ -354,3 +354,63 @@ TEST(ReferenceImages, Phantom8mm)
     importance.lens = {true, {0.5, 0.6}, 0.3, 0.05};
     expectMatch(c, importance, "phantom-importance-lens", 64, 64);
 }
+
+namespace {
+
+// The settings that make ShaderVariant::forScene pick `v` (its ID-map flag aside).
+Scene sceneForVariant(Scene scene, const ShaderVariant& v)
+{
+    RenderSettings& s = scene.settings;
+    s.shading = v.has(kShadingBlinnPhong) ? ShadingMode::BlinnPhong
+                : v.has(kShadingTone)     ? ShadingMode::Tone
+                                          : ShadingMode::None;
+    s.emptySpaceSkipping = v.has(kEmptySpaceSkipping);
+    s.smoothBoundaries = v.has(kSmoothBoundaries);
+    s.silhouetteDarkening = v.has(kSilhouetteDarkening) ? 1.5 : 0.0;
+    s.composition = v.has(kImportance) ? CompositionMode::ImportanceAware : CompositionMode::FrontToBack;
+    const auto weight = [&v](VariantFlag f, double w) { return v.has(f) ? w : 0.0; };
+    s.weights = {1.0,
+                 weight(kMeasureIntensity, 0.8),
+                 weight(kMeasureGradient, 0.5),
+                 weight(kMeasureSilhouette, 0.7),
+                 weight(kMeasureSegment, 1.0),
+                 weight(kMeasureBackground, 0.3)};
+    scene.lens = {v.has(kLens), {0.45, 0.55}, 0.3, 0.05};
+    return scene;
+}
+
+} // namespace
+
+// Beyond compiling every variant (Variants.EveryValidVariantCompilesAndRenders), an even sample of
+// them renders like the reference: each effect's code is seen in pixels in combination with others.
+TEST(ReferenceImages, AnEvenSampleOfAllValidVariantsMatches)
+{
+    Case segmented = nestedSpheres(), plain = thinShell();
+    segmented.upload();
+    plain.upload();
+    std::vector<ShaderVariant> variants;
+    for (const ShaderVariant& v : allValidVariants())
+        if (!v.has(kIdOutput)) // the reference renders colour only
+            variants.push_back(v);
+    ASSERT_GT(variants.size(), 50u);
+    // 24 variants spread by a prime step (an even stride would follow the bit pattern and, e.g.,
+    // never sample a shading mode), and every effect among them.
+    std::uint32_t seen = 0;
+    int rendered = 0;
+    for (std::size_t k = 0; k < 24; ++k) {
+        const std::size_t i = (k * 7919 + 11) % variants.size();
+        const ShaderVariant& v = variants[i];
+        seen |= v.flags;
+        Case& c = v.has(kSegmented) ? segmented : plain;
+        const Scene scene = sceneForVariant(c.scene, v);
+        ASSERT_EQ(ShaderVariant::forScene(scene, v.has(kSegmented), false).flags, v.flags) << v.name();
+        expectMatch(c, scene, "variant-" + std::to_string(i), 32, 32);
+        ++rendered;
+    }
+    EXPECT_EQ(rendered, 24);
+    for (std::uint32_t bit = 0; bit < kVariantFlagCount; ++bit) {
+        if ((1u << bit) != kIdOutput) {
+            EXPECT_TRUE(seen & (1u << bit)) << "no sampled variant has " << ShaderVariant{1u << bit}.name();
+        }
+    }
+}
