@@ -745,7 +745,14 @@ void SceneCanvas::wheelEvent(QWheelEvent* event)
         return;
     }
     m_animation->stop();
-    m_scene.camera.distanceMm = std::clamp(m_scene.camera.distanceMm * std::pow(0.9, notches), 10.0, 1e5);
+    // Zoom limits follow the data's size (1e-4 mm voxels as 1e4 mm ones): from inside the volume
+    // (a twentieth of its bounding radius from the target) to 20 radii away.
+    glm::dvec3 centreMm(0.0);
+    double radiusMm = 100.0;
+    if (m_data)
+        boundingSphere(m_data->ct.grid, centreMm, radiusMm);
+    m_scene.camera.distanceMm =
+        std::clamp(m_scene.camera.distanceMm * std::pow(0.9, notches), 0.05 * radiusMm, 20.0 * radiusMm);
     beginInteraction();
     m_scene.touch();
     update();

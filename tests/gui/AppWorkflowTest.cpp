@@ -347,6 +347,50 @@ private slots:
         QVERIFY(loaded.dataset && loaded.dataset->ct.grid.dims == glm::ivec3(6, 5, 4));
     }
 
+    // The wheel zooms within limits that follow the data's size: a volume of 1e-3 mm voxels stays
+    // in view and can be entered, as a CT in millimetres does (issue 13.2 in the window).
+    void wheelZoomFollowsTheScaleOfTheData()
+    {
+        Dataset tiny;
+        tiny.name = "micro";
+        tiny.ct.grid.dims = {16, 16, 16};
+        tiny.ct.grid.voxelToWorld = glm::dmat4(1e-3);
+        tiny.ct.grid.voxelToWorld[3] = glm::dvec4(-8e-3, -8e-3, -8e-3, 1.0);
+        tiny.ct.values.assign(tiny.ct.grid.voxelCount(), -1000.0f);
+        for (int k = 4; k < 12; ++k)
+            for (int j = 4; j < 12; ++j)
+                for (int i = 4; i < 12; ++i)
+                    tiny.ct.values[tiny.ct.index(i, j, k)] = 1500.0f; // bone: opaque in the CT preset
+        m_window->showDataset(std::move(tiny));
+        SceneCanvas* canvas = m_window->canvas();
+        glm::dvec3 centre;
+        double radiusMm = 0.0;
+        boundingSphere(m_window->dataset()->ct.grid, centre, radiusMm);
+        const auto wheel = [canvas](int notches) {
+            for (int n = 0; n < std::abs(notches); ++n) {
+                const QPointF at(canvas->width() / 2.0, canvas->height() / 2.0);
+                QWheelEvent e(at, canvas->mapToGlobal(at), {}, QPoint(0, notches > 0 ? 120 : -120), Qt::NoButton,
+                              Qt::NoModifier, Qt::NoScrollPhase, false);
+                QApplication::sendEvent(canvas, &e);
+            }
+        };
+        wheel(-60); // far out
+        QVERIFY2(m_window->scene().camera.distanceMm <= 20.0 * radiusMm + 1e-12,
+                 qPrintable(QString::number(m_window->scene().camera.distanceMm)));
+        QVERIFY(m_window->scene().camera.distanceMm > 2.0 * radiusMm);
+        const QImage far = render();
+        const QColor background = far.pixelColor(2, 2);
+        int covered = 0;
+        for (int y = 0; y < far.height(); y += 4)
+            for (int x = 0; x < far.width(); x += 4)
+                covered += far.pixelColor(x, y) != background;
+        QVERIFY2(covered > 0, "the micro volume must still show when zoomed out");
+        wheel(80); // all the way in: inside the volume, not 10 mm behind it
+        QVERIFY(m_window->scene().camera.distanceMm >= 0.05 * radiusMm - 1e-12);
+        QVERIFY2(m_window->scene().camera.distanceMm < radiusMm,
+                 qPrintable(QString::number(m_window->scene().camera.distanceMm)));
+    }
+
     void cleanupTestCase() { m_window.reset(); }
 
 private:
