@@ -81,7 +81,15 @@ void checkGlError(const std::string& what);
 // without it, the first GL 4.5 call would abort the process inside libepoxy.
 void requireGl45(const std::string& who);
 
-// Saves the GL state the renderer touches and restores it on destruction (Qt shares the context).
+// Saves the GL state our renderers touch and restores it on destruction: Qt shares the context
+// with its own painting, so nothing we set may leak out. The list follows Dear ImGui's OpenGL 3
+// backend (its backup list is the specification) plus what we use beyond it: framebuffers (draw
+// and read), program, vertex array and array buffer, the active unit and the textures bound on
+// units 0..kGuardedTextureUnits-1 (2D, 3D, 2D array, buffer), viewport and scissor box, blend
+// (enable, functions, equations), colour and depth masks, depth, cull (face, winding), stencil and
+// scissor tests, and the pixel pack and unpack alignments.
+inline constexpr int kGuardedTextureUnits = 10;
+
 class StateGuard {
 public:
     StateGuard();
@@ -90,10 +98,18 @@ public:
     StateGuard& operator=(const StateGuard&) = delete;
 
 private:
-    GLint m_framebuffer = 0, m_program = 0, m_vertexArray = 0, m_activeTexture = 0;
-    GLint m_viewport[4]{};
+    static constexpr int kTextureTargets = 4;
+    GLint m_drawFramebuffer = 0, m_readFramebuffer = 0, m_program = 0, m_vertexArray = 0, m_arrayBuffer = 0;
+    GLint m_activeTexture = 0;
+    GLint m_textures[kGuardedTextureUnits][kTextureTargets]{};
+    GLint m_viewport[4]{}, m_scissorBox[4]{};
+    GLint m_blendSrcRgb = 0, m_blendDstRgb = 0, m_blendSrcAlpha = 0, m_blendDstAlpha = 0;
+    GLint m_blendEquationRgb = 0, m_blendEquationAlpha = 0;
+    GLboolean m_colorMask[4]{GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE}, m_depthMask = GL_TRUE;
     GLboolean m_depthTest = GL_FALSE, m_cullFace = GL_FALSE, m_blend = GL_FALSE, m_scissor = GL_FALSE;
-    GLint m_cullFaceMode = GL_BACK;
+    GLboolean m_stencil = GL_FALSE;
+    GLint m_cullFaceMode = GL_BACK, m_frontFace = GL_CCW;
+    GLint m_unpackAlignment = 4, m_packAlignment = 4;
 };
 
 } // namespace ves::gl
