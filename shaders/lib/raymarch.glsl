@@ -4,28 +4,29 @@
 //   SEGMENTED, SHADING_BLINN_PHONG | SHADING_TONE, NEEDS_GRADIENT, SILHOUETTE_DARKENING,
 //   IMPORTANCE with MEASURE_INTENSITY, MEASURE_GRADIENT, MEASURE_SILHOUETTE, MEASURE_SEGMENT,
 //   MEASURE_BACKGROUND, LENS, ID_OUTPUT, EMPTY_SPACE_SKIPPING and SMOOTH_BOUNDARIES.
+#include "lib/units.glsl"
 #include "lib/compositing.glsl"
 #include "lib/shading.glsl"
 
-layout(binding = 0) uniform sampler2D u_entry;     // texture-space entry points (a = covered)
-layout(binding = 1) uniform sampler2D u_exit;      // texture-space exit points
-layout(binding = 2) uniform sampler3D u_intensity; // CT normalized to [0,1] over the TF domain
+layout(binding = VES_UNIT_ENTRY) uniform sampler2D u_entry;     // texture-space entry points (a = covered)
+layout(binding = VES_UNIT_EXIT) uniform sampler2D u_exit;      // texture-space exit points
+layout(binding = VES_UNIT_INTENSITY) uniform sampler3D u_intensity; // CT normalized to [0,1] over the TF domain
 // The TF table (core/TfTable.hpp): rows of rgb colour and opacity per step in the layers of an
 // array texture, and per segment its entry: rgb its colour (r < 0: the row's colour), a = its row.
-layout(binding = 3) uniform sampler2DArray u_tf;
-layout(binding = 9) uniform samplerBuffer u_tfSegments;
+layout(binding = VES_UNIT_TF) uniform sampler2DArray u_tf;
+layout(binding = VES_UNIT_TF_SEGMENTS) uniform samplerBuffer u_tfSegments;
 #ifdef SEGMENTED
-layout(binding = 4) uniform usampler3D u_labels; // dense segment index per voxel
+layout(binding = VES_UNIT_LABELS) uniform usampler3D u_labels; // dense segment index per voxel
 #endif
 #ifdef MEASURE_SEGMENT
-layout(binding = 5) uniform samplerBuffer u_segmentImportance; // importance per segment
+layout(binding = VES_UNIT_SEGMENT_IMPORTANCE) uniform samplerBuffer u_segmentImportance; // importance per segment
 #endif
 #ifdef EMPTY_SPACE_SKIPPING
-layout(binding = 6) uniform sampler3D u_occupancy; // per block: 1 = may hold visible samples
+layout(binding = VES_UNIT_OCCUPANCY) uniform sampler3D u_occupancy; // per block: 1 = may hold visible samples
 uniform float u_blockVoxels;
 #endif
 #if defined(EMPTY_SPACE_SKIPPING) && defined(IMPORTANCE)
-layout(binding = 7) uniform sampler3D u_blockImportance; // per block: bound on any visible sample's measure
+layout(binding = VES_UNIT_BLOCK_IMPORTANCE) uniform sampler3D u_blockImportance; // per block: bound on any visible sample's measure
 #endif
 
 uniform mat4 u_clipToTexture;     // inverse of texture-to-clip, for entry points on the near plane
@@ -87,7 +88,7 @@ vec3 worldGradient(vec3 p)
 // Per voxel (core/LabelSmoothing.hpp): dense label in bits 0-15, its blurred share of its own label
 // (0..255) in bits 16-23, and in bit 24 the interior flag (the 5x5x5 neighbourhood is one label),
 // packed so that one fetch gives all three.
-layout(binding = 8) uniform usampler3D u_labelShare;
+layout(binding = VES_UNIT_LABEL_SHARE) uniform usampler3D u_labelShare;
 const uint kLabelMask = 0xffffu;
 const uint kInteriorBit = 1u << 24;
 

@@ -12,6 +12,12 @@
 #include "core/LabelSmoothing.hpp"
 #include "render/ShaderProgram.hpp"
 
+// The ray-cast program's texture units, shared with the GLSL (VES_UNIT_*).
+#include "../../shaders/lib/units.glsl"
+
+static_assert(VES_UNIT_COUNT <= ves::gl::kGuardedTextureUnits,
+              "StateGuard must restore every unit the ray caster binds");
+
 namespace ves {
 
 namespace {
@@ -492,7 +498,7 @@ void VolumeRenderer::renderDirect(const Scene& scene, const RenderTarget& target
         setUniform(p, "u_importanceSlack", static_cast<float>(importanceExitSlack(scene.settings)));
         if (variant.has(kEmptySpaceSkipping)) {
             updateBlockImportance(scene, variant);
-            glBindTextureUnit(7, m_blockImportance.id());
+            glBindTextureUnit(VES_UNIT_BLOCK_IMPORTANCE, m_blockImportance.id());
         }
     }
     const double lensUnit = std::min(target.width, target.height);
@@ -501,7 +507,7 @@ void VolumeRenderer::renderDirect(const Scene& scene, const RenderTarget& target
                        static_cast<float>(scene.lens.radius * lensUnit),
                        static_cast<float>(scene.lens.softWidth * lensUnit));
     if (variant.has(kEmptySpaceSkipping)) {
-        glBindTextureUnit(6, m_occupancy.id());
+        glBindTextureUnit(VES_UNIT_OCCUPANCY, m_occupancy.id());
         setUniform(p, "u_blockVoxels", static_cast<float>(OccupancyGrid::kBlockVoxels));
     }
     if (variant.has(kSmoothBoundaries)) {
@@ -512,19 +518,19 @@ void VolumeRenderer::renderDirect(const Scene& scene, const RenderTarget& target
                                 GL_UNSIGNED_INT, packed.data());
             gl::checkGlError("uploading the smooth-boundary labels");
         }
-        glBindTextureUnit(8, m_labelShare.id());
+        glBindTextureUnit(VES_UNIT_LABEL_SHARE, m_labelShare.id());
     }
     if (variant.has(kMeasureSegment)) {
         updateSegmentImportance(scene);
-        glBindTextureUnit(5, m_segmentImportance.id());
+        glBindTextureUnit(VES_UNIT_SEGMENT_IMPORTANCE, m_segmentImportance.id());
     }
-    glBindTextureUnit(0, m_entry.id());
-    glBindTextureUnit(1, m_exit.id());
-    glBindTextureUnit(2, m_intensity.id());
-    glBindTextureUnit(3, m_tf.id());
-    glBindTextureUnit(9, m_tfSegments.id());
+    glBindTextureUnit(VES_UNIT_ENTRY, m_entry.id());
+    glBindTextureUnit(VES_UNIT_EXIT, m_exit.id());
+    glBindTextureUnit(VES_UNIT_INTENSITY, m_intensity.id());
+    glBindTextureUnit(VES_UNIT_TF, m_tf.id());
+    glBindTextureUnit(VES_UNIT_TF_SEGMENTS, m_tfSegments.id());
     if (m_segmented)
-        glBindTextureUnit(4, m_labels.id());
+        glBindTextureUnit(VES_UNIT_LABELS, m_labels.id());
     if (compute) {
         glBindImageTexture(0, m_idColor.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
         glBindImageTexture(1, m_id.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RG32UI);
@@ -540,7 +546,7 @@ void VolumeRenderer::renderDirect(const Scene& scene, const RenderTarget& target
         glDrawArrays(GL_TRIANGLES, 0, 3);
         glDisable(GL_SCISSOR_TEST);
     }
-    for (GLuint unit = 0; unit <= 9; ++unit)
+    for (GLuint unit = 0; unit < VES_UNIT_COUNT; ++unit)
         glBindTextureUnit(unit, 0);
     if (toIdFbo)
         glBlitNamedFramebuffer(m_idFbo.id(), target.framebuffer, tile.x, tile.y, tile.x + tile.z, tile.y + tile.w,
