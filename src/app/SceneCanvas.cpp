@@ -113,10 +113,8 @@ int SceneCanvas::segmentAt(QPointF positionLogical) const
     const double sy = m_frameSizePx.y / std::max(1.0, double(height()));
     const glm::dvec2 px(positionLogical.x() * sx, positionLogical.y() * sy);
     if (const LabelLayout* layout = labelLayout())
-        for (const PlacedLabel& label : layout->labels)
-            if (px.x >= label.boxPx.min.x && px.x <= label.boxPx.max.x && px.y >= label.boxPx.min.y &&
-                px.y <= label.boxPx.max.y)
-                return static_cast<int>(label.segment);
+        if (const PlacedLabel* label = layout->labelAt(px))
+            return static_cast<int>(label->segment);
     const IdMap& map = *m_idMap;
     if (map.width <= 0 || map.height <= 0)
         return -1;

@@ -695,6 +695,15 @@ LabelLayout layoutLabels(const IdImage& image, const std::vector<LabelRequest>& 
     return layout;
 }
 
+const PlacedLabel* LabelLayout::labelAt(glm::dvec2 pointPx) const
+{
+    for (const PlacedLabel& label : labels)
+        if (pointPx.x >= label.boxPx.min.x && pointPx.x <= label.boxPx.max.x && pointPx.y >= label.boxPx.min.y &&
+            pointPx.y <= label.boxPx.max.y)
+            return &label;
+    return nullptr;
+}
+
 std::string toString(LabelSide side)
 {
     static const char* const names[] = {"left", "right", "top", "bottom"};

@@ -84,6 +84,10 @@ struct LabelLayout {
     std::vector<PlacedLabel> labels;   // in request order
     std::vector<glm::ivec2> hullPx;    // convex hull of the foreground, pixel corners, full-res px
     std::vector<DroppedLabel> dropped; // in request order
+
+    // The label whose caption box (edges included) holds `pointPx` (y down), or nullptr: what a
+    // click or hover at that point names.
+    const PlacedLabel* labelAt(glm::dvec2 pointPx) const;
 };
 
 // Throws std::invalid_argument for an inconsistent image (see validateIdImage), a segment requested

@@ -95,15 +95,6 @@ const LabelLayout& LabelOverlay::update(const IdMap& map, const Scene& scene, co
     return m_layout;
 }
 
-const PlacedLabel* LabelOverlay::labelAt(glm::dvec2 pointPx) const
-{
-    for (const PlacedLabel& label : m_layout.labels)
-        if (pointPx.x >= label.boxPx.min.x && pointPx.x <= label.boxPx.max.x && pointPx.y >= label.boxPx.min.y &&
-            pointPx.y <= label.boxPx.max.y)
-            return &label;
-    return nullptr;
-}
-
 void LabelOverlay::draw(const RenderTarget& target, const LabelStyle& style)
 {
     std::vector<LabelDrawItem> items;

@@ -39,8 +39,6 @@ public:
     {
         return update(map, scene, anatomy, language, {map.width, map.height});
     }
-    // The placed label whose box contains the point (target px, y down), or nullptr.
-    const PlacedLabel* labelAt(glm::dvec2 pointPx) const;
     const LabelLayout& layout() const { return m_layout; }
     void draw(const RenderTarget& target, const LabelStyle& style = {});
     // Forget the previous layout (new data set, or a jump in view).

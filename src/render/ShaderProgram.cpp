@@ -113,13 +113,6 @@ GLuint compile(GLenum stage, const std::string& file, const std::vector<std::str
 
 } // namespace
 
-std::string expandShaderSource(const std::string& name, std::vector<std::string>& fileNames)
-{
-    std::ostringstream out;
-    expand(name, fileNames, out, 0);
-    return out.str();
-}
-
 namespace {
 
 gl::Program link(std::initializer_list<GLuint> shaders, const std::string& what)

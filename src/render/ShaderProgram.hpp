@@ -9,10 +9,6 @@
 
 namespace ves {
 
-// Source of shaders/<name> with includes expanded; `fileNames` receives the file of each GLSL
-// source-string number used in the #line directives. Throws std::runtime_error for unknown files.
-std::string expandShaderSource(const std::string& name, std::vector<std::string>& fileNames);
-
 // Compiles and links a vertex + fragment program with `defines` ("NAME" or "NAME VALUE") put
 // first. Throws std::runtime_error with the variant, file and line of the first error.
 gl::Program buildProgram(const std::string& vertexFile, const std::string& fragmentFile,

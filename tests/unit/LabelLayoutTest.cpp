@@ -349,3 +349,25 @@ TEST(LabelLayout, NoLeaderPassesThroughAnotherLabelsDot)
                 << a.caption << "'s leader passes " << b.caption << "'s dot";
         }
 }
+
+// What a click or hover names (the canvas asks this for every mouse position): the box with its
+// edges, nothing just outside, the first of two overlapping boxes in layout order.
+TEST(LabelLayout, LabelAtHitsCaptionBoxesEdgesIncluded)
+{
+    LabelLayout layout;
+    PlacedLabel a, b;
+    a.segment = 3;
+    a.boxPx = {{10.0, 20.0}, {60.0, 34.0}};
+    b.segment = 7;
+    b.boxPx = {{50.0, 30.0}, {90.0, 44.0}};
+    layout.labels = {a, b};
+    ASSERT_NE(layout.labelAt({10.0, 20.0}), nullptr);
+    EXPECT_EQ(layout.labelAt({10.0, 20.0})->segment, 3u);
+    EXPECT_EQ(layout.labelAt({60.0, 34.0})->segment, 3u);
+    EXPECT_EQ(layout.labelAt({55.0, 32.0})->segment, 3u); // both boxes: the first
+    EXPECT_EQ(layout.labelAt({89.0, 43.0})->segment, 7u);
+    EXPECT_EQ(layout.labelAt({9.999, 25.0}), nullptr);
+    EXPECT_EQ(layout.labelAt({70.0, 20.0}), nullptr);
+    EXPECT_EQ(layout.labelAt({95.0, 40.0}), nullptr);
+    EXPECT_EQ(LabelLayout{}.labelAt({0.0, 0.0}), nullptr);
+}
