@@ -42,6 +42,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Freetype REQUIRED)
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOImage IOXML)
+find_package(GDCM 3.0 REQUIRED) # imported targets gdcmMSFF, gdcmDSED, gdcmCommon with their include dirs
 find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concurrent Test)
 
 include(cmake/Embed.cmake)

@@ -19,7 +19,6 @@ endif()
 file(GLOB VES_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(ves_unit_tests ${VES_UNIT_TESTS})
 target_link_libraries(ves_unit_tests PRIVATE ves_core ves_hostile ves_warnings GTest::gtest_main nlohmann_json::nlohmann_json ZLIB::ZLIB gdcmMSFF gdcmDSED gdcmCommon)
-target_include_directories(ves_unit_tests SYSTEM PRIVATE /usr/include/gdcm-3.0)
 target_compile_definitions(ves_unit_tests PRIVATE VES_TEST_DATA_DIR="${VES_TEST_DATA_DIR}")
 gtest_discover_tests(ves_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 

@@ -11,4 +11,3 @@ target_link_libraries(ves_core
   PRIVATE ves_warnings ves_anatomy_data pugixml::pugixml nlohmann_json::nlohmann_json ZLIB::ZLIB
           VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::IOXML
           gdcmMSFF gdcmDSED gdcmCommon Freetype::Freetype PkgConfig::FONTCONFIG)
-target_include_directories(ves_core SYSTEM PRIVATE /usr/include/gdcm-3.0)
