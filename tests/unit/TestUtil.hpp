@@ -2,11 +2,14 @@
 // Helpers shared by the unit tests: temporary folders, small synthetic volumes.
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
+#include "core/Error.hpp"
 #include "core/Volume.hpp"
 
 namespace ves::test {
@@ -57,16 +60,20 @@ inline Volume rampVolume(glm::ivec3 dims, const glm::dmat4& voxelToWorld)
     return v;
 }
 
+// `f` must throw a LoadError (the type every front end reports to the user) whose message holds
+// every fragment; any other exception is a failure too, with its message.
 inline void expectThrowsWith(const std::function<void()>& f, const std::vector<std::string>& fragments)
 {
     try {
         f();
         ADD_FAILURE() << "expected a LoadError";
-    } catch (const std::exception& e) {
+    } catch (const LoadError& e) {
         const std::string message = e.what();
         for (const std::string& fragment : fragments)
             EXPECT_NE(message.find(fragment), std::string::npos)
                 << "message '" << message << "' lacks '" << fragment << "'";
+    } catch (const std::exception& e) {
+        ADD_FAILURE() << "expected a LoadError, got another exception: " << e.what();
     }
 }
 
