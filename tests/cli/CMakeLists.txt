@@ -1,5 +1,7 @@
 # Checks that run vesalius-render as a user does and measure its images.
 add_executable(ves_cli_lens_check LensCheck.cpp)
+add_executable(ves_cli_image_check ImageCheck.cpp)
+target_link_libraries(ves_cli_image_check PRIVATE ves_warnings PkgConfig::PNG)
 target_link_libraries(ves_cli_lens_check PRIVATE ves_warnings PkgConfig::PNG)
 
 # Issue 12: the lens at the default settings changes the image inside the disc (PSNR < 25 dB against

@@ -13,33 +13,9 @@
 #include <string>
 #include <vector>
 
-#include <png.h>
-
+#include "PngImage.hpp"
 #include "core/Volume.hpp"
 #include "core/VolumeIO.hpp"
-
-namespace {
-
-std::vector<unsigned char> readRgb(const std::string& path, int& width, int& height)
-{
-    png_image image{};
-    image.version = PNG_IMAGE_VERSION;
-    if (!png_image_begin_read_from_file(&image, path.c_str())) {
-        std::fprintf(stderr, "%s: cannot read the PNG (%s)\n", path.c_str(), image.message);
-        std::exit(2);
-    }
-    image.format = PNG_FORMAT_RGB;
-    std::vector<unsigned char> rgb(PNG_IMAGE_SIZE(image));
-    if (!png_image_finish_read(&image, nullptr, rgb.data(), 0, nullptr)) {
-        std::fprintf(stderr, "%s: cannot decode the PNG (%s)\n", path.c_str(), image.message);
-        std::exit(2);
-    }
-    width = static_cast<int>(image.width);
-    height = static_cast<int>(image.height);
-    return rgb;
-}
-
-} // namespace
 
 int main(int argc, char** argv)
 {
@@ -71,8 +47,8 @@ int main(int argc, char** argv)
     }
     std::printf("render_seconds: %.2f\n",
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    int width = 0, height = 0;
-    const std::vector<unsigned char> rgb = readRgb(out, width, height);
+    const ves::test::Image image = ves::test::readPng(out);
+    const std::vector<unsigned char>& rgb = image.rgb;
     std::set<unsigned> colours;
     for (std::size_t i = 0; i + 2 < rgb.size(); i += 3)
         colours.insert(unsigned(rgb[i]) << 16 | unsigned(rgb[i + 1]) << 8 | rgb[i + 2]);

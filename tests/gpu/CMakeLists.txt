@@ -6,8 +6,9 @@ target_compile_definitions(ves_gpu_tests PRIVATE VES_TEST_DATA_DIR="${VES_TEST_D
 gtest_discover_tests(ves_gpu_tests PROPERTIES LABELS gpu DISCOVERY_TIMEOUT 60)
 
 # The CLI as a user runs it.
-add_test(NAME cli.renders_phantom COMMAND vesalius-render --phantom --phantom-voxel-mm 4 --size 96x96
-         --out ${CMAKE_CURRENT_BINARY_DIR}/cli-phantom.png)
+add_test(NAME cli.renders_phantom COMMAND sh -c "\
+$<TARGET_FILE:vesalius-render> --phantom --phantom-voxel-mm 4 --size 96x80 --out ${CMAKE_CURRENT_BINARY_DIR}/cli-phantom.png && \
+$<TARGET_FILE:ves_cli_image_check> ${CMAKE_CURRENT_BINARY_DIR}/cli-phantom.png 96 80")
 add_test(NAME cli.frames_prints_median COMMAND vesalius-render --phantom --phantom-voxel-mm 4 --size 64x64 --frames 3
          --out ${CMAKE_CURRENT_BINARY_DIR}/cli-frames.png)
 set_tests_properties(cli.frames_prints_median PROPERTIES PASS_REGULAR_EXPRESSION "ms_per_frame_median: [0-9.]+\n$")
