@@ -67,8 +67,19 @@ private slots:
         QApplication::sendEvent(canvas, &move);
         QVERIFY(canvas->interacting());
         QVERIFY(m_window->scene().camera.orientation != before);
+        // The frame painted while dragging is a reduced one: at most the interaction resolution.
+        const int frames = canvas->frameCount();
+        QTRY_VERIFY_WITH_TIMEOUT(canvas->frameCount() > frames, 20000);
+        QVERIFY(canvas->interacting());
+        QVERIFY2(canvas->lastResolutionScale() <= m_window->scene().settings.interactionResolution &&
+                     canvas->lastResolutionScale() < 1.0,
+                 qPrintable(QString::number(canvas->lastResolutionScale())));
+        const int framesWhileDragging = canvas->frameCount();
         QTest::mouseRelease(canvas, Qt::LeftButton, Qt::NoModifier, centre + QPoint(40, 10));
         QTRY_VERIFY_WITH_TIMEOUT(!canvas->interacting(), 3000);
+        // Then the full-quality frame follows by itself (built over several paints when it does
+        // not fit the frame budget; gui.responsive_window checks that it equals the whole frame).
+        QTRY_VERIFY_WITH_TIMEOUT(!canvas->refining() && canvas->frameCount() > framesWhileDragging, 60000);
     }
 
     void clickingALabelSelectsItsOrganInTheTree()
