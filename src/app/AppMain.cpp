@@ -17,7 +17,7 @@ int main(int argc, char** argv)
 {
     ves::useOpenGl45CoreByDefault();
     QApplication app(argc, argv);
-    // VTK 9.1 parses numbers with the C library: keep them locale-independent (IO-HAZARDS.md).
+    // VTK 9.1 parses numbers with the C library: keep them locale-independent (docs/RELIABILITY.md, "Locale").
     std::setlocale(LC_NUMERIC, "C");
     QApplication::setApplicationName("Vesalius");
     QApplication::setOrganizationName("Vesalius");

@@ -1,5 +1,5 @@
 #pragma once
-// DICOM series through GDCM (IO-HAZARDS.md, conclusion 4): files grouped by series, slices sorted
+// DICOM series through GDCM (docs/RELIABILITY.md): files grouped by series, slices sorted
 // by Image Position (Patient) along the slice normal, spacing from those positions, rescale
 // slope/intercept applied, any transfer syntax GDCM decodes.
 #include <filesystem>

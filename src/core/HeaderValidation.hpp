@@ -1,5 +1,5 @@
 #pragma once
-// Our own header checks, run before any VTK reader sees a file (IO-HAZARDS.md, conclusion 1).
+// Our own header checks, run before any VTK reader sees a file (docs/RELIABILITY.md).
 // Each returns the grid, type and layout the header promises, with checked 64-bit arithmetic,
 // and throws LoadError for anything the VTK 9.1 readers would crash on or misread.
 #include <cstdint>

@@ -1,7 +1,7 @@
 #pragma once
 // Reading CT volumes and label maps: NIfTI (.nii, .nii.gz), MetaImage (.mha, .mhd), NRRD (.nrrd,
 // .nhdr), VTK image (.vti) and DICOM series (a folder). Every file is validated by our own header
-// checks before a VTK reader sees it (see shared/docs/IO-HAZARDS.md), reader errors are caught and
+// checks before a VTK reader sees it (docs/RELIABILITY.md, "The hostile-input catalogue"), reader errors are caught and
 // the result is checked against the header. Failures throw LoadError naming the file and problem.
 #include <cstdint>
 #include <filesystem>

@@ -1,5 +1,5 @@
 #pragma once
-// Running a VTK reader safely (IO-HAZARDS.md, conclusion 2): exceptions caught, ErrorEvent and
+// Running a VTK reader safely (docs/RELIABILITY.md, "A reader that crashes anyway"): exceptions caught, ErrorEvent and
 // WarningEvent observed, the output checked against what our header validation promised.
 #include <cstdint>
 #include <filesystem>

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "../unit/TestUtil.hpp"
 #include "GpuTestSupport.hpp"
 #include "core/Dataset.hpp"
 #include "core/LabelLayoutCheck.hpp"
@@ -55,11 +56,6 @@ void expectGuarantees(const Frame& f, const Scene& scene, const Anatomy& anatomy
         EXPECT_TRUE(inSegment(f.ids, l.anchorPixel.x, l.anchorPixel.y, l.segment)) << l.caption;
         EXPECT_NE(anatomy.findLabel(scene.segments[l.segment].labelValue), nullptr) << l.caption;
     }
-}
-
-std::filesystem::path realDataDir()
-{
-    return std::filesystem::path(VES_TEST_DATA_DIR) / "totalseg-abdomen";
 }
 
 } // namespace
@@ -163,16 +159,12 @@ TEST(LabelOverlay, SelectedSegmentIsLabelledAndHighlighted)
 
 TEST(LabelOverlay, RealCtFromTheFrontAndTheSideReadsLikeAFigure)
 {
-    const auto dir = realDataDir();
+    const auto dir = ves::test::realDataDir();
     if (!std::filesystem::exists(dir / "ct.nii.gz"))
-        GTEST_SKIP() << "real data not found at " << dir << " (shared/data is optional)";
+        GTEST_SKIP() << "real data not found at " << dir << " (the real data set is optional)";
     context();
-    DatasetSpec spec;
-    spec.ct = dir / "ct.nii.gz";
-    spec.labels = dir / "labels.nii.gz";
-    spec.classes = dir / "classes.tsv";
     Diagnostics d;
-    const Dataset data = loadDataset(spec, d);
+    const Dataset data = loadDataset(ves::test::realCtSpec(), d);
     for (const StandardView view : {StandardView::Anterior, StandardView::Left}) {
         Scene scene = makeInitialScene(data);
         glm::dvec3 centre;

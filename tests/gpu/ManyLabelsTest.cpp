@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "GpuTestSupport.hpp"
+#include "ReferenceCompare.hpp"
 #include "core/Dataset.hpp"
 #include "core/ReferenceRenderer.hpp"
 #include "core/TfTable.hpp"
@@ -86,30 +87,6 @@ Data oneLabelPerVoxel(int count)
     return d;
 }
 
-// Same model as tests/gpu/ReferenceImageTest.cpp: mean and 99th percentile of the channel
-// differences in 1/255 (GPU RGBA8, top row first, against the exact reference).
-struct ImageError {
-    double mean = 0.0, percentile = 0.0;
-};
-
-ImageError compare(const std::vector<std::uint8_t>& gpu, const ReferenceImage& ref)
-{
-    std::vector<double> diffs;
-    for (int y = 0; y < ref.height; ++y)
-        for (int x = 0; x < ref.width; ++x)
-            for (int c = 0; c < 3; ++c) {
-                const double g = gpu[(static_cast<std::size_t>(ref.height - 1 - y) * ref.width + x) * 4 + c];
-                diffs.push_back(std::abs(g - 255.0 * std::clamp(ref.at(x, y)[c], 0.0, 1.0)));
-            }
-    ImageError e;
-    for (const double d : diffs)
-        e.mean += d;
-    e.mean /= static_cast<double>(diffs.size());
-    std::sort(diffs.begin(), diffs.end());
-    e.percentile = diffs[static_cast<std::size_t>(0.99 * static_cast<double>(diffs.size() - 1))];
-    return e;
-}
-
 Scene sceneOf(const Data& d)
 {
     Scene s = Scene::forData(&d.labels, Anatomy{});
@@ -126,7 +103,8 @@ void expectMatchesReference(VolumeRenderer& renderer, const Data& d, const Scene
     OffscreenTarget target(size, size);
     renderer.render(scene, target.target());
     const ShaderVariant variant = ShaderVariant::forScene(scene, true, false);
-    const ImageError e = compare(target.readPixels(), renderReference(d.ct, &d.labels, scene, size, size, variant));
+    const test::ReferenceError e =
+        test::compareWithReference(target.readPixels(), renderReference(d.ct, &d.labels, scene, size, size, variant));
     std::cout << "[many labels] " << name << " (" << variant.name() << "): mean " << e.mean << "/255, p99 "
               << e.percentile << "/255\n";
     EXPECT_LE(e.mean, 0.45) << name;

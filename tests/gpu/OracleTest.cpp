@@ -1,5 +1,5 @@
 // Tests with an independent oracle (issue 13): every expected pixel is computed here, by explicit
-// arithmetic from the formulas of PRODUCT.md section 3 (opacity per millimetre, front-to-back and
+// arithmetic from the formulas of docs/RENDERING.md (opacity per millimetre, front-to-back and
 // importance-aware composition in their textbook form, Blinn-Phong and tone shading, the
 // silhouetteness), never through the shared TF table, src/core/Composition.hpp or the CPU
 // reference renderer, so an error in that shared code cannot pass here. The scenes are built so
@@ -16,6 +16,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
+#include "../unit/TestUtil.hpp"
 #include "GpuTestSupport.hpp"
 #include "core/Dataset.hpp"
 #include "core/ImageMetrics.hpp"
@@ -238,7 +239,7 @@ double smoothStep(double e0, double e1, double x)
     return t * t * (3.0 - 2.0 * t);
 }
 
-// sil = |g|^p * smoothstep(s1, s2, 1 - |V.N|) (PRODUCT.md section 3).
+// sil = |g|^p * smoothstep(s1, s2, 1 - |V.N|) (docs/RENDERING.md).
 double silhouetteOf(double gradientMagnitude, double viewDotNormal, const RenderSettings& s)
 {
     return std::pow(gradientMagnitude, s.silhouetteP) *
@@ -246,7 +247,7 @@ double silhouetteOf(double gradientMagnitude, double viewDotNormal, const Render
 }
 
 // The headlit colour of a surface point of TF colour `c` with N.V = nv: Blinn-Phong (H = V for
-// a headlight) or Gooch tone (PRODUCT.md section 3), then silhouette darkening exp(-rho sil).
+// a headlight) or Gooch tone (docs/RENDERING.md), then silhouette darkening exp(-rho sil).
 Rgb shadedColor(const Rgb& c, double nv, const RenderSettings& s, double gradientMagnitude)
 {
     const double spec = nv > 0.0 ? std::pow(nv, s.shininess) : 0.0;
@@ -439,7 +440,7 @@ struct Expected {
     int idPosition = -1; // ray position of the largest (1 - A) a
 };
 
-// The pixel by PRODUCT.md section 3, written out in its textbook form (with the divisions and
+// The pixel by docs/RENDERING.md, written out in its textbook form (with the divisions and
 // logarithms the shader avoids), in double; `focus` is W_focus of the pixel.
 Expected expectedStackPixel(const Stack& s, double focus)
 {
@@ -661,16 +662,12 @@ TEST(StepInvariance, PhantomConvergesAndKeepsItsOpacity)
 
 TEST(StepInvariance, RealCtConvergesAndKeepsItsOpacity)
 {
-    const auto dir = std::filesystem::path(VES_TEST_DATA_DIR) / "totalseg-abdomen";
+    const auto dir = ves::test::realDataDir();
     if (!std::filesystem::exists(dir / "ct.nii.gz"))
-        GTEST_SKIP() << "real data not found at " << dir << " (shared/data is optional)";
+        GTEST_SKIP() << "real data not found at " << dir << " (the real data set is optional)";
     context();
-    DatasetSpec spec;
-    spec.ct = dir / "ct.nii.gz";
-    spec.labels = dir / "labels.nii.gz";
-    spec.classes = dir / "classes.tsv";
     Diagnostics d;
-    const Dataset data = loadDataset(spec, d);
+    const Dataset data = loadDataset(ves::test::realCtSpec(), d);
     Scene scene = makeInitialScene(data);
     scene.camera = viewCamera(data.ct.grid, StandardView::Anterior);
     expectStepInvariance(data.ct, data.labels ? &*data.labels : nullptr, scene, "totalseg-abdomen");

@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include "GpuTestSupport.hpp"
+#include "ReferenceCompare.hpp"
 #include "core/Dataset.hpp"
 #include "core/Phantom.hpp"
 #include "core/ReferenceRenderer.hpp"
@@ -44,13 +45,9 @@ namespace {
 // can give a single pixel, which catches an error confined to a few pixels (an edge, a lens rim,
 // a corner of the box) that mean and percentile would average away.
 constexpr double kMeanTolerance = 0.45;
-constexpr double kPercentile = 0.99;
+constexpr double kPercentile = 0.99; // the percentile test::compareWithReference reports
 constexpr double kPercentileTolerance = 2.0;
 constexpr double kMaxTolerance = 16.0;
-
-struct ImageError {
-    double mean = 0.0, percentile = 0.0, max = 0.0; // in 1/255
-};
 
 // Converts the reference (bottom row first) to RGBA8 top row first, as readPixels gives.
 std::vector<std::uint8_t> toRgba(const ReferenceImage& ref)
@@ -82,26 +79,6 @@ void writeDiffPng(const std::string& name, const std::vector<std::uint8_t>& gpu,
     const std::filesystem::path path = std::filesystem::current_path() / ("reference-diff-" + name + ".png");
     writePng(path, 3 * w, h, out);
     std::cout << "wrote " << path << " (GPU | reference | |diff| x 16)\n";
-}
-
-ImageError compare(const std::vector<std::uint8_t>& gpu, const ReferenceImage& ref)
-{
-    std::vector<double> diffs;
-    diffs.reserve(static_cast<std::size_t>(ref.width) * ref.height * 3);
-    for (int y = 0; y < ref.height; ++y)
-        for (int x = 0; x < ref.width; ++x)
-            for (int c = 0; c < 3; ++c) {
-                const double g = gpu[(static_cast<std::size_t>(ref.height - 1 - y) * ref.width + x) * 4 + c];
-                diffs.push_back(std::abs(g - 255.0 * std::clamp(ref.at(x, y)[c], 0.0, 1.0)));
-            }
-    ImageError e;
-    for (double d : diffs)
-        e.mean += d;
-    e.mean /= static_cast<double>(diffs.size());
-    std::sort(diffs.begin(), diffs.end());
-    e.percentile = diffs[static_cast<std::size_t>(kPercentile * static_cast<double>(diffs.size() - 1))];
-    e.max = diffs.back();
-    return e;
 }
 
 // A volume with its renderer (data uploaded once) and a base scene.
@@ -238,7 +215,7 @@ void expectMatch(Case& c, const Scene& scene, const std::string& name, int width
     const ShaderVariant variant = ShaderVariant::forScene(scene, c.labels.has_value(), false);
     ASSERT_EQ(c.renderer->lastVariant().flags, variant.flags);
     const ReferenceImage ref = renderReference(c.ct, c.labelMap(), scene, width, height, variant);
-    const ImageError e = compare(gpu, ref);
+    const test::ReferenceError e = test::compareWithReference(gpu, ref);
     std::cout << "[reference] " << name << " (" << variant.name() << "): mean " << e.mean << "/255, p"
               << kPercentile * 100 << " " << e.percentile << "/255, max " << e.max << "/255\n";
     EXPECT_LE(e.mean, kMeanTolerance) << name;

@@ -19,6 +19,9 @@ using namespace ves;
 
 namespace {
 
+// The capabilities a host may have switched on.
+constexpr GLenum kCapabilities[] = {GL_BLEND, GL_DEPTH_TEST, GL_CULL_FACE, GL_SCISSOR_TEST, GL_STENCIL_TEST};
+
 constexpr GLenum kTargets[][2] = {{GL_TEXTURE_2D, GL_TEXTURE_BINDING_2D},
                                   {GL_TEXTURE_3D, GL_TEXTURE_BINDING_3D},
                                   {GL_TEXTURE_2D_ARRAY, GL_TEXTURE_BINDING_2D_ARRAY},
@@ -123,7 +126,7 @@ struct HostState {
         glFrontFace(GL_CW);
         glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
         glPixelStorei(GL_PACK_ALIGNMENT, 8);
-        for (const GLenum cap : {GL_BLEND, GL_DEPTH_TEST, GL_CULL_FACE, GL_SCISSOR_TEST, GL_STENCIL_TEST})
+        for (const GLenum cap : kCapabilities)
             glEnable(cap);
     }
     ~HostState()
@@ -187,7 +190,7 @@ TEST(StateGuard, RestoresEveryPieceOfStateItChanges)
         glFrontFace(GL_CCW);
         glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
         glPixelStorei(GL_PACK_ALIGNMENT, 1);
-        for (const GLenum cap : {GL_BLEND, GL_DEPTH_TEST, GL_CULL_FACE, GL_SCISSOR_TEST, GL_STENCIL_TEST})
+        for (const GLenum cap : kCapabilities)
             glDisable(cap);
     }
     expectSameState(before, "after the guard");

@@ -124,13 +124,9 @@ TEST(Dataset, RealCtWithClassListGetsGroupedReadableNames)
 {
     const auto dir = realDataDir();
     if (!std::filesystem::exists(dir / "ct.nii.gz"))
-        GTEST_SKIP() << "real data not found at " << dir << " (shared/data is optional)";
-    DatasetSpec spec;
-    spec.ct = dir / "ct.nii.gz";
-    spec.labels = dir / "labels.nii.gz";
-    spec.classes = dir / "classes.tsv";
+        GTEST_SKIP() << "real data not found at " << dir << " (the real data set is optional)";
     Diagnostics d;
-    const Dataset data = loadDataset(spec, d);
+    const Dataset data = loadDataset(ves::test::realCtSpec(), d);
     ASSERT_TRUE(data.labels);
     EXPECT_EQ(data.labels->segmentCount(), 59u);
     std::size_t present = 0, generated = 0;

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/Dataset.hpp"
 #include "core/Error.hpp"
 #include "core/Volume.hpp"
 
@@ -44,6 +45,16 @@ inline void writeText(const std::filesystem::path& path, const std::string& text
 inline std::filesystem::path realDataDir()
 {
     return std::filesystem::path(VES_TEST_DATA_DIR) / "totalseg-abdomen";
+}
+
+// The real abdominal CT as TotalSegmentator writes it: CT, label map and class list.
+inline DatasetSpec realCtSpec()
+{
+    DatasetSpec spec;
+    spec.ct = realDataDir() / "ct.nii.gz";
+    spec.labels = realDataDir() / "labels.nii.gz";
+    spec.classes = realDataDir() / "classes.tsv";
+    return spec;
 }
 
 // A volume whose value encodes its voxel position: v = i + 10 j + 100 k - 500.

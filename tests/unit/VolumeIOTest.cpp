@@ -321,7 +321,7 @@ TEST(RealData, TotalSegmentatorCtAndLabelsLoadWithTheRightGeometry)
 {
     const auto dir = realDataDir();
     if (!std::filesystem::exists(dir / "ct.nii.gz"))
-        GTEST_SKIP() << "real data not found at " << dir << " (shared/data is optional)";
+        GTEST_SKIP() << "real data not found at " << dir << " (the real data set is optional)";
     Diagnostics d;
     const Volume ct = loadVolume(dir / "ct.nii.gz", d);
     EXPECT_EQ(ct.grid.dims, glm::ivec3(122, 101, 112));
