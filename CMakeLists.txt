@@ -43,12 +43,13 @@ find_package(ZLIB REQUIRED)
 find_package(Freetype REQUIRED)
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOImage IOXML)
 find_package(GDCM 3.0 REQUIRED) # imported targets gdcmMSFF, gdcmDSED, gdcmCommon with their include dirs
-find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concurrent Test)
 
 include(cmake/Embed.cmake)
 
 add_subdirectory(src/core)
+# The fuzz build holds the core and the fuzz targets only: it needs neither Qt nor GL.
 if(NOT VES_FUZZ)
+  find_package(Qt6 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets Concurrent Test)
   add_subdirectory(src/render)
   add_subdirectory(src/tools)
   add_subdirectory(src/app)

@@ -1,9 +1,9 @@
 // Time per layout: 60 labels on a 1280 x 800 ID image of organ-like blobs.
 #include <benchmark/benchmark.h>
 
-#include "LabelTestScenes.hpp"
-#include "core/LabelLayout.hpp"
-#include "core/SegmentAnchors.hpp"
+#include "core/labels/LabelLayout.hpp"
+#include "core/labels/SegmentAnchors.hpp"
+#include "labels/LabelTestScenes.hpp"
 
 using namespace ves;
 

@@ -15,10 +15,42 @@ if(VES_SANITIZE)
   add_subdirectory(sanitize)
 endif()
 
-# Unit tests: no GL, no display.
-file(GLOB VES_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
-add_executable(ves_unit_tests ${VES_UNIT_TESTS})
-target_link_libraries(ves_unit_tests PRIVATE ves_core ves_hostile ves_warnings GTest::gtest_main nlohmann_json::nlohmann_json ZLIB::ZLIB gdcmMSFF gdcmDSED gdcmCommon)
+# Unit tests: no GL, no display. unit/ mirrors the folders of src/core.
+add_executable(ves_unit_tests
+  unit/SettingRangesTest.cpp
+  unit/io/AtomicWriteFaultTest.cpp
+  unit/io/DatasetCompanionsTest.cpp
+  unit/io/DatasetTest.cpp
+  unit/io/DicomTest.cpp
+  unit/io/HostileCatalogueTest.cpp
+  unit/io/SessionMatchingTest.cpp
+  unit/io/TotalSegmentatorTest.cpp
+  unit/io/VolumeIOTest.cpp
+  unit/labels/ConvexHullTest.cpp
+  unit/labels/DistanceTransformTest.cpp
+  unit/labels/IntervalSpreadingTest.cpp
+  unit/labels/LabelCoherenceTest.cpp
+  unit/labels/LabelLayoutCheckTest.cpp
+  unit/labels/LabelLayoutTest.cpp
+  unit/labels/LayoutGeometryTest.cpp
+  unit/labels/SegmentAnchorsTest.cpp
+  unit/model/AnatomyTest.cpp
+  unit/model/LensDefaultsTest.cpp
+  unit/model/SceneTest.cpp
+  unit/model/VolumeTest.cpp
+  unit/phantom/PhantomTest.cpp
+  unit/quiz/QuizTest.cpp
+  unit/raycast/ImageMetricsTest.cpp
+  unit/raycast/LabelSmoothingTest.cpp
+  unit/raycast/OccupancyGridTest.cpp
+  unit/raycast/TfTableTest.cpp
+  unit/text/FontLocatorTest.cpp
+  unit/text/GlyphAtlasTest.cpp
+  unit/text/TextImageTest.cpp
+  unit/text/Utf8Test.cpp
+  unit/util/StringsTest.cpp)
+target_include_directories(ves_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
+target_link_libraries(ves_unit_tests PRIVATE ves_io ves_text ves_hostile ves_warnings GTest::gtest_main nlohmann_json::nlohmann_json ZLIB::ZLIB gdcmMSFF gdcmDSED gdcmCommon)
 target_compile_definitions(ves_unit_tests PRIVATE VES_TEST_DATA_DIR="${VES_TEST_DATA_DIR}")
 gtest_discover_tests(ves_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 

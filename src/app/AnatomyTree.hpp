@@ -7,8 +7,8 @@
 
 #include <QStandardItemModel>
 
-#include "core/Anatomy.hpp"
-#include "core/Scene.hpp"
+#include "core/model/Anatomy.hpp"
+#include "core/model/Scene.hpp"
 
 namespace ves {
 

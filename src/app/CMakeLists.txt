@@ -3,7 +3,7 @@ set(CMAKE_AUTOMOC ON)
 add_library(ves_app STATIC MainWindow.cpp SceneCanvas.cpp AnatomyTree.cpp RenderSettingsPanel.cpp QuizPanel.cpp
   GuideTour.cpp InteractionBench.cpp DatasetLoader.cpp OpenDatasetDialog.cpp)
 target_include_directories(ves_app PUBLIC ${CMAKE_SOURCE_DIR}/src)
-target_link_libraries(ves_app PUBLIC ves_render ves_core Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Concurrent PRIVATE ves_warnings)
+target_link_libraries(ves_app PUBLIC ves_render ves_io ves_core Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Concurrent PRIVATE ves_warnings)
 
 add_executable(vesalius AppMain.cpp)
 target_link_libraries(vesalius PRIVATE ves_app ves_warnings)

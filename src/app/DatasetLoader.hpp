@@ -11,7 +11,7 @@
 #include <QFutureWatcher>
 #include <QObject>
 
-#include "core/Dataset.hpp"
+#include "core/io/Dataset.hpp"
 
 namespace ves {
 

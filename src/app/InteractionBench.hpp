@@ -4,7 +4,7 @@
 // long an event waits before the window handles it.
 #include <string>
 
-#include "core/Dataset.hpp"
+#include "core/io/Dataset.hpp"
 
 namespace ves {
 

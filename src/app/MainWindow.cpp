@@ -38,8 +38,8 @@
 #include "app/QuizPanel.hpp"
 #include "app/RenderSettingsPanel.hpp"
 #include "app/SceneCanvas.hpp"
-#include "core/DatasetCompanions.hpp"
-#include "core/SessionFile.hpp"
+#include "core/io/DatasetCompanions.hpp"
+#include "core/io/SessionFile.hpp"
 
 namespace ves {
 

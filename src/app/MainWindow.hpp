@@ -12,8 +12,8 @@
 #include <QStringList>
 
 #include "app/DatasetLoader.hpp"
-#include "core/Dataset.hpp"
-#include "core/Scene.hpp"
+#include "core/io/Dataset.hpp"
+#include "core/model/Scene.hpp"
 
 class QAction;
 class QDockWidget;

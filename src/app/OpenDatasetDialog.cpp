@@ -9,7 +9,7 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
-#include "core/DatasetCompanions.hpp"
+#include "core/io/DatasetCompanions.hpp"
 
 namespace ves {
 

@@ -4,7 +4,7 @@
 // the CT is filled in as soon as the CT is entered (core/DatasetCompanions.hpp).
 #include <QDialog>
 
-#include "core/Dataset.hpp"
+#include "core/io/Dataset.hpp"
 
 class QFormLayout;
 class QLineEdit;

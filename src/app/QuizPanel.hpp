@@ -19,7 +19,7 @@
 
 #include <QWidget>
 
-#include "core/Quiz.hpp"
+#include "core/quiz/Quiz.hpp"
 
 class QComboBox;
 class QLabel;

@@ -19,8 +19,8 @@
 #include <QPushButton>
 #include <QWidget>
 
-#include "core/Scene.hpp"
 #include "core/SettingRanges.hpp"
+#include "core/model/Scene.hpp"
 
 class QCheckBox;
 class QComboBox;

@@ -1,5 +1,5 @@
 // epoxy must come before any Qt header that pulls in GL/gl.h.
-#include "core/Quiz.hpp"
+#include "core/quiz/Quiz.hpp"
 #include "render/LabelOverlay.hpp"
 #include "render/SelectionOutline.hpp"
 #include "render/ShapeRenderer.hpp"

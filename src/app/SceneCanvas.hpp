@@ -15,10 +15,10 @@
 #include <QTimer>
 #include <QVariantAnimation>
 
-#include "core/Dataset.hpp"
-#include "core/LabelLayout.hpp"
-#include "core/Scene.hpp"
-#include "core/SegmentFraming.hpp"
+#include "core/io/Dataset.hpp"
+#include "core/labels/LabelLayout.hpp"
+#include "core/model/Scene.hpp"
+#include "core/model/SegmentFraming.hpp"
 
 namespace ves {
 

@@ -1,13 +1,65 @@
-# src/core: data model, IO, anatomy, scene state, phantom, composition math, label text and
-# layout. No GL, no Qt.
+# src/core: no GL, no Qt GUI. Three libraries, so that the heavy third-party links are visible:
+#   ves_core  the scene model, ray-casting math and its CPU twin, label layout, phantom, quiz, utils
+#   ves_io    volume, DICOM, anatomy-table and session files (VTK, GDCM, zlib, nlohmann_json)
+#   ves_text  glyphs and label text (FreeType, fontconfig)
+# ves_io depends on ves_core; ves_core and ves_text depend on nothing of ours.
 ves_embed_files(ves_anatomy_data anatomyResource ${CMAKE_SOURCE_DIR}/anatomy
   phantom.xml totalsegmentator_classes.tsv)
 
-file(GLOB VES_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(ves_core STATIC ${VES_CORE_SOURCES})
+add_library(ves_core STATIC
+  SettingRanges.cpp
+  model/Anatomy.cpp
+  model/Camera.cpp
+  model/Scene.cpp
+  model/SegmentFraming.cpp
+  model/TransferFunction.cpp
+  model/Volume.cpp
+  raycast/ImageMetrics.cpp
+  raycast/LabelSmoothing.cpp
+  raycast/OccupancyGrid.cpp
+  raycast/ReferenceRenderer.cpp
+  raycast/ShaderVariant.cpp
+  raycast/TfTable.cpp
+  labels/ConvexHull.cpp
+  labels/DistanceTransform.cpp
+  labels/IdImage.cpp
+  labels/IdMapReduction.cpp
+  labels/IntervalSpreading.cpp
+  labels/LabelCoherence.cpp
+  labels/LabelLayout.cpp
+  labels/LabelLayoutCheck.cpp
+  labels/LayoutGeometry.cpp
+  labels/SegmentAnchors.cpp
+  phantom/Phantom.cpp
+  quiz/Quiz.cpp
+  util/Strings.cpp
+  util/TextFile.cpp)
 target_include_directories(ves_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(ves_core
   PUBLIC glm::glm
+  PRIVATE ves_warnings ves_anatomy_data pugixml::pugixml nlohmann_json::nlohmann_json)
+
+add_library(ves_io STATIC
+  io/AtomicFile.cpp
+  io/Dataset.cpp
+  io/DatasetCompanions.cpp
+  io/DicomSeries.cpp
+  io/HeaderValidation.cpp
+  io/SessionFile.cpp
+  io/TotalSegmentator.cpp
+  io/VolumeIO.cpp
+  io/VtkReading.cpp)
+target_link_libraries(ves_io
+  PUBLIC ves_core
   PRIVATE ves_warnings ves_anatomy_data pugixml::pugixml nlohmann_json::nlohmann_json ZLIB::ZLIB
           VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::IOXML
-          gdcmMSFF gdcmDSED gdcmCommon Freetype::Freetype PkgConfig::FONTCONFIG)
+          gdcmMSFF gdcmDSED gdcmCommon)
+
+add_library(ves_text STATIC
+  text/FontLocator.cpp
+  text/FreeTypeError.cpp
+  text/GlyphAtlas.cpp
+  text/TextImage.cpp
+  text/Utf8.cpp)
+target_include_directories(ves_text PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(ves_text PRIVATE ves_warnings Freetype::Freetype PkgConfig::FONTCONFIG)

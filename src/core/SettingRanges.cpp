@@ -1,4 +1,4 @@
-#include "SettingRanges.hpp"
+#include "core/SettingRanges.hpp"
 
 #include <cmath>
 #include <iomanip>

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "core/FontLocator.hpp"
+#include "core/text/FontLocator.hpp"
 
 namespace ves {
 

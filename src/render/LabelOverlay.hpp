@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "core/Anatomy.hpp"
-#include "core/LabelLayout.hpp"
-#include "core/Scene.hpp"
+#include "core/labels/LabelLayout.hpp"
+#include "core/model/Anatomy.hpp"
+#include "core/model/Scene.hpp"
 #include "render/LabelRenderer.hpp"
 #include "render/VolumeRenderer.hpp"
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstddef>
 
-#include "core/TextImage.hpp"
+#include "core/text/TextImage.hpp"
 #include "render/ShaderProgram.hpp"
 
 namespace ves {

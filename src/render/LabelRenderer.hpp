@@ -10,8 +10,8 @@
 
 #include <glm/glm.hpp>
 
-#include "core/GlyphAtlas.hpp"
-#include "core/Scene.hpp"
+#include "core/model/Scene.hpp"
+#include "core/text/GlyphAtlas.hpp"
 #include "render/GlObjects.hpp"
 #include "render/ShapeRenderer.hpp"
 #include "render/VolumeRenderer.hpp"

@@ -6,7 +6,7 @@
 // context; the GL state is saved and restored around the pass.
 #include <glm/glm.hpp>
 
-#include "core/Scene.hpp"
+#include "core/model/Scene.hpp"
 #include "render/GlObjects.hpp"
 #include "render/VolumeRenderer.hpp"
 

@@ -9,7 +9,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
-#include "core/LabelSmoothing.hpp"
+#include "core/raycast/LabelSmoothing.hpp"
 #include "render/ShaderProgram.hpp"
 
 // The ray-cast program's texture units, shared with the GLSL (VES_UNIT_*).

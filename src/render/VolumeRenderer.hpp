@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "core/OccupancyGrid.hpp"
-#include "core/Scene.hpp"
-#include "core/ShaderVariant.hpp"
-#include "core/TfTable.hpp"
-#include "core/Volume.hpp"
+#include "core/model/Scene.hpp"
+#include "core/model/Volume.hpp"
+#include "core/raycast/OccupancyGrid.hpp"
+#include "core/raycast/ShaderVariant.hpp"
+#include "core/raycast/TfTable.hpp"
 #include "render/GlObjects.hpp"
 
 namespace ves {

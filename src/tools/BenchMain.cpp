@@ -22,12 +22,12 @@
 #include <vector>
 
 #include "app/InteractionBench.hpp"
-#include "core/Dataset.hpp"
-#include "core/ImageMetrics.hpp"
-#include "core/LabelLayout.hpp"
-#include "core/Phantom.hpp"
 #include "core/SettingRanges.hpp"
-#include "core/VolumeIO.hpp"
+#include "core/io/Dataset.hpp"
+#include "core/io/VolumeIO.hpp"
+#include "core/labels/LabelLayout.hpp"
+#include "core/phantom/Phantom.hpp"
+#include "core/raycast/ImageMetrics.hpp"
 #include "render/LabelOverlay.hpp"
 #include "render/VolumeRenderer.hpp"
 #include "tools/EglContext.hpp"

@@ -10,7 +10,7 @@
 #include <iostream>
 #include <string>
 
-#include "core/Dataset.hpp"
+#include "core/io/Dataset.hpp"
 
 int main(int argc, char** argv)
 {

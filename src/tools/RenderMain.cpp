@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "core/Dataset.hpp"
-#include "core/LabelCoherence.hpp"
-#include "core/SessionFile.hpp"
 #include "core/SettingRanges.hpp"
+#include "core/io/Dataset.hpp"
+#include "core/io/SessionFile.hpp"
+#include "core/labels/LabelCoherence.hpp"
 #include "render/LabelOverlay.hpp"
 #include "render/SelectionOutline.hpp"
 #include "render/VolumeRenderer.hpp"

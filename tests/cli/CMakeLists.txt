@@ -17,7 +17,7 @@ add_test(NAME cli.options_outside_their_range_are_refused
 # Issue 13 item 4: a label map of 65535 distinct values (the most the loader accepts) renders
 # through the CLI, and its labels show.
 add_executable(ves_cli_many_labels ManyLabelsCheck.cpp)
-target_link_libraries(ves_cli_many_labels PRIVATE ves_core ves_warnings PkgConfig::PNG)
+target_link_libraries(ves_cli_many_labels PRIVATE ves_io ves_warnings PkgConfig::PNG)
 add_test(NAME cli.renders_65535_labels
          COMMAND ves_cli_many_labels $<TARGET_FILE:vesalius-render> ${CMAKE_CURRENT_BINARY_DIR}/many-labels)
 set_tests_properties(cli.renders_65535_labels PROPERTIES LABELS gpu TIMEOUT 300)

@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "PngImage.hpp"
-#include "core/Volume.hpp"
-#include "core/VolumeIO.hpp"
+#include "core/io/VolumeIO.hpp"
+#include "core/model/Volume.hpp"
 
 int main(int argc, char** argv)
 {

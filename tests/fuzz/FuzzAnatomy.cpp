@@ -8,8 +8,8 @@
 #include <string_view>
 
 #include "FuzzCheck.hpp"
-#include "core/Anatomy.hpp"
 #include "core/Error.hpp"
+#include "core/model/Anatomy.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "FuzzCheck.hpp"
-#include "core/LabelLayout.hpp"
-#include "core/LabelLayoutCheck.hpp"
+#include "core/labels/LabelLayout.hpp"
+#include "core/labels/LabelLayoutCheck.hpp"
 
 namespace {
 

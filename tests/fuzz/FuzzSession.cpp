@@ -12,8 +12,8 @@
 #include <nlohmann/json.hpp>
 
 #include "FuzzCheck.hpp"
-#include "core/Camera.hpp"
-#include "core/SessionFile.hpp"
+#include "core/io/SessionFile.hpp"
+#include "core/model/Camera.hpp"
 
 namespace {
 

@@ -10,7 +10,7 @@
 
 #include "FuzzCheck.hpp"
 #include "core/Error.hpp"
-#include "core/TransferFunction.hpp"
+#include "core/model/TransferFunction.hpp"
 
 namespace {
 

@@ -24,7 +24,7 @@
 
 #include "FuzzCheck.hpp"
 #include "core/Error.hpp"
-#include "core/VolumeIO.hpp"
+#include "core/io/VolumeIO.hpp"
 
 namespace {
 

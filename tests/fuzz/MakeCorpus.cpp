@@ -16,12 +16,12 @@
 #include <unistd.h>
 #include <zlib.h>
 
-#include "core/Anatomy.hpp"
-#include "core/Camera.hpp"
 #include "core/Resources.hpp"
-#include "core/SessionFile.hpp"
-#include "core/TransferFunction.hpp"
-#include "core/VolumeIO.hpp"
+#include "core/io/SessionFile.hpp"
+#include "core/io/VolumeIO.hpp"
+#include "core/model/Anatomy.hpp"
+#include "core/model/Camera.hpp"
+#include "core/model/TransferFunction.hpp"
 
 namespace {
 

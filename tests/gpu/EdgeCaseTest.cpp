@@ -5,8 +5,8 @@
 #include <gtest/gtest.h>
 
 #include "GpuTestSupport.hpp"
-#include "core/Dataset.hpp"
-#include "core/ReferenceRenderer.hpp"
+#include "core/io/Dataset.hpp"
+#include "core/raycast/ReferenceRenderer.hpp"
 #include "render/VolumeRenderer.hpp"
 #include "tools/EglContext.hpp"
 #include "tools/OffscreenTarget.hpp"

@@ -1,7 +1,7 @@
 #pragma once
 // Shared by the GPU tests: one headless context per test binary, and standard-view cameras.
-#include "core/Camera.hpp"
-#include "core/Dataset.hpp"
+#include "core/io/Dataset.hpp"
+#include "core/model/Camera.hpp"
 #include "tools/EglContext.hpp"
 
 namespace ves {

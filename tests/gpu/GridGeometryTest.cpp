@@ -11,9 +11,9 @@
 
 #include "../unit/TestUtil.hpp"
 #include "GpuTestSupport.hpp"
-#include "core/Dataset.hpp"
-#include "core/ImageMetrics.hpp"
-#include "core/VolumeIO.hpp"
+#include "core/io/Dataset.hpp"
+#include "core/io/VolumeIO.hpp"
+#include "core/raycast/ImageMetrics.hpp"
 #include "render/VolumeRenderer.hpp"
 #include "tools/OffscreenTarget.hpp"
 

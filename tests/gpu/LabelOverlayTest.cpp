@@ -8,9 +8,9 @@
 
 #include "../unit/TestUtil.hpp"
 #include "GpuTestSupport.hpp"
-#include "core/Dataset.hpp"
-#include "core/LabelLayoutCheck.hpp"
-#include "core/Phantom.hpp"
+#include "core/io/Dataset.hpp"
+#include "core/labels/LabelLayoutCheck.hpp"
+#include "core/phantom/Phantom.hpp"
 #include "render/LabelOverlay.hpp"
 #include "tools/EglContext.hpp"
 #include "tools/OffscreenTarget.hpp"

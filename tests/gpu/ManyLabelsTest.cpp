@@ -13,9 +13,9 @@
 
 #include "GpuTestSupport.hpp"
 #include "ReferenceCompare.hpp"
-#include "core/Dataset.hpp"
-#include "core/ReferenceRenderer.hpp"
-#include "core/TfTable.hpp"
+#include "core/io/Dataset.hpp"
+#include "core/raycast/ReferenceRenderer.hpp"
+#include "core/raycast/TfTable.hpp"
 #include "render/VolumeRenderer.hpp"
 #include "tools/EglContext.hpp"
 #include "tools/OffscreenTarget.hpp"

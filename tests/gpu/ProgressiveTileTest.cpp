@@ -5,7 +5,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "GpuTestSupport.hpp"
-#include "core/Phantom.hpp"
+#include "core/phantom/Phantom.hpp"
 #include "render/VolumeRenderer.hpp"
 #include "tools/OffscreenTarget.hpp"
 

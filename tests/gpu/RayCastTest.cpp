@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "GpuTestSupport.hpp"
-#include "core/Dataset.hpp"
-#include "core/TransferFunction.hpp"
+#include "core/io/Dataset.hpp"
+#include "core/model/TransferFunction.hpp"
 #include "render/ShaderProgram.hpp"
 #include "render/VolumeRenderer.hpp"
 #include "tools/EglContext.hpp"

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/ReferenceRenderer.hpp"
+#include "core/raycast/ReferenceRenderer.hpp"
 
 namespace ves::test {
 

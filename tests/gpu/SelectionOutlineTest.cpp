@@ -5,8 +5,8 @@
 #include <gtest/gtest.h>
 
 #include "GpuTestSupport.hpp"
-#include "core/Phantom.hpp"
-#include "core/Scene.hpp"
+#include "core/model/Scene.hpp"
+#include "core/phantom/Phantom.hpp"
 #include "render/SelectionOutline.hpp"
 #include "render/VolumeRenderer.hpp"
 #include "tools/OffscreenTarget.hpp"

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "GpuTestSupport.hpp"
-#include "core/Composition.hpp"
+#include "core/raycast/Composition.hpp"
 #include "render/GlObjects.hpp"
 #include "render/ShaderProgram.hpp"
 #include "tools/EglContext.hpp"

@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "GpuTestSupport.hpp"
-#include "core/Phantom.hpp"
+#include "core/phantom/Phantom.hpp"
 #include "render/GlObjects.hpp"
 #include "render/SelectionOutline.hpp"
 #include "render/ShapeRenderer.hpp"

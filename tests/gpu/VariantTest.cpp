@@ -6,9 +6,9 @@
 #include <gtest/gtest.h>
 
 #include "GpuTestSupport.hpp"
-#include "core/Dataset.hpp"
-#include "core/Phantom.hpp"
-#include "core/ShaderVariant.hpp"
+#include "core/io/Dataset.hpp"
+#include "core/phantom/Phantom.hpp"
+#include "core/raycast/ShaderVariant.hpp"
 #include "render/VolumeRenderer.hpp"
 #include "tools/EglContext.hpp"
 #include "tools/OffscreenTarget.hpp"

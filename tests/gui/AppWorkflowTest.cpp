@@ -24,8 +24,8 @@
 #include "app/MainWindow.hpp"
 #include "app/QuizPanel.hpp"
 #include "app/SceneCanvas.hpp"
-#include "core/SessionFile.hpp"
-#include "core/VolumeIO.hpp"
+#include "core/io/SessionFile.hpp"
+#include "core/io/VolumeIO.hpp"
 
 using namespace ves;
 

@@ -9,7 +9,7 @@
 #include "WindowTestSupport.hpp"
 #include "app/MainWindow.hpp"
 #include "app/SceneCanvas.hpp"
-#include "core/SessionFile.hpp"
+#include "core/io/SessionFile.hpp"
 
 using namespace ves;
 using namespace ves::hostile;

@@ -17,7 +17,7 @@
 #include "WindowTestSupport.hpp"
 #include "app/MainWindow.hpp"
 #include "app/SceneCanvas.hpp"
-#include "core/LabelLayout.hpp"
+#include "core/labels/LabelLayout.hpp"
 
 using namespace ves;
 

@@ -15,7 +15,7 @@
 #include "WindowTestSupport.hpp"
 #include "app/AnatomyTree.hpp"
 #include "app/QuizPanel.hpp"
-#include "core/SegmentFraming.hpp"
+#include "core/model/SegmentFraming.hpp"
 
 using namespace ves;
 

@@ -32,7 +32,7 @@
 #include "app/QuizPanel.hpp"
 #include "app/RenderSettingsPanel.hpp"
 #include "app/SceneCanvas.hpp"
-#include "core/SessionFile.hpp"
+#include "core/io/SessionFile.hpp"
 
 using namespace ves;
 

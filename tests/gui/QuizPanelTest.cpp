@@ -12,7 +12,7 @@
 #include <QtTest>
 
 #include "app/QuizPanel.hpp"
-#include "core/Phantom.hpp"
+#include "core/phantom/Phantom.hpp"
 
 using namespace ves;
 

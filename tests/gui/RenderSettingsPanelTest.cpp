@@ -17,7 +17,7 @@
 #include <QtTest>
 
 #include "app/RenderSettingsPanel.hpp"
-#include "core/SessionFile.hpp"
+#include "core/io/SessionFile.hpp"
 
 using namespace ves;
 

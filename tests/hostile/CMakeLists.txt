@@ -2,7 +2,7 @@
 # test (core loaders), the CLI check (vesalius-render) and the GUI workflow test (the window).
 add_library(ves_hostile STATIC HostileCatalogue.cpp HostileFiles.cpp)
 target_include_directories(ves_hostile PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ves_hostile PUBLIC ves_core PRIVATE ves_warnings ZLIB::ZLIB gdcmMSFF gdcmDSED gdcmCommon)
+target_link_libraries(ves_hostile PUBLIC ves_io PRIVATE ves_warnings ZLIB::ZLIB gdcmMSFF gdcmDSED gdcmCommon)
 
 # Runs vesalius-render on every case: rejected ones must exit non-zero with the message on
 # stderr, warned ones render and print the warning.

@@ -9,10 +9,10 @@
 #include <zlib.h>
 
 #include "HostileFiles.hpp"
-#include "core/Anatomy.hpp"
-#include "core/SessionFile.hpp"
-#include "core/TransferFunction.hpp"
-#include "core/VolumeIO.hpp"
+#include "core/io/SessionFile.hpp"
+#include "core/io/VolumeIO.hpp"
+#include "core/model/Anatomy.hpp"
+#include "core/model/TransferFunction.hpp"
 
 namespace fs = std::filesystem;
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/Dataset.hpp"
+#include "core/io/Dataset.hpp"
 
 namespace ves::hostile {
 

@@ -9,8 +9,8 @@
 
 #include "TestUtil.hpp"
 #include "core/Error.hpp"
-#include "core/SessionFile.hpp"
 #include "core/SettingRanges.hpp"
+#include "core/io/SessionFile.hpp"
 
 using namespace ves;
 

@@ -9,9 +9,9 @@
 
 #include <gtest/gtest.h>
 
-#include "core/Dataset.hpp"
 #include "core/Error.hpp"
-#include "core/Volume.hpp"
+#include "core/io/Dataset.hpp"
+#include "core/model/Volume.hpp"
 
 namespace ves::test {
 

@@ -1,0 +1,494 @@
+#include "core/io/SessionFile.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <unordered_map>
+
+#include <nlohmann/json.hpp>
+
+#include "core/SettingRanges.hpp"
+#include "core/io/AtomicFile.hpp"
+#include "core/util/Strings.hpp"
+#include "core/util/TextFile.hpp"
+
+namespace ves {
+
+using nlohmann::json;
+
+namespace {
+
+const std::array<NumericRange, 3> kColor{ranges::kColorComponent, ranges::kColorComponent, ranges::kColorComponent};
+
+constexpr int kVersion = 1;
+
+json vec(const glm::dvec3& v)
+{
+    return {v.x, v.y, v.z};
+}
+json vec(const glm::vec3& v)
+{
+    return {v.x, v.y, v.z};
+}
+
+// "PREFIXa, b, c" for up to `shown` items (five by default), "PREFIXa, b, c, d, e and N more" beyond.
+std::string summarize(const std::vector<std::string>& items, const std::string& prefix, std::size_t shown = 5)
+{
+    std::string out = prefix;
+    for (std::size_t i = 0; i < items.size() && i < shown; ++i)
+        out += (i ? ", " : "") + items[i];
+    if (items.size() > shown)
+        out += " and " + std::to_string(items.size() - shown) + " more";
+    return out;
+}
+
+// Reads values out of one JSON object, reporting "SOURCE: key PATH: problem".
+class Reader {
+public:
+    Reader(const std::string& source, Diagnostics& diagnostics) : m_source(source), m_diagnostics(diagnostics) {}
+
+    [[noreturn]] void fail(const std::string& path, const std::string& problem) const
+    {
+        throw LoadError(m_source + ": \"" + path + "\" " + problem);
+    }
+
+    // One warning per object, however many unknown keys a hostile file holds.
+    void checkKeys(const json& object, const std::string& path, const std::set<std::string>& known) const
+    {
+        if (!object.is_object())
+            fail(path, "must be an object");
+        std::vector<std::string> unknown;
+        for (const auto& [key, value] : object.items())
+            if (!known.count(key))
+                unknown.push_back("\"" + (path.empty() ? key : path + "." + key) + "\"");
+        if (!unknown.empty())
+            m_diagnostics.warn(m_source + ": unknown " + summarize(unknown, unknown.size() == 1 ? "key " : "keys ") +
+                               " ignored");
+    }
+
+    double number(const json& object, const std::string& key, const std::string& path, const NumericRange& range,
+                  double fallback) const
+    {
+        if (!object.contains(key))
+            return fallback;
+        const json& v = object[key];
+        if (!v.is_number())
+            fail(path + key, "must be a number, got " + std::string(v.type_name()));
+        const double d = v.get<double>();
+        if (!range.contains(d))
+            fail(path + key, outsideRangeMessage(v.dump(), range));
+        return d;
+    }
+
+    bool boolean(const json& object, const std::string& key, const std::string& path, bool fallback) const
+    {
+        if (!object.contains(key))
+            return fallback;
+        if (!object[key].is_boolean())
+            fail(path + key, "must be true or false");
+        return object[key].get<bool>();
+    }
+
+    std::string string(const json& object, const std::string& key, const std::string& path,
+                       const std::string& fallback) const
+    {
+        if (!object.contains(key))
+            return fallback;
+        if (!object[key].is_string())
+            fail(path + key, "must be a string");
+        return object[key].get<std::string>();
+    }
+
+    // Three numbers, each in its own range.
+    glm::dvec3 vector3(const json& object, const std::string& key, const std::string& path, const glm::dvec3& fallback,
+                       const std::array<NumericRange, 3>& ranges) const
+    {
+        if (!object.contains(key))
+            return fallback;
+        const json& v = object[key];
+        if (!v.is_array() || v.size() != 3)
+            fail(path + key, "must be an array of three numbers");
+        glm::dvec3 out;
+        for (int i = 0; i < 3; ++i) {
+            if (!v[static_cast<std::size_t>(i)].is_number())
+                fail(path + key, "must be an array of three numbers");
+            out[i] = v[static_cast<std::size_t>(i)].get<double>();
+            if (!ranges[static_cast<std::size_t>(i)].contains(out[i]))
+                fail(path + key, "holds " + v.dump() + "; element " + std::to_string(i + 1) + " " +
+                                     outsideRangeMessage(v[static_cast<std::size_t>(i)].dump(),
+                                                         ranges[static_cast<std::size_t>(i)]));
+        }
+        return out;
+    }
+
+    Diagnostics& diagnostics() const { return m_diagnostics; }
+    const std::string& source() const { return m_source; }
+
+private:
+    std::string m_source;
+    Diagnostics& m_diagnostics;
+};
+
+json settingsJson(const RenderSettings& s)
+{
+    return {{"shading", toString(s.shading)},
+            {"samples_per_voxel", s.samplesPerVoxel},
+            {"empty_space_skipping", s.emptySpaceSkipping},
+            {"smooth_boundaries", s.smoothBoundaries},
+            {"interaction_resolution", s.interactionResolution},
+            {"interaction_samples", s.interactionSamples},
+            {"ert_threshold", s.ertThreshold},
+            {"jitter", s.jitter},
+            {"background", vec(s.background)},
+            {"ambient", s.ambient},
+            {"diffuse", s.diffuse},
+            {"specular", s.specular},
+            {"shininess", s.shininess},
+            {"warm_color", vec(s.warmColor)},
+            {"cool_color", vec(s.coolColor)},
+            {"warm_factor", s.warmFactor},
+            {"cool_factor", s.coolFactor},
+            {"composition", toString(s.composition)},
+            {"weights",
+             {{"global", s.weights.global},
+              {"intensity", s.weights.intensity},
+              {"gradient", s.weights.gradient},
+              {"silhouette", s.weights.silhouette},
+              {"segment", s.weights.segment},
+              {"background", s.weights.background}}},
+            {"silhouette", {s.silhouetteS1, s.silhouetteS2, s.silhouetteP}},
+            {"silhouette_darkening", s.silhouetteDarkening},
+            {"gradient_full_scale_hu_per_mm", s.gradientFullScaleHuPerMm}};
+}
+
+// Reads the "settings" object `s` onto `o`; throws (through `r`) before returning on a bad value, so
+// callers apply `o` only when this returns.
+void readSettings(const Reader& r, const json& s, RenderSettings& o)
+{
+    r.checkKeys(s, "settings",
+                {"shading",
+                 "samples_per_voxel",
+                 "ert_threshold",
+                 "jitter",
+                 "background",
+                 "ambient",
+                 "diffuse",
+                 "specular",
+                 "shininess",
+                 "warm_color",
+                 "cool_color",
+                 "warm_factor",
+                 "cool_factor",
+                 "empty_space_skipping",
+                 "smooth_boundaries",
+                 "interaction_resolution",
+                 "interaction_samples",
+                 "composition",
+                 "weights",
+                 "silhouette",
+                 "silhouette_darkening",
+                 "gradient_full_scale_hu_per_mm"});
+    const std::string shading = r.string(s, "shading", "settings.", toString(o.shading));
+    const auto mode = shadingModeFromString(shading);
+    if (!mode)
+        r.fail("settings.shading", "is \"" + shading + "\"; expected none, blinn-phong or tone");
+    o.shading = *mode;
+    o.samplesPerVoxel = r.number(s, "samples_per_voxel", "settings.", ranges::kSamplesPerVoxel, o.samplesPerVoxel);
+    o.ertThreshold = r.number(s, "ert_threshold", "settings.", ranges::kErtThreshold, o.ertThreshold);
+    o.jitter = r.boolean(s, "jitter", "settings.", o.jitter);
+    o.emptySpaceSkipping = r.boolean(s, "empty_space_skipping", "settings.", o.emptySpaceSkipping);
+    o.smoothBoundaries = r.boolean(s, "smooth_boundaries", "settings.", o.smoothBoundaries);
+    o.interactionResolution =
+        r.number(s, "interaction_resolution", "settings.", ranges::kInteractionResolution, o.interactionResolution);
+    o.interactionSamples =
+        r.number(s, "interaction_samples", "settings.", ranges::kInteractionSamples, o.interactionSamples);
+    o.background = glm::vec3(r.vector3(s, "background", "settings.", glm::dvec3(o.background), kColor));
+    o.ambient = r.number(s, "ambient", "settings.", ranges::kLightFactor, o.ambient);
+    o.diffuse = r.number(s, "diffuse", "settings.", ranges::kLightFactor, o.diffuse);
+    o.specular = r.number(s, "specular", "settings.", ranges::kLightFactor, o.specular);
+    o.shininess = r.number(s, "shininess", "settings.", ranges::kShininess, o.shininess);
+    o.warmColor = glm::vec3(r.vector3(s, "warm_color", "settings.", glm::dvec3(o.warmColor), kColor));
+    o.coolColor = glm::vec3(r.vector3(s, "cool_color", "settings.", glm::dvec3(o.coolColor), kColor));
+    o.warmFactor = r.number(s, "warm_factor", "settings.", ranges::kToneFactor, o.warmFactor);
+    o.coolFactor = r.number(s, "cool_factor", "settings.", ranges::kToneFactor, o.coolFactor);
+    const std::string composition = r.string(s, "composition", "settings.", toString(o.composition));
+    const auto cmode = compositionModeFromString(composition);
+    if (!cmode)
+        r.fail("settings.composition", "is \"" + composition + "\"; expected dvr or importance");
+    o.composition = *cmode;
+    if (s.contains("weights")) {
+        const json& w = s["weights"];
+        r.checkKeys(w, "settings.weights", {"global", "intensity", "gradient", "silhouette", "segment", "background"});
+        const std::string at = "settings.weights.";
+        o.weights.global = r.number(w, "global", at, ranges::kImportanceWeight, o.weights.global);
+        o.weights.intensity = r.number(w, "intensity", at, ranges::kImportanceWeight, o.weights.intensity);
+        o.weights.gradient = r.number(w, "gradient", at, ranges::kImportanceWeight, o.weights.gradient);
+        o.weights.silhouette = r.number(w, "silhouette", at, ranges::kImportanceWeight, o.weights.silhouette);
+        o.weights.segment = r.number(w, "segment", at, ranges::kImportanceWeight, o.weights.segment);
+        o.weights.background = r.number(w, "background", at, ranges::kImportanceWeight, o.weights.background);
+    }
+    const glm::dvec3 sil = r.vector3(s, "silhouette", "settings.", {o.silhouetteS1, o.silhouetteS2, o.silhouetteP},
+                                     {ranges::kSilhouetteEdge, ranges::kSilhouetteEdge, ranges::kSilhouetteExponent});
+    o.silhouetteS1 = sil.x;
+    o.silhouetteS2 = sil.y;
+    o.silhouetteP = sil.z;
+    o.silhouetteDarkening =
+        r.number(s, "silhouette_darkening", "settings.", ranges::kSilhouetteDarkening, o.silhouetteDarkening);
+    o.gradientFullScaleHuPerMm = r.number(s, "gradient_full_scale_hu_per_mm", "settings.",
+                                          ranges::kGradientFullScaleHuPerMm, o.gradientFullScaleHuPerMm);
+}
+
+// The structures of a data set by name, for matching a session saved on other data: lower-case
+// default caption first, then every localized caption and synonym (TotalSegmentator class names
+// are synonyms). Only structures present in the scene's label map are found.
+class StructureNames {
+public:
+    StructureNames(const Scene& scene, const Anatomy* anatomy)
+    {
+        if (!anatomy || !scene.segmented)
+            return;
+        std::unordered_map<std::int64_t, int> segmentOfValue;
+        for (std::size_t s = 1; s < scene.segments.size(); ++s)
+            segmentOfValue.emplace(scene.segments[s].labelValue, static_cast<int>(s));
+        const auto add = [&](const AnatomyLabel& label, const std::string& name) {
+            const auto it = segmentOfValue.find(label.id);
+            if (it != segmentOfValue.end() && !name.empty())
+                m_segments.emplace(toLowerAscii(name), it->second); // the first claim of a name wins
+        };
+        anatomy->forEachLabel([&](const AnatomyLabel& label) { add(label, label.defaultCaption()); });
+        anatomy->forEachLabel([&](const AnatomyLabel& label) {
+            for (const auto& [language, caption] : label.caption)
+                add(label, caption);
+            for (const std::string& synonym : label.synonyms)
+                add(label, synonym);
+        });
+        m_available = true;
+    }
+
+    // Whether the data names its structures (a description and a label map).
+    bool available() const { return m_available; }
+    // Segment of the structure called `name` (case-insensitive), or -1.
+    int segmentNamed(const std::string& name) const
+    {
+        const auto it = m_segments.find(toLowerAscii(name));
+        return it == m_segments.end() ? -1 : it->second;
+    }
+
+private:
+    std::unordered_map<std::string, int> m_segments;
+    bool m_available = false;
+};
+
+} // namespace
+
+std::string writeSessionJson(const Scene& scene, const Anatomy* anatomy)
+{
+    json j;
+    j["version"] = kVersion;
+    const Camera& c = scene.camera;
+    j["camera"] = {{"target_mm", vec(c.targetMm)},
+                   {"distance_mm", c.distanceMm},
+                   {"orientation_wxyz", {c.orientation.w, c.orientation.x, c.orientation.y, c.orientation.z}},
+                   {"fov_y_degrees", c.fovYDegrees}};
+    j["settings"] = settingsJson(scene.settings);
+    j["lens"] = {{"enabled", scene.lens.enabled},
+                 {"centre", {scene.lens.centre.x, scene.lens.centre.y}},
+                 {"radius", scene.lens.radius},
+                 {"soft_width", scene.lens.softWidth}};
+    // The structure's default caption, by which another data set finds it; none for the unlabelled
+    // tissue (label 0, the same in every label map) and for values the description does not name.
+    const auto described = anatomy ? anatomy->labelIndex() : std::unordered_map<std::int64_t, const AnatomyLabel*>{};
+    const auto nameOf = [&](const SegmentState& seg) -> const std::string* {
+        if (!anatomy || seg.labelValue == 0 || !scene.segmented)
+            return nullptr;
+        const auto it = described.find(seg.labelValue);
+        const AnatomyLabel* label = it != described.end() ? it->second : nullptr;
+        return label && !label->defaultCaption().empty() ? &label->defaultCaption() : nullptr;
+    };
+    const bool selected = scene.selectedSegment >= 0 && scene.selectedSegment < static_cast<int>(scene.segments.size());
+    j["selected_label"] =
+        selected ? json(scene.segments[static_cast<std::size_t>(scene.selectedSegment)].labelValue) : json(nullptr);
+    if (selected)
+        if (const std::string* name = nameOf(scene.segments[static_cast<std::size_t>(scene.selectedSegment)]))
+            j["selected_name"] = *name;
+    j["segments"] = json::array();
+    for (const SegmentState& seg : scene.segments) {
+        json entry = {{"label", seg.labelValue},
+                      {"visibility", toString(seg.visibility)},
+                      {"importance", seg.importance},
+                      {"color", vec(seg.color)},
+                      {"opacity_per_mm", seg.opacityPerMm}};
+        if (const std::string* name = nameOf(seg))
+            entry["name"] = *name;
+        j["segments"].push_back(std::move(entry));
+    }
+    return j.dump(2) + "\n";
+}
+
+void applySessionJson(Scene& scene, std::string_view text, const std::string& sourceName, Diagnostics& diagnostics,
+                      const Anatomy* anatomy)
+{
+    json j;
+    try {
+        j = json::parse(text);
+    } catch (const json::exception& e) { // parse_error, and out_of_range for numbers like 1e999
+        throw LoadError(sourceName + ": not a valid session file (malformed JSON: " + std::string(e.what()) + ")");
+    }
+    Diagnostics local;
+    const Reader r(sourceName, local);
+    r.checkKeys(j, "", {"version", "camera", "settings", "lens", "selected_label", "selected_name", "segments"});
+    if (!j.contains("version") || !j["version"].is_number_integer())
+        r.fail("version", "is missing or not an integer; not a Vesalius session file");
+    if (j["version"].get<long long>() > kVersion)
+        r.fail("version", "is " + j["version"].dump() + "; this Vesalius reads sessions up to version " +
+                              std::to_string(kVersion) + " (update Vesalius)");
+    Scene next = scene; // validated copy; assigned only when everything is read
+    if (j.contains("camera")) {
+        const json& c = j["camera"];
+        r.checkKeys(c, "camera", {"target_mm", "distance_mm", "orientation_wxyz", "fov_y_degrees"});
+        next.camera.targetMm = r.vector3(c, "target_mm", "camera.", scene.camera.targetMm,
+                                         {ranges::kCameraTargetMm, ranges::kCameraTargetMm, ranges::kCameraTargetMm});
+        next.camera.distanceMm =
+            r.number(c, "distance_mm", "camera.", ranges::kCameraDistanceMm, scene.camera.distanceMm);
+        next.camera.fovYDegrees =
+            r.number(c, "fov_y_degrees", "camera.", ranges::kFieldOfViewDegrees, scene.camera.fovYDegrees);
+        if (c.contains("orientation_wxyz")) {
+            const json& q = c["orientation_wxyz"];
+            if (!q.is_array() || q.size() != 4 ||
+                !std::all_of(q.begin(), q.end(), [](const json& v) { return v.is_number(); }))
+                r.fail("camera.orientation_wxyz", "must be an array of four numbers");
+            const glm::dquat quat(q[0].get<double>(), q[1].get<double>(), q[2].get<double>(), q[3].get<double>());
+            const double len = glm::length(quat);
+            if (!std::isfinite(len) || len < 1e-6)
+                r.fail("camera.orientation_wxyz", "is not a rotation (zero or non-finite quaternion)");
+            next.camera.orientation = glm::normalize(quat);
+        }
+    }
+    if (j.contains("settings"))
+        readSettings(r, j["settings"], next.settings);
+    if (j.contains("lens")) {
+        const json& l = j["lens"];
+        r.checkKeys(l, "lens", {"enabled", "centre", "radius", "soft_width"});
+        next.lens.enabled = r.boolean(l, "enabled", "lens.", next.lens.enabled);
+        if (l.contains("centre")) {
+            const json& c = l["centre"];
+            if (!c.is_array() || c.size() != 2 || !c[0].is_number() || !c[1].is_number())
+                r.fail("lens.centre", "must be an array of two numbers");
+            next.lens.centre = {c[0].get<double>(), c[1].get<double>()};
+            for (int i = 0; i < 2; ++i)
+                if (!ranges::kLensCentre.contains(next.lens.centre[i]))
+                    r.fail("lens.centre",
+                           "holds " + c.dump() + "; element " + std::to_string(i + 1) + " " +
+                               outsideRangeMessage(c[static_cast<std::size_t>(i)].dump(), ranges::kLensCentre));
+        }
+        next.lens.radius = r.number(l, "radius", "lens.", ranges::kLensRadius, next.lens.radius);
+        next.lens.softWidth = r.number(l, "soft_width", "lens.", ranges::kLensSoftWidth, next.lens.softWidth);
+    }
+    const StructureNames names(next, anatomy);
+    if (j.contains("segments")) {
+        const json& segs = j["segments"];
+        if (!segs.is_array())
+            r.fail("segments", "must be an array");
+        if (segs.size() > kMaxSessionSegments)
+            r.fail("segments", "holds " + std::to_string(segs.size()) + " entries; a scene has at most " +
+                                   std::to_string(kMaxSessionSegments) + " segments");
+        std::size_t index = 0;
+        // Structures not in the loaded data, reported once: by name, and label values of entries
+        // without one.
+        std::vector<std::string> absentNames, absentLabels;
+        for (const json& s : segs) {
+            const std::string path = "segments[" + std::to_string(index++) + "].";
+            r.checkKeys(s, path.substr(0, path.size() - 1),
+                        {"label", "name", "visibility", "importance", "color", "opacity_per_mm"});
+            if (!s.contains("label") || !s["label"].is_number_integer())
+                r.fail(path + "label", "is missing or not an integer");
+            const std::string name = r.string(s, "name", path, "");
+            // By name when both the session and the data name their structures: label values
+            // differ between data sets (liver is 5 in one and 1 in another). Old sessions and the
+            // unlabelled tissue (label 0 everywhere) by value.
+            const bool byName = !name.empty() && names.available();
+            const int segment = byName ? names.segmentNamed(name) : next.segmentOfLabel(s["label"].get<std::int64_t>());
+            if (segment < 0) {
+                (byName ? absentNames : absentLabels).push_back(byName ? name : s["label"].dump());
+                continue;
+            }
+            SegmentState& state = next.segments[static_cast<std::size_t>(segment)];
+            const std::string vis = r.string(s, "visibility", path, toString(state.visibility));
+            const auto v = segmentVisibilityFromString(vis);
+            if (!v)
+                r.fail(path + "visibility", "is \"" + vis + "\"; expected visible, ghosted or hidden");
+            state.visibility = *v;
+            state.importance = r.number(s, "importance", path, ranges::kSegmentImportance, state.importance);
+            state.color = glm::vec3(r.vector3(s, "color", path, glm::dvec3(state.color), kColor));
+            state.opacityPerMm = r.number(s, "opacity_per_mm", path, ranges::kOpacityPerMm, state.opacityPerMm);
+        }
+        if (!absentNames.empty())
+            local.warn(sourceName + ": " +
+                       summarize(absentNames, absentNames.size() == 1 ? "structure " : "structures ", 12) +
+                       (absentNames.size() == 1 ? " is" : " are") + " not in the loaded data; ignored");
+        if (!absentLabels.empty())
+            local.warn(sourceName + ": " + summarize(absentLabels, absentLabels.size() == 1 ? "label " : "labels ") +
+                       (absentLabels.size() == 1 ? " is" : " are") + " not in the loaded data; ignored");
+    }
+    if (j.contains("selected_label") || j.contains("selected_name")) {
+        const std::string name = r.string(j, "selected_name", "", "");
+        const json sel = j.contains("selected_label") ? j["selected_label"] : json(nullptr);
+        if (!sel.is_null() && !sel.is_number_integer())
+            r.fail("selected_label", "must be an integer label value or null");
+        if (!name.empty() && names.available())
+            next.selectedSegment = names.segmentNamed(name);
+        else if (sel.is_null())
+            next.selectedSegment = -1;
+        else
+            next.selectedSegment = next.segmentOfLabel(sel.get<std::int64_t>());
+    }
+    next.touch();
+    scene = std::move(next);
+    for (std::string& w : local.warnings)
+        diagnostics.warn(std::move(w));
+}
+
+void saveSessionFile(const Scene& scene, const std::filesystem::path& path, const Anatomy* anatomy)
+{
+    writeFileAtomically(path, writeSessionJson(scene, anatomy));
+}
+
+void loadSessionFile(Scene& scene, const std::filesystem::path& path, Diagnostics& diagnostics, const Anatomy* anatomy)
+{
+    applySessionJson(scene, readTextFile(path, "session file", kMaxSessionFileBytes), path.string(), diagnostics,
+                     anatomy);
+}
+
+std::string writeRenderSettingsJson(const RenderSettings& settings)
+{
+    const json all = settingsJson(settings);
+    const json defaults = settingsJson(RenderSettings{});
+    json changed = json::object();
+    for (const auto& [key, value] : all.items())
+        if (!defaults.contains(key) || defaults[key] != value)
+            changed[key] = value;
+    return changed.dump();
+}
+
+RenderSettings readRenderSettingsJson(std::string_view text, const std::string& sourceName, Diagnostics& diagnostics)
+{
+    json j;
+    try {
+        j = json::parse(text);
+    } catch (const json::exception& e) {
+        throw LoadError(sourceName + ": not valid render settings (malformed JSON: " + std::string(e.what()) + ")");
+    }
+    Diagnostics local;
+    const Reader r(sourceName, local);
+    RenderSettings settings; // what the JSON leaves out stays at the defaults
+    readSettings(r, j, settings);
+    for (std::string& w : local.warnings)
+        diagnostics.warn(std::move(w));
+    return settings;
+}
+
+} // namespace ves

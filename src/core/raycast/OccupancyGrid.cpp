@@ -1,0 +1,209 @@
+#include "core/raycast/OccupancyGrid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+namespace ves {
+
+namespace {
+
+std::size_t voxelIndex(const glm::ivec3& v, const glm::ivec3& dims)
+{
+    return static_cast<std::size_t>(v.x) +
+           static_cast<std::size_t>(dims.x) * (static_cast<std::size_t>(v.y) + static_cast<std::size_t>(dims.y) * v.z);
+}
+
+// Max filter over the 3x3x3 neighbourhood (clamped at the faces), one axis at a time.
+template <typename T> void dilate(std::vector<T>& values, const glm::ivec3& dims)
+{
+    std::vector<T> line;
+    for (int a = 0; a < 3; ++a) {
+        const int b = (a + 1) % 3, c = (a + 2) % 3;
+        line.resize(static_cast<std::size_t>(dims[a]));
+        glm::ivec3 at(0);
+        for (at[c] = 0; at[c] < dims[c]; ++at[c])
+            for (at[b] = 0; at[b] < dims[b]; ++at[b]) {
+                for (at[a] = 0; at[a] < dims[a]; ++at[a])
+                    line[static_cast<std::size_t>(at[a])] = values[voxelIndex(at, dims)];
+                for (at[a] = 0; at[a] < dims[a]; ++at[a]) {
+                    T m = line[static_cast<std::size_t>(at[a])];
+                    if (at[a] > 0)
+                        m = std::max(m, line[static_cast<std::size_t>(at[a] - 1)]);
+                    if (at[a] + 1 < dims[a])
+                        m = std::max(m, line[static_cast<std::size_t>(at[a] + 1)]);
+                    values[voxelIndex(at, dims)] = m;
+                }
+            }
+    }
+}
+
+} // namespace
+
+void OccupancyGrid::build(const std::vector<std::uint16_t>& intensity, const std::vector<std::uint16_t>* segments,
+                          const glm::ivec3& dims)
+{
+    // Per voxel, the length of its central-difference vector (clamped at the faces) in uint16
+    // units. Trilinear interpolation uses the same weights for every component, so the central
+    // difference at a sample is a convex combination of these vectors at its cell's 8 corners,
+    // and no longer than the longest. The corners lie within one voxel of the sample's nearest
+    // voxel, so after a 3x3x3 max filter a voxel holds a bound for every sample it is nearest
+    // to; the same filter on the intensity bounds the interpolated intensity.
+    std::vector<float> difference(intensity.size());
+    for (int z = 0; z < dims.z; ++z)
+        for (int y = 0; y < dims.y; ++y)
+            for (int x = 0; x < dims.x; ++x) {
+                const glm::ivec3 at(x, y, z);
+                float squared = 0.0f;
+                for (int a = 0; a < 3; ++a) {
+                    glm::ivec3 lower = at, upper = at;
+                    lower[a] = std::max(at[a] - 1, 0);
+                    upper[a] = std::min(at[a] + 1, dims[a] - 1);
+                    const float d =
+                        float(intensity[voxelIndex(upper, dims)]) - float(intensity[voxelIndex(lower, dims)]);
+                    squared += d * d;
+                }
+                difference[voxelIndex(at, dims)] = std::sqrt(squared);
+            }
+    dilate(difference, dims);
+    std::vector<std::uint16_t> nearMax = intensity;
+    dilate(nearMax, dims);
+
+    m_blockDims = (dims + kBlockVoxels - 1) / kBlockVoxels;
+    const std::size_t blocks = static_cast<std::size_t>(m_blockDims.x) * m_blockDims.y * m_blockDims.z;
+    m_minIntensity.assign(blocks, 0xffff);
+    m_maxIntensity.assign(blocks, 0);
+    m_segmentStart.assign(blocks + 1, 0);
+    m_segments.clear();
+    m_segmentMaxIntensity.clear();
+    m_segmentMaxDifference.clear();
+    std::vector<std::uint16_t> present, presentIntensity;
+    std::vector<float> presentDifference;
+    for (int bz = 0; bz < m_blockDims.z; ++bz)
+        for (int by = 0; by < m_blockDims.y; ++by)
+            for (int bx = 0; bx < m_blockDims.x; ++bx) {
+                const std::size_t b =
+                    static_cast<std::size_t>(bx) +
+                    static_cast<std::size_t>(m_blockDims.x) * (by + static_cast<std::size_t>(m_blockDims.y) * bz);
+                const glm::ivec3 lo = glm::max(glm::ivec3(bx, by, bz) * kBlockVoxels - 1, glm::ivec3(0));
+                const glm::ivec3 hi = glm::min(glm::ivec3(bx + 1, by + 1, bz + 1) * kBlockVoxels + 1, dims);
+                present.clear();
+                presentIntensity.clear();
+                presentDifference.clear();
+                std::uint16_t mn = 0xffff, mx = 0;
+                for (int z = lo.z; z < hi.z; ++z)
+                    for (int y = lo.y; y < hi.y; ++y) {
+                        const std::size_t row =
+                            static_cast<std::size_t>(dims.x) * (y + static_cast<std::size_t>(dims.y) * z);
+                        for (int x = lo.x; x < hi.x; ++x) {
+                            const std::size_t i = row + static_cast<std::size_t>(x);
+                            mn = std::min(mn, intensity[i]);
+                            mx = std::max(mx, intensity[i]);
+                            const std::uint16_t s = segments ? (*segments)[i] : 0;
+                            const auto k = static_cast<std::size_t>(std::find(present.begin(), present.end(), s) -
+                                                                    present.begin());
+                            if (k == present.size()) {
+                                present.push_back(s);
+                                presentIntensity.push_back(nearMax[i]);
+                                presentDifference.push_back(difference[i]);
+                            } else {
+                                presentIntensity[k] = std::max(presentIntensity[k], nearMax[i]);
+                                presentDifference[k] = std::max(presentDifference[k], difference[i]);
+                            }
+                        }
+                    }
+                m_minIntensity[b] = mn;
+                m_maxIntensity[b] = mx;
+                m_segments.insert(m_segments.end(), present.begin(), present.end());
+                m_segmentMaxIntensity.insert(m_segmentMaxIntensity.end(), presentIntensity.begin(),
+                                             presentIntensity.end());
+                m_segmentMaxDifference.insert(m_segmentMaxDifference.end(), presentDifference.begin(),
+                                              presentDifference.end());
+                m_segmentStart[b + 1] = static_cast<std::uint32_t>(m_segments.size());
+            }
+}
+
+std::vector<std::uint32_t> OccupancyGrid::opacityPrefix(const std::vector<float>& tfTexels, int rows, int width)
+{
+    // Per row, the number of texels with non-zero opacity up to each texel (prefix counts).
+    std::vector<std::uint32_t> prefix(static_cast<std::size_t>(rows) * (width + 1), 0);
+    for (int r = 0; r < rows; ++r)
+        for (int x = 0; x < width; ++x) {
+            const std::size_t i = static_cast<std::size_t>(r) * (width + 1) + static_cast<std::size_t>(x);
+            prefix[i + 1] =
+                prefix[i] +
+                (tfTexels[(static_cast<std::size_t>(r) * width + static_cast<std::size_t>(x)) * 4 + 3] > 0.0f);
+        }
+    return prefix;
+}
+
+template <typename F>
+void OccupancyGrid::forVisibleSegments(std::size_t b, const std::vector<std::uint32_t>& prefix, int rows, int width,
+                                       const std::vector<std::uint32_t>& segmentRows, F&& f) const
+{
+    // Texels the linear TF lookup may touch for intensities in [min, max], one texel of margin.
+    const int lo = std::max(0, static_cast<int>(m_minIntensity[b] / 65535.0 * (width - 1)) - 1);
+    const int hi = std::min(width - 1, static_cast<int>(m_maxIntensity[b] / 65535.0 * (width - 1)) + 2);
+    for (std::uint32_t k = m_segmentStart[b]; k < m_segmentStart[b + 1]; ++k) {
+        const std::uint32_t segment = m_segments[k];
+        const std::uint32_t mapped =
+            segmentRows.empty() ? segment : segmentRows[std::min<std::size_t>(segment, segmentRows.size() - 1)];
+        const int row = static_cast<int>(std::min<std::uint32_t>(mapped, static_cast<std::uint32_t>(rows - 1)));
+        const std::size_t base = static_cast<std::size_t>(row) * (width + 1);
+        if (prefix[base + static_cast<std::size_t>(hi) + 1] > prefix[base + static_cast<std::size_t>(lo)])
+            if (!f(k))
+                return;
+    }
+}
+
+std::vector<std::uint8_t> OccupancyGrid::visibleBlocks(const std::vector<float>& tfTexels, int rows, int width,
+                                                       const std::vector<std::uint32_t>& segmentRows) const
+{
+    const std::vector<std::uint32_t> prefix = opacityPrefix(tfTexels, rows, width);
+    std::vector<std::uint8_t> visible(m_minIntensity.size(), 0);
+    for (std::size_t b = 0; b < visible.size(); ++b)
+        forVisibleSegments(b, prefix, rows, width, segmentRows, [&](std::uint32_t) {
+            visible[b] = 255;
+            return false;
+        });
+    return visible;
+}
+
+std::vector<float> OccupancyGrid::importanceBounds(const std::vector<float>& tfTexels, int rows, int width,
+                                                   const ImportanceMeasureBound& measure,
+                                                   const std::vector<std::uint32_t>& segmentRows) const
+{
+    const std::vector<std::uint32_t> prefix = opacityPrefix(tfTexels, rows, width);
+    std::vector<float> bounds(m_minIntensity.size(), 0.0f);
+    for (std::size_t b = 0; b < bounds.size(); ++b) {
+        double bound = -HUGE_VAL;
+        forVisibleSegments(b, prefix, rows, width, segmentRows, [&](std::uint32_t k) {
+            const std::size_t segment = m_segments[k];
+            const double gradient =
+                std::isfinite(measure.gradientPerDifference)
+                    ? std::min(1.0, measure.gradientPerDifference * (m_segmentMaxDifference[k] / 65535.0))
+                    : 1.0;
+            double segmentBound = measure.intensityWeight * (m_segmentMaxIntensity[k] / 65535.0) +
+                                  measure.gradientWeight * gradient +
+                                  measure.silhouetteWeight * std::pow(gradient, measure.silhouetteP);
+            if (measure.segmentWeight > 0.0)
+                segmentBound += measure.segmentWeight *
+                                (segment < measure.segmentImportance.size() ? measure.segmentImportance[segment] : 0.0);
+            bound = std::max(bound, segmentBound);
+            return true;
+        });
+        // Round up so that the float the shader compares with is still a bound.
+        if (bound > -HUGE_VAL)
+            bounds[b] = std::nextafter(static_cast<float>(bound), HUGE_VALF);
+    }
+    return bounds;
+}
+
+double OccupancyGrid::emptyFraction(const std::vector<std::uint8_t>& visible)
+{
+    if (visible.empty())
+        return 0.0;
+    return static_cast<double>(std::count(visible.begin(), visible.end(), std::uint8_t(0))) / visible.size();
+}
+
+} // namespace ves

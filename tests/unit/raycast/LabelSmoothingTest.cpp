@@ -1,0 +1,167 @@
+#include <algorithm>
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "core/raycast/LabelSmoothing.hpp"
+
+using namespace ves;
+
+TEST(LabelSmoothing, OwnShareFallsOffBinomiallyAtAPlanarBoundary)
+{
+    const glm::ivec3 dims(6, 4, 3);
+    std::vector<std::uint16_t> labels(6 * 4 * 3, 0);
+    for (int z = 0; z < 3; ++z)
+        for (int y = 0; y < 4; ++y)
+            for (int x = 3; x < 6; ++x)
+                labels[static_cast<std::size_t>(x + 6 * (y + 4 * z))] = 5;
+    const std::vector<std::uint8_t> share = ownLabelShare(labels, dims);
+    for (int z = 0; z < 3; ++z)
+        for (int y = 0; y < 4; ++y) {
+            const auto at = [&](int x) { return share[static_cast<std::size_t>(x + 6 * (y + 4 * z))]; };
+            EXPECT_EQ(at(0), 255); // the face clamp repeats the own label
+            EXPECT_EQ(at(1), 255); // the 1-2-1 weights do not reach the other side
+            EXPECT_EQ(at(2), 191); // 3/4 of the weights on its own side
+            EXPECT_EQ(at(3), 191);
+            EXPECT_EQ(at(4), 255);
+            EXPECT_EQ(at(5), 255);
+        }
+}
+
+TEST(LabelSmoothing, SingleVoxelAndUniformVolumes)
+{
+    EXPECT_EQ(ownLabelShare({7}, {1, 1, 1}), std::vector<std::uint8_t>{255});
+    std::vector<std::uint16_t> labels(27, 0);
+    labels[13] = 1; // the centre voxel alone
+    const std::vector<std::uint8_t> share = ownLabelShare(labels, {3, 3, 3});
+    // (2/4)^3 of the weight is its own, raised to the minimum: a lone voxel keeps its surface.
+    EXPECT_EQ(share[13], kMinOwnShare);
+    EXPECT_GT(kMinOwnShare, 128);
+    EXPECT_THROW(ownLabelShare(labels, {3, 3, 2}), std::invalid_argument);
+    EXPECT_THROW(ownLabelShare({}, {0, 1, 1}), std::invalid_argument);
+}
+
+namespace {
+
+// Random blobs of a few labels: boundaries in every direction, thin parts, faces touched.
+std::vector<std::uint16_t> randomLabels(const glm::ivec3& dims, unsigned seed)
+{
+    std::vector<std::uint16_t> labels(static_cast<std::size_t>(dims.x) * dims.y * dims.z, 0);
+    unsigned state = seed;
+    const auto next = [&state] {
+        state = state * 1664525u + 1013904223u;
+        return state >> 8;
+    };
+    for (int blob = 0; blob < 6; ++blob) {
+        const glm::vec3 c(next() % dims.x, next() % dims.y, next() % dims.z);
+        const float r = 1.0f + static_cast<float>(next() % 40) / 10.0f;
+        const auto label = static_cast<std::uint16_t>(1 + next() % 4);
+        for (int z = 0; z < dims.z; ++z)
+            for (int y = 0; y < dims.y; ++y)
+                for (int x = 0; x < dims.x; ++x)
+                    if (glm::length(glm::vec3(x, y, z) - c) <= r)
+                        labels[static_cast<std::size_t>(x + dims.x * (y + dims.y * z))] = label;
+    }
+    return labels;
+}
+
+} // namespace
+
+// The separable box test against the definition: every voxel within the radius, clamped.
+TEST(LabelSmoothing, UniformNeighbourhoodMatchesBruteForce)
+{
+    const glm::ivec3 dims(13, 9, 11);
+    const std::vector<std::uint16_t> labels = randomLabels(dims, 7);
+    const auto at = [&](int x, int y, int z) {
+        return labels[static_cast<std::size_t>(
+            std::clamp(x, 0, dims.x - 1) +
+            dims.x * (std::clamp(y, 0, dims.y - 1) + dims.y * std::clamp(z, 0, dims.z - 1)))];
+    };
+    for (int radius : {0, 1, 2, 3}) {
+        const std::vector<bool> uniform = uniformNeighbourhood(labels, dims, radius);
+        int uniformCount = 0, mixedCount = 0;
+        for (int z = 0; z < dims.z; ++z)
+            for (int y = 0; y < dims.y; ++y)
+                for (int x = 0; x < dims.x; ++x) {
+                    bool expected = true;
+                    for (int k = -radius; k <= radius; ++k)
+                        for (int j = -radius; j <= radius; ++j)
+                            for (int i = -radius; i <= radius; ++i)
+                                expected = expected && at(x + i, y + j, z + k) == at(x, y, z);
+                    const bool got = uniform[static_cast<std::size_t>(x + dims.x * (y + dims.y * z))];
+                    ASSERT_EQ(got, expected) << "radius " << radius << " at " << x << "," << y << "," << z;
+                    (expected ? uniformCount : mixedCount)++;
+                }
+        if (radius > 0) {
+            EXPECT_GT(uniformCount, 0) << radius; // the volume tests both answers
+            EXPECT_GT(mixedCount, 0) << radius;
+        }
+    }
+}
+
+// The shortcut for uniform neighbourhoods changes no share: the full weighted sum, written out.
+TEST(LabelSmoothing, OwnShareMatchesTheWeightedSumEverywhere)
+{
+    const glm::ivec3 dims(12, 10, 9);
+    const std::vector<std::uint16_t> labels = randomLabels(dims, 11);
+    const std::vector<std::uint8_t> share = ownLabelShare(labels, dims);
+    const int w[3] = {1, 2, 1};
+    for (int z = 0; z < dims.z; ++z)
+        for (int y = 0; y < dims.y; ++y)
+            for (int x = 0; x < dims.x; ++x) {
+                const std::size_t c = static_cast<std::size_t>(x + dims.x * (y + dims.y * z));
+                double same = 0;
+                for (int k = 0; k < 3; ++k)
+                    for (int j = 0; j < 3; ++j)
+                        for (int i = 0; i < 3; ++i) {
+                            const int xi = std::clamp(x + i - 1, 0, dims.x - 1),
+                                      yj = std::clamp(y + j - 1, 0, dims.y - 1),
+                                      zk = std::clamp(z + k - 1, 0, dims.z - 1);
+                            if (labels[static_cast<std::size_t>(xi + dims.x * (yj + dims.y * zk))] == labels[c])
+                                same += w[i] * w[j] * w[k];
+                        }
+                const long expected = std::max<long>(std::lround(same / 64.0 * 255.0), kMinOwnShare);
+                ASSERT_EQ(share[c], expected) << x << "," << y << "," << z;
+            }
+}
+
+// The interior bit promises that a sample whose nearest voxel carries it has membership exactly 1:
+// all 27 neighbours hold the same label with share 255. Voxels next to another label never carry it.
+TEST(LabelSmoothing, InteriorBitOnlyWhereTheNeighbourhoodIsWhole)
+{
+    const glm::ivec3 dims(16, 14, 12);
+    const std::vector<std::uint16_t> labels = randomLabels(dims, 3);
+    const std::vector<std::uint32_t> packed = packSmoothLabels(labels, dims);
+    const auto word = [&](int x, int y, int z) {
+        return packed[static_cast<std::size_t>(
+            std::clamp(x, 0, dims.x - 1) +
+            dims.x * (std::clamp(y, 0, dims.y - 1) + dims.y * std::clamp(z, 0, dims.z - 1)))];
+    };
+    int interior = 0;
+    for (int z = 0; z < dims.z; ++z)
+        for (int y = 0; y < dims.y; ++y)
+            for (int x = 0; x < dims.x; ++x) {
+                const std::uint32_t w = word(x, y, z);
+                EXPECT_EQ(w & kSmoothLabelMask, labels[static_cast<std::size_t>(x + dims.x * (y + dims.y * z))]);
+                bool whole = true;
+                for (int k = -1; k <= 1; ++k)
+                    for (int j = -1; j <= 1; ++j)
+                        for (int i = -1; i <= 1; ++i) {
+                            const std::uint32_t n = word(x + i, y + j, z + k);
+                            whole = whole && (n & kSmoothLabelMask) == (w & kSmoothLabelMask) &&
+                                    ((n >> kSmoothShareShift) & 0xffu) == 255u;
+                        }
+                if (w & kSmoothInteriorBit) {
+                    ++interior;
+                    EXPECT_TRUE(whole) << x << "," << y << "," << z;
+                }
+            }
+    EXPECT_GT(interior, 0);
+    // A single voxel of another label removes the bit from its 5x5x5 box and nowhere else.
+    std::vector<std::uint16_t> one(static_cast<std::size_t>(9 * 9 * 9), 2);
+    one[static_cast<std::size_t>(4 + 9 * (4 + 9 * 4))] = 3;
+    const std::vector<std::uint32_t> p = packSmoothLabels(one, {9, 9, 9});
+    EXPECT_FALSE(p[static_cast<std::size_t>(2 + 9 * (2 + 9 * 2))] & kSmoothInteriorBit);
+    EXPECT_FALSE(p[static_cast<std::size_t>(6 + 9 * (4 + 9 * 3))] & kSmoothInteriorBit);
+    EXPECT_TRUE(p[static_cast<std::size_t>(1 + 9 * (4 + 9 * 4))] & kSmoothInteriorBit);
+}
