@@ -36,6 +36,7 @@ add_executable(ves_unit_tests
   unit/labels/SegmentAnchorsTest.cpp
   unit/model/AnatomyTest.cpp
   unit/model/LensDefaultsTest.cpp
+  unit/model/RenderSettingsSchemaTest.cpp
   unit/model/SceneTest.cpp
   unit/model/VolumeTest.cpp
   unit/phantom/PhantomTest.cpp

@@ -5,6 +5,7 @@
 #include <QCheckBox>
 #include <QColorDialog>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QDoubleSpinBox>
 #include <QEvent>
 #include <QFormLayout>
@@ -85,6 +86,12 @@ void track(std::vector<QWidget*>& group, QFormLayout* form, QWidget* field)
         group.push_back(label);
 }
 
+// A text of the settings schema in the user's language (the schema marks them for lupdate).
+QString settingText(std::string_view text)
+{
+    return QCoreApplication::translate(kSettingsTranslationContext, std::string(text).c_str());
+}
+
 QFormLayout* makeForm(QGroupBox* box)
 {
     auto* form = new QFormLayout(box);
@@ -150,18 +157,17 @@ RenderSettingsPanel::RenderSettingsPanel(Scene& scene, QWidget* parent) : QWidge
     refresh();
 }
 
-QDoubleSpinBox* RenderSettingsPanel::addSpin(QFormLayout* form, const char* name, const QString& label,
-                                             const QString& toolTip, const NumericRange& range, double step,
-                                             int decimals, const QString& suffix,
-                                             std::function<double&(RenderSettings&)> field)
+QDoubleSpinBox* RenderSettingsPanel::addSpin(QFormLayout* form, const char* name, const SettingField& field,
+                                             double step, int decimals)
 {
     auto* spin = new QDoubleSpinBox;
     spin->setObjectName(name);
     spin->setDecimals(decimals); // before the range: the range is rounded to the decimals
-    spin->setRange(range.lo, range.hi);
+    spin->setRange(field.range.lo, field.range.hi);
     spin->setSingleStep(step);
+    const QString suffix = field.range.unit.empty() ? QString() : QStringLiteral(" ") + settingText(field.range.unit);
     spin->setSuffix(suffix);
-    spin->setToolTip(toolTip);
+    spin->setToolTip(settingText(field.help));
     spin->setAccelerated(true);
     // Typing "300" renders once, on Enter or when focus leaves, not for 3, 30 and 300.
     spin->setKeyboardTracking(false);
@@ -172,55 +178,62 @@ QDoubleSpinBox* RenderSettingsPanel::addSpin(QFormLayout* form, const char* name
     spin->setMinimumWidth(
         std::min(spin->minimumSizeHint().width(), metrics.horizontalAdvance(QStringLiteral("0000.00") + suffix) + 32));
     watchWheel(spin);
-    form->addRow(label, spin);
-    connect(spin, &QDoubleSpinBox::valueChanged, this, [this, field](double value) {
-        field(m_scene.settings) = value;
+    form->addRow(settingText(field.label), spin);
+    connect(spin, &QDoubleSpinBox::valueChanged, this, [this, &field](double value) {
+        field.set(m_scene.settings, value);
         commit();
     });
-    m_doubles.push_back({spin, std::move(field)});
+    m_doubles.push_back({spin, &field});
     return spin;
 }
 
-QCheckBox* RenderSettingsPanel::addCheck(QFormLayout* form, const char* name, const QString& text,
-                                         const QString& toolTip, std::function<bool&(RenderSettings&)> field)
+QCheckBox* RenderSettingsPanel::addCheck(QFormLayout* form, const char* name, const SettingField& field)
 {
-    auto* box = new QCheckBox(text);
+    auto* box = new QCheckBox(settingText(field.label));
     box->setObjectName(name);
-    box->setToolTip(toolTip);
+    box->setToolTip(settingText(field.help));
     form->addRow(box);
-    connect(box, &QCheckBox::toggled, this, [this, field](bool on) {
-        field(m_scene.settings) = on;
+    connect(box, &QCheckBox::toggled, this, [this, &field](bool on) {
+        field.set(m_scene.settings, on ? 1.0 : 0.0);
         commit();
     });
-    m_bools.push_back({box, std::move(field)});
+    m_bools.push_back({box, &field});
     return box;
 }
 
-ColorButton* RenderSettingsPanel::addColor(QFormLayout* form, const char* name, const QString& label,
-                                           const QString& toolTip, std::function<glm::vec3&(RenderSettings&)> field)
+ColorButton* RenderSettingsPanel::addColor(QFormLayout* form, const char* name, const SettingField& field)
 {
     auto* button = new ColorButton;
     button->setObjectName(name);
-    button->setToolTip(toolTip);
+    button->setToolTip(settingText(field.help));
+    const QString label = settingText(field.label);
     QString title = label;
     button->setDialogTitle(title.remove(QLatin1Char('&')));
     form->addRow(label, button);
-    connect(button, &ColorButton::colorChanged, this, [this, field](const QColor& color) {
-        field(m_scene.settings) = ColorButton::toRgb(color);
+    connect(button, &ColorButton::colorChanged, this, [this, &field](const QColor& color) {
+        field.setColor(m_scene.settings, ColorButton::toRgb(color));
         commit();
     });
-    m_colors.push_back({button, std::move(field)});
+    m_colors.push_back({button, &field});
     return button;
 }
 
-QComboBox* RenderSettingsPanel::addCombo(QFormLayout* form, const char* name, const QString& label,
-                                         const QString& toolTip)
+QComboBox* RenderSettingsPanel::addChoice(QFormLayout* form, const char* name, const SettingField& field)
 {
     auto* combo = new QComboBox;
     combo->setObjectName(name);
-    combo->setToolTip(toolTip);
+    combo->setToolTip(settingText(field.help));
+    for (const SettingChoice& choice : field.choices)
+        combo->addItem(settingText(choice.label), choice.value);
     watchWheel(combo);
-    form->addRow(label, combo);
+    form->addRow(settingText(field.label), combo);
+    connect(combo, &QComboBox::currentIndexChanged, this, [this, combo, &field](int index) {
+        if (index < 0)
+            return;
+        field.set(m_scene.settings, combo->itemData(index).toInt());
+        commit();
+    });
+    m_choices.push_back({combo, &field});
     return combo;
 }
 
@@ -242,65 +255,21 @@ bool RenderSettingsPanel::eventFilter(QObject* watched, QEvent* event)
     return QWidget::eventFilter(watched, event);
 }
 
+// The controls below show the settings of the schema (core/model/RenderSettingsSchema.hpp): its
+// labels, tooltips, ranges and units; the panel chooses only the grouping, steps and decimals.
 QWidget* RenderSettingsPanel::buildShadingGroup()
 {
     auto* box = new QGroupBox(tr("Lighting"));
     QFormLayout* form = makeForm(box);
-    m_shadingMode = addCombo(form, "shadingMode", tr("&Lighting"),
-                             tr("How surfaces are lit. None: flat colours, no light or shadow. Blinn-Phong: lit "
-                                "by a lamp at your eye, with glossy highlights, like a photograph. Tone shading: "
-                                "warm colours where the light falls and cool ones where it does not, like a "
-                                "textbook illustration."));
-    m_shadingMode->addItem(tr("None (flat)"), static_cast<int>(ShadingMode::None));
-    m_shadingMode->addItem(tr("Blinn-Phong"), static_cast<int>(ShadingMode::BlinnPhong));
-    m_shadingMode->addItem(tr("Tone (textbook)"), static_cast<int>(ShadingMode::Tone));
-    connect(m_shadingMode, &QComboBox::currentIndexChanged, this, [this](int index) {
-        if (index < 0)
-            return;
-        m_scene.settings.shading = static_cast<ShadingMode>(m_shadingMode->itemData(index).toInt());
-        commit();
-    });
-
-    // Every range: core/SettingRanges.hpp, shared with the session files and the CLI.
-    track(m_lightingControls, form,
-          addSpin(form, "ambient", tr("&Ambient light"),
-                  tr("Light that reaches every surface, even those facing away from the lamp: higher values "
-                     "flatten the image, lower ones deepen the shadows (ambient term, a factor)."),
-                  ranges::kLightFactor, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.ambient; }));
-    track(m_lightingControls, form,
-          addSpin(form, "diffuse", tr("&Direct light"),
-                  tr("How much brighter surfaces facing the lamp are than those turned away; with tone shading, "
-                     "how strongly the warm and cool tones show (diffuse term, a factor)."),
-                  ranges::kLightFactor, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.diffuse; }));
-    track(m_lightingControls, form,
-          addSpin(form, "specular", tr("&Highlights"),
-                  tr("Brightness of the white glossy highlights that make surfaces look wet; 0 gives matt "
-                     "surfaces (specular term, a factor)."),
-                  ranges::kLightFactor, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.specular; }));
-    track(m_lightingControls, form,
-          addSpin(form, "shininess", tr("Highlight &focus"),
-                  tr("Small values spread the highlights into broad soft sheens, large values shrink them to "
-                     "small sharp spots (shininess, the Blinn-Phong exponent)."),
-                  ranges::kShininess, 1.0, 1, {}, [](RenderSettings& s) -> double& { return s.shininess; }));
-    track(m_toneControls, form,
-          addColor(form, "warmColor", tr("&Warm tone"),
-                   tr("Tone shading: the colour mixed into surfaces facing the light (an orange by default)."),
-                   [](RenderSettings& s) -> glm::vec3& { return s.warmColor; }));
-    track(m_toneControls, form,
-          addSpin(form, "warmFactor", tr("Warm: own &colour"),
-                  tr("Tone shading: how much of the structure's own colour shows on the side facing the light; "
-                     "0 shows only the warm tone there (beta, 0..1)."),
-                  ranges::kToneFactor, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.warmFactor; }));
-    track(m_toneControls, form,
-          addColor(form, "coolColor", tr("C&ool tone"),
-                   tr("Tone shading: the colour mixed into surfaces turned away from the light (a blue by "
-                      "default)."),
-                   [](RenderSettings& s) -> glm::vec3& { return s.coolColor; }));
-    track(m_toneControls, form,
-          addSpin(form, "coolFactor", tr("Cool: own colo&ur"),
-                  tr("Tone shading: how much of the structure's own colour shows on the side turned away from "
-                     "the light; 0 shows only the cool tone there (alpha, 0..1)."),
-                  ranges::kToneFactor, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.coolFactor; }));
+    m_shadingMode = addChoice(form, "shadingMode", renderSetting("shading"));
+    track(m_lightingControls, form, addSpin(form, "ambient", renderSetting("ambient"), 0.05, 2));
+    track(m_lightingControls, form, addSpin(form, "diffuse", renderSetting("diffuse"), 0.05, 2));
+    track(m_lightingControls, form, addSpin(form, "specular", renderSetting("specular"), 0.05, 2));
+    track(m_lightingControls, form, addSpin(form, "shininess", renderSetting("shininess"), 1.0, 1));
+    track(m_toneControls, form, addColor(form, "warmColor", renderSetting("warm_color")));
+    track(m_toneControls, form, addSpin(form, "warmFactor", renderSetting("warm_factor"), 0.05, 2));
+    track(m_toneControls, form, addColor(form, "coolColor", renderSetting("cool_color")));
+    track(m_toneControls, form, addSpin(form, "coolFactor", renderSetting("cool_factor"), 0.05, 2));
     return box;
 }
 
@@ -308,53 +277,16 @@ QWidget* RenderSettingsPanel::buildCompositionGroup()
 {
     auto* box = new QGroupBox(tr("Seeing through"));
     QFormLayout* form = makeForm(box);
-    m_compositionMode =
-        addCombo(form, "compositionMode", tr("La&yering"),
-                 tr("Front to back: what is nearer hides what lies behind it, as in a photograph. "
-                    "Importance-aware: important structures show through less important ones in front of "
-                    "them (inside the focus lens when it is on), as in the thesis; the weights below say what "
-                    "counts as important."));
-    m_compositionMode->addItem(tr("Front to back"), static_cast<int>(CompositionMode::FrontToBack));
-    m_compositionMode->addItem(tr("Importance-aware"), static_cast<int>(CompositionMode::ImportanceAware));
-    connect(m_compositionMode, &QComboBox::currentIndexChanged, this, [this](int index) {
-        if (index < 0)
-            return;
-        m_scene.settings.composition = static_cast<CompositionMode>(m_compositionMode->itemData(index).toInt());
-        commit();
-    });
-
+    m_compositionMode = addChoice(form, "compositionMode", renderSetting("composition"));
     // Sample importance is
     // global * focus * (intensity * s + gradient * |g| + silhouette * sil + segment * importance(segment)).
-    const auto weight = [&](const char* name, const QString& label, const QString& toolTip,
-                            double ImportanceWeights::*member) {
-        track(m_importanceControls, form,
-              addSpin(form, name, label, toolTip, ranges::kImportanceWeight, 0.1, 2, {},
-                      [member](RenderSettings& s) -> double& { return s.weights.*member; }));
+    const std::pair<const char*, const char*> weights[] = {
+        {"weightGlobal", "weights.global"},     {"weightIntensity", "weights.intensity"},
+        {"weightGradient", "weights.gradient"}, {"weightSilhouette", "weights.silhouette"},
+        {"weightSegment", "weights.segment"},   {"weightBackground", "weights.background"},
     };
-    weight("weightGlobal", tr("Overall st&rength"),
-           tr("How strongly importance decides what shows through; 0 looks exactly like front to back "
-              "(global weight)."),
-           &ImportanceWeights::global);
-    weight("weightIntensity", tr("By de&nsity"),
-           tr("Dense tissue (bone, contrast-filled vessels) counts as important and shows through "
-              "(intensity weight)."),
-           &ImportanceWeights::intensity);
-    weight("weightGradient", tr("By &edges"),
-           tr("Places where the tissue changes abruptly, such as organ boundaries, count as important "
-              "(gradient weight)."),
-           &ImportanceWeights::gradient);
-    weight("weightSilhouette", tr("&By outline"),
-           tr("Outlines, surfaces seen edge-on, count as important, so contours show through (silhouette "
-              "weight; see Outlines)."),
-           &ImportanceWeights::silhouette);
-    weight("weightSegment", tr("By &structure"),
-           tr("Each structure's own importance counts: right-click a structure in the tree to set it "
-              "(segment weight; needs a label map)."),
-           &ImportanceWeights::segment);
-    weight("weightBackground", tr("Bac&kground"),
-           tr("How important the background behind the body is: above 0 it shows through unimportant "
-              "tissue (background weight)."),
-           &ImportanceWeights::background);
+    for (const auto& [name, key] : weights)
+        track(m_importanceControls, form, addSpin(form, name, renderSetting(key), 0.1, 2));
 
     m_importanceHint = new QLabel(tr("Nothing counts as important (overall strength 0 or every weight 0): "
                                      "this looks like front to back."));
@@ -370,31 +302,12 @@ QWidget* RenderSettingsPanel::buildSilhouetteGroup()
     QFormLayout* form = makeForm(box);
     // Silhouetteness |g|^p * smoothstep(s1, s2, 1 - |V.N|), darkening exp(-rho * sil).
     // Used by the outline measure and by darkening (in either layering).
-    addSpin(form, "silhouetteS1", tr("Outline s&tarts at"),
-            tr("How far a surface must turn away from you before it counts as outline: 0 counts every "
-               "surface, 1 only those seen exactly edge-on (s1, of 1 - |V.N|)."),
-            ranges::kSilhouetteEdge, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.silhouetteS1; });
-    addSpin(form, "silhouetteS2", tr("Outline &full at"),
-            tr("How far a surface must turn away before its outline is at full strength; above 1 it never "
-               "is, which keeps outlines faint (s2, of 1 - |V.N|)."),
-            ranges::kSilhouetteEdge, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.silhouetteS2; });
-    addSpin(form, "silhouetteP", tr("Edge &selectivity"),
-            tr("How much weaker boundaries count in outlines: near 0 soft boundaries are outlined as "
-               "strongly as sharp ones, higher values outline only sharp ones such as bone "
-               "(p, the exponent of the gradient)."),
-            ranges::kSilhouetteExponent, 0.05, 2, {}, [](RenderSettings& s) -> double& { return s.silhouetteP; });
-    addSpin(form, "silhouetteDarkening", tr("Outline &darkness"),
-            tr("How dark outlines are drawn, with either layering; 0 draws none, about 8 draws them "
-               "nearly black (rho)."),
-            ranges::kSilhouetteDarkening, 0.5, 2, {},
-            [](RenderSettings& s) -> double& { return s.silhouetteDarkening; });
+    addSpin(form, "silhouetteS1", renderSetting("silhouette.s1"), 0.05, 2);
+    addSpin(form, "silhouetteS2", renderSetting("silhouette.s2"), 0.05, 2);
+    addSpin(form, "silhouetteP", renderSetting("silhouette.p"), 0.05, 2);
+    addSpin(form, "silhouetteDarkening", renderSetting("silhouette_darkening"), 0.5, 2);
     // Three decimals keep the minimum above 0.
-    addSpin(form, "gradientFullScale", tr("S&harp edge at"),
-            tr("How abrupt a change of CT value counts as a fully sharp edge, in HU per millimetre: lower "
-               "values make more boundaries count as sharp, for outlines and for importance by edges "
-               "density."),
-            ranges::kGradientFullScaleHuPerMm, 10.0, 3, tr(" HU/mm"),
-            [](RenderSettings& s) -> double& { return s.gradientFullScaleHuPerMm; });
+    addSpin(form, "gradientFullScale", renderSetting("gradient_full_scale_hu_per_mm"), 10.0, 3);
     return box;
 }
 
@@ -402,36 +315,14 @@ QWidget* RenderSettingsPanel::buildQualityGroup()
 {
     auto* box = new QGroupBox(tr("Quality and speed"));
     QFormLayout* form = makeForm(box);
-    addSpin(form, "samplesPerVoxel", tr("Samples per &voxel"),
-            tr("How finely each ray samples the scan: more gives smoother surfaces without rings or "
-               "banding, fewer is faster (0.05..64)."),
-            ranges::kSamplesPerVoxel, 0.25, 2, {}, [](RenderSettings& s) -> double& { return s.samplesPerVoxel; });
-    addSpin(form, "ertThreshold", tr("Stop rays at &opacity"),
-            tr("A ray stops once what it passed is this opaque (0..1; 1: only when it lets nothing through). "
-               "Lower is faster, but may lose faint detail behind (early ray termination)."),
-            ranges::kErtThreshold, 0.005, 3, {}, [](RenderSettings& s) -> double& { return s.ertThreshold; });
-    addCheck(form, "jitter", tr("&Jitter ray starts"),
-             tr("Starts each pixel's ray at a slightly different depth, which turns wood-grain rings on "
-                "surfaces into fine, barely visible noise."),
-             [](RenderSettings& s) -> bool& { return s.jitter; });
-    addCheck(form, "emptySpaceSkipping", tr("Skip empty s&pace"),
-             tr("Jumps over empty or hidden regions: faster, and changes no pixel."),
-             [](RenderSettings& s) -> bool& { return s.emptySpaceSkipping; });
-    addCheck(form, "smoothBoundaries", tr("Smooth structure &boundaries"),
-             tr("Rounds off the blocky voxel steps on the surfaces of structures, which otherwise look "
-                "terraced; needs a label map, and costs some speed."),
-             [](RenderSettings& s) -> bool& { return s.smoothBoundaries; });
+    addSpin(form, "samplesPerVoxel", renderSetting("samples_per_voxel"), 0.25, 2);
+    addSpin(form, "ertThreshold", renderSetting("ert_threshold"), 0.005, 3);
+    addCheck(form, "jitter", renderSetting("jitter"));
+    addCheck(form, "emptySpaceSkipping", renderSetting("empty_space_skipping"));
+    addCheck(form, "smoothBoundaries", renderSetting("smooth_boundaries"));
     // Fractions while the view is dragged or zoomed (R10).
-    addSpin(form, "interactionResolution", tr("Drag resol&ution"),
-            tr("Share of the window's resolution drawn while you rotate, pan or zoom: lower keeps the view "
-               "moving smoothly, the full image follows when you stop (0.05..1)."),
-            ranges::kInteractionResolution, 0.05, 2, {},
-            [](RenderSettings& s) -> double& { return s.interactionResolution; });
-    addSpin(form, "interactionSamples", tr("Drag sa&mples"),
-            tr("Share of the samples per voxel used while you rotate, pan or zoom: lower is faster and "
-               "coarser (0.01..1)."),
-            ranges::kInteractionSamples, 0.05, 2, {},
-            [](RenderSettings& s) -> double& { return s.interactionSamples; });
+    addSpin(form, "interactionResolution", renderSetting("interaction_resolution"), 0.05, 2);
+    addSpin(form, "interactionSamples", renderSetting("interaction_samples"), 0.05, 2);
     return box;
 }
 
@@ -439,35 +330,28 @@ QWidget* RenderSettingsPanel::buildBackgroundGroup()
 {
     auto* box = new QGroupBox(tr("View"));
     QFormLayout* form = makeForm(box);
-    addColor(form, "background", tr("Back&ground"), tr("The colour behind the body."),
-             [](RenderSettings& s) -> glm::vec3& { return s.background; });
+    addColor(form, "background", renderSetting("background"));
     return box;
 }
 
 void RenderSettingsPanel::refresh()
 {
     const RenderSettings& s = m_scene.settings;
-    {
-        const QSignalBlocker block(m_shadingMode);
-        m_shadingMode->setCurrentIndex(m_shadingMode->findData(static_cast<int>(s.shading)));
+    for (const ChoiceBinding& b : m_choices) {
+        const QSignalBlocker block(b.combo);
+        b.combo->setCurrentIndex(b.combo->findData(static_cast<int>(b.field->get(s))));
     }
-    {
-        const QSignalBlocker block(m_compositionMode);
-        m_compositionMode->setCurrentIndex(m_compositionMode->findData(static_cast<int>(s.composition)));
-    }
-    // The field accessors take a mutable RenderSettings; they are only read here.
-    RenderSettings copy = s;
     for (const DoubleBinding& b : m_doubles) {
         const QSignalBlocker block(b.spin);
-        b.spin->setValue(b.field(copy)); // shown rounded and clamped; the scene keeps its value
+        b.spin->setValue(b.field->get(s)); // shown rounded and clamped; the scene keeps its value
     }
     for (const BoolBinding& b : m_bools) {
         const QSignalBlocker block(b.box);
-        b.box->setChecked(b.field(copy));
+        b.box->setChecked(b.field->get(s) != 0.0);
     }
     for (const ColorBinding& b : m_colors) {
         const QSignalBlocker block(b.button);
-        b.button->setColor(ColorButton::toQColor(b.field(copy)));
+        b.button->setColor(ColorButton::toQColor(b.field->getColor(s)));
     }
     updateEnabledStates();
 }

@@ -10,8 +10,9 @@
 // - Each control writes exactly its own field of `scene.settings`, then bumps `scene.touch()` and
 //   emits `settingsChanged()` once. Presets and reset also emit once.
 // - `refresh()` shows the scene's values without writing them back and without emitting.
-// - Widget ranges are those the session file accepts (SessionFile.cpp), so the panel never
-//   produces a scene whose session would be rejected on loading.
+// - Labels, tooltips, ranges and units come from the settings schema
+//   (core/model/RenderSettingsSchema.hpp) that the session files and the CLI use too, so the panel
+//   never produces a scene whose session would be rejected on loading.
 #include <functional>
 #include <vector>
 
@@ -19,7 +20,7 @@
 #include <QPushButton>
 #include <QWidget>
 
-#include "core/SettingRanges.hpp"
+#include "core/model/RenderSettingsSchema.hpp"
 #include "core/model/Scene.hpp"
 
 class QCheckBox;
@@ -104,17 +105,22 @@ protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
+    // Each control shows one setting of the schema (core/model/RenderSettingsSchema.hpp).
     struct DoubleBinding {
         QDoubleSpinBox* spin;
-        std::function<double&(RenderSettings&)> field;
+        const SettingField* field;
     };
     struct BoolBinding {
         QCheckBox* box;
-        std::function<bool&(RenderSettings&)> field;
+        const SettingField* field;
     };
     struct ColorBinding {
         ColorButton* button;
-        std::function<glm::vec3&(RenderSettings&)> field;
+        const SettingField* field;
+    };
+    struct ChoiceBinding {
+        QComboBox* combo;
+        const SettingField* field;
     };
 
     QWidget* buildShadingGroup();
@@ -123,16 +129,12 @@ private:
     QWidget* buildQualityGroup();
     QWidget* buildBackgroundGroup();
 
-    // Adds a labelled spin box bound to `field`; `label` carries the mnemonic, `range` is the
-    // setting's declared one (core/SettingRanges.hpp, as the session files and the CLI accept it).
-    QDoubleSpinBox* addSpin(QFormLayout* form, const char* name, const QString& label, const QString& toolTip,
-                            const NumericRange& range, double step, int decimals, const QString& suffix,
-                            std::function<double&(RenderSettings&)> field);
-    QCheckBox* addCheck(QFormLayout* form, const char* name, const QString& text, const QString& toolTip,
-                        std::function<bool&(RenderSettings&)> field);
-    ColorButton* addColor(QFormLayout* form, const char* name, const QString& label, const QString& toolTip,
-                          std::function<glm::vec3&(RenderSettings&)> field);
-    QComboBox* addCombo(QFormLayout* form, const char* name, const QString& label, const QString& toolTip);
+    // Controls bound to a setting of the schema: its label (with the mnemonic), tooltip, range and
+    // unit, as the session files and the CLI accept it; `step` and `decimals` are the panel's own.
+    QDoubleSpinBox* addSpin(QFormLayout* form, const char* name, const SettingField& field, double step, int decimals);
+    QCheckBox* addCheck(QFormLayout* form, const char* name, const SettingField& field);
+    ColorButton* addColor(QFormLayout* form, const char* name, const SettingField& field);
+    QComboBox* addChoice(QFormLayout* form, const char* name, const SettingField& field);
     void watchWheel(QWidget* widget);
 
     // After a control changed the scene: touch, update the enabled states, emit.
@@ -146,6 +148,7 @@ private:
     std::vector<DoubleBinding> m_doubles;
     std::vector<BoolBinding> m_bools;
     std::vector<ColorBinding> m_colors;
+    std::vector<ChoiceBinding> m_choices;
     QComboBox* m_shadingMode = nullptr;
     QComboBox* m_compositionMode = nullptr;
     std::vector<QWidget*> m_lightingControls;   // used by Blinn-Phong and tone shading

@@ -10,6 +10,7 @@ add_library(ves_core STATIC
   SettingRanges.cpp
   model/Anatomy.cpp
   model/Camera.cpp
+  model/RenderSettingsSchema.cpp
   model/Scene.cpp
   model/SegmentFraming.cpp
   model/TransferFunction.cpp

@@ -5,6 +5,7 @@
 #include <clocale>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -15,6 +16,7 @@
 #include "core/io/Dataset.hpp"
 #include "core/io/SessionFile.hpp"
 #include "core/labels/LabelCoherence.hpp"
+#include "core/model/RenderSettingsSchema.hpp"
 #include "render/LabelOverlay.hpp"
 #include "render/SelectionOutline.hpp"
 #include "render/VolumeRenderer.hpp"
@@ -36,15 +38,6 @@ options:
   --session FILE            apply a saved session (camera, states, settings)
   --size WxH                image size in pixels (default 512x512)
   --view NAME               anterior|posterior|left|right|superior|inferior (default anterior)
-  --samples-per-voxel X     ray steps per voxel (default 1)
-  --shading MODE            none|blinn-phong|tone
-  --boundaries MODE         smooth (default: surfaces on the blurred label field) | voxel (label
-                            voxels as they are, with their staircase)
-  --composition MODE        dvr (front-to-back) | importance (importance-aware)
-  --weights G,I,GR,S,SEG,BG importance weights: global, intensity, gradient, silhouette, segment,
-                            background (e.g. 1,0,0,0,1,0)
-  --silhouette S1,S2,P      silhouetteness parameters (default 0.4,3,0.5)
-  --darkening RHO           silhouette darkening exp(-rho * sil) (default 0 = off)
   --lens X,Y,R              focus lens: centre in 0..1 viewport coordinates (0,0 = bottom left),
                             radius relative to min(width, height); inside it the composition is
                             importance-aware (whatever --composition says), outside it plain
@@ -52,8 +45,7 @@ options:
   --ghost NAME|ID           ghost a structure or group (repeatable)
   --show NAME|ID            show a structure or group (repeatable)
   --importance NAME|ID=X    segment importance (repeatable)
-  --no-jitter               regular ray starts (for comparisons)
-  --ert X                   early ray termination threshold (default 0.99; 1 = off)
+  --no-jitter               the same as --jitter off
   --path PATH               ray-march path: auto (per device), fragment or compute
   --idmap-out FILE.json     write the ID map: per pixel the label of the largest contribution and its depth
   --labels-overlay          draw labels with leader lines (layout from the ID map)
@@ -67,22 +59,24 @@ options:
   --out FILE.png            output image (default vesalius.png)
   --frames N                render N frames orbiting the camera; prints ms_per_frame_median
   --help                    this text
+render settings (override the session's; saved in sessions under the same names):
 )";
+
+void printUsage(std::ostream& out)
+{
+    out << kUsage << ves::renderSettingsUsage();
+}
 
 struct Options {
     ves::DatasetSpec data;
     std::string session;
     int width = 512, height = 512;
     std::optional<ves::StandardView> view;
-    std::optional<double> samplesPerVoxel;
-    std::optional<ves::ShadingMode> shading;
-    std::optional<bool> smoothBoundaries;
     std::string out = "vesalius.png";
     int frames = 0;
-    std::optional<ves::CompositionMode> composition;
-    std::vector<double> weights, silhouette, lens;
-    std::optional<double> darkening, ert;
-    bool noJitter = false;
+    std::vector<double> lens;
+    // Render settings given on the command line, in order: applied over the session's.
+    std::vector<std::function<void(ves::RenderSettings&)>> settingEdits;
     std::vector<std::pair<std::string, std::string>> segmentEdits; // (action, query)
     std::string idMapOut;
     bool labelsOverlay = false;
@@ -94,7 +88,8 @@ struct Options {
 
 [[noreturn]] void usageError(const std::string& message)
 {
-    std::cerr << "vesalius-render: " << message << "\n\n" << kUsage;
+    std::cerr << "vesalius-render: " << message << "\n\n";
+    printUsage(std::cerr);
     std::exit(2);
 }
 
@@ -132,6 +127,36 @@ std::vector<double> parseList(const std::string& option, const std::string& text
     return values;
 }
 
+// A render-setting option of the schema (core/model/RenderSettingsSchema.hpp): checks the value now
+// (exit 2 with the message) and records it for applyOptions. False when `arg` is none of them.
+template <typename Value> bool parseSettingOption(const std::string& arg, const Value& value, Options& o)
+{
+    if (arg.rfind("--", 0) != 0)
+        return false;
+    const std::string_view name = std::string_view(arg).substr(2);
+    for (const ves::SettingField& field : ves::renderSettingFields())
+        if (field.option == name) {
+            const std::string text = value();
+            ves::RenderSettings check;
+            if (const auto error = ves::applySettingText(field, arg, text, check))
+                usageError(*error);
+            o.settingEdits.emplace_back(
+                [&field, arg, text](ves::RenderSettings& s) { (void)ves::applySettingText(field, arg, text, s); });
+            return true;
+        }
+    for (const ves::SettingGroup& group : ves::renderSettingGroups())
+        if (group.option == name) {
+            const std::string text = value();
+            ves::RenderSettings check;
+            if (const auto error = ves::applyGroupText(group, text, check))
+                usageError(*error);
+            o.settingEdits.emplace_back(
+                [&group, text](ves::RenderSettings& s) { (void)ves::applyGroupText(group, text, s); });
+            return true;
+        }
+    return false;
+}
+
 Options parse(int argc, char** argv)
 {
     Options o;
@@ -144,7 +169,7 @@ Options parse(int argc, char** argv)
             return argv[++i];
         };
         if (arg == "--help" || arg == "-h") {
-            std::cout << kUsage;
+            printUsage(std::cout);
             std::exit(0);
         } else if (arg == "--phantom") {
             explicitPhantom = true;
@@ -177,33 +202,6 @@ Options parse(int argc, char** argv)
             o.view = ves::standardViewFromString(v);
             if (!o.view)
                 usageError("unknown view '" + v + "'");
-        } else if (arg == "--samples-per-voxel") {
-            o.samplesPerVoxel = parseNumber(arg, value(), ves::ranges::kSamplesPerVoxel);
-        } else if (arg == "--shading") {
-            const std::string v = value();
-            o.shading = ves::shadingModeFromString(v);
-            if (!o.shading)
-                usageError("unknown shading mode '" + v + "'");
-        } else if (arg == "--boundaries") {
-            const std::string v = value();
-            if (v != "smooth" && v != "voxel")
-                usageError("--boundaries must be smooth or voxel, got '" + v + "'");
-            o.smoothBoundaries = v == "smooth";
-        } else if (arg == "--composition") {
-            const std::string v = value();
-            o.composition = ves::compositionModeFromString(v);
-            if (!o.composition)
-                usageError("unknown composition '" + v + "' (dvr or importance)");
-        } else if (arg == "--weights") {
-            const ves::NumericRange w = ves::ranges::kImportanceWeight;
-            o.weights = parseList(arg, value(), {{"G", w}, {"I", w}, {"GR", w}, {"S", w}, {"SEG", w}, {"BG", w}});
-        } else if (arg == "--silhouette") {
-            o.silhouette = parseList(arg, value(),
-                                     {{"S1", ves::ranges::kSilhouetteEdge},
-                                      {"S2", ves::ranges::kSilhouetteEdge},
-                                      {"P", ves::ranges::kSilhouetteExponent}});
-        } else if (arg == "--darkening") {
-            o.darkening = parseNumber(arg, value(), ves::ranges::kSilhouetteDarkening);
         } else if (arg == "--lens") {
             o.lens = parseList(
                 arg, value(),
@@ -213,9 +211,8 @@ Options parse(int argc, char** argv)
         } else if (arg == "--importance") {
             o.segmentEdits.emplace_back("importance", value());
         } else if (arg == "--no-jitter") {
-            o.noJitter = true;
-        } else if (arg == "--ert") {
-            o.ert = parseNumber(arg, value(), ves::ranges::kErtThreshold);
+            o.settingEdits.emplace_back([](ves::RenderSettings& s) { s.jitter = false; });
+        } else if (parseSettingOption(arg, value, o)) {
         } else if (arg == "--path") {
             const std::string v = value();
             if (v == "auto")
@@ -258,22 +255,8 @@ Options parse(int argc, char** argv)
 
 void applyOptions(const Options& o, const ves::Dataset& data, ves::Scene& scene)
 {
-    ves::RenderSettings& s = scene.settings;
-    if (o.composition)
-        s.composition = *o.composition;
-    if (!o.weights.empty())
-        s.weights = {o.weights[0], o.weights[1], o.weights[2], o.weights[3], o.weights[4], o.weights[5]};
-    if (!o.silhouette.empty()) {
-        s.silhouetteS1 = o.silhouette[0];
-        s.silhouetteS2 = o.silhouette[1];
-        s.silhouetteP = o.silhouette[2];
-    }
-    if (o.darkening)
-        s.silhouetteDarkening = *o.darkening;
-    if (o.ert)
-        s.ertThreshold = *o.ert;
-    if (o.noJitter)
-        s.jitter = false;
+    for (const auto& edit : o.settingEdits)
+        edit(scene.settings);
     if (!o.lens.empty()) {
         scene.lens.enabled = true;
         scene.lens.centre = {o.lens[0], o.lens[1]};
@@ -446,12 +429,6 @@ int main(int argc, char** argv)
             ves::loadSessionFile(scene, options.session, diagnostics, &data.anatomy); // by name
         for (const std::string& w : diagnostics.warnings)
             std::cerr << "warning: " << w << "\n";
-        if (options.samplesPerVoxel)
-            scene.settings.samplesPerVoxel = *options.samplesPerVoxel;
-        if (options.shading)
-            scene.settings.shading = *options.shading;
-        if (options.smoothBoundaries)
-            scene.settings.smoothBoundaries = *options.smoothBoundaries;
         applyOptions(options, data, scene);
         applySelection(options, data, scene);
         glm::dvec3 centre;

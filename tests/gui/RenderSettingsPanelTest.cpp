@@ -18,6 +18,7 @@
 
 #include "app/RenderSettingsPanel.hpp"
 #include "core/io/SessionFile.hpp"
+#include "core/model/RenderSettingsSchema.hpp"
 
 using namespace ves;
 
@@ -504,6 +505,41 @@ private slots:
             QVERIFY2(!button(name)->toolTip().isEmpty(), name);
         }
         QVERIFY(spin("gradientFullScale")->suffix().contains("HU/mm"));
+    }
+
+    // The panel shows every setting of the schema, each with the schema's tooltip and range: a
+    // setting added to the schema but not to the panel, or a control with its own range, fails.
+    void everySchemaSettingHasItsControl()
+    {
+        std::vector<const SettingField*> fields;
+        for (const SettingField& f : renderSettingFields())
+            fields.push_back(&f);
+        for (const SettingGroup& g : renderSettingGroups())
+            for (const SettingField& f : g.members)
+                fields.push_back(&f);
+        const QList<QWidget*> widgets = m_panel->findChildren<QWidget*>();
+        for (const SettingField* f : fields) {
+            const QString help = QString::fromUtf8(f->help.data(), static_cast<qsizetype>(f->help.size()));
+            QList<QWidget*> matches;
+            for (QWidget* w : widgets)
+                if (w->toolTip() == help)
+                    matches << w;
+            QVERIFY2(matches.size() == 1, f->key.data());
+            if (auto* spinBox = qobject_cast<QDoubleSpinBox*>(matches[0])) {
+                QCOMPARE(f->kind, SettingKind::Number);
+                QCOMPARE(spinBox->minimum(), f->range.lo);
+                QCOMPARE(spinBox->maximum(), f->range.hi);
+            } else if (qobject_cast<QCheckBox*>(matches[0])) {
+                QCOMPARE(f->kind, SettingKind::Toggle);
+            } else if (auto* box = qobject_cast<QComboBox*>(matches[0])) {
+                QCOMPARE(f->kind, SettingKind::Choice);
+                QCOMPARE(box->count(), static_cast<int>(f->choices.size()));
+            } else {
+                QVERIFY2(qobject_cast<ColorButton*>(matches[0]), f->key.data());
+                QCOMPARE(f->kind, SettingKind::Color);
+            }
+        }
+        QCOMPARE(static_cast<int>(fields.size()), 21 + 2 + 3 + 3); // spins, combos, colours, checks
     }
 
     void textbookPresetIsToneShadedAndOutlined()

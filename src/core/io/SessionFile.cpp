@@ -13,6 +13,7 @@
 
 #include "core/SettingRanges.hpp"
 #include "core/io/AtomicFile.hpp"
+#include "core/model/RenderSettingsSchema.hpp"
 #include "core/util/Strings.hpp"
 #include "core/util/TextFile.hpp"
 
@@ -133,113 +134,102 @@ private:
     Diagnostics& m_diagnostics;
 };
 
+// One setting's JSON value: a number, true/false, the choice's word or [r, g, b].
+json settingJson(const SettingField& f, const RenderSettings& s)
+{
+    switch (f.kind) {
+    case SettingKind::Number:
+        return f.get(s);
+    case SettingKind::Toggle:
+        return f.get(s) != 0.0;
+    case SettingKind::Choice:
+        return f.valueText(s);
+    case SettingKind::Color:
+        return vec(f.getColor(s));
+    }
+    return nullptr;
+}
+
+// Every setting of the schema (core/model/RenderSettingsSchema.hpp) under its key.
 json settingsJson(const RenderSettings& s)
 {
-    return {{"shading", toString(s.shading)},
-            {"samples_per_voxel", s.samplesPerVoxel},
-            {"empty_space_skipping", s.emptySpaceSkipping},
-            {"smooth_boundaries", s.smoothBoundaries},
-            {"interaction_resolution", s.interactionResolution},
-            {"interaction_samples", s.interactionSamples},
-            {"ert_threshold", s.ertThreshold},
-            {"jitter", s.jitter},
-            {"background", vec(s.background)},
-            {"ambient", s.ambient},
-            {"diffuse", s.diffuse},
-            {"specular", s.specular},
-            {"shininess", s.shininess},
-            {"warm_color", vec(s.warmColor)},
-            {"cool_color", vec(s.coolColor)},
-            {"warm_factor", s.warmFactor},
-            {"cool_factor", s.coolFactor},
-            {"composition", toString(s.composition)},
-            {"weights",
-             {{"global", s.weights.global},
-              {"intensity", s.weights.intensity},
-              {"gradient", s.weights.gradient},
-              {"silhouette", s.weights.silhouette},
-              {"segment", s.weights.segment},
-              {"background", s.weights.background}}},
-            {"silhouette", {s.silhouetteS1, s.silhouetteS2, s.silhouetteP}},
-            {"silhouette_darkening", s.silhouetteDarkening},
-            {"gradient_full_scale_hu_per_mm", s.gradientFullScaleHuPerMm}};
+    json j = json::object();
+    for (const SettingField& f : renderSettingFields())
+        j[std::string(f.key)] = settingJson(f, s);
+    for (const SettingGroup& g : renderSettingGroups()) {
+        json members = g.sessionArray ? json::array() : json::object();
+        for (const SettingField& f : g.members)
+            if (g.sessionArray)
+                members.push_back(settingJson(f, s));
+            else
+                members[std::string(f.key)] = settingJson(f, s);
+        j[std::string(g.key)] = members;
+    }
+    return j;
+}
+
+// Reads one setting of object `s` onto `o`; `path` is the key's prefix in messages ("settings.").
+void readSetting(const Reader& r, const json& s, const std::string& path, const SettingField& f, RenderSettings& o)
+{
+    const std::string key(f.key);
+    switch (f.kind) {
+    case SettingKind::Number:
+        f.set(o, r.number(s, key, path, f.range, f.get(o)));
+        return;
+    case SettingKind::Toggle:
+        f.set(o, r.boolean(s, key, path, f.get(o) != 0.0) ? 1.0 : 0.0);
+        return;
+    case SettingKind::Choice: {
+        const std::string word = r.string(s, key, path, f.valueText(o));
+        const SettingChoice* choice = f.choiceByWord(word);
+        if (!choice)
+            r.fail(path + key, "is \"" + word + "\"; expected " + f.choiceWords());
+        f.set(o, choice->value);
+        return;
+    }
+    case SettingKind::Color:
+        f.setColor(o, glm::vec3(r.vector3(s, key, path, glm::dvec3(f.getColor(o)), {f.range, f.range, f.range})));
+        return;
+    }
 }
 
 // Reads the "settings" object `s` onto `o`; throws (through `r`) before returning on a bad value, so
 // callers apply `o` only when this returns.
 void readSettings(const Reader& r, const json& s, RenderSettings& o)
 {
-    r.checkKeys(s, "settings",
-                {"shading",
-                 "samples_per_voxel",
-                 "ert_threshold",
-                 "jitter",
-                 "background",
-                 "ambient",
-                 "diffuse",
-                 "specular",
-                 "shininess",
-                 "warm_color",
-                 "cool_color",
-                 "warm_factor",
-                 "cool_factor",
-                 "empty_space_skipping",
-                 "smooth_boundaries",
-                 "interaction_resolution",
-                 "interaction_samples",
-                 "composition",
-                 "weights",
-                 "silhouette",
-                 "silhouette_darkening",
-                 "gradient_full_scale_hu_per_mm"});
-    const std::string shading = r.string(s, "shading", "settings.", toString(o.shading));
-    const auto mode = shadingModeFromString(shading);
-    if (!mode)
-        r.fail("settings.shading", "is \"" + shading + "\"; expected none, blinn-phong or tone");
-    o.shading = *mode;
-    o.samplesPerVoxel = r.number(s, "samples_per_voxel", "settings.", ranges::kSamplesPerVoxel, o.samplesPerVoxel);
-    o.ertThreshold = r.number(s, "ert_threshold", "settings.", ranges::kErtThreshold, o.ertThreshold);
-    o.jitter = r.boolean(s, "jitter", "settings.", o.jitter);
-    o.emptySpaceSkipping = r.boolean(s, "empty_space_skipping", "settings.", o.emptySpaceSkipping);
-    o.smoothBoundaries = r.boolean(s, "smooth_boundaries", "settings.", o.smoothBoundaries);
-    o.interactionResolution =
-        r.number(s, "interaction_resolution", "settings.", ranges::kInteractionResolution, o.interactionResolution);
-    o.interactionSamples =
-        r.number(s, "interaction_samples", "settings.", ranges::kInteractionSamples, o.interactionSamples);
-    o.background = glm::vec3(r.vector3(s, "background", "settings.", glm::dvec3(o.background), kColor));
-    o.ambient = r.number(s, "ambient", "settings.", ranges::kLightFactor, o.ambient);
-    o.diffuse = r.number(s, "diffuse", "settings.", ranges::kLightFactor, o.diffuse);
-    o.specular = r.number(s, "specular", "settings.", ranges::kLightFactor, o.specular);
-    o.shininess = r.number(s, "shininess", "settings.", ranges::kShininess, o.shininess);
-    o.warmColor = glm::vec3(r.vector3(s, "warm_color", "settings.", glm::dvec3(o.warmColor), kColor));
-    o.coolColor = glm::vec3(r.vector3(s, "cool_color", "settings.", glm::dvec3(o.coolColor), kColor));
-    o.warmFactor = r.number(s, "warm_factor", "settings.", ranges::kToneFactor, o.warmFactor);
-    o.coolFactor = r.number(s, "cool_factor", "settings.", ranges::kToneFactor, o.coolFactor);
-    const std::string composition = r.string(s, "composition", "settings.", toString(o.composition));
-    const auto cmode = compositionModeFromString(composition);
-    if (!cmode)
-        r.fail("settings.composition", "is \"" + composition + "\"; expected dvr or importance");
-    o.composition = *cmode;
-    if (s.contains("weights")) {
-        const json& w = s["weights"];
-        r.checkKeys(w, "settings.weights", {"global", "intensity", "gradient", "silhouette", "segment", "background"});
-        const std::string at = "settings.weights.";
-        o.weights.global = r.number(w, "global", at, ranges::kImportanceWeight, o.weights.global);
-        o.weights.intensity = r.number(w, "intensity", at, ranges::kImportanceWeight, o.weights.intensity);
-        o.weights.gradient = r.number(w, "gradient", at, ranges::kImportanceWeight, o.weights.gradient);
-        o.weights.silhouette = r.number(w, "silhouette", at, ranges::kImportanceWeight, o.weights.silhouette);
-        o.weights.segment = r.number(w, "segment", at, ranges::kImportanceWeight, o.weights.segment);
-        o.weights.background = r.number(w, "background", at, ranges::kImportanceWeight, o.weights.background);
+    std::set<std::string> known;
+    for (const SettingField& f : renderSettingFields())
+        known.emplace(f.key);
+    for (const SettingGroup& g : renderSettingGroups())
+        known.emplace(g.key);
+    r.checkKeys(s, "settings", known);
+    for (const SettingField& f : renderSettingFields())
+        readSetting(r, s, "settings.", f, o);
+    for (const SettingGroup& g : renderSettingGroups()) {
+        const std::string key(g.key);
+        if (!s.contains(key))
+            continue;
+        if (g.sessionArray) {
+            // Only arrays of three members exist (the silhouette's s1, s2, p).
+            std::array<NumericRange, 3> memberRanges;
+            glm::dvec3 fallback;
+            for (std::size_t i = 0; i < 3; ++i) {
+                memberRanges[i] = g.members[i].range;
+                fallback[static_cast<int>(i)] = g.members[i].get(o);
+            }
+            const glm::dvec3 v = r.vector3(s, key, "settings.", fallback, memberRanges);
+            for (std::size_t i = 0; i < 3; ++i)
+                g.members[i].set(o, v[static_cast<int>(i)]);
+        } else {
+            const json& members = s[key];
+            std::set<std::string> memberKeys;
+            for (const SettingField& f : g.members)
+                memberKeys.emplace(f.key);
+            r.checkKeys(members, "settings." + key, memberKeys);
+            for (const SettingField& f : g.members)
+                readSetting(r, members, "settings." + key + ".", f, o);
+        }
     }
-    const glm::dvec3 sil = r.vector3(s, "silhouette", "settings.", {o.silhouetteS1, o.silhouetteS2, o.silhouetteP},
-                                     {ranges::kSilhouetteEdge, ranges::kSilhouetteEdge, ranges::kSilhouetteExponent});
-    o.silhouetteS1 = sil.x;
-    o.silhouetteS2 = sil.y;
-    o.silhouetteP = sil.z;
-    o.silhouetteDarkening =
-        r.number(s, "silhouette_darkening", "settings.", ranges::kSilhouetteDarkening, o.silhouetteDarkening);
-    o.gradientFullScaleHuPerMm = r.number(s, "gradient_full_scale_hu_per_mm", "settings.",
-                                          ranges::kGradientFullScaleHuPerMm, o.gradientFullScaleHuPerMm);
 }
 
 // The structures of a data set by name, for matching a session saved on other data: lower-case
