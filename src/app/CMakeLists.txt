@@ -1,7 +1,20 @@
 # src/app: the Qt 6 Widgets application.
 set(CMAKE_AUTOMOC ON)
-add_library(ves_app STATIC MainWindow.cpp SceneCanvas.cpp AnatomyTree.cpp RenderSettingsPanel.cpp QuizPanel.cpp
-  GuideTour.cpp InteractionBench.cpp DatasetLoader.cpp OpenDatasetDialog.cpp)
+add_library(ves_app STATIC
+  AnatomyTree.cpp
+  ColorButton.cpp
+  DatasetLoader.cpp
+  GuideTour.cpp
+  InteractionBench.cpp
+  MainWindow.cpp
+  MainWindowAnatomy.cpp
+  MainWindowMenus.cpp
+  OpenDatasetDialog.cpp
+  QuizPanel.cpp
+  RenderSettingsPanel.cpp
+  SceneCanvas.cpp
+  SceneCanvasFraming.cpp
+  SceneCanvasInput.cpp)
 target_include_directories(ves_app PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(ves_app PUBLIC ves_render ves_io ves_core Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Concurrent PRIVATE ves_warnings)
 
