@@ -11,12 +11,12 @@ QUICK=()
 [ "${1:-}" = "--quick" ] && QUICK=(--quick)
 mkdir -p "$OUT"
 [ -x build/bin/vesalius-bench ] || make build
+DATA=${VESALIUS_BENCH_DATA:-../shared/data/totalseg-abdomen}
 scripts/bench/requirements.sh
-build/bin/vesalius-bench "${QUICK[@]}" --out-dir "$OUT"
+build/bin/vesalius-bench "${QUICK[@]}" --data "$DATA" --out-dir "$OUT"
 python3 scripts/bench/vtk_peer.py "${QUICK[@]}" --out-dir "$OUT"
 python3 scripts/bench/plots.py "$OUT"
 # The real window while dragging (section 7 of docs/BENCHMARKS.md): needs an X server.
-DATA=../shared/data/totalseg-abdomen
 INTERACTION=(--seconds 10)
 [ -f "$DATA/ct.nii.gz" ] && INTERACTION+=(--ct "$DATA/ct.nii.gz" --labels "$DATA/labels.nii.gz" --classes "$DATA/classes.tsv")
 [ ${#QUICK[@]} -gt 0 ] && INTERACTION=(--seconds 2)

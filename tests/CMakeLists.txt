@@ -1,7 +1,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-set(VES_TEST_DATA_DIR ${CMAKE_SOURCE_DIR}/../shared/data CACHE PATH "Real CT data for tests (skipped when absent)")
+# The folder holding the real CT data sets (totalseg-abdomen/...); the presets set it, tests that
+# need it skip with a message when it is empty or absent.
+set(VES_TEST_DATA_DIR "" CACHE PATH "Real CT data for tests (skipped when absent)")
 
 # The fuzz build holds only the core and the fuzz targets (the sanitize preset runs the unit tests
 # under ASan + UBSan).

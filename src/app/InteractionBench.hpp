@@ -1,5 +1,5 @@
 #pragma once
-// What a user feels while dragging the camera (issue 12.3, R10), measured in the real window:
+// What a user feels while dragging the camera (R10, docs/FEATURES.md), measured in the real window:
 // synthetic mouse events drag the view for a while, and probe events posted throughout say how
 // long an event waits before the window handles it.
 #include <string>

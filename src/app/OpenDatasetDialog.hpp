@@ -1,7 +1,7 @@
 #pragma once
 // File > Open data set: a CT (file, DICOM folder or TotalSegmentator folder), an optional label
 // map (file or folder of masks) and optional names (anatomy XML or class list). What lies next to
-// the CT is filled in as soon as the CT is entered (core/DatasetCompanions.hpp).
+// the CT is filled in as soon as the CT is entered (core/io/DatasetCompanions.hpp).
 #include <QDialog>
 
 #include "core/io/Dataset.hpp"

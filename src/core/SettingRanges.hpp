@@ -2,7 +2,7 @@
 // The one declared range of every numeric setting a user can give: CLI options, session and
 // render-settings files, and the settings panel's spin boxes all check against (or are bounded
 // by) these, so a value one front end accepts is accepted by all, and a value outside is refused
-// with the range in the message (issue 13.5). Each bound is inclusive; a range keeps values
+// with the range in the message. Each bound is inclusive; a range keeps values
 // where the renderer is defined (e.g. |g|^p needs p >= 0; ERT 0 would end every ray at once).
 #include <optional>
 #include <string>

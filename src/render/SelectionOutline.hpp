@@ -1,5 +1,5 @@
 #pragma once
-// The selection outline (issue 12): a screen-space pass over a finished frame that draws a band in
+// The selection outline: a screen-space pass over a finished frame that draws a band in
 // kSelectionColor around the pixels where the frame's ID map shows the selected structure, with
 // dark contrast lines on both sides (shaders/outline/selection.frag). The structure's own pixels
 // are left untouched, so it keeps its colour on every hue and at any size. Needs a current GL 4.5

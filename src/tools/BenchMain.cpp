@@ -9,6 +9,7 @@
 #include <chrono>
 #include <clocale>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -41,7 +42,8 @@ namespace {
 
 const char* kUsage = R"(usage: vesalius-bench [options]
   --out-dir DIR   where CSV and Markdown go (default docs/benchmarks)
-  --data DIR      the real CT folder (default ../shared/data/totalseg-abdomen; skipped if absent)
+  --data DIR      the real CT folder with ct.nii.gz, labels.nii.gz and classes.tsv (default: the
+                  environment variable VESALIUS_BENCH_DATA; without either, the phantom only)
   --frames N      frames per measurement (default 12)
   --rounds N      interleaved rounds per measurement; the median is reported (default 3)
   --quick         a reduced set in well under two minutes (CI smoke; no assertions)
@@ -55,7 +57,7 @@ const char* kUsage = R"(usage: vesalius-bench [options]
 
 struct Options {
     fs::path outDir = "docs/benchmarks";
-    fs::path dataDir = "../shared/data/totalseg-abdomen";
+    fs::path dataDir; // empty: the phantom only
     int frames = 12;
     int rounds = 3;
     bool quick = false;
@@ -536,6 +538,8 @@ double numberInRange(const std::string& option, const std::string& text, const N
 Options parse(int argc, char** argv)
 {
     Options o;
+    if (const char* data = std::getenv("VESALIUS_BENCH_DATA"))
+        o.dataDir = data;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         const auto value = [&]() -> std::string {
@@ -595,7 +599,7 @@ int main(int argc, char** argv)
             data.push_back(
                 {"phantom", Dataset{"phantom", std::move(p.ct), std::move(p.labels), std::move(p.anatomy), {}}});
         }
-        if (fs::exists(o.dataDir / "ct.nii.gz")) {
+        if (!o.dataDir.empty() && fs::exists(o.dataDir / "ct.nii.gz")) {
             DatasetSpec spec;
             spec.ct = o.dataDir / "ct.nii.gz";
             spec.labels = o.dataDir / "labels.nii.gz";
@@ -603,7 +607,10 @@ int main(int argc, char** argv)
             Diagnostics diagnostics;
             data.push_back({"ct", loadDataset(spec, diagnostics)});
         } else {
-            std::cout << "real CT not found at " << o.dataDir << ": phantom only\n";
+            if (o.dataDir.empty())
+                std::cout << "no real CT given (--data DIR or VESALIUS_BENCH_DATA): phantom only\n";
+            else
+                std::cout << "real CT not found at " << o.dataDir << ": phantom only\n";
         }
         std::ofstream md(o.outDir / (o.quick          ? "results-quick.md"
                                      : o.only.empty() ? "results.md"

@@ -1,5 +1,5 @@
 // vesalius-probe: loads a data set in a process of its own and reports whether it could, so that
-// the application never runs a reader on an unknown file first (issue 7): a file that slips past
+// the application never runs a reader on an unknown file first: a file that slips past
 // our validators and crashes a reader takes this process down, not the window and its scene.
 //   vesalius-probe --ct PATH [--labels PATH] [--anatomy FILE] [--classes FILE] [--tf FILE]
 // Exit 0: loaded (a summary on stdout); exit 1: a load error (the message on stderr); exit 2:

@@ -1,5 +1,5 @@
 #pragma once
-// Bringing one structure into view (issue 12): its world bounding box from the label map, the
+// Bringing one structure into view: its world bounding box from the label map, the
 // camera that frames it (double-click, the tree's "Show me", quiz highlights), and, from ID
 // images, the structures that cover it and whether it is shown large enough.
 #include <cmath>

@@ -1,5 +1,5 @@
 #pragma once
-// How far an image is from a reference (issue 6: what accuracy costs): CIE76 colour difference
+// How far an image is from a reference (for the accuracy-versus-time benchmarks): CIE76 colour difference
 // (Euclidean distance in CIELAB, D65 white, from 8-bit sRGB) per pixel, its mean and 99th
 // percentile, and the PSNR of the RGB channels. A delta-E of about 2.3 is a just noticeable
 // difference.

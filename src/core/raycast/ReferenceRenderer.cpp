@@ -63,7 +63,7 @@ double smoothstep(double edge0, double edge1, double x)
     return t * t * (3.0 - 2.0 * t);
 }
 
-// Smooth segment boundaries (R9) from their definition (core/LabelSmoothing.hpp), without the
+// Smooth segment boundaries (R9) from their definition (core/raycast/LabelSmoothing.hpp), without the
 // GPU's shortcuts (the one-fetch interior path, the shared fetches of the gradient): a segment's
 // membership at p is the trilinear blend of the 8 nearest voxels' shares of it.
 class SmoothLabels {
