@@ -44,6 +44,7 @@ add_library(ves_io STATIC
   io/AtomicFile.cpp
   io/Dataset.cpp
   io/DatasetCompanions.cpp
+  io/DicomFileCheck.cpp
   io/DicomSeries.cpp
   io/HeaderValidation.cpp
   io/SessionFile.cpp

@@ -390,6 +390,60 @@ void addDicomCases(Builder& b)
             {"pixels"});
     b.dicom("dicom_no_images", "a folder of non-DICOM files given as the CT",
             [](const fs::path& d) { writeBytes(d / "readme.txt", "no images here"); }, {"series"});
+
+    // Header fields GDCM's image reader asserts on (an abort, as Debian builds it): refused by
+    // core/io/DicomFileCheck before GDCM sees them. Each a single slice, edited after writing.
+    const auto editedSlice = [&b](const std::string& name, const std::string& input,
+                                  const std::function<void(const fs::path&)>& edit,
+                                  std::vector<std::string> fragments) {
+        b.dicom(
+            name, input,
+            [&edit](const fs::path& d) {
+                writeDicomSlice(d / "slice.dcm", 0.0, 0, "1");
+                edit(d / "slice.dcm");
+            },
+            std::move(fragments));
+    };
+    editedSlice("dicom_bits_allocated_1", "a 1-bit slice (Bits Allocated 1, as in a DICOM SEG), under a CT SOP class",
+                [](const fs::path& f) {
+                    editDicomField(f, 0x0028, 0x0100, "US", usBytes(1));
+                    editDicomField(f, 0x0028, 0x0101, "US", usBytes(1));
+                    editDicomField(f, 0x0028, 0x0102, "US", usBytes(0));
+                },
+                {"slice.dcm", "an image (CT Image Storage)", "Bits Allocated (0028,0100) is 1"});
+    editedSlice("dicom_rt_dose_without_frame_count",
+                "an RT dose grid with Grid Frame Offset Vector but no Number of Frames",
+                [](const fs::path& f) {
+                    editDicomField(f, 0x0008, 0x0016, "UI", std::string("1.2.840.10008.5.1.4.1.1.481.2") + '\0');
+                    editDicomField(f, 0x3004, 0x000c, "DS", "0\\2 ");
+                    editDicomField(f, 0x0028, 0x0008, "");
+                },
+                {"slice.dcm", "an RT dose grid", "Number of Frames (0028,0008) is missing"});
+    editedSlice("dicom_samples_per_pixel_2", "Samples per Pixel 2 (DICOM allows 1, 3 or 4)",
+                [](const fs::path& f) { editDicomField(f, 0x0028, 0x0002, "US", usBytes(2)); },
+                {"slice.dcm", "Samples per Pixel (0028,0002) is 2"});
+    editedSlice("dicom_pixel_representation_5", "Pixel Representation 5 (DICOM allows 0 or 1)",
+                [](const fs::path& f) { editDicomField(f, 0x0028, 0x0103, "US", usBytes(5)); },
+                {"slice.dcm", "Pixel Representation (0028,0103) is 5"});
+    editedSlice("dicom_rows_of_4_bytes", "Rows (a 2-byte US) holding 4 bytes",
+                [](const fs::path& f) { editDicomField(f, 0x0028, 0x0010, "UL", std::string("\x08\0\0\0", 4)); },
+                {"slice.dcm", "Rows (0028,0010) holds 4 bytes instead of one 2-byte number"});
+    editedSlice("dicom_colour", "an RGB slice (3 samples per pixel)",
+                [](const fs::path& f) {
+                    editDicomField(f, 0x0028, 0x0002, "US", usBytes(3));
+                    editDicomField(f, 0x0028, 0x0004, "CS", "RGB ");
+                },
+                {"slice.dcm", "a colour image", "RGB"});
+    editedSlice("dicom_multi_frame", "a slice that claims 2 frames",
+                [](const fs::path& f) { editDicomField(f, 0x0028, 0x0008, "IS", "2 "); },
+                {"slice.dcm", "a multi-frame image", "2 frames"});
+    editedSlice("dicom_structured_report", "a structured report (no pixels) given as the CT",
+                [](const fs::path& f) {
+                    editDicomField(f, 0x0008, 0x0016, "UI", std::string("1.2.840.10008.5.1.4.1.1.88.11") + '\0');
+                    editDicomField(f, 0x7fe0, 0x0010, "");
+                    editDicomField(f, 0x0028, 0x0010, "");
+                },
+                {"slice.dcm", "a structured report (Basic Text SR"});
 }
 
 void addLabelCases(Builder& b)

@@ -6,7 +6,9 @@
 #include <gdcmAttribute.h>
 #include <gdcmImageWriter.h>
 #include <gdcmMediaStorage.h>
+#include <gdcmReader.h>
 #include <gdcmTrace.h>
+#include <gdcmWriter.h>
 
 namespace ves::hostile {
 
@@ -92,6 +94,40 @@ void writeDicomSlice(const std::filesystem::path& path, double zMm, int slice, c
     writer.SetFileName(path.string().c_str());
     if (!writer.Write())
         throw std::runtime_error("GDCM could not write " + path.string());
+}
+
+void editDicomField(const std::filesystem::path& path, std::uint16_t group, std::uint16_t element,
+                    const std::string& vr, const std::string& value)
+{
+    gdcm::Reader reader;
+    reader.SetFileName(path.string().c_str());
+    if (!reader.Read())
+        throw std::runtime_error("GDCM could not read " + path.string());
+    gdcm::File& file = reader.GetFile();
+    gdcm::DataSet& ds = file.GetDataSet();
+    const gdcm::Tag tag(group, element);
+    if (vr.empty()) {
+        ds.Remove(tag);
+    } else {
+        const gdcm::VR::VRType type = gdcm::VR::GetVRType(vr.c_str());
+        if (type == gdcm::VR::INVALID || type == gdcm::VR::VR_END)
+            throw std::logic_error("editDicomField: unknown VR " + vr);
+        gdcm::DataElement de(tag);
+        de.SetVR(type);
+        de.SetByteValue(value.data(), static_cast<std::uint32_t>(value.size()));
+        ds.Replace(de);
+    }
+    gdcm::Writer writer;
+    writer.SetFile(file);
+    writer.SetFileName(path.string().c_str());
+    writer.CheckFileMetaInformationOff(); // keep the header as it is: the edit is the test
+    if (!writer.Write())
+        throw std::runtime_error("GDCM could not write " + path.string());
+}
+
+std::string usBytes(std::uint16_t value)
+{
+    return std::string{static_cast<char>(value & 0xff), static_cast<char>(value >> 8)};
 }
 
 } // namespace ves::hostile

@@ -29,6 +29,14 @@ struct NiftiBytes {
 void writeDicomSlice(const std::filesystem::path& path, double zMm, int slice, const std::string& seriesUid,
                      unsigned columns = 12, const double* rowDir = nullptr);
 
+// Rewrites one field of the DICOM file at `path` (e.g. one writeDicomSlice wrote): `value` as the raw
+// bytes of the field under the VR named by `vr` ("US", "IS", "UI", ...), or the field removed when
+// `vr` is empty. Throws std::runtime_error when GDCM cannot read or write the file.
+void editDicomField(const std::filesystem::path& path, std::uint16_t group, std::uint16_t element,
+                    const std::string& vr, const std::string& value = {});
+// The two little-endian bytes of a US value, for editDicomField.
+std::string usBytes(std::uint16_t value);
+
 void writeBytes(const std::filesystem::path& path, const std::string& bytes);
 
 } // namespace ves::hostile

@@ -12,6 +12,7 @@
 #include <gdcmStringFilter.h>
 #include <gdcmTag.h>
 
+#include "core/io/DicomFileCheck.hpp"
 #include "core/io/HeaderValidation.hpp"
 
 namespace ves::detail {
@@ -55,15 +56,31 @@ std::vector<double> numbersOf(const std::string& s)
     return out;
 }
 
-bool readSliceInfo(const fs::path& file, SliceInfo& info)
+enum class FileRead {
+    NotDicom, // GDCM could not parse it: another format, or damaged beyond reading
+    Refused,  // DICOM, but not a greyscale slice we read (verdict.refusal says why)
+    Slice     // a slice; `info` filled in
+};
+
+// Reads the header (everything before Pixel Data) and decides what the file is before any GDCM
+// image code sees it (core/io/DicomFileCheck.hpp).
+FileRead readSliceInfo(const fs::path& file, SliceInfo& info, DicomFileVerdict& verdict)
 {
     gdcm::Reader reader;
     reader.SetFileName(file.string().c_str());
-    if (!reader.ReadUpToTag(gdcm::Tag(0x7fe0, 0x0010)))
-        return false;
+    const bool complete = reader.ReadUpToTag(gdcm::Tag(0x7fe0, 0x0010));
     const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
-    if (!ds.FindDataElement(gdcm::Tag(0x0028, 0x0010)))
-        return false; // not an image (e.g. DICOMDIR, structured report)
+    if (!complete) {
+        if (ds.IsEmpty())
+            return FileRead::NotDicom;
+        // Part of it parsed: say what it is, and that the rest is damaged.
+        verdict = checkDicomFile(reader.GetFile());
+        verdict.refusal = verdict.kind + " that GDCM could not read to the end (a truncated or damaged file)";
+        return FileRead::Refused;
+    }
+    verdict = checkDicomFile(reader.GetFile());
+    if (verdict.refusal)
+        return FileRead::Refused;
     info.file = file;
     info.seriesUid = stringOf(ds, gdcm::Tag(0x0020, 0x000e));
     const auto ipp = numbersOf(stringOf(ds, gdcm::Tag(0x0020, 0x0032)));
@@ -79,15 +96,22 @@ bool readSliceInfo(const fs::path& file, SliceInfo& info)
         info.rowSpacing = spacing[0];
         info.columnSpacing = spacing[1];
     }
+    // checkDicomFile made sure both are present, US of one value and above 0.
     gdcm::Attribute<0x0028, 0x0010> rows;
     gdcm::Attribute<0x0028, 0x0011> columns;
     rows.SetFromDataElement(ds.GetDataElement(rows.GetTag()));
-    if (ds.FindDataElement(columns.GetTag()))
-        columns.SetFromDataElement(ds.GetDataElement(columns.GetTag()));
+    columns.SetFromDataElement(ds.GetDataElement(columns.GetTag()));
     info.rows = rows.GetValue();
     info.columns = columns.GetValue();
-    return info.rows > 0 && info.columns > 0;
+    return FileRead::Slice;
 }
+
+// A DICOM file that is not a slice we read, and why.
+struct RefusedFile {
+    fs::path file;
+    bool image = false; // it holds pixels (a colour photo, a dose grid, ...), not a plan or a report
+    std::string reason;
+};
 
 } // namespace
 
@@ -97,20 +121,53 @@ DicomVolume readDicomSeries(const fs::path& input, Diagnostics& diagnostics, con
     const fs::path folder = fs::is_directory(input, ec) ? input : input.parent_path();
     const std::string where = folder.string();
     std::map<std::string, std::vector<SliceInfo>> series;
-    std::size_t files = 0;
-    for (const auto& entry : fs::directory_iterator(folder, ec)) {
-        if (!entry.is_regular_file())
-            continue;
-        ++files;
-        SliceInfo info;
-        if (readSliceInfo(entry.path(), info))
-            series[info.seriesUid].push_back(std::move(info));
-    }
+    std::vector<fs::path> entries;
+    for (const auto& entry : fs::directory_iterator(folder, ec))
+        if (entry.is_regular_file())
+            entries.push_back(entry.path());
     if (ec)
         throw LoadError(where + ": cannot list the folder (" + ec.message() + ")");
+    std::sort(entries.begin(), entries.end()); // the same "first" file in every message
+    std::vector<RefusedFile> refused;
+    std::vector<fs::path> notDicom;
+    for (const fs::path& file : entries) {
+        SliceInfo info;
+        DicomFileVerdict verdict;
+        switch (readSliceInfo(file, info, verdict)) {
+        case FileRead::NotDicom:
+            notDicom.push_back(file);
+            break;
+        case FileRead::Refused:
+            refused.push_back({file, verdict.hasPixels, *verdict.refusal});
+            break;
+        case FileRead::Slice:
+            series[info.seriesUid].push_back(std::move(info));
+            break;
+        }
+    }
+    // Images we cannot read are worth a word; plans, reports and directories beside a series are not.
+    const auto refusedImage =
+        std::find_if(refused.begin(), refused.end(), [](const RefusedFile& r) { return r.image; });
+    if (series.empty() && !refused.empty()) {
+        const RefusedFile& first = refusedImage != refused.end() ? *refusedImage : refused.front();
+        if (entries.size() == 1)
+            throw LoadError(first.file.string() + ": " + first.reason);
+        throw LoadError(where + ": none of its " + std::to_string(entries.size()) +
+                        " files is a slice of a greyscale image series; " + first.file.filename().string() + " is " +
+                        first.reason);
+    }
     if (series.empty())
-        throw LoadError(where + ": no DICOM image files found among " + std::to_string(files) +
-                        " files; choose the folder that holds the slices of one series");
+        throw LoadError(where + ": no DICOM image files found among " + std::to_string(entries.size()) + " files" +
+                        (notDicom.empty() ? std::string()
+                                          : " (" + notDicom.front().filename().string() +
+                                                " is not a DICOM file GDCM can read: another format, or damaged)") +
+                        "; choose the folder that holds the slices of one series");
+    if (refusedImage != refused.end()) {
+        const auto images = std::count_if(refused.begin(), refused.end(), [](const RefusedFile& r) { return r.image; });
+        diagnostics.warn(where + ": ignored " + std::to_string(images) + " image file" + (images == 1 ? "" : "s") +
+                         " that Vesalius cannot read as slices; " + refusedImage->file.filename().string() + " is " +
+                         refusedImage->reason);
+    }
     auto chosen = std::max_element(series.begin(), series.end(),
                                    [](const auto& a, const auto& b) { return a.second.size() < b.second.size(); });
     if (series.size() > 1)
@@ -175,9 +232,11 @@ DicomVolume readDicomSeries(const fs::path& input, Diagnostics& diagnostics, con
                             ": colour images are not CT; only greyscale series are supported");
         std::vector<char> buffer(image.GetBufferLength());
         const std::size_t bytesPerPixel = pf.GetPixelSize();
-        if (buffer.size() < slicePixels * bytesPerPixel || !image.GetBuffer(buffer.data()))
+        if (buffer.size() < slicePixels * bytesPerPixel)
+            throw LoadError(slices[z].file.string() + ": the pixel data holds fewer than Rows x Columns pixels");
+        if (!image.GetBuffer(buffer.data()))
             throw LoadError(slices[z].file.string() +
-                            ": pixel data is shorter than Rows x Columns or cannot be decoded");
+                            ": GDCM cannot decode the pixel data (damaged compressed data, or a codec it lacks)");
         const double slope = image.GetSlope(), intercept = image.GetIntercept();
         float* dst = out.values.data() + z * slicePixels;
         const auto convert = [&](auto* src) {

@@ -83,3 +83,62 @@ TEST(Dicom, BrokenSeriesAreRejected)
         expectThrowsWith([&] { loadVolume(dir.path(), d); }, {"no DICOM image files"});
     }
 }
+
+namespace {
+
+// Turns a slice written by writeDicomSlice into a structured report: its SOP class, no pixels.
+void makeStructuredReport(const std::filesystem::path& file)
+{
+    using ves::hostile::editDicomField;
+    editDicomField(file, 0x0008, 0x0016, "UI", std::string("1.2.840.10008.5.1.4.1.1.88.11") + '\0');
+    editDicomField(file, 0x7fe0, 0x0010, "");
+    editDicomField(file, 0x0028, 0x0010, "");
+}
+
+void makeColour(const std::filesystem::path& file)
+{
+    using ves::hostile::editDicomField;
+    editDicomField(file, 0x0028, 0x0002, "US", ves::hostile::usBytes(3));
+    editDicomField(file, 0x0028, 0x0004, "CS", "RGB ");
+}
+
+} // namespace
+
+TEST(Dicom, FilesBesideASeriesAreLeftOutAndImagesAmongThemNamedInAWarning)
+{
+    TempDir dir;
+    for (int s = 0; s < 3; ++s)
+        writeDicomSlice(dir / ("s" + std::to_string(s) + ".dcm"), 2.0 * s, s, "1.1");
+    writeDicomSlice(dir / "report.dcm", 0.0, 0, "2.2");
+    makeStructuredReport(dir / "report.dcm");
+    {
+        Diagnostics d;
+        EXPECT_EQ(loadVolume(dir.path(), d).grid.dims, glm::ivec3(12, 8, 3));
+        EXPECT_TRUE(d.warnings.empty()) << "a report beside a series is normal: " << d.warnings.front();
+    }
+    writeDicomSlice(dir / "photo.dcm", 20.0, 0, "3.3");
+    makeColour(dir / "photo.dcm");
+    {
+        Diagnostics d;
+        EXPECT_EQ(loadVolume(dir.path(), d).grid.dims, glm::ivec3(12, 8, 3));
+        ASSERT_EQ(d.warnings.size(), 1u);
+        EXPECT_NE(d.warnings[0].find("ignored 1 image file"), std::string::npos) << d.warnings[0];
+        EXPECT_NE(d.warnings[0].find("photo.dcm is a colour image"), std::string::npos) << d.warnings[0];
+    }
+}
+
+TEST(Dicom, AFolderWithoutSlicesNamesWhatItsFirstFileIs)
+{
+    TempDir dir;
+    for (const char* name : {"b.dcm", "a.dcm"}) {
+        writeDicomSlice(dir / name, 0.0, 0, "1");
+        makeColour(dir / name);
+    }
+    writeDicomSlice(dir / "c.dcm", 0.0, 0, "1");
+    makeStructuredReport(dir / "c.dcm");
+    Diagnostics d;
+    // An image among the refused files is the more telling one to name; in name order, a.dcm.
+    expectThrowsWith([&] { loadVolume(dir.path(), d); },
+                     {"none of its 3 files is a slice", "a.dcm is a colour image (CT Image Storage; Photometric "
+                                                        "Interpretation RGB, 3 samples per pixel)"});
+}
