@@ -1,45 +1,28 @@
 #include "app/DatasetLoader.hpp"
 
-#include <QCoreApplication>
-#include <QFileInfo>
-#include <QProcess>
 #include <QtConcurrent>
+
+#include "core/io/DatasetProbe.hpp"
 
 namespace ves {
 
 namespace {
 
-// Runs the readers on the data set in vesalius-probe (next to the executable). Empty when the
-// probe loaded it (or is not installed next to us, or cannot start: then we load in process, as
-// the readers are deterministic), else the message for the user.
+// Runs the readers on the data set in vesalius-probe (next to the executable; core/io/DatasetProbe).
+// Empty when the probe loaded it (or is not installed next to us, or cannot start: then we load in
+// process, as the readers are deterministic), else the message for the user.
 std::string probeInSeparateProcess(const DatasetSpec& spec)
 {
-    const QString probe = QCoreApplication::applicationDirPath() + "/vesalius-probe";
-    if (!QFileInfo(probe).isExecutable())
+    const ProbeResult result = probeDataset(probeBesideExecutable(), spec);
+    switch (result.status) {
+    case ProbeResult::Status::Loaded:
+    case ProbeResult::Status::Unavailable:
         return {};
-    QStringList args{"--ct", QString::fromStdString(spec.ct.string())};
-    const auto add = [&args](const char* option, const std::filesystem::path& path) {
-        if (!path.empty())
-            args << option << QString::fromStdString(path.string());
-    };
-    add("--labels", spec.labels);
-    add("--anatomy", spec.anatomy);
-    add("--classes", spec.classes);
-    add("--tf", spec.tf);
-    QProcess process;
-    process.start(probe, args);
-    if (!process.waitForStarted(10000))
-        return {};
-    process.waitForFinished(-1);
-    const QString what = QString::fromStdString(spec.ct.string());
-    if (process.exitStatus() == QProcess::CrashExit)
-        return QObject::tr("Could not read %1: the reader crashed on it (the file is damaged or of a kind we do not "
-                           "support). Check the file, or convert it to NIfTI.")
-            .arg(what)
-            .toStdString();
-    if (process.exitCode() != 0)
-        return QString::fromUtf8(process.readAllStandardError()).trimmed().toStdString();
-    return {};
+    case ProbeResult::Status::Refused:
+    case ProbeResult::Status::Crashed:
+        break;
+    }
+    return result.message;
 }
 
 } // namespace

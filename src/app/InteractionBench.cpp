@@ -77,8 +77,10 @@ InteractionFigures measureInteraction(const DatasetSpec& spec, int widthPx, int 
 {
     MainWindow window;
     window.setDialogsEnabled(false);
-    Diagnostics diagnostics;
-    window.showDataset(loadDataset(spec, diagnostics));
+    LoadResult loaded = loadDatasetIsolated(spec); // through the probe, as the window loads
+    if (!loaded.dataset)
+        throw LoadError(loaded.error);
+    window.showDataset(std::move(*loaded.dataset));
     window.resize(widthPx, heightPx);
     window.show();
     SceneCanvas* canvas = window.canvas();

@@ -44,6 +44,7 @@ add_library(ves_io STATIC
   io/AtomicFile.cpp
   io/Dataset.cpp
   io/DatasetCompanions.cpp
+  io/DatasetProbe.cpp
   io/DicomFileCheck.cpp
   io/DicomSeries.cpp
   io/HeaderValidation.cpp

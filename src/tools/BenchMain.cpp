@@ -25,6 +25,7 @@
 #include "app/InteractionBench.hpp"
 #include "core/SettingRanges.hpp"
 #include "core/io/Dataset.hpp"
+#include "core/io/DatasetProbe.hpp"
 #include "core/io/VolumeIO.hpp"
 #include "core/labels/LabelLayout.hpp"
 #include "core/phantom/Phantom.hpp"
@@ -604,6 +605,10 @@ int main(int argc, char** argv)
             spec.ct = o.dataDir / "ct.nii.gz";
             spec.labels = o.dataDir / "labels.nii.gz";
             spec.classes = o.dataDir / "classes.tsv";
+            // Through the crash-isolating probe first, as every front end loads (core/io/DatasetProbe).
+            const ProbeResult probe = probeDataset(probeBesideExecutable(), spec);
+            if (probe.status == ProbeResult::Status::Refused || probe.status == ProbeResult::Status::Crashed)
+                throw std::runtime_error(probe.message);
             Diagnostics diagnostics;
             data.push_back({"ct", loadDataset(spec, diagnostics)});
         } else {

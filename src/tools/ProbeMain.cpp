@@ -2,8 +2,11 @@
 // the application never runs a reader on an unknown file first: a file that slips past
 // our validators and crashes a reader takes this process down, not the window and its scene.
 //   vesalius-probe --ct PATH [--labels PATH] [--anatomy FILE] [--classes FILE] [--tf FILE]
-// Exit 0: loaded (a summary on stdout); exit 1: a load error (the message on stderr); exit 2:
-// bad arguments; killed by a signal: the reader crashed.
+// Exit 0: loaded (a summary on stdout); exit 1: a load error (on stderr, the line
+// "vesalius-probe: load error:" and then the message, so that what the readers printed before it
+// stays out of the message; core/io/DatasetProbe reads it); exit 2: bad arguments; killed by a
+// signal: the reader crashed. The window, vesalius-render and vesalius-bench run it through
+// core/io/DatasetProbe before they load a data set themselves.
 // For tests only: VES_PROBE_CRASH_FOR_TESTS=1 makes it abort() before loading.
 #include <clocale>
 #include <cstdlib>
@@ -51,7 +54,7 @@ int main(int argc, char** argv)
                   << data.ct.grid.dims.z << " voxels\n";
         return 0;
     } catch (const std::exception& e) {
-        std::cerr << e.what() << "\n";
+        std::cerr << "vesalius-probe: load error:\n" << e.what() << "\n";
         return 1;
     }
 }

@@ -1,5 +1,7 @@
 // vesalius-render (T1): the renderer without a window, through EGL. Renders a data set and a
-// session to PNG; with --frames N it orbits the camera and prints the median frame time.
+// session to PNG; with --frames N it orbits the camera and prints the median frame time. A data set
+// (not the phantom) is loaded by vesalius-probe in a process of its own first, so that a reader
+// crash is a message and exit status 1, never a signal.
 #include <algorithm>
 #include <chrono>
 #include <clocale>
@@ -14,6 +16,7 @@
 
 #include "core/SettingRanges.hpp"
 #include "core/io/Dataset.hpp"
+#include "core/io/DatasetProbe.hpp"
 #include "core/io/SessionFile.hpp"
 #include "core/labels/LabelCoherence.hpp"
 #include "core/model/RenderSettingsSchema.hpp"
@@ -422,6 +425,16 @@ int main(int argc, char** argv)
     std::setlocale(LC_NUMERIC, "C");
     const Options options = parse(argc, argv);
     try {
+        // Through the crash-isolating probe first, as the window loads (core/io/DatasetProbe): a
+        // reader crashing on the data set ends only the probe, and we exit 1 with the message.
+        if (!options.data.phantom) {
+            const ves::ProbeResult probe = ves::probeDataset(ves::probeBesideExecutable(), options.data);
+            if (probe.status == ves::ProbeResult::Status::Refused || probe.status == ves::ProbeResult::Status::Crashed)
+                throw std::runtime_error(probe.message);
+            if (probe.status == ves::ProbeResult::Status::Unavailable)
+                std::cerr << "warning: loading without crash isolation (" << probe.message
+                          << "; vesalius-probe belongs next to vesalius-render)\n";
+        }
         ves::Diagnostics diagnostics;
         const ves::Dataset data = ves::loadDataset(options.data, diagnostics);
         ves::Scene scene = ves::makeInitialScene(data);

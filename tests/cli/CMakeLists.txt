@@ -21,3 +21,6 @@ target_link_libraries(ves_cli_many_labels PRIVATE ves_io ves_warnings PkgConfig:
 add_test(NAME cli.renders_65535_labels
          COMMAND ves_cli_many_labels $<TARGET_FILE:vesalius-render> ${CMAKE_CURRENT_BINARY_DIR}/many-labels)
 set_tests_properties(cli.renders_65535_labels PROPERTIES LABELS gpu TIMEOUT 300)
+
+# A reader crash under vesalius-render is a message and exit 1 (the probe isolates it), not a signal.
+add_test(NAME cli.render_reader_crash_is_a_message COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/reader-crash.sh $<TARGET_FILE:vesalius-render> ${CMAKE_CURRENT_BINARY_DIR}/reader-crash)

@@ -1,0 +1,32 @@
+#pragma once
+// Crash isolation for loading (docs/RELIABILITY.md, "Crash isolation"): before a front end (the
+// window, vesalius-render, vesalius-bench) runs the readers on a data set, vesalius-probe runs them
+// in a process of its own. A reader that crashes on a file our checks let through (GDCM and VTK
+// abort on some inputs) then ends the probe, and the front end gets a message instead of dying.
+// No Qt, no GL: POSIX processes only.
+#include <filesystem>
+#include <string>
+
+#include "core/io/Dataset.hpp"
+
+namespace ves {
+
+struct ProbeResult {
+    enum class Status {
+        Loaded,     // the probe loaded the data set: loading it here is safe
+        Refused,    // the probe reported a load error; `message` is it, for the user as is
+        Crashed,    // the probe ended by a signal; `message` says so and names the data set
+        Unavailable // no probe to run (not installed, cannot start); `message` says why
+    };
+    Status status = Status::Unavailable;
+    std::string message;
+};
+
+// vesalius-probe in the folder of the running executable (the build and install layout), or an
+// empty path when there is none.
+std::filesystem::path probeBesideExecutable();
+
+// Runs `probe` on `spec` (not for the phantom, which has no reader) and waits for it.
+ProbeResult probeDataset(const std::filesystem::path& probe, const DatasetSpec& spec);
+
+} // namespace ves
