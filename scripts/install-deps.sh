@@ -14,6 +14,7 @@ PACKAGES=(
   xvfb xauth libxkbcommon-x11-0 libxcb-cursor0 libxcb-icccm4 libxcb-keysyms1 libxcb-render-util0 libxcb-image0 libxcb-shape0 libxcb-xkb1
   clang libclang-rt-14-dev
   locales
+  python3-pydicom # its DICOM test files are a corpus of the tests (tests/corpus/pydicom-dicom.tsv)
 )
 
 missing=()

@@ -4,6 +4,7 @@ include(GoogleTest)
 # The folder holding the real CT data sets (totalseg-abdomen/...); the presets set it, tests that
 # need it skip with a message when it is empty or absent.
 set(VES_TEST_DATA_DIR "" CACHE PATH "Real CT data for tests (skipped when absent)")
+set(VES_PYDICOM_TEST_FILES "/usr/lib/python3/dist-packages/pydicom/data/test_files" CACHE PATH "pydicom's DICOM test files (python3-pydicom; the corpus tests skip when absent)")
 
 # The fuzz build holds only the core and the fuzz targets (the sanitize preset runs the unit tests
 # under ASan + UBSan).
@@ -23,6 +24,7 @@ add_executable(ves_unit_tests
   unit/io/AtomicWriteFaultTest.cpp
   unit/io/DatasetCompanionsTest.cpp
   unit/io/DatasetTest.cpp
+  unit/io/DicomCorpusTest.cpp
   unit/io/DicomTest.cpp
   unit/io/HostileCatalogueTest.cpp
   unit/io/SessionMatchingTest.cpp
@@ -55,6 +57,7 @@ add_executable(ves_unit_tests
 target_include_directories(ves_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
 target_link_libraries(ves_unit_tests PRIVATE ves_io ves_text ves_hostile ves_warnings GTest::gtest_main nlohmann_json::nlohmann_json ZLIB::ZLIB gdcmMSFF gdcmDSED gdcmCommon)
 target_compile_definitions(ves_unit_tests PRIVATE VES_TEST_DATA_DIR="${VES_TEST_DATA_DIR}")
+target_compile_definitions(ves_unit_tests PRIVATE VES_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" VES_PYDICOM_TEST_FILES="${VES_PYDICOM_TEST_FILES}")
 gtest_discover_tests(ves_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/CMakeLists.txt)

@@ -22,5 +22,9 @@ add_test(NAME cli.renders_65535_labels
          COMMAND ves_cli_many_labels $<TARGET_FILE:vesalius-render> ${CMAKE_CURRENT_BINARY_DIR}/many-labels)
 set_tests_properties(cli.renders_65535_labels PROPERTIES LABELS gpu TIMEOUT 300)
 
+# Issue 15: every DICOM test file pydicom ships, alone in a folder: no signal, no hang; greyscale
+# images render, the rest exit 1 naming what they are (tests/corpus/pydicom-dicom.tsv).
+add_test(NAME cli.pydicom_dicom_corpus COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/dicom-corpus.sh $<TARGET_FILE:vesalius-render> ${VES_PYDICOM_TEST_FILES} ${CMAKE_SOURCE_DIR}/tests/corpus/pydicom-dicom.tsv ${CMAKE_CURRENT_BINARY_DIR}/pydicom-corpus)
+set_tests_properties(cli.pydicom_dicom_corpus PROPERTIES LABELS gpu SKIP_RETURN_CODE 77 TIMEOUT 900)
 # A reader crash under vesalius-render is a message and exit 1 (the probe isolates it), not a signal.
 add_test(NAME cli.render_reader_crash_is_a_message COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/reader-crash.sh $<TARGET_FILE:vesalius-render> ${CMAKE_CURRENT_BINARY_DIR}/reader-crash)

@@ -74,3 +74,10 @@ add_executable(ves_gui_labels_tests LabelsWindowTest.cpp)
 target_link_libraries(ves_gui_labels_tests PRIVATE ves_app Qt6::Test ves_warnings)
 add_test(NAME gui.labels COMMAND ves_gui_labels_tests -platform xcb)
 set_tests_properties(gui.labels PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb" TIMEOUT 600 RESOURCE_LOCK x_display)
+
+# pydicom's DICOM test files opened in the window (issue 15; tests/corpus/pydicom-dicom.tsv).
+add_executable(ves_gui_dicom_corpus_tests DicomCorpusWindowTest.cpp)
+target_link_libraries(ves_gui_dicom_corpus_tests PRIVATE ves_app Qt6::Test ves_warnings)
+target_compile_definitions(ves_gui_dicom_corpus_tests PRIVATE VES_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}/tests" VES_PYDICOM_TEST_FILES="${VES_PYDICOM_TEST_FILES}")
+add_test(NAME gui.pydicom_dicom_corpus COMMAND ves_gui_dicom_corpus_tests -platform xcb)
+set_tests_properties(gui.pydicom_dicom_corpus PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb" TIMEOUT 900)

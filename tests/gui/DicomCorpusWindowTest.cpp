@@ -1,0 +1,80 @@
+// pydicom's DICOM test files in the window (issue 15): each, alone in a folder, opened the way a
+// student opens a data set (File > Open data set: the probe in its own process, then the load).
+// The window never goes down; a greyscale image opens with the size the table says, any other
+// file shows a message that names it and says what it is, and the open data set stays as it was.
+// The expectations are tests/corpus/pydicom-dicom.tsv, shared with the core and CLI tests.
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "../corpus/PydicomCorpus.hpp"
+#include "WindowTestSupport.hpp"
+#include "app/MainWindow.hpp"
+#include "core/io/SessionFile.hpp"
+
+using namespace ves;
+namespace fs = std::filesystem;
+
+class DicomCorpusWindowTest : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { test::openPhantomWindow(m_window); }
+
+    void everyPydicomFileOpensOrIsReportedByWhatItIs()
+    {
+        if (!fs::is_directory(test::pydicomCorpusDir()))
+            QSKIP(test::pydicomCorpusMissing().c_str());
+        const std::map<std::string, test::CorpusExpectation> table = test::readPydicomCorpusTable();
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        int opened = 0, refused = 0;
+        for (const auto& [name, expectation] : table) {
+            const fs::path source = test::pydicomCorpusDir() / name;
+            QVERIFY2(fs::is_regular_file(source), name.c_str());
+            const fs::path folder = fs::path(dir.path().toStdString()) / fs::path(name).stem();
+            fs::create_directories(folder);
+            fs::copy_file(source, folder / name);
+            DatasetSpec spec;
+            spec.ct = folder;
+            const std::string before = m_window->dataset()->name;
+            const std::string scene = writeSessionJson(m_window->scene());
+            QSignalSpy finished(m_window.get(), &MainWindow::loadFinished);
+            m_window->openDataset(spec);
+            QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 60000);
+            const bool ok = finished.first().first().toBool();
+            const QString context = QString::fromStdString(name) + ": " + m_window->lastMessage();
+            QVERIFY2(ok == expectation.opens, qPrintable(context));
+            if (ok) {
+                const glm::ivec3 d = m_window->dataset()->ct.grid.dims;
+                const std::string dims = std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z);
+                QVERIFY2(dims == expectation.detail,
+                         qPrintable(context + " opened as " + QString::fromStdString(dims)));
+                ++opened;
+            } else {
+                QVERIFY2(m_window->lastMessage().contains(QString::fromStdString(expectation.detail)),
+                         qPrintable(context));
+                QVERIFY2(m_window->lastMessage().contains(QString::fromStdString(name)), qPrintable(context));
+                QVERIFY2(!m_window->lastMessage().contains("vesalius-probe"),
+                         qPrintable(context)); // its chatter stays out
+                QVERIFY2(m_window->dataset()->name == before, qPrintable(context));
+                QVERIFY2(writeSessionJson(m_window->scene()) == scene, qPrintable(context));
+                ++refused;
+            }
+        }
+        qInfo("%d opened, %d refused with their kind named", opened, refused);
+        QTRY_VERIFY_WITH_TIMEOUT(m_window->canvas()->frameCount() > 0, 20000);
+        QVERIFY2(m_window->canvas()->lastError().isEmpty(), qPrintable(m_window->canvas()->lastError()));
+    }
+
+    void cleanupTestCase() { m_window.reset(); }
+
+private:
+    std::unique_ptr<MainWindow> m_window;
+};
+
+int main(int argc, char** argv)
+{
+    return ves::test::runWindowTest<DicomCorpusWindowTest>(argc, argv, "ves_gui_dicom_corpus_tests");
+}
+
+#include "DicomCorpusWindowTest.moc"
