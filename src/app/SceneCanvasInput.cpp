@@ -51,13 +51,13 @@ int SceneCanvas::segmentAt(QPointF positionLogical) const
     const IdMap& map = *m_idMap;
     if (map.width <= 0 || map.height <= 0)
         return -1;
-    // The map may be a reduced-resolution frame's; it is stored bottom row first.
+    // The map may be a reduced-resolution frame's (top row first, like the widget).
     const int x = static_cast<int>(px.x * map.width / m_frameSizePx.x);
     const int yDown = static_cast<int>(px.y * map.height / m_frameSizePx.y);
     if (x < 0 || yDown < 0 || x >= map.width || yDown >= map.height)
         return -1;
-    const std::size_t i = static_cast<std::size_t>(map.height - 1 - yDown) * static_cast<std::size_t>(map.width) +
-                          static_cast<std::size_t>(x);
+    const std::size_t i =
+        static_cast<std::size_t>(yDown) * static_cast<std::size_t>(map.width) + static_cast<std::size_t>(x);
     if (map.depthMm[i] < 0.0f || map.segment[i] == 0)
         return -1;
     return static_cast<int>(map.segment[i]);

@@ -12,17 +12,10 @@ IdImage toIdImage(const IdMap& map)
     image.width = map.width;
     image.height = map.height;
     const std::size_t n = static_cast<std::size_t>(map.width) * static_cast<std::size_t>(map.height);
-    image.segmentIds.resize(n);
+    image.segmentIds = map.segment; // both top row first
     image.foreground.resize(n);
-    for (int y = 0; y < map.height; ++y) {
-        const std::size_t from = static_cast<std::size_t>(map.height - 1 - y) * static_cast<std::size_t>(map.width);
-        const std::size_t to = static_cast<std::size_t>(y) * static_cast<std::size_t>(map.width);
-        for (int x = 0; x < map.width; ++x) {
-            image.segmentIds[to + static_cast<std::size_t>(x)] = map.segment[from + static_cast<std::size_t>(x)];
-            image.foreground[to + static_cast<std::size_t>(x)] =
-                map.depthMm[from + static_cast<std::size_t>(x)] >= 0.0f;
-        }
-    }
+    for (std::size_t i = 0; i < n; ++i)
+        image.foreground[i] = map.depthMm[i] >= 0.0f;
     return image;
 }
 

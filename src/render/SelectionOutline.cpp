@@ -23,17 +23,18 @@ int SelectionOutline::draw(const IdMap& map, int segment, const RenderTarget& ta
 {
     if (segment < 1 || map.width <= 0 || map.height <= 0 || target.width <= 0 || target.height <= 0)
         return 0;
-    // The structure's mask and its bounding box in map pixels (rows bottom first, as GL has them).
+    // The structure's mask and its bounding box in GL pixels (rows bottom first, as the texture
+    // wants them; the map's rows are top first).
     std::vector<std::uint8_t> mask(map.segment.size(), 0);
     int count = 0;
     glm::ivec2 lo(map.width, map.height), hi(-1, -1);
     for (int y = 0; y < map.height; ++y)
         for (int x = 0; x < map.width; ++x) {
-            const std::size_t i =
-                static_cast<std::size_t>(y) * static_cast<std::size_t>(map.width) + static_cast<std::size_t>(x);
+            const std::size_t i = static_cast<std::size_t>(map.height - 1 - y) * static_cast<std::size_t>(map.width) +
+                                  static_cast<std::size_t>(x);
             if (map.segment[i] != static_cast<std::uint32_t>(segment) || map.depthMm[i] < 0.0f)
                 continue;
-            mask[i] = 1;
+            mask[static_cast<std::size_t>(y) * static_cast<std::size_t>(map.width) + static_cast<std::size_t>(x)] = 1;
             ++count;
             lo = glm::min(lo, glm::ivec2(x, y));
             hi = glm::max(hi, glm::ivec2(x, y));

@@ -362,9 +362,14 @@ IdMap VolumeRenderer::readIdMap() const
                       texels.data());
     map.segment.resize(texels.size() / 2);
     map.depthMm.resize(texels.size() / 2);
-    for (std::size_t i = 0; i < map.segment.size(); ++i) {
-        map.segment[i] = texels[2 * i];
-        std::memcpy(&map.depthMm[i], &texels[2 * i + 1], 4);
+    const std::size_t width = static_cast<std::size_t>(m_idWidth);
+    for (std::size_t glRow = 0; glRow < static_cast<std::size_t>(m_idHeight); ++glRow) {
+        const std::size_t row = static_cast<std::size_t>(m_idHeight) - 1 - glRow; // GL's rows are bottom first
+        for (std::size_t x = 0; x < width; ++x) {
+            const std::size_t from = glRow * width + x, to = row * width + x;
+            map.segment[to] = texels[2 * from];
+            std::memcpy(&map.depthMm[to], &texels[2 * from + 1], 4);
+        }
     }
     return map;
 }

@@ -40,7 +40,8 @@ struct RenderOptions {
     glm::ivec4 tilePx{0};
 };
 
-// Per pixel (bottom row first): the segment contributing most to the colour (0 = none) and the
+// Per pixel, row 0 at the top and row-major like IdImage and the PNG (readIdMap turns GL's
+// bottom-first rows over): the segment contributing most to the colour (0 = none) and the
 // distance in mm along the ray from its entry into the volume to that sample (-1 = none).
 struct IdMap {
     int width = 0, height = 0;

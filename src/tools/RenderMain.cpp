@@ -403,13 +403,13 @@ void writeIdMap(const std::string& path, const ves::IdMap& map, const ves::Scene
     out.imbue(std::locale::classic());
     // Rows top first, like the PNG; label values of the data set (0 = background).
     out << "{\"width\": " << map.width << ", \"height\": " << map.height << ", \"label\": [";
-    for (int y = map.height - 1, n = 0; y >= 0; --y)
+    for (int y = 0, n = 0; y < map.height; ++y)
         for (int x = 0; x < map.width; ++x, ++n) {
             const std::uint32_t seg = map.segment[static_cast<std::size_t>(y) * map.width + x];
             out << (n ? "," : "") << (seg < scene.segments.size() ? scene.segments[seg].labelValue : 0);
         }
     out << "], \"depth_mm\": [";
-    for (int y = map.height - 1, n = 0; y >= 0; --y)
+    for (int y = 0, n = 0; y < map.height; ++y)
         for (int x = 0; x < map.width; ++x, ++n)
             out << (n ? "," : "") << map.depthMm[static_cast<std::size_t>(y) * map.width + x];
     out << "]}\n";

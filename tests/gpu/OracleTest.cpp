@@ -505,7 +505,7 @@ void expectStackPixel(Stack& s, double focus, const std::string& what)
     // The ID map names the sample of the largest (1 - A) a and its depth: the middle of its layer,
     // z = 3 i + 1 from the entry face, so (3 i + 1.5) voxels along the ray.
     const IdMap ids = renderer.readIdMap();
-    const std::size_t centre = static_cast<std::size_t>(kStackSize - 1 - c) * kStackSize + c;
+    const std::size_t centre = static_cast<std::size_t>(c) * kStackSize + c;
     ASSERT_GE(e.idPosition, 0);
     EXPECT_EQ(s.scene.segments[ids.segment[centre]].labelValue, s.slabAt[static_cast<std::size_t>(e.idPosition)] + 1)
         << what << ": ID map";

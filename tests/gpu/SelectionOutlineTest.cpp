@@ -35,7 +35,7 @@ double hueDistance(double a, double b)
 
 struct Frame {
     std::vector<std::uint8_t> rgba; // top row first
-    IdMap ids;                      // bottom row first
+    IdMap ids;                      // top row first
 };
 
 } // namespace
@@ -73,7 +73,7 @@ TEST_P(SelectionOutlineTest, OutlineInTheSelectionColourAndTheOrganKeepsItsHue)
     const auto inOrgan = [&](int x, int yTop) {
         if (x < 0 || yTop < 0 || x >= w || yTop >= h)
             return false;
-        const std::size_t i = static_cast<std::size_t>(h - 1 - yTop) * w + x; // the map is bottom row first
+        const std::size_t i = static_cast<std::size_t>(yTop) * w + x;
         return selected.ids.segment[i] == organ && selected.ids.depthMm[i] >= 0.0f;
     };
     const auto distance = [&](int x, int y) {
