@@ -45,9 +45,13 @@ add_library(ves_io STATIC
   io/DatasetCompanions.cpp
   io/DicomSeries.cpp
   io/HeaderValidation.cpp
+  io/MetaImageHeader.cpp
+  io/NiftiHeader.cpp
+  io/NrrdHeader.cpp
   io/SessionFile.cpp
   io/TotalSegmentator.cpp
   io/VolumeIO.cpp
+  io/VtiHeader.cpp
   io/VtkReading.cpp)
 target_link_libraries(ves_io
   PUBLIC ves_core
