@@ -31,6 +31,10 @@ add_library(ves_core STATIC
   labels/LayoutGeometry.cpp
   labels/SegmentAnchors.cpp
   phantom/Phantom.cpp
+  phantom/PhantomGeometry.cpp
+  phantom/PhantomModel.cpp
+  phantom/PhantomSkeleton.cpp
+  phantom/PhantomSoftTissue.cpp
   quiz/Quiz.cpp
   util/Strings.cpp
   util/TextFile.cpp)

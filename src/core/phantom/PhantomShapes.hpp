@@ -1,8 +1,8 @@
 #pragma once
-// Implicit shapes and the slab painter of the procedural torso phantom (Phantom.cpp). All lengths
-// are millimetres in world (RAS) space; signed distances are negative inside. Most distances are
-// first-order approximations that are exact on the surface, which is all the partial-volume blend
-// (about one voxel wide) needs.
+// Implicit shapes and the slab painter of the procedural torso phantom (Phantom.cpp and the
+// Phantom*.cpp files it assembles). All lengths are millimetres in world (RAS) space; signed
+// distances are negative inside. Most distances are first-order approximations that are exact on
+// the surface, which is all the partial-volume blend (about one voxel wide) needs.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
