@@ -28,7 +28,9 @@ add_library(ves_core STATIC
   labels/LabelCoherence.cpp
   labels/LabelLayout.cpp
   labels/LabelLayoutCheck.cpp
+  labels/LabelPlacer.cpp
   labels/LayoutGeometry.cpp
+  labels/LeaderRouting.cpp
   labels/SegmentAnchors.cpp
   phantom/Phantom.cpp
   phantom/PhantomGeometry.cpp
