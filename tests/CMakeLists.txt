@@ -24,6 +24,7 @@ add_executable(ves_unit_tests
   unit/io/DicomTest.cpp
   unit/io/HostileCatalogueTest.cpp
   unit/io/SessionMatchingTest.cpp
+  unit/io/SessionTest.cpp
   unit/io/TotalSegmentatorTest.cpp
   unit/io/VolumeIOTest.cpp
   unit/labels/ConvexHullTest.cpp
@@ -35,8 +36,10 @@ add_executable(ves_unit_tests
   unit/labels/LayoutGeometryTest.cpp
   unit/labels/SegmentAnchorsTest.cpp
   unit/model/AnatomyTest.cpp
+  unit/model/CameraTest.cpp
   unit/model/LensDefaultsTest.cpp
-  unit/model/SceneTest.cpp
+  unit/model/SegmentFramingTest.cpp
+  unit/model/TransferFunctionTest.cpp
   unit/model/VolumeTest.cpp
   unit/phantom/PhantomTest.cpp
   unit/quiz/QuizTest.cpp

@@ -1,7 +1,6 @@
 // Sessions applied to other data (issue 12): structures are matched by name (default caption,
 // then localized captions and synonyms), never by label value; structures the data lacks are
-// named in the warning; sessions without names (older versions) still apply by label value. Also
-// the render settings the window remembers: only what differs from the defaults, validated.
+// named in the warning; sessions without names (older versions) still apply by label value.
 #include "TestUtil.hpp"
 #include "core/Error.hpp"
 #include "core/io/SessionFile.hpp"
@@ -143,27 +142,4 @@ TEST(SessionMatching, SessionsWithoutNamesApplyByLabelValue)
         },
         {"bad.json", "segments[0].name", "must be a string"});
     EXPECT_EQ(data.scene.revision, before.revision);
-}
-
-TEST(RememberedSettings, OnlyChangedFieldsAreWrittenAndReadBackOntoTheDefaults)
-{
-    EXPECT_EQ(writeRenderSettingsJson(RenderSettings{}), "{}");
-    RenderSettings s;
-    s.shading = s.shading == ShadingMode::Tone ? ShadingMode::None : ShadingMode::Tone;
-    s.smoothBoundaries = !s.smoothBoundaries;
-    s.weights.segment = 3.5;
-    s.background = {1.0f, 1.0f, 1.0f};
-    const std::string json = writeRenderSettingsJson(s);
-    EXPECT_EQ(json.find("ambient"), std::string::npos) << json; // unchanged: follows the defaults
-    Diagnostics d;
-    const RenderSettings back = readRenderSettingsJson(json, "settings", d);
-    EXPECT_TRUE(d.warnings.empty());
-    EXPECT_EQ(back.shading, s.shading);
-    EXPECT_EQ(back.smoothBoundaries, s.smoothBoundaries);
-    EXPECT_EQ(back.weights.segment, 3.5);
-    EXPECT_EQ(back.background, s.background);
-    EXPECT_EQ(back.ambient, RenderSettings{}.ambient);
-    expectThrowsWith([&] { readRenderSettingsJson(R"({"ert_threshold": 7})", "remembered settings", d); },
-                     {"remembered settings", "settings.ert_threshold"});
-    expectThrowsWith([&] { readRenderSettingsJson("{", "remembered settings", d); }, {"malformed JSON"});
 }

@@ -159,7 +159,7 @@ float colorDistance(const glm::vec3& a, const glm::vec3& b)
 
 } // namespace
 
-TEST(TotalSegmentatorTable, CoversTheRealClassList)
+TEST(TotalSegmentator, TableCoversTheRealClassList)
 {
     if (!std::filesystem::exists(kRealClasses))
         GTEST_SKIP() << "real data absent: " << kRealClasses << " (see shared/data/README.md)";
@@ -173,17 +173,17 @@ TEST(TotalSegmentatorTable, CoversTheRealClassList)
     }
 }
 
-TEST(TotalSegmentatorTable, KnowsEveryV1ClassInABodySystem)
+TEST(TotalSegmentator, TableKnowsEveryV1ClassInABodySystem)
 {
     expectAllInSystems(kV1Classes, 104);
 }
 
-TEST(TotalSegmentatorTable, KnowsEveryV2ClassInABodySystem)
+TEST(TotalSegmentator, TableKnowsEveryV2ClassInABodySystem)
 {
     expectAllInSystems(kV2Classes, 117);
 }
 
-TEST(TotalSegmentatorTable, LookupIgnoresCaseBlanksAndMaskSuffix)
+TEST(TotalSegmentator, TableLookupIgnoresCaseBlanksAndMaskSuffix)
 {
     EXPECT_TRUE(ves::isKnownTotalSegmentatorClass("Vertebrae_l3"));
     EXPECT_TRUE(ves::isKnownTotalSegmentatorClass(" kidney_left.nii.gz "));
@@ -192,7 +192,7 @@ TEST(TotalSegmentatorTable, LookupIgnoresCaseBlanksAndMaskSuffix)
     EXPECT_FALSE(ves::isKnownTotalSegmentatorClass(""));
 }
 
-TEST(TotalSegmentatorTable, AllTableColoursAreDistinct)
+TEST(TotalSegmentator, TableColoursAreAllDistinct)
 {
     std::vector<std::string> all = kV1Classes;
     for (const std::string& n : kV2Classes)
@@ -209,7 +209,7 @@ TEST(TotalSegmentatorTable, AllTableColoursAreDistinct)
                 << anatomy.findLabel(static_cast<std::int64_t>(j + 1))->defaultCaption();
 }
 
-TEST(TotalSegmentatorCaption, TableCaptions)
+TEST(TotalSegmentator, CaptionsFromTheTable)
 {
     EXPECT_EQ(ves::captionForClass("vertebrae_L3"), "Vertebra L3");
     EXPECT_EQ(ves::captionForClass("rib_left_7"), "Rib 7 (left)");
@@ -219,7 +219,7 @@ TEST(TotalSegmentatorCaption, TableCaptions)
     EXPECT_EQ(ves::captionForClass("liver"), "Liver");
 }
 
-TEST(TotalSegmentatorCaption, GeneratedForUnknownNames)
+TEST(TotalSegmentator, CaptionsGeneratedForUnknownNames)
 {
     EXPECT_EQ(ves::captionForClass("vertebrae_T13"), "Vertebra T13");
     EXPECT_EQ(ves::captionForClass("rib_right_13"), "Rib 13 (right)");
@@ -237,7 +237,7 @@ TEST(TotalSegmentatorCaption, GeneratedForUnknownNames)
     EXPECT_EQ(ves::captionForClass("n\xC3\xA4rv_left"), "N\xC3\xA4rv (left)"); // UTF-8 passes through
 }
 
-TEST(TotalSegmentatorClassList, ParsesTabsSpacesCommentsAndExtraColumns)
+TEST(TotalSegmentator, ClassListParsesTabsSpacesCommentsAndExtraColumns)
 {
     const std::vector<SegmentClass> c = ves::parseClassList("# TotalSegmentator classes\n"
                                                             "\n"
@@ -258,7 +258,7 @@ TEST(TotalSegmentatorClassList, ParsesTabsSpacesCommentsAndExtraColumns)
     EXPECT_EQ(c[3].name, "left lobe of liver");
 }
 
-TEST(TotalSegmentatorClassList, HandlesCrlfBomAndHeader)
+TEST(TotalSegmentator, ClassListHandlesCrlfBomAndHeader)
 {
     const std::vector<SegmentClass> c =
         ves::parseClassList("\xEF\xBB\xBF# comment\r\nid\tname\tvoxels\r\n1\tspleen\t10\r\n\r\n2\tliver\r\n", "l.tsv");
@@ -268,7 +268,7 @@ TEST(TotalSegmentatorClassList, HandlesCrlfBomAndHeader)
     EXPECT_EQ(c[1].name, "liver");
 }
 
-TEST(TotalSegmentatorClassList, ReportsMalformedLinesWithLineNumbers)
+TEST(TotalSegmentator, ClassListReportsMalformedLinesWithLineNumbers)
 {
     expectLoadError([] { ves::parseClassList("1\tspleen\n# note\nx\tliver\n", "list.txt"); },
                     {"list.txt:3:", "'x'", "integer"});
@@ -287,7 +287,7 @@ TEST(TotalSegmentatorClassList, ReportsMalformedLinesWithLineNumbers)
     expectLoadError([] { ves::parseClassList("", "empty.txt"); }, {"empty.txt", "no classes"});
 }
 
-TEST(TotalSegmentatorClassList, ReadsFilesAndNamesMissingOnes)
+TEST(TotalSegmentator, ClassListReadsFilesAndNamesMissingOnes)
 {
     const std::filesystem::path dir = std::filesystem::temp_directory_path() / "ves_totalseg_test";
     std::filesystem::create_directories(dir);
@@ -312,7 +312,7 @@ TEST(TotalSegmentatorClassList, ReadsFilesAndNamesMissingOnes)
     std::filesystem::remove_all(dir);
 }
 
-TEST(TotalSegmentatorExtension, ParsesCaretLabelTable)
+TEST(TotalSegmentator, ExtensionParsesCaretLabelTable)
 {
     std::string xml = R"(<?xml version="1.0" encoding="UTF-8"?>
 <CaretExtension>
@@ -339,7 +339,7 @@ TEST(TotalSegmentatorExtension, ParsesCaretLabelTable)
     EXPECT_EQ(c[2].name, "kidney_left");
 }
 
-TEST(TotalSegmentatorExtension, RejectsMalformedOrMissingTables)
+TEST(TotalSegmentator, ExtensionRejectsMalformedOrMissingTables)
 {
     expectLoadError(
         [] {
@@ -363,7 +363,7 @@ TEST(TotalSegmentatorExtension, RejectsMalformedOrMissingTables)
         {"s.nii", "twice"});
 }
 
-TEST(TotalSegmentatorAnatomy, GroupsVertebraeUnderTheVertebralColumn)
+TEST(TotalSegmentator, AnatomyGroupsVertebraeUnderTheVertebralColumn)
 {
     const Anatomy anatomy = ves::buildTotalSegmentatorAnatomy(numbered(kV1Classes));
     EXPECT_EQ(anatomy.root.defaultName(), "Body");
@@ -390,7 +390,7 @@ TEST(TotalSegmentatorAnatomy, GroupsVertebraeUnderTheVertebralColumn)
     EXPECT_EQ(childNamed(anatomy.root, "Urinary system")->name.at("la"), "Systema urinarium");
 }
 
-TEST(TotalSegmentatorAnatomy, RealClassesGetDistinctColours)
+TEST(TotalSegmentator, AnatomyGivesRealClassesDistinctColours)
 {
     if (!std::filesystem::exists(kRealClasses))
         GTEST_SKIP() << "real data absent: " << kRealClasses << " (see shared/data/README.md)";
@@ -416,7 +416,7 @@ TEST(TotalSegmentatorAnatomy, RealClassesGetDistinctColours)
         }
 }
 
-TEST(TotalSegmentatorAnatomy, UnknownClassesGoToOtherStructures)
+TEST(TotalSegmentator, AnatomyPutsUnknownClassesInOtherStructures)
 {
     const Anatomy anatomy = ves::buildTotalSegmentatorAnatomy(
         {{0, "background"}, {5, "liver"}, {200, "tumour_left"}, {201, "lesion"}, {202, ""}});
@@ -437,7 +437,7 @@ TEST(TotalSegmentatorAnatomy, UnknownClassesGoToOtherStructures)
     EXPECT_EQ(anatomy.findLabel(202)->defaultCaption(), "Structure 202");
 }
 
-TEST(TotalSegmentatorAnatomy, RejectsDuplicateAndNegativeIds)
+TEST(TotalSegmentator, AnatomyRejectsDuplicateAndNegativeIds)
 {
     expectLoadError([] { ves::buildTotalSegmentatorAnatomy({{1, "spleen"}, {1, "liver"}}); }, {"1", "twice"});
     expectLoadError([] { ves::buildTotalSegmentatorAnatomy({{-1, "spleen"}}); }, {"-1", "negative"});

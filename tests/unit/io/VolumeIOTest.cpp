@@ -199,7 +199,7 @@ TEST(VolumeIO, LabelMapRoundTrip)
 
 // --- hostile inputs ---------------------------------------------------------------------------
 
-TEST(HostileInput, MissingFileAndUnknownFormat)
+TEST(VolumeIO, HostileMissingFileAndUnknownFormat)
 {
     TempDir dir;
     expectThrowsWith([&] { load(dir / "nothing.nii"); }, {"nothing.nii", "not found"});
@@ -207,7 +207,7 @@ TEST(HostileInput, MissingFileAndUnknownFormat)
     expectThrowsWith([&] { load(dir / "notes.txt"); }, {"notes.txt", "unknown volume format"});
 }
 
-TEST(HostileInput, NiftiHeaderProblems)
+TEST(VolumeIO, HostileNiftiHeaderProblems)
 {
     TempDir dir;
     const auto p = dir / "h.nii";
@@ -244,7 +244,7 @@ TEST(HostileInput, NiftiHeaderProblems)
     }
 }
 
-TEST(HostileInput, TruncatedGzipNifti)
+TEST(VolumeIO, HostileTruncatedGzipNifti)
 {
     TempDir dir;
     writeVolume(rampVolume({20, 20, 20}, glm::dmat4(1.0)), dir / "full.nii.gz");
@@ -254,7 +254,7 @@ TEST(HostileInput, TruncatedGzipNifti)
     expectThrowsWith([&] { load(dir / "cut.nii.gz"); }, {"cut.nii.gz"});
 }
 
-TEST(HostileInput, MetaImageProblems)
+TEST(VolumeIO, HostileMetaImageProblems)
 {
     TempDir dir;
     const auto p = dir / "m.mha";
@@ -274,7 +274,7 @@ TEST(HostileInput, MetaImageProblems)
     }
 }
 
-TEST(HostileInput, NrrdProblems)
+TEST(VolumeIO, HostileNrrdProblems)
 {
     TempDir dir;
     const auto p = dir / "n.nrrd";
@@ -299,7 +299,7 @@ TEST(HostileInput, NrrdProblems)
     }
 }
 
-TEST(HostileInput, VtiDeepNestingAndTruncatedAppendedData)
+TEST(VolumeIO, HostileVtiDeepNestingAndTruncatedAppendedData)
 {
     TempDir dir;
     std::string deep = "<?xml version=\"1.0\"?><VTKFile type=\"ImageData\"><ImageData WholeExtent=\"0 1 0 1 0 1\">";
@@ -317,7 +317,7 @@ TEST(HostileInput, VtiDeepNestingAndTruncatedAppendedData)
 
 // --- real data ------------------------------------------------------------------------------------
 
-TEST(RealData, TotalSegmentatorCtAndLabelsLoadWithTheRightGeometry)
+TEST(VolumeIO, RealTotalSegmentatorCtAndLabelsLoadWithTheRightGeometry)
 {
     const auto dir = realDataDir();
     if (!std::filesystem::exists(dir / "ct.nii.gz"))

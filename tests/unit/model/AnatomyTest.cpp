@@ -158,3 +158,36 @@ TEST(Anatomy, LabelIndexAgreesWithFindLabel)
     EXPECT_EQ(scene.segments[2].color, *a.findLabel(7)->color);
     EXPECT_EQ(scene.segments[3].color, distinctColor(3)); // 8 is not described
 }
+
+TEST(Anatomy, RolesAreParsedFromGroupsAndLabelsAndWrittenBack)
+{
+    const Anatomy a = parseAnatomyXml(R"(<group><name>Body</name>
+      <group><name>Wall</name><role>context</role>
+        <label><id>1</id><caption>Plate</caption></label>
+        <label><id>2</id><caption>Special</caption><role>focus</role></label>
+        <group><name>Inner</name><label><id>3</id><caption>Deep</caption></label></group>
+      </group>
+      <group><name>Organs</name><label><id>4</id><caption>Kidney</caption></label>
+        <label><id>5</id><caption>Femur</caption></label></group>
+      <group><name>Soft</name><label><id>6</id><caption>Subcutaneous fat</caption></label></group>
+    </group>)",
+                                      "roles.xml");
+    const auto roles = resolveRoles(a);
+    EXPECT_EQ(roles.at(1), AnatomyRole::Context); // from its group
+    EXPECT_EQ(roles.at(2), AnatomyRole::Focus);   // its own role wins
+    EXPECT_EQ(roles.at(3), AnatomyRole::Context); // inherited through a nested group
+    EXPECT_EQ(roles.at(4), AnatomyRole::Focus);   // no role anywhere: an organ by name
+    EXPECT_EQ(roles.at(5), AnatomyRole::Context); // no role anywhere: a bone by name
+    EXPECT_EQ(roles.at(6), AnatomyRole::Context); // fat by name
+    const Anatomy b = parseAnatomyXml(writeAnatomyXml(a), "written.xml");
+    EXPECT_EQ(b.findLabel(2)->role, AnatomyRole::Focus);
+    EXPECT_EQ(b.root.groups.at(0).role, AnatomyRole::Context);
+    EXPECT_EQ(resolveRoles(b), roles);
+    expectThrowsWith(
+        [] {
+            parseAnatomyXml(
+                "<group><name>B</name><label><id>1</id><caption>X</caption><role>main</role></label></group>",
+                "bad.xml");
+        },
+        {"bad.xml:1", "role 'main' is not context or focus"});
+}

@@ -17,7 +17,7 @@ VolumeGrid grid(glm::ivec3 dims, glm::dvec3 spacing = glm::dvec3(1.0))
 }
 } // namespace
 
-TEST(LabelMap, SparseAndNegativeValuesBecomeDenseIndices)
+TEST(Volume, LabelMapSparseAndNegativeValuesBecomeDenseIndices)
 {
     const VolumeGrid g = grid({4, 1, 1});
     const LabelMap map = makeLabelMap(g, ScalarType::Int32, {0, 70000, -5, 70000}, "test");
@@ -30,12 +30,12 @@ TEST(LabelMap, SparseAndNegativeValuesBecomeDenseIndices)
     EXPECT_EQ(map.segmentOfValue(3), -1);
 }
 
-TEST(LabelMap, WrongVoxelCountIsRejected)
+TEST(Volume, LabelMapWithTheWrongVoxelCountIsRejected)
 {
     EXPECT_THROW(makeLabelMap(grid({2, 2, 2}), ScalarType::UInt8, {0, 1}, "x"), LoadError);
 }
 
-TEST(LabelMap, TooManyDistinctLabelsIsRejectedWithHint)
+TEST(Volume, LabelMapWithTooManyDistinctLabelsIsRejectedWithHint)
 {
     std::vector<std::int64_t> values(70000);
     for (std::size_t i = 0; i < values.size(); ++i)
@@ -49,7 +49,7 @@ TEST(LabelMap, TooManyDistinctLabelsIsRejectedWithHint)
     }
 }
 
-TEST(VolumeGrid, PermutedAndFlippedGridIsSamePhysicalGrid)
+TEST(Volume, PermutedAndFlippedGridIsSamePhysicalGrid)
 {
     VolumeGrid a = grid({3, 4, 5}, {1.0, 2.0, 3.0});
     // b walks z first, flipped x: b(i,j,k) covers a(x = 2 - k, y = j, z = i).
@@ -72,7 +72,7 @@ TEST(VolumeGrid, PermutedAndFlippedGridIsSamePhysicalGrid)
                 EXPECT_EQ(aligned.labelValues[aligned.at(x, y, z)], 1 + x + 10 * y + 100 * z);
 }
 
-TEST(VolumeGrid, DifferentGridIsRejectedNamingBoth)
+TEST(Volume, DifferentGridIsRejectedNamingBoth)
 {
     const VolumeGrid a = grid({3, 4, 5});
     const VolumeGrid b = grid({3, 4, 6});

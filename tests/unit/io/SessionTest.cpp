@@ -1,11 +1,17 @@
-#include <cmath>
+// Session files (core/io/SessionFile.hpp): a round trip restores the scene, unknown keys warn and
+// bad values are rejected without changing the scene, saving is atomic; and the render settings the
+// window remembers: only what differs from the defaults, validated. Sessions applied to other data:
+// SessionMatchingTest.cpp.
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
 
 #include "TestUtil.hpp"
 #include "core/Error.hpp"
 #include "core/io/AtomicFile.hpp"
 #include "core/io/SessionFile.hpp"
 #include "core/model/Camera.hpp"
-#include "core/model/TransferFunction.hpp"
 
 using namespace ves;
 using namespace ves::test;
@@ -20,62 +26,6 @@ Scene threeSegmentScene()
     return Scene::forData(&map, anatomy);
 }
 } // namespace
-
-TEST(TransferFunction, OpacityCorrectionIsExactAtTheExtremes)
-{
-    EXPECT_EQ(correctedOpacity(0.0, 2.0), 0.0);
-    EXPECT_EQ(correctedOpacity(1.0, 0.001), 1.0);
-    EXPECT_EQ(correctedOpacity(-0.1, 1.0), 0.0);
-    EXPECT_NEAR(correctedOpacity(0.5, 1.0), 0.5, 1e-15);
-    EXPECT_NEAR(correctedOpacity(0.5, 2.0), 0.75, 1e-15);
-    // Tiny opacity and step: no cancellation (the naive 1 - pow(1 - a, d) loses all digits).
-    EXPECT_NEAR(correctedOpacity(1e-12, 0.25) / 0.25e-12, 1.0, 1e-9);
-    // Composition of two half steps equals one full step.
-    const double half = correctedOpacity(0.3, 0.5);
-    EXPECT_NEAR(1.0 - (1.0 - half) * (1.0 - half), 0.3, 1e-15);
-}
-
-TEST(TransferFunction, JsonRoundTripAndInterpolation)
-{
-    const TransferFunction tf = parseTransferFunctionJson(
-        R"({"color": [[-1000, 0, 0, 0], [1000, 1, 0.5, 0]], "opacity": [[0, 0], [100, 0.5]]})", "t");
-    EXPECT_NEAR(tf.colorAt(0).r, 0.5f, 1e-6);
-    EXPECT_NEAR(tf.opacityAt(50), 0.25, 1e-12);
-    EXPECT_EQ(tf.opacityAt(-500), 0.0);
-    EXPECT_EQ(tf.opacityAt(5000), 0.5);
-    const TransferFunction back = parseTransferFunctionJson(writeTransferFunctionJson(tf), "w");
-    EXPECT_EQ(back.color.size(), 2u);
-    EXPECT_NEAR(back.opacityAt(50), 0.25, 1e-12);
-}
-
-TEST(TransferFunction, BadFilesAreRejected)
-{
-    const std::vector<std::pair<std::string, std::string>> cases = {
-        {"{", "malformed JSON"},
-        {"[]", "JSON object"},
-        {R"({"color": [[0,0,0,0]]})", "\"opacity\""},
-        {R"({"color": [[0,0,0]], "opacity": [[0,1]]})", "array of 4"},
-        {R"({"color": [[0,2,0,0]], "opacity": [[0,1]]})", "0..1"},
-        {R"({"color": [[0,0,0,0]], "opacity": [[0,1.5]]})", "0..1"},
-        {R"({"color": [[5,0,0,0],[1,0,0,0]], "opacity": [[0,1]]})", "sorted"},
-        {R"({"color": [[0,0,0,0]], "opacity": [[0,1]], "extra": 1})", "unknown key"},
-    };
-    for (const auto& [json, fragment] : cases)
-        expectThrowsWith([&] { parseTransferFunctionJson(json, "tf.json"); }, {"tf.json", fragment});
-}
-
-TEST(Camera, AnteriorViewLooksAtThePatientsFront)
-{
-    const Camera c = standardViewCamera(StandardView::Anterior, {0, 0, 0}, 100);
-    EXPECT_GT(c.positionMm().y, 0.0); // in front (anterior = +y)
-    EXPECT_NEAR(c.up().z, 1.0, 1e-12);
-    // Patient's right (+x) appears on the image's left.
-    EXPECT_NEAR(c.right().x, -1.0, 1e-12);
-    const Camera left = standardViewCamera(StandardView::Left, {0, 0, 0}, 100);
-    EXPECT_LT(left.positionMm().x, 0.0);
-    const Camera sup = standardViewCamera(StandardView::Superior, {0, 0, 0}, 100);
-    EXPECT_GT(sup.positionMm().z, 0.0);
-}
 
 TEST(Session, RoundTripRestoresEverything)
 {
@@ -156,4 +106,27 @@ TEST(Session, AtomicSaveKeepsTheOldFileWhenWritingFails)
     for (const auto& e : std::filesystem::directory_iterator(dir.path()))
         files += e.is_regular_file();
     EXPECT_EQ(files, 1u);
+}
+
+TEST(Session, RememberedSettingsHoldOnlyChangedFieldsAndReadBackOntoTheDefaults)
+{
+    EXPECT_EQ(writeRenderSettingsJson(RenderSettings{}), "{}");
+    RenderSettings s;
+    s.shading = s.shading == ShadingMode::Tone ? ShadingMode::None : ShadingMode::Tone;
+    s.smoothBoundaries = !s.smoothBoundaries;
+    s.weights.segment = 3.5;
+    s.background = {1.0f, 1.0f, 1.0f};
+    const std::string json = writeRenderSettingsJson(s);
+    EXPECT_EQ(json.find("ambient"), std::string::npos) << json; // unchanged: follows the defaults
+    Diagnostics d;
+    const RenderSettings back = readRenderSettingsJson(json, "settings", d);
+    EXPECT_TRUE(d.warnings.empty());
+    EXPECT_EQ(back.shading, s.shading);
+    EXPECT_EQ(back.smoothBoundaries, s.smoothBoundaries);
+    EXPECT_EQ(back.weights.segment, 3.5);
+    EXPECT_EQ(back.background, s.background);
+    EXPECT_EQ(back.ambient, RenderSettings{}.ambient);
+    expectThrowsWith([&] { readRenderSettingsJson(R"({"ert_threshold": 7})", "remembered settings", d); },
+                     {"remembered settings", "settings.ert_threshold"});
+    expectThrowsWith([&] { readRenderSettingsJson("{", "remembered settings", d); }, {"malformed JSON"});
 }
