@@ -1,23 +1,97 @@
-# Checks that run vesalius-render as a user does and measure its images.
+# The CLI as a user runs it: every cli.* case, and the checks that measure its images.
+
+# ves_cli_test(NAME <name> COMMAND <command> [<arg>...]
+#              [LABELS <label>...] [ENVIRONMENT <variable>=<value>...]
+#              [PASS_REGULAR_EXPRESSION <regex>] [SKIP_REGULAR_EXPRESSION <regex>]
+#              [TIMEOUT <seconds>] [WILL_FAIL])
+# One CLI case: add_test with the given properties (cases that render are labelled gpu).
+function(ves_cli_test)
+  cmake_parse_arguments(PARSE_ARGV 0 arg "WILL_FAIL" "NAME;PASS_REGULAR_EXPRESSION;SKIP_REGULAR_EXPRESSION;TIMEOUT"
+                        "COMMAND;LABELS;ENVIRONMENT")
+  if(NOT arg_NAME OR NOT arg_COMMAND OR arg_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "ves_cli_test(NAME <name> COMMAND <command>...): got '${ARGV}'")
+  endif()
+  add_test(NAME ${arg_NAME} COMMAND ${arg_COMMAND})
+  # One property a call, each value quoted: a list (several labels or variables) stays one value.
+  foreach(property LABELS ENVIRONMENT PASS_REGULAR_EXPRESSION SKIP_REGULAR_EXPRESSION TIMEOUT)
+    if(NOT "${arg_${property}}" STREQUAL "")
+      set_tests_properties(${arg_NAME} PROPERTIES ${property} "${arg_${property}}")
+    endif()
+  endforeach()
+  if(arg_WILL_FAIL)
+    set_tests_properties(${arg_NAME} PROPERTIES WILL_FAIL TRUE)
+  endif()
+endfunction()
+
 add_executable(ves_cli_lens_check LensCheck.cpp)
 add_executable(ves_cli_image_check ImageCheck.cpp)
 target_link_libraries(ves_cli_image_check PRIVATE ves_warnings PkgConfig::PNG)
 target_link_libraries(ves_cli_lens_check PRIVATE ves_warnings PkgConfig::PNG)
 
+set(_out ${CMAKE_CURRENT_BINARY_DIR})
+ves_cli_test(NAME cli.renders_phantom LABELS gpu COMMAND sh -c "\
+$<TARGET_FILE:vesalius-render> --phantom --phantom-voxel-mm 4 --size 96x80 --out ${_out}/cli-phantom.png && \
+$<TARGET_FILE:ves_cli_image_check> ${_out}/cli-phantom.png 96 80")
+ves_cli_test(NAME cli.frames_prints_median LABELS gpu
+             COMMAND vesalius-render --phantom --phantom-voxel-mm 4 --size 64x64 --frames 3 --out ${_out}/cli-frames.png
+             PASS_REGULAR_EXPRESSION "ms_per_frame_median: [0-9.]+\n$")
+ves_cli_test(NAME cli.bad_input_fails_with_message COMMAND vesalius-render --ct ${_out}/missing.nii WILL_FAIL)
+ves_cli_test(NAME cli.bad_input_message
+             COMMAND sh -c "$<TARGET_FILE:vesalius-render> --ct /nonexistent/ct.nii 2>&1 | grep -q 'ct.nii: file or folder not found'")
+ves_cli_test(NAME cli.labels_overlay_and_layout_json LABELS gpu
+             COMMAND sh -c "$<TARGET_FILE:vesalius-render> --phantom --phantom-voxel-mm 4 --size 480x360 --labels-overlay --select Liver --out ${_out}/cli-labels.png --layout-out ${_out}/cli-layout.json && grep -q '\"caption\": \"Liver\", .*\"selected\": true' ${_out}/cli-layout.json")
+ves_cli_test(NAME cli.label_coherence_prints_figures LABELS gpu
+             COMMAND vesalius-render --phantom --phantom-voxel-mm 6 --size 320x240 --label-coherence 3
+             PASS_REGULAR_EXPRESSION "mean_label_displacement_px_per_degree_coherent: [0-9.]+")
+ves_cli_test(NAME cli.bench_quick LABELS gpu TIMEOUT 300
+             COMMAND vesalius-bench --quick --out-dir ${_out}/bench-quick
+             PASS_REGULAR_EXPRESSION "wrote .*bench-quick")
+
+# GPU faults provoked for real (issue 7): a driver below OpenGL 4.5, no EGL vendor at all, and a
+# frame whose ray textures exceed what the driver can allocate (GL_OUT_OF_MEMORY from llvmpipe).
+set(_expect_failure ${CMAKE_CURRENT_SOURCE_DIR}/expect-failure.sh)
+ves_cli_test(NAME cli.gl_below_4_5_is_named LABELS gpu ENVIRONMENT "MESA_GL_VERSION_OVERRIDE=3.3"
+             COMMAND ${_expect_failure} "OpenGL 4.5 core context" $<TARGET_FILE:vesalius-render> --phantom
+                     --phantom-voxel-mm 8 --size 32x32 --out ${_out}/cli-gl33.png)
+ves_cli_test(NAME cli.missing_egl_is_named LABELS gpu
+             ENVIRONMENT "__EGL_VENDOR_LIBRARY_FILENAMES=${_out}/no-such-vendor.json"
+             COMMAND ${_expect_failure} "no headless EGL display" $<TARGET_FILE:vesalius-render> --phantom
+                     --phantom-voxel-mm 8 --size 32x32 --out ${_out}/cli-noegl.png)
+ves_cli_test(NAME cli.gpu_out_of_memory_is_named LABELS gpu SKIP_REGULAR_EXPRESSION "SKIPPED:"
+             ENVIRONMENT "SKIP_IF_IT_SUCCEEDS=this GPU holds a 16384^2 frame (8 GiB of ray textures)"
+             COMMAND ${_expect_failure} "GL_OUT_OF_MEMORY" $<TARGET_FILE:vesalius-render> --phantom
+                     --phantom-voxel-mm 8 --size 16384x16384 --out ${_out}/cli-oom.png)
+
+ves_cli_test(NAME cli.renders_in_german_locale LABELS gpu ENVIRONMENT "LC_ALL=de_DE.UTF-8"
+             COMMAND vesalius-render --phantom --phantom-voxel-mm 4 --size 64x64 --labels-overlay
+                     --out ${_out}/cli-de.png)
+# Smooth boundaries are the default: the default image is the smooth one, voxel boundaries differ,
+# and a wrong mode is refused with the choices.
+set(_b ${_out}/cli-boundaries)
+ves_cli_test(NAME cli.boundaries_default_is_smooth LABELS gpu COMMAND sh -c "\
+R='$<TARGET_FILE:vesalius-render> --phantom --phantom-voxel-mm 4 --size 96x96' && \
+$R --out ${_b}-default.png && $R --boundaries smooth --out ${_b}-smooth.png && \
+$R --boundaries voxel --out ${_b}-voxel.png && \
+cmp -s ${_b}-default.png ${_b}-smooth.png && ! cmp -s ${_b}-default.png ${_b}-voxel.png && \
+! $R --boundaries round 2>${_b}-error.txt && grep -q 'smooth or voxel' ${_b}-error.txt")
+
 # Issue 12: the lens at the default settings changes the image inside the disc (PSNR < 25 dB against
 # the image without the lens) and keeps it outside (>= 35 dB), for the command the issue names.
-add_test(NAME cli.lens_changes_inside_keeps_outside
-         COMMAND ves_cli_lens_check $<TARGET_FILE:vesalius-render> ${CMAKE_CURRENT_BINARY_DIR}/lens 0.5,0.55,0.3)
-set_tests_properties(cli.lens_changes_inside_keeps_outside PROPERTIES LABELS gpu TIMEOUT 300)
+ves_cli_test(NAME cli.lens_changes_inside_keeps_outside LABELS gpu TIMEOUT 300
+             COMMAND ves_cli_lens_check $<TARGET_FILE:vesalius-render> ${_out}/lens 0.5,0.55,0.3)
 
 # Issue 13.5: every numeric option refuses a value outside its declared range, with the range.
-add_test(NAME cli.options_outside_their_range_are_refused
-         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/out-of-range.sh $<TARGET_FILE:vesalius-render>)
+ves_cli_test(NAME cli.options_outside_their_range_are_refused
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/out-of-range.sh $<TARGET_FILE:vesalius-render>)
 
 # Issue 13 item 4: a label map of 65535 distinct values (the most the loader accepts) renders
 # through the CLI, and its labels show.
 add_executable(ves_cli_many_labels ManyLabelsCheck.cpp)
 target_link_libraries(ves_cli_many_labels PRIVATE ves_io ves_warnings PkgConfig::PNG)
-add_test(NAME cli.renders_65535_labels
-         COMMAND ves_cli_many_labels $<TARGET_FILE:vesalius-render> ${CMAKE_CURRENT_BINARY_DIR}/many-labels)
-set_tests_properties(cli.renders_65535_labels PROPERTIES LABELS gpu TIMEOUT 300)
+ves_cli_test(NAME cli.renders_65535_labels LABELS gpu TIMEOUT 300
+             COMMAND ves_cli_many_labels $<TARGET_FILE:vesalius-render> ${_out}/many-labels)
+
+# The hostile-input catalogue (tests/hostile): rejected cases must exit non-zero with the message
+# on stderr, warned ones render and print the warning.
+ves_cli_test(NAME cli.hostile_catalogue LABELS gpu TIMEOUT 600
+             COMMAND ves_hostile_cli_check $<TARGET_FILE:vesalius-render> ${_out}/cli-catalogue)

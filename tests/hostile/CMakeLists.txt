@@ -5,9 +5,6 @@ target_include_directories(ves_hostile PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ves_hostile PUBLIC ves_io PRIVATE ves_warnings ZLIB::ZLIB gdcmMSFF gdcmDSED gdcmCommon)
 
 # Runs vesalius-render on every case: rejected ones must exit non-zero with the message on
-# stderr, warned ones render and print the warning.
+# stderr, warned ones render and print the warning (the case cli.hostile_catalogue, tests/cli).
 add_executable(ves_hostile_cli_check HostileCliCheck.cpp)
 target_link_libraries(ves_hostile_cli_check PRIVATE ves_hostile ves_warnings)
-add_test(NAME cli.hostile_catalogue COMMAND ves_hostile_cli_check $<TARGET_FILE:vesalius-render>
-                                            ${CMAKE_CURRENT_BINARY_DIR}/cli-catalogue)
-set_tests_properties(cli.hostile_catalogue PROPERTIES LABELS gpu TIMEOUT 600)
