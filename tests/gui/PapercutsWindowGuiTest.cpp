@@ -102,7 +102,7 @@ int changedPixels(const QImage& a, const QImage& b, int threshold = 30)
 
 } // namespace
 
-class PapercutsWindowTest : public QObject {
+class PapercutsWindowGuiTest : public QObject {
     Q_OBJECT
 private slots:
     void init() { test::openPhantomWindow(m_window); }
@@ -452,7 +452,7 @@ private:
 
 int main(int argc, char** argv)
 {
-    return ves::test::runWindowTest<PapercutsWindowTest>(argc, argv, "ves_gui_papercut_tests");
+    return ves::test::runWindowTest<PapercutsWindowGuiTest>(argc, argv, "ves_gui_papercut_tests");
 }
 
-#include "PapercutsWindowTest.moc"
+#include "PapercutsWindowGuiTest.moc"

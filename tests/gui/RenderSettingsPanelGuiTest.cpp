@@ -41,7 +41,7 @@ bool near(const glm::vec3& a, const glm::vec3& b)
 
 } // namespace
 
-class RenderSettingsPanelTest : public QObject {
+class RenderSettingsPanelGuiTest : public QObject {
     Q_OBJECT
 private slots:
     void initTestCase() { std::setlocale(LC_NUMERIC, "C"); }
@@ -637,7 +637,7 @@ private:
 int main(int argc, char** argv)
 {
     QApplication app(argc, argv); // no GL: the panel is plain widgets
-    RenderSettingsPanelTest test;
+    RenderSettingsPanelGuiTest test;
     return QTest::qExec(&test, argc, argv);
 }
-#include "RenderSettingsPanelTest.moc"
+#include "RenderSettingsPanelGuiTest.moc"

@@ -17,7 +17,7 @@
 
 using namespace ves;
 
-class MainWindowTest : public QObject {
+class MainWindowGuiTest : public QObject {
     Q_OBJECT
 private slots:
     void initTestCase() { test::openPhantomWindow(m_window); }
@@ -199,6 +199,6 @@ private:
 
 int main(int argc, char** argv)
 {
-    return ves::test::runWindowTest<MainWindowTest>(argc, argv, "ves_gui_tests");
+    return ves::test::runWindowTest<MainWindowGuiTest>(argc, argv, "ves_gui_tests");
 }
-#include "MainWindowTest.moc"
+#include "MainWindowGuiTest.moc"

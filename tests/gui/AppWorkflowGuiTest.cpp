@@ -48,7 +48,7 @@ int changedPixels(const QImage& a, const QImage& b, int threshold = 30)
 
 } // namespace
 
-class AppWorkflowTest : public QObject {
+class AppWorkflowGuiTest : public QObject {
     Q_OBJECT
 private slots:
     void initTestCase() { test::openPhantomWindow(m_window); }
@@ -466,7 +466,7 @@ private:
 
 int main(int argc, char** argv)
 {
-    return ves::test::runWindowTest<AppWorkflowTest>(argc, argv, "ves_gui_workflow_tests");
+    return ves::test::runWindowTest<AppWorkflowGuiTest>(argc, argv, "ves_gui_workflow_tests");
 }
 
-#include "AppWorkflowTest.moc"
+#include "AppWorkflowGuiTest.moc"

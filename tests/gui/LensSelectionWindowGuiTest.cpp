@@ -40,7 +40,7 @@ template <typename Where> double psnr(const QImage& a, const QImage& b, Where wh
 
 } // namespace
 
-class LensSelectionWindowTest : public QObject {
+class LensSelectionWindowGuiTest : public QObject {
     Q_OBJECT
     std::unique_ptr<MainWindow> m_window;
 
@@ -268,7 +268,7 @@ private slots:
 
 int main(int argc, char** argv)
 {
-    return ves::test::runWindowTest<LensSelectionWindowTest>(argc, argv, "ves_gui_lens_selection_tests");
+    return ves::test::runWindowTest<LensSelectionWindowGuiTest>(argc, argv, "ves_gui_lens_selection_tests");
 }
 
-#include "LensSelectionWindowTest.moc"
+#include "LensSelectionWindowGuiTest.moc"

@@ -10,7 +10,7 @@
 
 using namespace ves;
 
-class GlFaultWindowTest : public QObject {
+class GlFaultWindowGuiTest : public QObject {
     Q_OBJECT
 private slots:
     void aContextBelowGl45IsNamedAndTheWindowLives()
@@ -52,7 +52,7 @@ private slots:
 
 int main(int argc, char** argv)
 {
-    return ves::test::runWindowTest<GlFaultWindowTest>(argc, argv, "ves_gui_gl_fault_tests");
+    return ves::test::runWindowTest<GlFaultWindowGuiTest>(argc, argv, "ves_gui_gl_fault_tests");
 }
 
-#include "GlFaultWindowTest.moc"
+#include "GlFaultWindowGuiTest.moc"

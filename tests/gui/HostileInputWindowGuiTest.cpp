@@ -14,7 +14,7 @@
 using namespace ves;
 using namespace ves::hostile;
 
-class HostileInputWindowTest : public QObject {
+class HostileInputWindowGuiTest : public QObject {
     Q_OBJECT
 private slots:
     void initTestCase()
@@ -91,7 +91,7 @@ private:
 
 int main(int argc, char** argv)
 {
-    return ves::test::runWindowTest<HostileInputWindowTest>(argc, argv, "ves_gui_hostile_tests");
+    return ves::test::runWindowTest<HostileInputWindowGuiTest>(argc, argv, "ves_gui_hostile_tests");
 }
 
-#include "HostileInputWindowTest.moc"
+#include "HostileInputWindowGuiTest.moc"

@@ -12,7 +12,7 @@
 
 using namespace ves;
 
-class ResponsiveWindowTest : public QObject {
+class ResponsiveWindowGuiTest : public QObject {
     Q_OBJECT
     std::unique_ptr<MainWindow> m_window;
     SceneCanvas* canvas() const { return m_window->canvas(); }
@@ -126,7 +126,7 @@ private slots:
 
 int main(int argc, char** argv)
 {
-    return ves::test::runWindowTest<ResponsiveWindowTest>(argc, argv, "ves_gui_responsive_tests");
+    return ves::test::runWindowTest<ResponsiveWindowGuiTest>(argc, argv, "ves_gui_responsive_tests");
 }
 
-#include "ResponsiveWindowTest.moc"
+#include "ResponsiveWindowGuiTest.moc"

@@ -126,7 +126,7 @@ std::vector<std::string> layoutProblems(const LabelLayout& layout, glm::ivec2 fr
 
 } // namespace
 
-class LabelsWindowTest : public QObject {
+class LabelsWindowGuiTest : public QObject {
     Q_OBJECT
 private slots:
     void initTestCase()
@@ -428,6 +428,6 @@ private:
 
 int main(int argc, char** argv)
 {
-    return ves::test::runWindowTest<LabelsWindowTest>(argc, argv, "ves_gui_labels_tests");
+    return ves::test::runWindowTest<LabelsWindowGuiTest>(argc, argv, "ves_gui_labels_tests");
 }
-#include "LabelsWindowTest.moc"
+#include "LabelsWindowGuiTest.moc"

@@ -16,7 +16,7 @@
 
 using namespace ves;
 
-class QuizPanelTest : public QObject {
+class QuizPanelGuiTest : public QObject {
     Q_OBJECT
 private slots:
     void initTestCase()
@@ -215,7 +215,7 @@ private:
 int main(int argc, char** argv)
 {
     QApplication app(argc, argv);
-    QuizPanelTest test;
+    QuizPanelGuiTest test;
     return QTest::qExec(&test, argc, argv);
 }
-#include "QuizPanelTest.moc"
+#include "QuizPanelGuiTest.moc"
