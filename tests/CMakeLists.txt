@@ -43,9 +43,11 @@ add_executable(ves_unit_tests
   unit/model/VolumeTest.cpp
   unit/phantom/PhantomTest.cpp
   unit/quiz/QuizTest.cpp
+  unit/raycast/CompositionStabilityTest.cpp
   unit/raycast/ImageMetricsTest.cpp
   unit/raycast/LabelSmoothingTest.cpp
   unit/raycast/OccupancyGridTest.cpp
+  unit/raycast/ShaderVariantTest.cpp
   unit/raycast/TfTableTest.cpp
   unit/text/FontLocatorTest.cpp
   unit/text/GlyphAtlasTest.cpp

@@ -1,18 +1,26 @@
 # GPU tests: need an OpenGL 4.5 context, created through EGL (Mesa llvmpipe on CI). The CLI cases
 # are in tests/cli.
 add_executable(ves_gpu_tests
-  EdgeCaseTest.cpp
-  GridGeometryTest.cpp
-  LabelOverlayTest.cpp
-  ManyLabelsTest.cpp
-  OracleTest.cpp
-  ProgressiveTileTest.cpp
-  RayCastTest.cpp
-  ReferenceImageTest.cpp
-  SelectionOutlineTest.cpp
-  StabilityTest.cpp
-  StateGuardTest.cpp
-  VariantTest.cpp)
+  AnalyticCompositionGpuTest.cpp
+  AnalyticImagesGpuTest.cpp
+  CompositionGpuTest.cpp
+  EdgeCasesGpuTest.cpp
+  EmptySpaceSkippingGpuTest.cpp
+  GridGeometryGpuTest.cpp
+  IdMapGpuTest.cpp
+  LabelOverlayGpuTest.cpp
+  ManyLabelsGpuTest.cpp
+  ProgressiveQualityGpuTest.cpp
+  ProgressiveTilesGpuTest.cpp
+  RayCastGpuTest.cpp
+  RayMarchPathsGpuTest.cpp
+  ReferenceImagesGpuTest.cpp
+  SelectionOutlinesGpuTest.cpp
+  SmoothBoundariesGpuTest.cpp
+  StabilityGpuTest.cpp
+  StateGuardGpuTest.cpp
+  StepInvarianceGpuTest.cpp
+  VariantsGpuTest.cpp)
 target_link_libraries(ves_gpu_tests PRIVATE ves_headless ves_render ves_io ves_warnings GTest::gtest_main)
 target_compile_definitions(ves_gpu_tests PRIVATE VES_TEST_DATA_DIR="${VES_TEST_DATA_DIR}")
 gtest_discover_tests(ves_gpu_tests PROPERTIES LABELS gpu DISCOVERY_TIMEOUT 60)

@@ -1,11 +1,15 @@
 // Numerical stability of the composition model: the GLSL functions (through a compute-shader
 // harness), the C++ twin in float, and the double reference, on the hard cases: importance
 // differences of +-1e4, opacities exactly 0 and 1, accumulated opacity 0, 1e-30 and 1 - 1e-7.
+// The checks of the C++ twin alone are unit tests (tests/unit/raycast/CompositionStabilityTest.cpp).
 #include <cmath>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "../unit/raycast/CompositionCases.hpp"
 #include "GpuTestSupport.hpp"
 #include "core/raycast/Composition.hpp"
 #include "render/GlObjects.hpp"
@@ -13,54 +17,9 @@
 #include "tools/EglContext.hpp"
 
 using namespace ves;
+using namespace ves::test;
 
 namespace {
-
-struct Case {
-    glm::dvec3 accColor;
-    double accAlpha, accImportance;
-    glm::dvec3 color;
-    double alpha, importance;
-    int mode; // 0 front-to-back, 1 importance-aware
-};
-
-struct Result {
-    glm::dvec3 color;
-    double alpha, importance;
-};
-
-std::vector<Case> hardCases()
-{
-    std::vector<Case> cases;
-    const double alphasAcc[] = {0.0, 1e-30, 1e-7, 0.3, 0.5, 1.0 - 1e-7, 1.0};
-    const double alphas[] = {0.0, 1e-30, 1e-6, 0.01, 0.5, 1.0 - 1e-7, 1.0};
-    const double importanceDiffs[] = {-1e4, -50.0, -1.0, -1e-6, 0.0, 1e-6, 1.0, 50.0, 1e4};
-    const double baseImportances[] = {0.0, 1.0, 1e4};
-    for (double accA : alphasAcc)
-        for (double a : alphas)
-            for (double di : importanceDiffs)
-                for (double j : baseImportances)
-                    for (int mode = 0; mode < 2; ++mode) {
-                        // A premultiplied colour can never exceed its opacity.
-                        const glm::dvec3 accC = glm::dvec3(0.2, 0.7, 1.0) * accA;
-                        cases.push_back({accC, accA, j, {0.9, 0.1, 0.5}, a, j + di, mode});
-                    }
-    return cases;
-}
-
-template <typename T> Result evaluate(const Case& c)
-{
-    RayState<T> s;
-    s.color = glm::vec<3, T>(c.accColor);
-    s.alpha = static_cast<T>(c.accAlpha);
-    s.importance = static_cast<T>(c.accImportance);
-    const glm::vec<3, T> color(c.color);
-    if (c.mode == 0)
-        compositeFrontToBack(s, color, static_cast<T>(c.alpha));
-    else
-        compositeImportanceAware(s, color, static_cast<T>(c.alpha), static_cast<T>(c.importance));
-    return {glm::dvec3(s.color), static_cast<double>(s.alpha), static_cast<double>(s.importance)};
-}
 
 // Runs a harness compute shader: 12 input floats per case, 8 output floats per case.
 std::vector<float> runHarness(const char* shader, const std::vector<float>& in, void (*setUniforms)(GLuint program))
@@ -102,14 +61,6 @@ std::vector<Result> evaluateOnGpu(const std::vector<Case>& cases)
     return results;
 }
 
-std::string describe(const Case& c)
-{
-    std::ostringstream s;
-    s << (c.mode ? "importance" : "front-to-back") << " A=" << c.accAlpha << " J=" << c.accImportance
-      << " a=" << c.alpha << " I=" << c.importance;
-    return s.str();
-}
-
 // Every output finite and in range: colour channels in [0, A], A in [0, 1], J >= previous J.
 void expectValid(const Result& r, const Case& c, const std::string& who)
 {
@@ -149,54 +100,6 @@ TEST(Stability, CppFloatAndGlslAgreeWithTheDoubleReferenceOnHardCases)
                 << who << " " << describe(c);
         }
     }
-}
-
-TEST(Stability, ZeroGlobalWeightIsExactlyFrontToBack)
-{
-    // With every importance 0 the importance-aware path reduces to front-to-back bit for bit.
-    for (const Case& c : hardCases()) {
-        Case plain = c, importance = c;
-        plain.mode = 0;
-        importance.mode = 1;
-        plain.accImportance = importance.accImportance = 0.0;
-        plain.importance = importance.importance = 0.0;
-        const Result a = evaluate<float>(plain), b = evaluate<float>(importance);
-        EXPECT_EQ(a.alpha, b.alpha) << describe(c);
-        for (int k = 0; k < 3; ++k)
-            EXPECT_EQ(a.color[k], b.color[k]) << describe(c);
-    }
-}
-
-TEST(Stability, HundredThousandSamplesStayBounded)
-{
-    RayState<float> s;
-    RayState<double> ref;
-    for (int i = 0; i < 100000; ++i) {
-        const float a = (i % 7 == 0) ? 0.0f : 1e-5f * static_cast<float>(i % 13);
-        const float importance = static_cast<float>((i * 7919) % 1000) * 0.01f;
-        compositeImportanceAware(s, glm::vec3(0.5f, 0.25f, 1.0f), a, importance);
-        compositeImportanceAware(ref, glm::dvec3(0.5, 0.25, 1.0), static_cast<double>(a),
-                                 static_cast<double>(importance));
-    }
-    EXPECT_TRUE(std::isfinite(s.alpha) && s.alpha <= 1.0f);
-    EXPECT_NEAR(s.alpha, ref.alpha, 1e-3);
-    for (int k = 0; k < 3; ++k)
-        EXPECT_NEAR(s.color[k], ref.color[k], 1e-3);
-}
-
-TEST(Stability, SilhouettenessIsFiniteAtTheExtremes)
-{
-    for (double g : {0.0, 1e-30, 0.5, 1.0})
-        for (double vn : {-1.0, 0.0, 1.0})
-            for (double s2 : {0.4, 3.0})
-                for (double p : {0.0, 0.5, 10.0}) { // the ends of the exponent's declared range
-                    const double v = silhouetteness(g, vn, 0.4, s2, p);
-                    EXPECT_TRUE(std::isfinite(v));
-                    EXPECT_GE(v, 0.0);
-                    EXPECT_LE(v, 1.0);
-                }
-    EXPECT_EQ(silhouetteness(1.0, 1.0, 0.4, 3.0, 0.5), 0.0); // facing the viewer: no silhouette
-    EXPECT_GT(silhouetteness(1.0, 0.0, 0.4, 3.0, 0.5), 0.0); // grazing: silhouette
 }
 
 // The GLSL silhouetteness at the ends of the exponent's declared range (0..10): pow(0, 0) is

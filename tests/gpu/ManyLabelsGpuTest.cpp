@@ -96,7 +96,7 @@ Scene sceneOf(const Data& d)
     return s;
 }
 
-// GPU frame against the CPU reference of the same variant, ReferenceImageTest's tolerances.
+// GPU frame against the CPU reference of the same variant, ReferenceImagesGpuTest.cpp's tolerances.
 void expectMatchesReference(VolumeRenderer& renderer, const Data& d, const Scene& scene, const char* name,
                             int size = 48)
 {

@@ -40,9 +40,10 @@ struct Frame {
 
 } // namespace
 
-class SelectionOutlineTest : public ::testing::TestWithParam<const char*> {};
+// One suite: the organs' cases take the organ's name as parameter, the others none.
+class SelectionOutlines : public ::testing::TestWithParam<const char*> {};
 
-TEST_P(SelectionOutlineTest, OutlineInTheSelectionColourAndTheOrganKeepsItsHue)
+TEST_P(SelectionOutlines, OutlineInTheSelectionColourAndTheOrganKeepsItsHue)
 {
     context();
     static const PhantomData phantom = generatePhantom(3.0);
@@ -117,7 +118,7 @@ TEST_P(SelectionOutlineTest, OutlineInTheSelectionColourAndTheOrganKeepsItsHue)
     EXPECT_LT(hueError / interior, 4.0) << GetParam() << ": mean hue change in degrees";
 }
 
-INSTANTIATE_TEST_SUITE_P(Organs, SelectionOutlineTest, ::testing::Values("Urinary bladder", "Liver", "Stomach"),
+INSTANTIATE_TEST_SUITE_P(, SelectionOutlines, ::testing::Values("Urinary bladder", "Liver", "Stomach"),
                          [](const auto& param) {
                              std::string name = param.param;
                              for (char& c : name)
@@ -126,7 +127,7 @@ INSTANTIATE_TEST_SUITE_P(Organs, SelectionOutlineTest, ::testing::Values("Urinar
                              return name;
                          });
 
-TEST(SelectionOutline, NothingIsDrawnForNoSelectionOrAStructureOutOfView)
+TEST_F(SelectionOutlines, NothingIsDrawnForNoSelectionOrAStructureOutOfView)
 {
     context();
     SelectionOutline outline;
