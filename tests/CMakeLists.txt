@@ -71,3 +71,9 @@ endif()
 # headers, descriptions and sessions must parse the same (install-deps.sh generates de_DE.UTF-8).
 add_test(NAME unit.all_in_german_locale COMMAND ves_unit_tests)
 set_tests_properties(unit.all_in_german_locale PROPERTIES LABELS unit ENVIRONMENT "LC_ALL=de_DE.UTF-8")
+
+# The test files keep the layout of docs/ARCHITECTURE.md ("Tests"): the tier in the file name, one
+# suite per file named after it, every file in its source list.
+add_test(NAME unit.test_files_follow_the_layout
+         COMMAND ${CMAKE_COMMAND} -DTESTS=${CMAKE_CURRENT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckTestLayout.cmake)
+set_tests_properties(unit.test_files_follow_the_layout PROPERTIES LABELS unit)
