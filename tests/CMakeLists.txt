@@ -26,6 +26,7 @@ add_executable(ves_unit_tests
   unit/io/DicomTest.cpp
   unit/io/HostileCatalogueTest.cpp
   unit/io/SessionMatchingTest.cpp
+  unit/io/SessionTest.cpp
   unit/io/TotalSegmentatorTest.cpp
   unit/io/VolumeIOTest.cpp
   unit/labels/ConvexHullTest.cpp
@@ -37,15 +38,19 @@ add_executable(ves_unit_tests
   unit/labels/LayoutGeometryTest.cpp
   unit/labels/SegmentAnchorsTest.cpp
   unit/model/AnatomyTest.cpp
+  unit/model/CameraTest.cpp
   unit/model/LensDefaultsTest.cpp
   unit/model/RenderSettingsSchemaTest.cpp
-  unit/model/SceneTest.cpp
+  unit/model/SegmentFramingTest.cpp
+  unit/model/TransferFunctionTest.cpp
   unit/model/VolumeTest.cpp
   unit/phantom/PhantomTest.cpp
   unit/quiz/QuizTest.cpp
+  unit/raycast/CompositionStabilityTest.cpp
   unit/raycast/ImageMetricsTest.cpp
   unit/raycast/LabelSmoothingTest.cpp
   unit/raycast/OccupancyGridTest.cpp
+  unit/raycast/ShaderVariantTest.cpp
   unit/raycast/TfTableTest.cpp
   unit/text/FontLocatorTest.cpp
   unit/text/GlyphAtlasTest.cpp
@@ -69,3 +74,9 @@ endif()
 # headers, descriptions and sessions must parse the same (install-deps.sh generates de_DE.UTF-8).
 add_test(NAME unit.all_in_german_locale COMMAND ves_unit_tests)
 set_tests_properties(unit.all_in_german_locale PROPERTIES LABELS unit ENVIRONMENT "LC_ALL=de_DE.UTF-8")
+
+# The test files keep the layout of docs/ARCHITECTURE.md ("Tests"): the tier in the file name, one
+# suite per file named after it, every file in its source list.
+add_test(NAME unit.test_files_follow_the_layout
+         COMMAND ${CMAKE_COMMAND} -DTESTS=${CMAKE_CURRENT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckTestLayout.cmake)
+set_tests_properties(unit.test_files_follow_the_layout PROPERTIES LABELS unit)
