@@ -1,55 +1,66 @@
 // The ray march shared by the fragment path (raycast.frag) and the compute path (raycast.comp):
-// single-pass ray casting of a CT with a label map (R1-R5, R7-R9). Every effect is a variant
-// define (src/core/ShaderVariant.hpp); what the scene does not call for is not compiled:
-//   SEGMENTED, SHADING_BLINN_PHONG | SHADING_TONE, NEEDS_GRADIENT, SILHOUETTE_DARKENING,
-//   IMPORTANCE with MEASURE_INTENSITY, MEASURE_GRADIENT, MEASURE_SILHOUETTE, MEASURE_SEGMENT,
-//   MEASURE_BACKGROUND, LENS, ID_OUTPUT, EMPTY_SPACE_SKIPPING and SMOOTH_BOUNDARIES.
+// single-pass ray casting of a CT with a label map (R1-R5, R7-R9). marchRay is one loop calling one
+// function per effect. Every effect is a variant define (src/core/raycast/ShaderVariant.hpp); when
+// its define is off, its function is a stub (an empty body, or one returning what leaves the sample
+// unchanged) that the compiler folds away, so what the scene does not call for is not compiled
+// (Filament's pattern), and the loop itself holds no preprocessor line:
+//   skipEmptyBlock   EMPTY_SPACE_SKIPPING (with IMPORTANCE, also blocks that cannot matter)
+//   sampleLabels, boundaryOpacity, surfaceGradient   SMOOTH_BOUNDARIES, SEGMENTED
+//   surfaceAt        NEEDS_GRADIENT
+//   shade            SHADING_BLINN_PHONG | SHADING_TONE
+//   silhouetteOf     MEASURE_SILHOUETTE or SILHOUETTE_DARKENING;  darken  SILHOUETTE_DARKENING
+//   recordId, rayId  ID_OUTPUT
+//   sampleImportance, composite, importanceScaleAt   IMPORTANCE with MEASURE_INTENSITY,
+//                    MEASURE_GRADIENT, MEASURE_SILHOUETTE, MEASURE_SEGMENT; focusWeight  LENS
+//   finishRay        MEASURE_BACKGROUND
+// An effect's uniforms are declared with it, under its define; those several effects read are at
+// the top.
 #include "lib/units.glsl"
 #include "lib/compositing.glsl"
 #include "lib/shading.glsl"
 
+// --- The ray and its samples (every variant) ---
+
 layout(binding = VES_UNIT_ENTRY) uniform sampler2D u_entry;     // texture-space entry points (a = covered)
 layout(binding = VES_UNIT_EXIT) uniform sampler2D u_exit;      // texture-space exit points
 layout(binding = VES_UNIT_INTENSITY) uniform sampler3D u_intensity; // CT normalized to [0,1] over the TF domain
+uniform mat4 u_clipToTexture;     // inverse of texture-to-clip, for entry points on the near plane
+uniform mat3 u_textureToWorldDir; // texture-space direction to world mm
+uniform ivec3 u_dims;             // voxels per axis (labels, gradients and blocks)
+uniform float u_stepMm;
+uniform float u_ertThreshold;
+uniform int u_jitter;
+uniform vec3 u_background;
+// The gradient's (NEEDS_GRADIENT): texture-space gradient to world-space gradient, and the
+// normalized gradient (per mm) that counts as |g| = 1.
+uniform mat3 u_gradientToWorld;
+uniform float u_gradientScale;
+
 // The TF table (core/TfTable.hpp): rows of rgb colour and opacity per step in the layers of an
 // array texture, and per segment its entry: rgb its colour (r < 0: the row's colour), a = its row.
 layout(binding = VES_UNIT_TF) uniform sampler2DArray u_tf;
 layout(binding = VES_UNIT_TF_SEGMENTS) uniform samplerBuffer u_tfSegments;
-#ifdef SEGMENTED
-layout(binding = VES_UNIT_LABELS) uniform usampler3D u_labels; // dense segment index per voxel
-#endif
-#ifdef MEASURE_SEGMENT
-layout(binding = VES_UNIT_SEGMENT_IMPORTANCE) uniform samplerBuffer u_segmentImportance; // importance per segment
-#endif
-#ifdef EMPTY_SPACE_SKIPPING
-layout(binding = VES_UNIT_OCCUPANCY) uniform sampler3D u_occupancy; // per block: 1 = may hold visible samples
-uniform float u_blockVoxels;
-#endif
-#if defined(EMPTY_SPACE_SKIPPING) && defined(IMPORTANCE)
-layout(binding = VES_UNIT_BLOCK_IMPORTANCE) uniform sampler3D u_blockImportance; // per block: bound on any visible sample's measure
-#endif
-
-uniform mat4 u_clipToTexture;     // inverse of texture-to-clip, for entry points on the near plane
-uniform mat3 u_textureToWorldDir; // texture-space direction to world mm
-uniform mat3 u_gradientToWorld;   // texture-space gradient to world-space gradient
-uniform ivec3 u_dims;
-uniform float u_stepMm;
-uniform float u_ertThreshold;
-uniform int u_jitter;
 uniform int u_tfRowsPerLayer;
 uniform int u_tfWidth;
-uniform vec3 u_background;
-uniform Lighting u_lighting;
-uniform ToneParameters u_tone;
-uniform float u_gradientScale; // normalized gradient (per mm) that counts as |g| = 1
-uniform vec3 u_silhouette;     // s1, s2, p
-uniform float u_silhouetteDarkening;
-uniform float u_weightGlobal;
-uniform vec4 u_weights; // intensity, gradient, silhouette, segment
-uniform float u_weightBackground;
-uniform float u_importanceBound; // no sample or background of this frame is more important
-uniform float u_importanceSlack; // delta of the importance-aware early exit (see marchRay)
-uniform vec4 u_lens;             // centre x, y in pixels, radius and soft width in pixels
+
+// The ray through one pixel, in texture space from its entry to its exit.
+struct Ray {
+    vec3 entry;
+    vec3 direction; // exit - entry (not unit length)
+    float lengthMm;
+    vec3 viewDir;   // world space, unit, towards the eye
+};
+
+// What a ray carries from sample to sample. The fields of an effect the variant lacks are never
+// read and are compiled out.
+struct RayState {
+    vec4 accumulated;       // premultiplied colour and opacity
+    float importance;       // IMPORTANCE: J, the accumulated importance
+    float importanceScale;  // IMPORTANCE: global weight times the lens's focus weight at the pixel
+    float bestContribution; // ID_OUTPUT: the largest (1 - A) a so far, its segment and depth in mm
+    uint bestSegment;
+    float bestDepthMm;
+};
 
 float jitterOffset(vec2 fragCoord)
 {
@@ -57,6 +68,29 @@ float jitterOffset(vec2 fragCoord)
         return 0.5;
     // Interleaved gradient noise: stable per pixel, no visible pattern at ray-step scale.
     return fract(52.9829189 * fract(dot(fragCoord, vec2(0.06711056, 0.00583715))));
+}
+
+// The ray of the pixel whose centre is at window position `fragCoord`; false when it misses the
+// volume.
+bool rayThrough(vec2 fragCoord, out Ray ray)
+{
+    vec2 size = vec2(textureSize(u_exit, 0));
+    vec2 uv = fragCoord / size;
+    vec2 ndc = uv * 2.0 - 1.0;
+    vec4 exitPoint = texture(u_exit, uv);
+    if (exitPoint.a == 0.0)
+        return false;
+    vec4 entryPoint = texture(u_entry, uv);
+    ray.entry = entryPoint.xyz;
+    if (entryPoint.a == 0.0) {
+        // Camera inside the volume: the ray starts on the near plane.
+        vec4 nearPoint = u_clipToTexture * vec4(ndc, -1.0, 1.0);
+        ray.entry = nearPoint.xyz / nearPoint.w;
+    }
+    ray.direction = exitPoint.xyz - ray.entry;
+    ray.lengthMm = length(u_textureToWorldDir * ray.direction);
+    ray.viewDir = normalize(-(u_textureToWorldDir * ray.direction));
+    return true;
 }
 
 // The classified sample of `segment` at normalized intensity: its row at the intensity, with the
@@ -84,7 +118,13 @@ vec3 worldGradient(vec3 p)
     return u_gradientToWorld * g;
 }
 
-#ifdef SMOOTH_BOUNDARIES
+// --- The label field: SMOOTH_BOUNDARIES (R9: a trilinear membership with its own gradient),
+// SEGMENTED (the nearest voxel's label) or neither (segment 0 everywhere). Each gives the same
+// three functions: sampleLabels (the segment at a point and its membership), boundaryOpacity (the
+// factor on the sample's opacity) and surfaceGradient (the world-space gradient whose direction is
+// the surface normal) ---
+
+#if defined(SMOOTH_BOUNDARIES)
 // Per voxel (core/LabelSmoothing.hpp): dense label in bits 0-15, its blurred share of its own label
 // (0..255) in bits 16-23, and in bit 24 the interior flag (the 5x5x5 neighbourhood is one label),
 // packed so that one fetch gives all three.
@@ -159,6 +199,13 @@ LabelSample sampleLabels(vec3 p)
     return s;
 }
 
+// The surface sits where the membership crosses 0.5, on the trilinear field, not on voxel faces;
+// a narrow ramp keeps the opacity smooth across it.
+float boundaryOpacity(LabelSample s)
+{
+    return smoothstep(0.3, 0.7, s.membership);
+}
+
 // Central differences of the membership over one voxel (texture-space gradient): smooth across
 // cell faces, where the analytic in-cell gradient of the trilinear field jumps and would show as
 // terraces. The membership one voxel further along an axis blends the same weights over the next
@@ -185,22 +232,357 @@ vec3 membershipGradient(LabelSample s)
     }
     return g * 0.5 * vec3(u_dims);
 }
+
+// On a segment boundary the membership gradient gives the surface normal; inside (membership 1)
+// the CT gradient does. Membership is scaled to read like intensity.
+vec3 surfaceGradient(vec3 p, LabelSample s)
+{
+    return s.membership < 0.999 ? (u_gradientToWorld * membershipGradient(s)) * (u_gradientScale * 4.0)
+                                : worldGradient(p);
+}
+
+#elif defined(SEGMENTED)
+layout(binding = VES_UNIT_LABELS) uniform usampler3D u_labels; // dense segment index per voxel
+
+struct LabelSample {
+    int segment;
+    float membership; // always 1: a voxel belongs to its label entirely
+};
+
+LabelSample sampleLabels(vec3 p)
+{
+    ivec3 voxel = clamp(ivec3(floor(p * vec3(u_dims))), ivec3(0), u_dims - 1);
+    return LabelSample(int(texelFetch(u_labels, voxel, 0).r), 1.0);
+}
+
+float boundaryOpacity(LabelSample s)
+{
+    return 1.0;
+}
+
+vec3 surfaceGradient(vec3 p, LabelSample s)
+{
+    return worldGradient(p);
+}
+
+#else
+struct LabelSample {
+    int segment; // always 0: the one TF of an unsegmented CT
+    float membership;
+};
+
+LabelSample sampleLabels(vec3 p)
+{
+    return LabelSample(0, 1.0);
+}
+
+float boundaryOpacity(LabelSample s)
+{
+    return 1.0;
+}
+
+vec3 surfaceGradient(vec3 p, LabelSample s)
+{
+    return worldGradient(p);
+}
 #endif
 
+// One sample on the ray: the CT, the label field and the classified colour and opacity of this
+// step (the boundary's opacity ramp applied).
+struct Sample {
+    float intensity;
+    LabelSample labels;
+    vec4 classified;
+};
+
+Sample sampleAt(vec3 p)
+{
+    Sample s;
+    s.intensity = texture(u_intensity, p).r;
+    s.labels = sampleLabels(p);
+    s.classified = classify(s.intensity, s.labels.segment);
+    s.classified.a *= boundaryOpacity(s.labels);
+    return s;
+}
+
+// --- The surface at a visible sample: NEEDS_GRADIENT ---
+
+struct Surface {
+    float gradientLength;    // |g| of the world-space gradient (normalized intensity per mm)
+    vec3 normal;             // -g / |g|, the view direction where |g| vanishes
+    float gradientMagnitude; // |g| / u_gradientScale, at most 1
+};
+
+#ifdef NEEDS_GRADIENT
+Surface surfaceAt(vec3 p, LabelSample labels, vec3 viewDir)
+{
+    Surface surface;
+    vec3 g = surfaceGradient(p, labels);
+    surface.gradientLength = length(g);
+    surface.normal = surface.gradientLength > 1e-6 ? -g / surface.gradientLength : viewDir;
+    surface.gradientMagnitude = min(surface.gradientLength / u_gradientScale, 1.0);
+    return surface;
+}
+#else
+Surface surfaceAt(vec3 p, LabelSample labels, vec3 viewDir)
+{
+    return Surface(0.0, viewDir, 0.0);
+}
+#endif
+
+// --- Shading: SHADING_BLINN_PHONG or SHADING_TONE ---
+
+#if defined(SHADING_BLINN_PHONG) || defined(SHADING_TONE)
+uniform Lighting u_lighting;
+#ifdef SHADING_TONE
+uniform ToneParameters u_tone;
+#endif
+
+vec3 shade(vec3 color, Surface surface, vec3 viewDir)
+{
+    if (surface.gradientLength > 1e-6) {
+#ifdef SHADING_TONE
+        return shadeTone(color, surface.normal, viewDir, u_lighting, u_tone);
+#else
+        return shadeBlinnPhong(color, surface.normal, viewDir, u_lighting);
+#endif
+    }
+    color *= u_lighting.ambient + u_lighting.diffuse; // homogeneous region: unlit
+    return color;
+}
+#else
+vec3 shade(vec3 color, Surface surface, vec3 viewDir)
+{
+    return color;
+}
+#endif
+
+// --- Silhouettes: MEASURE_SILHOUETTE or SILHOUETTE_DARKENING; darkening: SILHOUETTE_DARKENING ---
+
+#if defined(MEASURE_SILHOUETTE) || defined(SILHOUETTE_DARKENING)
+uniform vec3 u_silhouette; // s1, s2, p
+
+float silhouetteOf(Surface surface, vec3 viewDir)
+{
+    return silhouetteness(surface.gradientMagnitude, dot(viewDir, surface.normal), u_silhouette.x, u_silhouette.y,
+                          u_silhouette.z);
+}
+#else
+float silhouetteOf(Surface surface, vec3 viewDir)
+{
+    return 0.0;
+}
+#endif
+
+#ifdef SILHOUETTE_DARKENING
+uniform float u_silhouetteDarkening;
+
+vec3 darken(vec3 color, float sil)
+{
+    return color * exp(-u_silhouetteDarkening * sil);
+}
+#else
+vec3 darken(vec3 color, float sil)
+{
+    return color;
+}
+#endif
+
+// --- The focus lens: LENS (only with IMPORTANCE) ---
+
+#ifdef LENS
+uniform vec4 u_lens; // centre x, y in pixels, radius and soft width in pixels
+
+// 1 inside, 0 outside, a smooth edge at least one pixel wide.
 float focusWeight(vec2 fragCoord)
 {
-#ifdef LENS
-    // 1 inside, 0 outside, a smooth edge at least one pixel wide.
     float d = length(fragCoord - u_lens.xy);
     float soft = max(u_lens.w, 1.0);
     return 1.0 - smoothstep(u_lens.z - 0.5 * soft, u_lens.z + 0.5 * soft, d);
+}
 #else
+float focusWeight(vec2 fragCoord)
+{
     return 1.0;
+}
 #endif
+
+// --- Composition: importance-aware with IMPORTANCE, else front-to-back ---
+
+#ifdef IMPORTANCE
+uniform float u_weightGlobal;
+uniform vec4 u_weights;          // intensity, gradient, silhouette, segment
+uniform float u_importanceBound; // no sample or background of this frame is more important
+uniform float u_importanceSlack; // delta of the importance-aware early exit (see composite)
+#ifdef MEASURE_SEGMENT
+layout(binding = VES_UNIT_SEGMENT_IMPORTANCE) uniform samplerBuffer u_segmentImportance; // importance per segment
+#endif
+
+float importanceScaleAt(vec2 fragCoord)
+{
+    return u_weightGlobal * focusWeight(fragCoord);
+}
+
+// The importance of a visible sample before the pixel's scale: the variant's measures, weighted.
+float sampleImportance(Sample s, Surface surface, float sil)
+{
+    float measure = 0.0;
+#ifdef MEASURE_INTENSITY
+    measure += u_weights.x * s.intensity;
+#endif
+#ifdef MEASURE_GRADIENT
+    measure += u_weights.y * surface.gradientMagnitude;
+#endif
+#ifdef MEASURE_SILHOUETTE
+    measure += u_weights.z * sil;
+#endif
+#ifdef MEASURE_SEGMENT
+    measure += u_weights.w * texelFetch(u_segmentImportance, s.labels.segment).r;
+#endif
+    return measure;
+}
+
+// Composites a visible sample; true when the ray may stop.
+bool composite(inout RayState state, vec3 color, float alpha, float measure)
+{
+    compositeImportanceAware(state.accumulated, state.importance, color, alpha, state.importanceScale * measure);
+    // Early exit with a proven error bound. A sample of importance I <= J + delta (J the
+    // accumulated importance) raises J by at most delta and, while 1 - A >= 1 - exp(-delta),
+    // composites like front-to-back: all such samples together add at most 1 - A. Leaving
+    // them out therefore changes the colour by at most (1 - A) + O(delta): the plain ERT
+    // tolerance when delta = 1 - threshold. Without the slack J, which stays strictly below
+    // the importance of the samples it came from, would never reach the bound.
+    return state.accumulated.a >= u_ertThreshold &&
+           state.importance + u_importanceSlack >= state.importanceScale * u_importanceBound;
+}
+#else
+float importanceScaleAt(vec2 fragCoord)
+{
+    return 0.0;
+}
+
+float sampleImportance(Sample s, Surface surface, float sil)
+{
+    return 0.0;
+}
+
+// Composites a visible sample front to back; true when the ray may stop (early ray termination).
+bool composite(inout RayState state, vec3 color, float alpha, float measure)
+{
+    compositeFrontToBack(state.accumulated, color, alpha);
+    return state.accumulated.a >= u_ertThreshold;
+}
+#endif
+
+// The pixel's colour once the ray has ended: the background behind what was accumulated, or, with
+// MEASURE_BACKGROUND, the background as the ray's last sample: opaque, with its own importance.
+#ifdef MEASURE_BACKGROUND
+uniform float u_weightBackground;
+
+vec4 finishRay(RayState state)
+{
+    compositeImportanceAware(state.accumulated, state.importance, u_background, 1.0,
+                             state.importanceScale * u_weightBackground);
+    return vec4(state.accumulated.rgb, 1.0);
+}
+#else
+vec4 finishRay(RayState state)
+{
+    return vec4(state.accumulated.rgb + (1.0 - state.accumulated.a) * u_background, 1.0);
+}
+#endif
+
+// --- Empty-space skipping: EMPTY_SPACE_SKIPPING ---
+
+#ifdef EMPTY_SPACE_SKIPPING
+layout(binding = VES_UNIT_OCCUPANCY) uniform sampler3D u_occupancy; // per block: 1 = may hold visible samples
+uniform float u_blockVoxels;
+#ifdef IMPORTANCE
+layout(binding = VES_UNIT_BLOCK_IMPORTANCE) uniform sampler3D u_blockImportance; // per block: bound on any visible sample's measure
+#endif
+
+// Whether the block can add nothing to the ray: the occupancy grid marks it empty or, with
+// importance-aware composition, its samples are all at most delta more important than what is
+// accumulated, so it can only add what plain ERT would leave out (see composite).
+bool blockIsSkippable(ivec3 block, RayState state)
+{
+    bool skipBlock = texelFetch(u_occupancy, block, 0).r == 0.0;
+#ifdef IMPORTANCE
+    skipBlock = skipBlock || (state.accumulated.a >= u_ertThreshold &&
+                              state.importance + u_importanceSlack >=
+                                  state.importanceScale * texelFetch(u_blockImportance, block, 0).r);
+#endif
+    return skipBlock;
+}
+
+// At the sample tMm (position p) in a skippable block: moves tMm to the last sample position still
+// inside the block, so that the loop's step lands on the first sample past it, on the same lattice
+// as without skipping, and returns true.
+bool skipEmptyBlock(Ray ray, vec3 p, RayState state, inout float tMm)
+{
+    vec3 pVoxel = p * vec3(u_dims);
+    ivec3 block = ivec3(floor(pVoxel / u_blockVoxels));
+    if (!blockIsSkippable(block, state))
+        return false;
+    vec3 voxelsPerMm = ray.direction * vec3(u_dims) / ray.lengthMm;
+    vec3 exitFace = (vec3(block) + step(0.0, voxelsPerMm)) * u_blockVoxels;
+    vec3 tFace = (exitFace - pVoxel) / voxelsPerMm;
+    float dt = min(min(tFace.x, tFace.y), tFace.z);
+    tMm += max(ceil(dt / u_stepMm) - 1.0, 0.0) * u_stepMm;
+    return true;
+}
+#else
+bool skipEmptyBlock(Ray ray, vec3 p, RayState state, inout float tMm)
+{
+    return false;
+}
+#endif
+
+// --- The ID map: ID_OUTPUT ---
+
+// Segment 0 (none) at depth -1 (mm, float bits): what a ray without a visible sample has.
+uvec2 noId()
+{
+    return uvec2(0u, floatBitsToUint(-1.0));
+}
+
+#ifdef ID_OUTPUT
+// Keeps the segment and depth of the sample contributing most, (1 - A) a, before it is composited.
+void recordId(inout RayState state, Sample s, float tMm)
+{
+    float contribution = (1.0 - state.accumulated.a) * s.classified.a;
+    if (contribution > state.bestContribution) {
+        state.bestContribution = contribution;
+        state.bestSegment = uint(s.labels.segment);
+        state.bestDepthMm = tMm;
+    }
+}
+
+uvec2 rayId(RayState state)
+{
+    return uvec2(state.bestSegment, floatBitsToUint(state.bestDepthMm));
+}
+#else
+void recordId(inout RayState state, Sample s, float tMm)
+{
+}
+
+uvec2 rayId(RayState state)
+{
+    return noId();
+}
+#endif
+
+// --- The march ---
+
+RayState startRay(vec2 fragCoord)
+{
+    return RayState(vec4(0.0), 0.0, importanceScaleAt(fragCoord), 0.0, 0u, -1.0);
 }
 
 // The whole ray for the pixel whose centre is at window position `fragCoord`: its colour and, with
-// ID_OUTPUT, the segment of the largest contribution and its depth (mm along the ray, float bits).
+// ID_OUTPUT, the segment of the largest contribution and its depth (mm along the ray, float bits;
+// segment 0 and depth -1 where there is none).
 struct RayResult {
     vec4 color;
     uvec2 id;
@@ -208,165 +590,25 @@ struct RayResult {
 
 RayResult marchRay(vec2 fragCoord)
 {
-    RayResult result;
-    result.id = uvec2(0u, floatBitsToUint(-1.0));
-    vec2 size = vec2(textureSize(u_exit, 0));
-    vec2 uv = fragCoord / size;
-    vec2 ndc = uv * 2.0 - 1.0;
-    vec4 exitPoint = texture(u_exit, uv);
-    if (exitPoint.a == 0.0) {
-        result.color = vec4(u_background, 1.0);
-        return result;
-    }
-    vec4 entryPoint = texture(u_entry, uv);
-    vec3 entry = entryPoint.xyz;
-    if (entryPoint.a == 0.0) {
-        // Camera inside the volume: the ray starts on the near plane.
-        vec4 nearPoint = u_clipToTexture * vec4(ndc, -1.0, 1.0);
-        entry = nearPoint.xyz / nearPoint.w;
-    }
-    vec3 rayTexture = exitPoint.xyz - entry;
-    float lengthMm = length(u_textureToWorldDir * rayTexture);
-    vec4 accumulated = vec4(0.0);
-#ifdef IMPORTANCE
-    float accumulatedImportance = 0.0;
-    float importanceScale = u_weightGlobal * focusWeight(fragCoord);
-#endif
-#ifdef ID_OUTPUT
-    float bestContribution = 0.0;
-    uint bestSegment = 0u;
-    float bestDepthMm = -1.0;
-#endif
-    if (lengthMm > 0.0) {
-        vec3 viewDir = normalize(-(u_textureToWorldDir * rayTexture));
-#ifdef EMPTY_SPACE_SKIPPING
-        vec3 voxelsPerMm = rayTexture * vec3(u_dims) / lengthMm;
-#endif
-        for (float tMm = jitterOffset(fragCoord) * u_stepMm; tMm < lengthMm; tMm += u_stepMm) {
-            vec3 p = entry + rayTexture * (tMm / lengthMm);
-#ifdef EMPTY_SPACE_SKIPPING
-            vec3 pVoxel = p * vec3(u_dims);
-            ivec3 block = ivec3(floor(pVoxel / u_blockVoxels));
-            bool skipBlock = texelFetch(u_occupancy, block, 0).r == 0.0;
-#ifdef IMPORTANCE
-            // A block whose samples are all at most delta more important than what is accumulated
-            // can only add what plain ERT would leave out (see the early exit below).
-            skipBlock = skipBlock || (accumulated.a >= u_ertThreshold &&
-                                      accumulatedImportance + u_importanceSlack >=
-                                          importanceScale * texelFetch(u_blockImportance, block, 0).r);
-#endif
-            if (skipBlock) {
-                // Jump to the last sample position still inside this empty block; the loop step
-                // then lands on the first sample past it, on the same lattice as without skipping.
-                vec3 exitFace = (vec3(block) + step(0.0, voxelsPerMm)) * u_blockVoxels;
-                vec3 tFace = (exitFace - pVoxel) / voxelsPerMm;
-                float dt = min(min(tFace.x, tFace.y), tFace.z);
-                tMm += max(ceil(dt / u_stepMm) - 1.0, 0.0) * u_stepMm;
+    Ray ray;
+    if (!rayThrough(fragCoord, ray))
+        return RayResult(vec4(u_background, 1.0), noId());
+    RayState state = startRay(fragCoord);
+    if (ray.lengthMm > 0.0) {
+        for (float tMm = jitterOffset(fragCoord) * u_stepMm; tMm < ray.lengthMm; tMm += u_stepMm) {
+            vec3 p = ray.entry + ray.direction * (tMm / ray.lengthMm);
+            if (skipEmptyBlock(ray, p, state, tMm))
                 continue;
-            }
-#endif
-            float intensity = texture(u_intensity, p).r;
-#if defined(SEGMENTED) && defined(SMOOTH_BOUNDARIES)
-            LabelSample labelSample = sampleLabels(p);
-            int segment = labelSample.segment;
-            float membership = labelSample.membership;
-#elif defined(SEGMENTED)
-            ivec3 voxel = clamp(ivec3(floor(p * vec3(u_dims))), ivec3(0), u_dims - 1);
-            int segment = int(texelFetch(u_labels, voxel, 0).r);
-#else
-            int segment = 0;
-#endif
-            vec4 classified = classify(intensity, segment);
-#ifdef SMOOTH_BOUNDARIES
-            // The surface sits where the membership crosses 0.5, on the trilinear field, not on
-            // voxel faces; a narrow ramp keeps the opacity smooth across it.
-            classified.a *= smoothstep(0.3, 0.7, membership);
-#endif
-            if (classified.a <= 0.0)
+            Sample s = sampleAt(p);
+            if (s.classified.a <= 0.0)
                 continue; // only visible samples are shaded and composited
-            vec3 color = classified.rgb;
-#ifdef NEEDS_GRADIENT
-#ifdef SMOOTH_BOUNDARIES
-            // On a segment boundary the membership gradient gives the surface normal; inside
-            // (membership 1) the CT gradient does. Membership is scaled to read like intensity.
-            vec3 g = membership < 0.999
-                         ? (u_gradientToWorld * membershipGradient(labelSample)) * (u_gradientScale * 4.0)
-                         : worldGradient(p);
-#else
-            vec3 g = worldGradient(p);
-#endif
-            float gLength = length(g);
-            vec3 normal = gLength > 1e-6 ? -g / gLength : viewDir;
-            float gradientMagnitude = min(gLength / u_gradientScale, 1.0);
-#endif
-#if defined(SHADING_BLINN_PHONG) || defined(SHADING_TONE)
-            if (gLength > 1e-6) {
-#ifdef SHADING_TONE
-                color = shadeTone(color, normal, viewDir, u_lighting, u_tone);
-#else
-                color = shadeBlinnPhong(color, normal, viewDir, u_lighting);
-#endif
-            } else {
-                color *= u_lighting.ambient + u_lighting.diffuse; // homogeneous region: unlit
-            }
-#endif
-#if defined(MEASURE_SILHOUETTE) || defined(SILHOUETTE_DARKENING)
-            float sil =
-                silhouetteness(gradientMagnitude, dot(viewDir, normal), u_silhouette.x, u_silhouette.y, u_silhouette.z);
-#endif
-#ifdef SILHOUETTE_DARKENING
-            color *= exp(-u_silhouetteDarkening * sil);
-#endif
-#ifdef ID_OUTPUT
-            float contribution = (1.0 - accumulated.a) * classified.a;
-            if (contribution > bestContribution) {
-                bestContribution = contribution;
-                bestSegment = uint(segment);
-                bestDepthMm = tMm;
-            }
-#endif
-#ifdef IMPORTANCE
-            float measure = 0.0;
-#ifdef MEASURE_INTENSITY
-            measure += u_weights.x * intensity;
-#endif
-#ifdef MEASURE_GRADIENT
-            measure += u_weights.y * gradientMagnitude;
-#endif
-#ifdef MEASURE_SILHOUETTE
-            measure += u_weights.z * sil;
-#endif
-#ifdef MEASURE_SEGMENT
-            measure += u_weights.w * texelFetch(u_segmentImportance, segment).r;
-#endif
-            compositeImportanceAware(accumulated, accumulatedImportance, color, classified.a,
-                                     importanceScale * measure);
-            // Early exit with a proven error bound. A sample of importance I <= J + delta (J the
-            // accumulated importance) raises J by at most delta and, while 1 - A >= 1 - exp(-delta),
-            // composites like front-to-back: all such samples together add at most 1 - A. Leaving
-            // them out therefore changes the colour by at most (1 - A) + O(delta): the plain ERT
-            // tolerance when delta = 1 - threshold. Without the slack J, which stays strictly below
-            // the importance of the samples it came from, would never reach the bound.
-            if (accumulated.a >= u_ertThreshold &&
-                accumulatedImportance + u_importanceSlack >= importanceScale * u_importanceBound)
+            Surface surface = surfaceAt(p, s.labels, ray.viewDir);
+            float sil = silhouetteOf(surface, ray.viewDir);
+            vec3 color = darken(shade(s.classified.rgb, surface, ray.viewDir), sil);
+            recordId(state, s, tMm);
+            if (composite(state, color, s.classified.a, sampleImportance(s, surface, sil)))
                 break;
-#else
-            compositeFrontToBack(accumulated, color, classified.a);
-            if (accumulated.a >= u_ertThreshold)
-                break;
-#endif
         }
     }
-#ifdef ID_OUTPUT
-    result.id = uvec2(bestSegment, floatBitsToUint(bestDepthMm));
-#endif
-#ifdef MEASURE_BACKGROUND
-    // The background is the ray's last sample: opaque, with its own importance.
-    compositeImportanceAware(accumulated, accumulatedImportance, u_background, 1.0,
-                             importanceScale * u_weightBackground);
-    result.color = vec4(accumulated.rgb, 1.0);
-#else
-    result.color = vec4(accumulated.rgb + (1.0 - accumulated.a) * u_background, 1.0);
-#endif
-    return result;
+    return RayResult(finishRay(state), rayId(state));
 }
