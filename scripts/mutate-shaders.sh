@@ -13,8 +13,8 @@
 # Usage: scripts/mutate-shaders.sh [BUILD_DIR] [NAME_REGEX]
 #   BUILD_DIR   the build folder with bin/ves_gpu_tests (default: build)
 #   NAME_REGEX  run only the mutants whose name matches (default: all)
-# Environment: VES_MUTATION_FILTER, a gtest filter (default: the GPU suite without the test that
-# only compiles every variant, which takes half the suite's time and sees no pixel, and without
+# Environment: VES_MUTATION_FILTER, a gtest filter (default: the GPU suite without the two tests
+# that only compile every variant, which take half the suite's time and see no pixel, and without
 # the slow real-CT and step-invariance tests, which check convergence, not any one formula).
 # One run of the tests takes 10-20 s on llvmpipe with 2 cores (gtest stops at the first failure);
 # the whole list a few minutes.
@@ -26,7 +26,7 @@ case "$build" in /*) ;; *) build="$root/$build" ;; esac
 only="${2:-.}"
 tests="$build/bin/ves_gpu_tests"
 list="$root/scripts/shader-mutants.txt"
-filter="${VES_MUTATION_FILTER:--Variants.EveryValidVariantCompilesAndRenders:StepInvariance.*:LabelOverlay.*:*SelectionOutline*}"
+filter="${VES_MUTATION_FILTER:--Variants.EveryValidVariantCompilesAndRenders:RayCastProgram.TheUniformTableStatesExactlyWhatEveryVariantReads:StepInvariance.*:LabelOverlay.*:*SelectionOutline*}"
 [ -x "$tests" ] || { echo "mutate-shaders: $tests not found; build first" >&2; exit 2; }
 
 work="$(mktemp -d "${TMPDIR:-/tmp}/ves-mutants.XXXXXX")"
@@ -88,6 +88,11 @@ EOF
         total=$((total - 1))
     else
         by="$(grep -m1 -o '^\[  FAILED  \] [A-Za-z0-9_/.]*' "$work/log" | sed 's/^\[  FAILED  \] //')"
+        # A mutant that leaves a uniform unread fails the ray-cast program's link check
+        # (src/render/RayCastProgram.cpp) in whichever test links first, not through a picture.
+        if grep -q "does not match src/render/RayCastProgram.cpp" "$work/log"; then
+            by="${by:-a test} through the ray-cast program's uniform check"
+        fi
         echo "caught    $name ($file) by ${by:-a crash or timeout}"
         caught=$((caught + 1))
     fi

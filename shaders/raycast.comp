@@ -4,9 +4,9 @@
 #include "lib/raymarch.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(rgba8, binding = 0) uniform writeonly image2D u_colorImage;
+layout(rgba8, binding = VES_IMAGE_COLOR) uniform writeonly image2D u_colorImage;
 #ifdef ID_OUTPUT
-layout(rg32ui, binding = 1) uniform writeonly uimage2D u_idImage;
+layout(rg32ui, binding = VES_IMAGE_ID) uniform writeonly uimage2D u_idImage;
 #endif
 uniform ivec4 u_tile; // x, y, width, height in pixels: the invocations cover this rectangle
 

@@ -14,7 +14,9 @@
 //                    MEASURE_GRADIENT, MEASURE_SILHOUETTE, MEASURE_SEGMENT; focusWeight  LENS
 //   finishRay        MEASURE_BACKGROUND
 // An effect's uniforms are declared with it, under its define; those several effects read are at
-// the top.
+// the top. The renderer's table of them (src/render/RayCastProgram.cpp) states the variants whose
+// code reads each one; linking a variant checks that the two agree, so a misspelt name fails there,
+// naming it.
 #include "lib/units.glsl"
 #include "lib/compositing.glsl"
 #include "lib/shading.glsl"

@@ -4,6 +4,7 @@ add_library(ves_render STATIC
   GlObjects.cpp
   LabelOverlay.cpp
   LabelRenderer.cpp
+  RayCastProgram.cpp
   SelectionOutline.cpp
   ShaderProgram.cpp
   ShapeRenderer.cpp

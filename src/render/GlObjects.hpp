@@ -57,12 +57,17 @@ inline void deleteProgram(GLuint id)
 {
     glDeleteProgram(id);
 }
+inline void deleteShader(GLuint id)
+{
+    glDeleteShader(id);
+}
 
 using Texture = Handle<deleteTexture>;
 using Framebuffer = Handle<deleteFramebuffer>;
 using Buffer = Handle<deleteBuffer>;
 using VertexArray = Handle<deleteVertexArray>;
 using Program = Handle<deleteProgram>;
+using Shader = Handle<deleteShader>; // one compiled stage, attachable to several programs
 
 Texture createTexture(GLenum target);
 // A 3D texture of one level with nearest filtering: per-voxel or per-block lookup tables

@@ -17,6 +17,18 @@ std::string_view shaderResource(std::string_view name);
 
 namespace {
 
+std::mutex& compileCountMutex()
+{
+    static std::mutex mutex;
+    return mutex;
+}
+
+std::map<std::string, std::size_t>& compileCounts() // by file name, guarded by compileCountMutex
+{
+    static std::map<std::string, std::size_t> counts;
+    return counts;
+}
+
 // The source of a shader file: the embedded copy, or, when the environment names a folder in
 // VES_SHADER_DIR, the file of that name there (scripts/mutate-shaders.sh runs the GPU tests on
 // mutated copies so, without rebuilding and without touching the source tree). Files read from
@@ -70,8 +82,21 @@ void expand(const std::string& name, std::vector<std::string>& fileNames, std::o
     }
 }
 
-GLuint compile(GLenum stage, const std::string& file, const std::vector<std::string>& defines)
+} // namespace
+
+std::size_t shaderCompileCount(const std::string& file)
 {
+    const std::lock_guard lock(compileCountMutex());
+    const auto it = compileCounts().find(file);
+    return it == compileCounts().end() ? 0 : it->second;
+}
+
+gl::Shader compileShader(GLenum stage, const std::string& file, const std::vector<std::string>& defines)
+{
+    {
+        const std::lock_guard lock(compileCountMutex());
+        ++compileCounts()[file];
+    }
     std::vector<std::string> fileNames;
     std::ostringstream expanded;
     expand(file, fileNames, expanded, 0);
@@ -90,7 +115,7 @@ GLuint compile(GLenum stage, const std::string& file, const std::vector<std::str
     GLint ok = 0;
     glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
     if (ok)
-        return shader;
+        return gl::Shader(shader);
     GLint length = 0;
     glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
     std::string log(static_cast<std::size_t>(std::max(length, 1)), '\0');
@@ -111,18 +136,14 @@ GLuint compile(GLenum stage, const std::string& file, const std::vector<std::str
                              "(variant: " + (variant.empty() ? "default" : variant) + ")\n" + log);
 }
 
-} // namespace
-
-namespace {
-
-gl::Program link(std::initializer_list<GLuint> shaders, const std::string& what)
+gl::Program linkProgram(std::initializer_list<GLuint> shaders, const std::string& what)
 {
     gl::Program program(glCreateProgram());
     for (GLuint s : shaders)
         glAttachShader(program.id(), s);
     glLinkProgram(program.id());
     for (GLuint s : shaders)
-        glDeleteShader(s);
+        glDetachShader(program.id(), s);
     GLint ok = 0;
     glGetProgramiv(program.id(), GL_LINK_STATUS, &ok);
     if (!ok) {
@@ -135,25 +156,26 @@ gl::Program link(std::initializer_list<GLuint> shaders, const std::string& what)
     return program;
 }
 
-} // namespace
+GLint requireUniform(GLuint program, const char* name, const std::string& what)
+{
+    const GLint location = glGetUniformLocation(program, name);
+    if (location < 0)
+        throw std::runtime_error(what + " has no active uniform '" + name + "'");
+    return location;
+}
 
 gl::Program buildComputeProgram(const std::string& computeFile, const std::vector<std::string>& defines)
 {
-    return link({compile(GL_COMPUTE_SHADER, computeFile, defines)}, computeFile);
+    const gl::Shader cs = compileShader(GL_COMPUTE_SHADER, computeFile, defines);
+    return linkProgram({cs.id()}, computeFile);
 }
 
 gl::Program buildProgram(const std::string& vertexFile, const std::string& fragmentFile,
-                         const std::vector<std::string>& defines)
+                         const std::vector<std::string>& fragmentDefines)
 {
-    const GLuint vs = compile(GL_VERTEX_SHADER, vertexFile, defines);
-    GLuint fs = 0;
-    try {
-        fs = compile(GL_FRAGMENT_SHADER, fragmentFile, defines);
-    } catch (...) {
-        glDeleteShader(vs);
-        throw;
-    }
-    return link({vs, fs}, vertexFile + " + " + fragmentFile);
+    const gl::Shader vs = compileShader(GL_VERTEX_SHADER, vertexFile, {});
+    const gl::Shader fs = compileShader(GL_FRAGMENT_SHADER, fragmentFile, fragmentDefines);
+    return linkProgram({vs.id(), fs.id()}, vertexFile + " + " + fragmentFile);
 }
 
 } // namespace ves

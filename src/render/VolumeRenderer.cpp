@@ -12,12 +12,6 @@
 #include "core/raycast/LabelSmoothing.hpp"
 #include "render/ShaderProgram.hpp"
 
-// The ray-cast program's texture units, shared with the GLSL (VES_UNIT_*).
-#include "../../shaders/lib/units.glsl"
-
-static_assert(VES_UNIT_COUNT <= ves::gl::kGuardedTextureUnits,
-              "StateGuard must restore every unit the ray caster binds");
-
 namespace ves {
 
 namespace {
@@ -31,31 +25,6 @@ std::uint16_t normalizedHu(float hu)
 glm::mat4 toFloat(const glm::dmat4& m)
 {
     return glm::mat4(m);
-}
-
-void setUniform(GLuint program, const char* name, float v)
-{
-    glProgramUniform1f(program, glGetUniformLocation(program, name), v);
-}
-void setUniform(GLuint program, const char* name, int v)
-{
-    glProgramUniform1i(program, glGetUniformLocation(program, name), v);
-}
-void setUniform(GLuint program, const char* name, const glm::vec3& v)
-{
-    glProgramUniform3fv(program, glGetUniformLocation(program, name), 1, glm::value_ptr(v));
-}
-void setUniform(GLuint program, const char* name, const glm::ivec3& v)
-{
-    glProgramUniform3iv(program, glGetUniformLocation(program, name), 1, glm::value_ptr(v));
-}
-void setUniform(GLuint program, const char* name, const glm::mat3& m)
-{
-    glProgramUniformMatrix3fv(program, glGetUniformLocation(program, name), 1, GL_FALSE, glm::value_ptr(m));
-}
-void setUniform(GLuint program, const char* name, const glm::mat4& m)
-{
-    glProgramUniformMatrix4fv(program, glGetUniformLocation(program, name), 1, GL_FALSE, glm::value_ptr(m));
 }
 
 } // namespace
@@ -82,7 +51,10 @@ VolumeRenderer::VolumeRenderer()
     const auto* vendor = reinterpret_cast<const char*>(glGetString(GL_VENDOR));
     m_autoPath = vendor && std::string(vendor).find("NVIDIA") != std::string::npos ? RayMarchPath::Compute
                                                                                    : RayMarchPath::Fragment;
-    m_proxyProgram = buildProgram("proxy.vert", "proxy.frag", {});
+    m_proxyProgram = buildProgram("proxy.vert", "proxy.frag");
+    m_proxyTextureToClip = requireUniform(m_proxyProgram.id(), "u_textureToClip", "proxy.vert + proxy.frag");
+    // No define reaches the vertex stage: one compiled stage serves every fragment-path variant.
+    m_fullscreenVertex = compileShader(GL_VERTEX_SHADER, "fullscreen.vert", {});
     m_entryExitFbo = gl::createFramebuffer();
     gl::checkGlError("creating the renderer");
 }
@@ -297,18 +269,25 @@ std::string toString(RayMarchPath path)
     return "auto";
 }
 
-gl::Program& VolumeRenderer::program(const ShaderVariant& variant, bool compute)
+const RayCastProgram& VolumeRenderer::program(const ShaderVariant& variant, bool compute)
 {
-    if (const std::string why = variant.invalidReason(); !why.empty())
-        throw std::runtime_error("invalid shader variant " + variant.name() + ": " + why);
     const std::uint64_t key = variant.flags | (compute ? std::uint64_t(1) << 32 : 0);
     auto it = m_programs.find(key);
     if (it == m_programs.end())
-        it = m_programs
-                 .emplace(key, compute ? buildComputeProgram("raycast.comp", variant.defines())
-                                       : buildProgram("fullscreen.vert", "raycast.frag", variant.defines()))
-                 .first;
+        it = m_programs.try_emplace(key, variant, compute, m_fullscreenVertex.id()).first;
     return it->second;
+}
+
+GLuint VolumeRenderer::labelShare()
+{
+    if (!m_labelShare) {
+        const std::vector<std::uint32_t> packed = packSmoothLabels(m_labelVoxels, m_dims);
+        m_labelShare = gl::createNearestTexture3D(GL_R32UI, m_dims.x, m_dims.y, m_dims.z);
+        glTextureSubImage3D(m_labelShare.id(), 0, 0, 0, 0, m_dims.x, m_dims.y, m_dims.z, GL_RED_INTEGER,
+                            GL_UNSIGNED_INT, packed.data());
+        gl::checkGlError("uploading the smooth-boundary labels");
+    }
+    return m_labelShare.id();
 }
 
 void VolumeRenderer::updateBlockImportance(const Scene& scene, const ShaderVariant& variant)
@@ -436,7 +415,8 @@ void VolumeRenderer::renderDirect(const Scene& scene, const RenderTarget& target
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glEnable(GL_CULL_FACE);
     glUseProgram(m_proxyProgram.id());
-    setUniform(m_proxyProgram.id(), "u_textureToClip", toFloat(textureToClip));
+    glProgramUniformMatrix4fv(m_proxyProgram.id(), m_proxyTextureToClip, 1, GL_FALSE,
+                              glm::value_ptr(toFloat(textureToClip)));
     glBindVertexArray(m_boxVao.id());
     const float clearZero[4] = {0, 0, 0, 0};
     for (const auto& [texture, culled] : {std::pair{m_exit.id(), exitCulled}, std::pair{m_entry.id(), entryCulled}}) {
@@ -458,96 +438,66 @@ void VolumeRenderer::renderDirect(const Scene& scene, const RenderTarget& target
     }
     if (tile.z <= 0 || tile.w <= 0)
         return;
-    gl::Program& prog = program(variant, compute);
+    const RayCastProgram& prog = program(variant, compute);
     m_lastVariant = variant;
-    const GLuint p = prog.id();
     const bool toIdFbo = variant.has(kIdOutput) || compute;
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, toIdFbo ? m_idFbo.id() : target.framebuffer);
     glViewport(0, 0, target.width, target.height);
-    glUseProgram(p);
-    const glm::dmat3 texToWorldDir(m_textureToWorld);
-    setUniform(p, "u_clipToTexture", toFloat(glm::inverse(textureToClip)));
-    setUniform(p, "u_textureToWorldDir", glm::mat3(texToWorldDir));
-    setUniform(p, "u_gradientToWorld", glm::mat3(glm::transpose(glm::inverse(texToWorldDir))));
-    setUniform(p, "u_dims", m_dims);
-    setUniform(p, "u_stepMm", static_cast<float>(stepMm));
-    setUniform(p, "u_ertThreshold", static_cast<float>(scene.settings.ertThreshold));
-    setUniform(p, "u_jitter", scene.settings.jitter ? 1 : 0);
-    setUniform(p, "u_tfRowsPerLayer", m_tfRowsPerLayer);
-    setUniform(p, "u_tfWidth", kTfWidth);
-    setUniform(p, "u_background", bg);
-    setUniform(p, "u_lighting.ambient", static_cast<float>(scene.settings.ambient));
-    setUniform(p, "u_lighting.diffuse", static_cast<float>(scene.settings.diffuse));
-    setUniform(p, "u_lighting.specular", static_cast<float>(scene.settings.specular));
-    setUniform(p, "u_lighting.shininess", static_cast<float>(scene.settings.shininess));
-    setUniform(p, "u_tone.warm", scene.settings.warmColor);
-    setUniform(p, "u_tone.cool", scene.settings.coolColor);
-    setUniform(p, "u_tone.warmFactor", static_cast<float>(scene.settings.warmFactor));
-    setUniform(p, "u_tone.coolFactor", static_cast<float>(scene.settings.coolFactor));
-    const RenderSettings& rs = scene.settings;
-    setUniform(p, "u_gradientScale", static_cast<float>(rs.gradientFullScaleHuPerMm / (kTfMaxHu - kTfMinHu)));
-    setUniform(p, "u_silhouette", glm::vec3(rs.silhouetteS1, rs.silhouetteS2, rs.silhouetteP));
-    setUniform(p, "u_silhouetteDarkening", static_cast<float>(rs.silhouetteDarkening));
-    setUniform(p, "u_weightGlobal", static_cast<float>(rs.weights.global));
-    glProgramUniform4f(p, glGetUniformLocation(p, "u_weights"), static_cast<float>(rs.weights.intensity),
-                       static_cast<float>(rs.weights.gradient), static_cast<float>(rs.weights.silhouette),
-                       static_cast<float>(rs.weights.segment));
-    setUniform(p, "u_weightBackground", static_cast<float>(rs.weights.background));
-    if (variant.has(kImportance)) {
-        setUniform(p, "u_importanceBound", static_cast<float>(importanceBound(scene, variant)));
-        setUniform(p, "u_importanceSlack", static_cast<float>(importanceExitSlack(scene.settings)));
-        if (variant.has(kEmptySpaceSkipping)) {
-            updateBlockImportance(scene, variant);
-            glBindTextureUnit(VES_UNIT_BLOCK_IMPORTANCE, m_blockImportance.id());
+    glUseProgram(prog.id());
+    {
+        // One helper per effect of the variant; the bindings unbind every unit they bound at the
+        // end of this block.
+        RayCastBindings bind(prog);
+        const RenderSettings& rs = scene.settings;
+        const glm::dmat3 texToWorldDir(m_textureToWorld);
+        bind.ray({toFloat(glm::inverse(textureToClip)), glm::mat3(texToWorldDir), m_dims, static_cast<float>(stepMm)},
+                 rs, m_entry.id(), m_exit.id(), m_intensity.id());
+        bind.classification(m_tf.id(), m_tfRowsPerLayer, m_tfSegments.id());
+        if (variant.has(kSmoothBoundaries))
+            bind.smoothBoundaries(labelShare());
+        else if (variant.has(kSegmented))
+            bind.nearestLabels(m_labels.id());
+        if (variant.needsGradient())
+            bind.gradient(glm::mat3(glm::transpose(glm::inverse(texToWorldDir))), rs);
+        if (variant.has(kShadingBlinnPhong) || variant.has(kShadingTone))
+            bind.shading(rs);
+        if (variant.has(kMeasureSilhouette) || variant.has(kSilhouetteDarkening))
+            bind.silhouette(rs);
+        if (variant.has(kSilhouetteDarkening))
+            bind.darkening(rs);
+        if (variant.has(kImportance))
+            bind.importance(rs, importanceBound(scene, variant), importanceExitSlack(rs));
+        if (variant.has(kMeasureSegment)) {
+            updateSegmentImportance(scene);
+            bind.segmentMeasure(m_segmentImportance.id());
         }
-    }
-    const double lensUnit = std::min(target.width, target.height);
-    glProgramUniform4f(p, glGetUniformLocation(p, "u_lens"), static_cast<float>(scene.lens.centre.x * target.width),
+        if (variant.has(kLens)) {
+            const double lensUnit = std::min(target.width, target.height);
+            bind.lens({static_cast<float>(scene.lens.centre.x * target.width),
                        static_cast<float>(scene.lens.centre.y * target.height),
                        static_cast<float>(scene.lens.radius * lensUnit),
-                       static_cast<float>(scene.lens.softWidth * lensUnit));
-    if (variant.has(kEmptySpaceSkipping)) {
-        glBindTextureUnit(VES_UNIT_OCCUPANCY, m_occupancy.id());
-        setUniform(p, "u_blockVoxels", static_cast<float>(OccupancyGrid::kBlockVoxels));
-    }
-    if (variant.has(kSmoothBoundaries)) {
-        if (!m_labelShare) {
-            const std::vector<std::uint32_t> packed = packSmoothLabels(m_labelVoxels, m_dims);
-            m_labelShare = gl::createNearestTexture3D(GL_R32UI, m_dims.x, m_dims.y, m_dims.z);
-            glTextureSubImage3D(m_labelShare.id(), 0, 0, 0, 0, m_dims.x, m_dims.y, m_dims.z, GL_RED_INTEGER,
-                                GL_UNSIGNED_INT, packed.data());
-            gl::checkGlError("uploading the smooth-boundary labels");
+                       static_cast<float>(scene.lens.softWidth * lensUnit)});
         }
-        glBindTextureUnit(VES_UNIT_LABEL_SHARE, m_labelShare.id());
+        if (variant.has(kEmptySpaceSkipping)) {
+            if (variant.has(kImportance))
+                updateBlockImportance(scene, variant);
+            bind.emptySpaceSkipping(m_occupancy.id(), variant.has(kImportance) ? m_blockImportance.id() : 0);
+        }
+        if (compute)
+            bind.computeTargets(tile, m_idColor.id(), m_id.id());
+        bind.checkComplete();
+        if (compute) {
+            glDispatchCompute(static_cast<GLuint>((tile.z + 7) / 8), static_cast<GLuint>((tile.w + 7) / 8), 1);
+            glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
+        } else {
+            glEnable(GL_SCISSOR_TEST);
+            glScissor(tile.x, tile.y, tile.z, tile.w);
+            glBindVertexArray(m_emptyVao.id());
+            glDrawArrays(GL_TRIANGLES, 0, 3);
+            glDisable(GL_SCISSOR_TEST);
+        }
+        m_lastTextureUnits = bind.textureUnits();
     }
-    if (variant.has(kMeasureSegment)) {
-        updateSegmentImportance(scene);
-        glBindTextureUnit(VES_UNIT_SEGMENT_IMPORTANCE, m_segmentImportance.id());
-    }
-    glBindTextureUnit(VES_UNIT_ENTRY, m_entry.id());
-    glBindTextureUnit(VES_UNIT_EXIT, m_exit.id());
-    glBindTextureUnit(VES_UNIT_INTENSITY, m_intensity.id());
-    glBindTextureUnit(VES_UNIT_TF, m_tf.id());
-    glBindTextureUnit(VES_UNIT_TF_SEGMENTS, m_tfSegments.id());
-    if (m_segmented)
-        glBindTextureUnit(VES_UNIT_LABELS, m_labels.id());
-    if (compute) {
-        glBindImageTexture(0, m_idColor.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
-        glBindImageTexture(1, m_id.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RG32UI);
-        glProgramUniform4i(p, glGetUniformLocation(p, "u_tile"), tile.x, tile.y, tile.z, tile.w);
-        glDispatchCompute(static_cast<GLuint>((tile.z + 7) / 8), static_cast<GLuint>((tile.w + 7) / 8), 1);
-        glMemoryBarrier(GL_FRAMEBUFFER_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
-        glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
-        glBindImageTexture(1, 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RG32UI);
-    } else {
-        glEnable(GL_SCISSOR_TEST);
-        glScissor(tile.x, tile.y, tile.z, tile.w);
-        glBindVertexArray(m_emptyVao.id());
-        glDrawArrays(GL_TRIANGLES, 0, 3);
-        glDisable(GL_SCISSOR_TEST);
-    }
-    for (GLuint unit = 0; unit < VES_UNIT_COUNT; ++unit)
-        glBindTextureUnit(unit, 0);
     if (toIdFbo)
         glBlitNamedFramebuffer(m_idFbo.id(), target.framebuffer, tile.x, tile.y, tile.x + tile.z, tile.y + tile.w,
                                tile.x, tile.y, tile.x + tile.z, tile.y + tile.w, GL_COLOR_BUFFER_BIT, GL_NEAREST);

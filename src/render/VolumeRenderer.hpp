@@ -13,6 +13,7 @@
 #include "core/raycast/ShaderVariant.hpp"
 #include "core/raycast/TfTable.hpp"
 #include "render/GlObjects.hpp"
+#include "render/RayCastProgram.hpp"
 
 namespace ves {
 
@@ -79,8 +80,12 @@ public:
     double emptyBlockFraction() const { return m_emptyBlockFraction; }
     // The variant the last frame used (for tests and benchmarks).
     ShaderVariant lastVariant() const { return m_lastVariant; }
-    // Compiles (or takes from the cache) a variant; throws for invalid ones naming the reason.
-    gl::Program& program(const ShaderVariant& variant, bool compute = false);
+    // Compiles (or takes from the cache) a variant, checked against its uniform table
+    // (render/RayCastProgram.hpp); throws for invalid ones naming the reason.
+    const RayCastProgram& program(const ShaderVariant& variant, bool compute = false);
+    // The texture units the last frame's ray-cast pass bound (bit i = unit i); all of them are
+    // unbound again, and the host's bindings restored, before render returns.
+    std::uint32_t lastFrameTextureUnits() const { return m_lastTextureUnits; }
     // The path Auto resolves to on this context's device, and the path of the last frame.
     RayMarchPath autoPath() const { return m_autoPath; }
     RayMarchPath lastPath() const { return m_lastPath; }
@@ -97,6 +102,7 @@ private:
     void updateSegmentImportance(const Scene& scene);
     void updateTf(const Scene& scene, double stepMm);
     void updateBlockImportance(const Scene& scene, const ShaderVariant& variant);
+    GLuint labelShare(); // m_labelShare, built on first use
 
     glm::ivec3 m_dims{0};
     int m_downsample = 1;
@@ -128,7 +134,10 @@ private:
     gl::Buffer m_boxVertices, m_boxIndices;
     gl::VertexArray m_boxVao, m_emptyVao;
     gl::Program m_proxyProgram;
-    std::map<std::uint64_t, gl::Program> m_programs; // key: variant flags, bit 32 = compute path
+    GLint m_proxyTextureToClip = -1;                    // its one uniform, looked up once
+    gl::Shader m_fullscreenVertex;                      // the vertex stage of every fragment-path variant
+    std::map<std::uint64_t, RayCastProgram> m_programs; // key: variant flags, bit 32 = compute path
+    std::uint32_t m_lastTextureUnits = 0;
     RayMarchPath m_autoPath = RayMarchPath::Fragment;
     RayMarchPath m_lastPath = RayMarchPath::Fragment;
     int m_targetWidth = 0, m_targetHeight = 0;

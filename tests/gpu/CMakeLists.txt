@@ -6,6 +6,7 @@ add_executable(ves_gpu_tests
   ManyLabelsTest.cpp
   OracleTest.cpp
   ProgressiveTileTest.cpp
+  RayCastProgramTest.cpp
   RayCastTest.cpp
   ReferenceImageTest.cpp
   SelectionOutlineTest.cpp

@@ -1,6 +1,7 @@
 // The GL state our renderers leave behind (Qt shares the context with its own painting): a
 // StateGuard restores every piece it lists, and a whole frame (ray cast on both paths, at reduced
-// resolution and in tiles, the selection outline, the overlay shapes) changes nothing the host set.
+// resolution and in tiles, the selection outline, the overlay shapes) changes nothing the host set,
+// on every texture unit the ray caster binds (all of units.glsl's, checked) and beyond.
 // The state is captured here by plain queries, independently of StateGuard's own list.
 #include <array>
 #include <vector>
@@ -15,9 +16,16 @@
 #include "render/VolumeRenderer.hpp"
 #include "tools/OffscreenTarget.hpp"
 
+// VES_UNIT_COUNT: the texture units of the ray-cast program.
+#include "../../shaders/lib/units.glsl"
+
 using namespace ves;
 
 namespace {
+
+// Texture units whose bindings are captured: more than StateGuard restores and the ray caster uses.
+constexpr int kCapturedUnits = 16;
+static_assert(kCapturedUnits > gl::kGuardedTextureUnits && kCapturedUnits > VES_UNIT_COUNT);
 
 // The capabilities a host may have switched on.
 constexpr GLenum kCapabilities[] = {GL_BLEND, GL_DEPTH_TEST, GL_CULL_FACE, GL_SCISSOR_TEST, GL_STENCIL_TEST};
@@ -40,7 +48,7 @@ std::vector<std::pair<std::string, GLint>> capture()
     const auto enabled = [&s](const char* name, GLenum cap) { s.emplace_back(name, glIsEnabled(cap)); };
     GLint active = 0;
     glGetIntegerv(GL_ACTIVE_TEXTURE, &active);
-    for (int unit = 0; unit < 10; ++unit) {
+    for (int unit = 0; unit < kCapturedUnits; ++unit) {
         glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
         for (const auto& [target, query] : kTargets) {
             GLint name = 0;
@@ -92,7 +100,7 @@ void expectSameState(const std::vector<std::pair<std::string, GLint>>& before, c
 
 // A host's state, every piece away from GL's defaults; the objects live as long as the struct.
 struct HostState {
-    gl::Texture textures[10][4];
+    gl::Texture textures[kCapturedUnits][4];
     gl::Buffer textureBuffer = gl::createBuffer(), arrayBuffer = gl::createBuffer();
     GLuint vertexArray = 0, program = 0;
     OffscreenTarget drawTarget{8, 8}, readTarget{8, 8};
@@ -100,7 +108,7 @@ struct HostState {
     HostState()
     {
         glNamedBufferData(textureBuffer.id(), 64, nullptr, GL_STATIC_DRAW);
-        for (int unit = 0; unit < 10; ++unit)
+        for (int unit = 0; unit < kCapturedUnits; ++unit)
             for (int t = 0; t < 4; ++t) {
                 textures[unit][t] = gl::createTexture(kTargets[t][0]);
                 if (kTargets[t][0] == GL_TEXTURE_BUFFER)
@@ -170,7 +178,7 @@ TEST(StateGuard, RestoresEveryPieceOfStateItChanges)
     {
         gl::StateGuard guard;
         // Dirty everything the guard lists.
-        for (int unit = 0; unit < 10; ++unit)
+        for (int unit = 0; unit < gl::kGuardedTextureUnits; ++unit)
             for (const auto& [target, query] : kTargets) {
                 glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
                 glBindTexture(target, 0);
@@ -212,11 +220,13 @@ TEST(StateGuard, AFrameWithEveryPassLeavesTheHostsStateAsItWas)
     ShapeRenderer shapes;
     HostState host;
     const auto before = capture();
+    std::uint32_t units = 0; // the texture units the frames bound
     for (const RayMarchPath path : {RayMarchPath::Fragment, RayMarchPath::Compute}) {
         RenderOptions whole;
         whole.idMap = true;
         whole.path = path;
         renderer.render(scene, target.target(), whole);
+        units |= renderer.lastFrameTextureUnits();
         expectSameState(before, path == RayMarchPath::Compute ? "compute frame" : "fragment frame");
         RenderOptions tile = whole;
         tile.tilePx = {0, 8, 48, 16};
@@ -227,6 +237,13 @@ TEST(StateGuard, AFrameWithEveryPassLeavesTheHostsStateAsItWas)
         renderer.render(scene, target.target(), reduced);
         expectSameState(before, "a reduced frame");
     }
+    scene.settings.smoothBoundaries = false; // the nearest labels' unit instead of the label shares'
+    renderer.render(scene, target.target());
+    units |= renderer.lastFrameTextureUnits();
+    expectSameState(before, "a frame with voxel boundaries");
+    EXPECT_EQ(units, (1u << VES_UNIT_COUNT) - 1) << "the frames did not bind every unit of units.glsl";
+    for (const int unit : {VES_UNIT_BLOCK_IMPORTANCE, VES_UNIT_LABEL_SHARE, VES_UNIT_TF_SEGMENTS})
+        EXPECT_TRUE(units & (1u << unit)) << "unit " << unit;
     const IdMap map = renderer.readIdMap();
     expectSameState(before, "reading the ID map");
     outline.draw(map, 1, target.target());
