@@ -1,5 +1,5 @@
 // Composition of premultiplied colour along a ray. C++ twin: src/core/Composition.hpp (same
-// branches, same order of operations); tests/gpu/StabilityTest.cpp evaluates both on hard inputs.
+// branches, same order of operations); tests/gpu/StabilityGpuTest.cpp evaluates both on hard inputs.
 
 void compositeFrontToBack(inout vec4 accumulated, vec3 color, float alpha)
 {

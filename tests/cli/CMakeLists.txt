@@ -47,7 +47,7 @@ ves_cli_test(NAME cli.bench_quick LABELS gpu TIMEOUT 300
              COMMAND vesalius-bench --quick --out-dir ${_out}/bench-quick
              PASS_REGULAR_EXPRESSION "wrote .*bench-quick")
 
-# GPU faults provoked for real (issue 7): a driver below OpenGL 4.5, no EGL vendor at all, and a
+# GPU faults provoked for real: a driver below OpenGL 4.5, no EGL vendor at all, and a
 # frame whose ray textures exceed what the driver can allocate (GL_OUT_OF_MEMORY from llvmpipe).
 set(_expect_failure ${CMAKE_CURRENT_SOURCE_DIR}/expect-failure.sh)
 ves_cli_test(NAME cli.gl_below_4_5_is_named LABELS gpu ENVIRONMENT "MESA_GL_VERSION_OVERRIDE=3.3"
@@ -75,16 +75,16 @@ $R --boundaries voxel --out ${_b}-voxel.png && \
 cmp -s ${_b}-default.png ${_b}-smooth.png && ! cmp -s ${_b}-default.png ${_b}-voxel.png && \
 ! $R --boundaries round 2>${_b}-error.txt && grep -q 'smooth or voxel' ${_b}-error.txt")
 
-# Issue 12: the lens at the default settings changes the image inside the disc (PSNR < 25 dB against
+# The lens at the default settings changes the image inside the disc (PSNR < 25 dB against
 # the image without the lens) and keeps it outside (>= 35 dB), for the command the issue names.
 ves_cli_test(NAME cli.lens_changes_inside_keeps_outside LABELS gpu TIMEOUT 300
              COMMAND ves_cli_lens_check $<TARGET_FILE:vesalius-render> ${_out}/lens 0.5,0.55,0.3)
 
-# Issue 13.5: every numeric option refuses a value outside its declared range, with the range.
+# Every numeric option refuses a value outside its declared range, with the range.
 ves_cli_test(NAME cli.options_outside_their_range_are_refused
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/out-of-range.sh $<TARGET_FILE:vesalius-render>)
 
-# Issue 13 item 4: a label map of 65535 distinct values (the most the loader accepts) renders
+# A label map of 65535 distinct values (the most the loader accepts) renders
 # through the CLI, and its labels show.
 add_executable(ves_cli_many_labels ManyLabelsCheck.cpp)
 target_link_libraries(ves_cli_many_labels PRIVATE ves_io ves_warnings PkgConfig::PNG)

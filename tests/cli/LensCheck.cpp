@@ -2,7 +2,7 @@
 // `--lens X,Y,R`, reads both PNGs and computes the PSNR of the RGB channels over the pixels inside
 // the lens disc and over those outside it, with its own arithmetic (not the code under test).
 // Prints both and fails unless inside < 25 dB (the lens shows something else) and outside >= 35 dB
-// (the context is kept), the targets of issue 12.
+// (the context is kept).
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>

@@ -1,4 +1,4 @@
-// Analytic composition (issue 13): a stack of thin slabs that puts exactly one sample of known
+// Analytic composition: a stack of thin slabs that puts exactly one sample of known
 // colour, opacity, intensity, gradient and importance on the central ray per slab, the expected
 // pixel and ID computed here from the textbook formulas of docs/RENDERING.md (see OracleSupport.hpp).
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Analytic images (issue 13): a homogeneous slab and an analytic sphere, every expected pixel
+// Analytic images: a homogeneous slab and an analytic sphere, every expected pixel
 // computed here from the formulas of docs/RENDERING.md (see OracleSupport.hpp). The slab's
 // geometry is known exactly; the sphere's CT gradient is radial with a known magnitude.
 #include <algorithm>

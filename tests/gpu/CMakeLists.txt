@@ -13,6 +13,7 @@ add_executable(ves_gpu_tests
   ProgressiveQualityGpuTest.cpp
   ProgressiveTilesGpuTest.cpp
   RayCastGpuTest.cpp
+  RayCastProgramGpuTest.cpp
   RayMarchPathsGpuTest.cpp
   ReferenceImagesGpuTest.cpp
   SelectionOutlinesGpuTest.cpp

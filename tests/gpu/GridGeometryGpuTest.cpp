@@ -1,4 +1,4 @@
-// One object on many grids (issue 13.1-3, 13.10): the picture must not depend on how a volume is
+// One object on many grids: the picture must not depend on how a volume is
 // stored (right- or left-handed voxel axes, in every file format) nor on its scale (voxels from
 // 1e-4 mm to 1e4 mm). The oracle is the same object rendered from the plain right-handed 3 mm grid:
 // nothing here shares a code path with the case it checks except the renderer under test.

@@ -1,4 +1,4 @@
-// Issue 13 item 4: every label count the loader accepts (up to 65535 distinct non-zero values)
+// Every label count the loader accepts (up to 65535 distinct non-zero values)
 // renders, on the GPU as in the CPU reference, with TF memory proportional to the labels present.
 // Before, 16384 or more segments asked for a TF texture of one 1024-texel RGBA32F row per segment
 // (GL_INVALID_VALUE beyond GL_MAX_TEXTURE_SIZE rows, 1 GiB for 65535 labels).

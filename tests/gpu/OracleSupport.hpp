@@ -1,5 +1,5 @@
 #pragma once
-// Shared by the tests with an independent oracle (issue 13): AnalyticImagesGpuTest.cpp,
+// Shared by the tests with an independent oracle: AnalyticImagesGpuTest.cpp,
 // AnalyticCompositionGpuTest.cpp, StepInvarianceGpuTest.cpp and EmptySpaceSkippingGpuTest.cpp.
 // Every expected pixel is computed in the tests, by explicit arithmetic from the formulas of
 // docs/RENDERING.md (opacity per millimetre, front-to-back and importance-aware composition in

@@ -1,4 +1,4 @@
-// Issue 12: the selected structure keeps its own colour (mildly brightened) and is marked by an
+// The selected structure keeps its own colour (mildly brightened) and is marked by an
 // outline in the selection colour around its visible pixels, drawn from the frame's ID map.
 #include <cmath>
 

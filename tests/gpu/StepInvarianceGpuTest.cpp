@@ -1,4 +1,4 @@
-// Step-size invariance (issue 13, an oracle of its own, see OracleSupport.hpp): the converged image
+// Step-size invariance (an oracle of its own, see OracleSupport.hpp): the converged image
 // does not depend on the step, and the exact opacity correction keeps the total opacity at coarse
 // steps, on the phantom and the real CT.
 #include <cstdint>

@@ -348,7 +348,7 @@ private slots:
     }
 
     // The wheel zooms within limits that follow the data's size: a volume of 1e-3 mm voxels stays
-    // in view and can be entered, as a CT in millimetres does (issue 13.2 in the window).
+    // in view and can be entered, as a CT in millimetres does.
     void wheelZoomFollowsTheScaleOfTheData()
     {
         Dataset tiny;

@@ -50,20 +50,20 @@ ves_gui_test(NAME gui.quiz_panel COMMAND ves_gui_quiz_tests -platform xcb)
 ves_gui_test_program(ves_gui_hostile_tests HostileInputWindowGuiTest.cpp ves_hostile)
 ves_gui_test(NAME gui.hostile_inputs COMMAND ves_gui_hostile_tests -platform xcb TIMEOUT 900)
 
-# The window on a context below OpenGL 4.5 (issue 7: a context without what we need is named).
+# The window on a context below OpenGL 4.5 (a context without what we need is named).
 ves_gui_test_program(ves_gui_gl_fault_tests GlFaultWindowGuiTest.cpp)
 ves_gui_test(NAME gui.gl_below_4_5 COMMAND ves_gui_gl_fault_tests -platform xcb
              ENVIRONMENT MESA_GL_VERSION_OVERRIDE=3.3)
 
-# Issue 12 items 5 and 6: remembered settings, presets, sessions across data sets, quiz, search,
+# Remembered settings, presets, sessions across data sets, quiz, search,
 # language, the Open dialog, absent structures, system highlight.
 ves_gui_test_program(ves_gui_papercut_tests PapercutsWindowGuiTest.cpp)
 ves_gui_test(NAME gui.papercuts COMMAND ves_gui_papercut_tests -platform xcb)
-# Issue 12 item 3: progressive full frames and budgeted drags.
+# Progressive full frames and budgeted drags.
 ves_gui_test_program(ves_gui_responsive_tests ResponsiveWindowGuiTest.cpp)
 ves_gui_test(NAME gui.responsive_window COMMAND ves_gui_responsive_tests -platform xcb)
 
-# Issue 12: the lens at the default settings, selection framing and quiz highlights in the window.
+# The lens at the default settings, selection framing and quiz highlights in the window.
 ves_gui_test_program(ves_gui_lens_selection_tests LensSelectionWindowGuiTest.cpp)
 ves_gui_test(NAME gui.lens_and_selection COMMAND ves_gui_lens_selection_tests -platform xcb TIMEOUT 600)
 
@@ -71,7 +71,7 @@ ves_gui_test(NAME gui.lens_and_selection COMMAND ves_gui_lens_selection_tests -p
 ves_gui_test(NAME gui.bench_interaction_runs COMMAND vesalius-bench --interaction --seconds 1
              PASS_REGULAR_EXPRESSION "event_latency_p99_ms: [0-9.]+\ndrag_ms_per_frame_median: [0-9.]+")
 
-# Issue 12 item 6, labels: every displayed layout keeps its guarantees while orbiting (checked by
+# Labels: every displayed layout keeps its guarantees while orbiting (checked by
 # the test's own arithmetic), selection changes keep the boxes, the bottom view uses both sides,
 # the lens ring lies beneath the labels.
 ves_gui_test_program(ves_gui_labels_tests LabelsWindowGuiTest.cpp)

@@ -1,4 +1,4 @@
-// The hostile-input catalogue in the window (issue 7): every case opened the way a student opens
+// The hostile-input catalogue in the window: every case opened the way a student opens
 // files (File > Open data set, File > Open session); a rejected one shows its message and leaves
 // the open data set and its scene exactly as they were, a warned one opens and shows the warning.
 #include <QSignalSpy>

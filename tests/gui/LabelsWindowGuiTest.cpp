@@ -1,4 +1,4 @@
-// Label layout in the real window on the phantom (issue 12, item 6): every layout the window shows,
+// Label layout in the real window on the phantom: every layout the window shows,
 // while the camera is dragged (reduced-resolution interaction frames) and once it rests (the idle
 // frame), keeps its guarantees, checked here by arithmetic of the test's own (not the layout
 // code's geometry helpers); labels keep their boxes when only the selection changes; from the

@@ -1,4 +1,4 @@
-// Issue 12 in the real window: the lens shows what lies beneath at the default settings and keeps
+// In the real window: the lens shows what lies beneath at the default settings and keeps
 // the view outside it; double-click and frameSegment frame a structure; quiz highlights are shown
 // large enough (at least revealPixelTarget, and never under 400 pixels of the ID map).
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Issue 12, items 5 and 6, in the real window on the phantom: render settings remembered across
+// In the real window on the phantom: render settings remembered across
 // restarts (a session overrides them, reset returns to RenderSettings{}), the look presets, a
 // session from another data set matched by name, the quiz's stop and review, the search's best
 // match and the expansion it keeps, the caption language and the info box, the Open dialog's

@@ -1,4 +1,4 @@
-// A window that never freezes (issue 12.3, R10): each paint ray casts within a budget. These tests
+// A window that never freezes (R10): each paint ray casts within a budget. These tests
 // do not time anything (timings are the bench's, `vesalius-bench --interaction`); they shrink the
 // budget so that the progressive path runs on any machine, and check what it promises: the full
 // frame is built over several paints with the event loop running in between, it equals the frame

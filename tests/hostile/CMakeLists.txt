@@ -1,4 +1,4 @@
-# The hostile-input catalogue (issue 7): one library that writes every case, used by the unit
+# The hostile-input catalogue: one library that writes every case, used by the unit
 # test (core loaders), the CLI check (vesalius-render) and the GUI workflow test (the window).
 add_library(ves_hostile STATIC HostileCatalogue.cpp HostileFiles.cpp)
 target_include_directories(ves_hostile PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

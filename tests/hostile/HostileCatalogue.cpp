@@ -300,7 +300,7 @@ void addVolumeCases(Builder& b)
              {"longer than 64 characters"});
     b.ctText("mha_no_data_file", "MetaImage without ElementDataFile", "ct.mha",
              metaImage("NDims = 3\nDimSize = 2 2 2\nElementType = MET_UCHAR\n"), {"ElementDataFile"});
-    // Degenerate voxel axes are refused at any scale, and only degenerate ones (issue 13.3).
+    // Degenerate voxel axes are refused at any scale, and only degenerate ones.
     const std::string nrrdAxes = "type: uchar\ndimension: 3\nspace: right-anterior-superior\nsizes: 10 2 2\n";
     const std::string nrrdData = "\nencoding: raw\n\n" + std::string(40, '\1');
     b.ctText("nrrd_parallel_axes", "NRRD whose first two voxel axes are parallel", "ct.nrrd",

@@ -1,5 +1,5 @@
 #pragma once
-// The catalogue of hostile inputs (issue 7): every broken, hostile or absurd file the readers must
+// The catalogue of hostile inputs: every broken, hostile or absurd file the readers must
 // answer with a clear message instead of a crash, a hang or a half-loaded scene. One list, used
 // three ways: the unit test loads each case through the core, the CLI test runs vesalius-render on
 // it (non-zero exit and the message), the GUI test opens it in the window (the message shown, the

@@ -1,4 +1,4 @@
-// Sessions applied to other data (issue 12): structures are matched by name (default caption,
+// Sessions applied to other data: structures are matched by name (default caption,
 // then localized captions and synonyms), never by label value; structures the data lacks are
 // named in the warning; sessions without names (older versions) still apply by label value.
 #include "TestUtil.hpp"

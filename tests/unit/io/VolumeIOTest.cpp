@@ -111,7 +111,7 @@ TEST(VolumeIO, NrrdRasAndLpsSpacesGiveTheSameWorldPositions)
     }
 }
 
-// The degenerate-axes check is scale-free (issue 13.3): tenth-of-a-micron and ten-metre voxels
+// The degenerate-axes check is scale-free: tenth-of-a-micron and ten-metre voxels
 // load with their geometry, while parallel or zero axes are refused at any scale (the hostile
 // catalogue holds those).
 TEST(VolumeIO, TinyAndHugeVoxelsLoadWithTheirSpacing)

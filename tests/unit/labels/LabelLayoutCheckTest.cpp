@@ -1,4 +1,4 @@
-// The layout checker on deliberately bad layouts (issue 13 item 9): a hand-made layout that keeps
+// The layout checker on deliberately bad layouts: a hand-made layout that keeps
 // every guarantee passes, and each way of breaking one is flagged with its kind and the labels
 // involved.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Issue 12: default importances by anatomical role, the effective importances and composition the
+// Default importances by anatomical role, the effective importances and composition the
 // renderers use. The roles themselves: AnatomyTest.cpp; the framing of one structure:
 // SegmentFramingTest.cpp.
 #include <cmath>

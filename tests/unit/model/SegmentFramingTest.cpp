@@ -1,4 +1,4 @@
-// Issue 12: the framing of one structure: its bounding box from the label map in world
+// The framing of one structure: its bounding box from the label map in world
 // millimetres, and the camera that fits it.
 #include <algorithm>
 #include <cmath>
