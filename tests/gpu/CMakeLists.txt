@@ -24,4 +24,5 @@ add_executable(ves_gpu_tests
   VariantsGpuTest.cpp)
 target_link_libraries(ves_gpu_tests PRIVATE ves_headless ves_render ves_io ves_warnings GTest::gtest_main)
 target_compile_definitions(ves_gpu_tests PRIVATE VES_TEST_DATA_DIR="${VES_TEST_DATA_DIR}")
-gtest_discover_tests(ves_gpu_tests PROPERTIES LABELS gpu DISCOVERY_TIMEOUT 60)
+# TIMEOUT: compiling every shader variant with a cold Mesa cache takes minutes on a loaded CI machine.
+gtest_discover_tests(ves_gpu_tests PROPERTIES LABELS gpu TIMEOUT 1200 DISCOVERY_TIMEOUT 60)
