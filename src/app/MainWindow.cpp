@@ -46,16 +46,10 @@
 
 namespace ves {
 
-namespace {
-
-constexpr int kMaxRecent = 8;
-
-QString describeSpec(const DatasetSpec& spec)
+QString MainWindow::describeSpec(const DatasetSpec& spec)
 {
-    return spec.phantom ? QObject::tr("Torso phantom") : QString::fromStdString(spec.ct.string());
+    return spec.phantom ? tr("Torso phantom") : QString::fromStdString(spec.ct.string());
 }
-
-} // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
 {

@@ -97,6 +97,8 @@ protected:
     void closeEvent(QCloseEvent* event) override;
 
 private:
+    // "Torso phantom" or the CT's path, for the status bar and the recent-files menu.
+    static QString describeSpec(const DatasetSpec& spec);
     void buildMenus();
     void buildAnatomyDock();
     void showInfo(const QModelIndex& proxyIndex);

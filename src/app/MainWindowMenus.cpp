@@ -46,12 +46,7 @@ namespace ves {
 
 namespace {
 
-constexpr int kMaxRecent = 8;
-
-QString describeSpec(const DatasetSpec& spec)
-{
-    return spec.phantom ? QObject::tr("Torso phantom") : QString::fromStdString(spec.ct.string());
-}
+constexpr int kMaxRecent = 8; // entries of File > Open recent
 
 } // namespace
 
