@@ -29,25 +29,6 @@
 
 using namespace ves;
 
-namespace {
-
-// Pixels whose colour differs by more than `threshold` (sum over RGB) between two images.
-int changedPixels(const QImage& a, const QImage& b, int threshold = 30)
-{
-    if (a.size() != b.size())
-        return -1;
-    int changed = 0;
-    for (int y = 0; y < a.height(); ++y)
-        for (int x = 0; x < a.width(); ++x) {
-            const QColor p = a.pixelColor(x, y), q = b.pixelColor(x, y);
-            changed += std::abs(p.red() - q.red()) + std::abs(p.green() - q.green()) + std::abs(p.blue() - q.blue()) >
-                       threshold;
-        }
-    return changed;
-}
-
-} // namespace
-
 class AppWorkflowGuiTest : public QObject {
     Q_OBJECT
 private slots:
@@ -81,7 +62,7 @@ private slots:
         QCOMPARE(findItem("Heart")->checkState(), Qt::Unchecked);
         QCOMPARE(findItem("Liver")->checkState(), Qt::Checked);
         const QImage isolated = render();
-        QVERIFY(changedPixels(before, isolated) > 500);
+        QVERIFY(test::changedPixels(before, isolated) > 500);
         m_window->findChild<QPushButton*>("showAllButton")->click();
         QVERIFY(scene.segments[static_cast<std::size_t>(heart)].visibility == SegmentVisibility::Visible);
         QCOMPARE(findItem("Heart")->checkState(), Qt::Checked);
@@ -114,7 +95,7 @@ private slots:
         const QImage before = render();
         context->setCheckState(Qt::Unchecked);
         QVERIFY(scene.segments[0].visibility == SegmentVisibility::Hidden);
-        QVERIFY(changedPixels(before, render()) > 200);
+        QVERIFY(test::changedPixels(before, render()) > 200);
         context->setCheckState(Qt::Checked);
         QVERIFY(scene.segments[0].visibility == SegmentVisibility::Ghosted); // back as context
         m_window->showAll();
@@ -131,7 +112,7 @@ private slots:
         QVERIFY(m_window->scene().settings.composition == CompositionMode::FrontToBack);
         QVERIFY(m_window->scene().importanceCompositionActive());
         const QImage with = render();
-        QVERIFY(changedPixels(without, with) > 100); // the ring at least
+        QVERIFY(test::changedPixels(without, with) > 100); // the ring at least
         // Drag from inside the lens: it follows the mouse.
         const QPointF centre = canvas->lensCentre();
         const QPoint start = centre.toPoint();

@@ -86,20 +86,6 @@ Dataset shuffledPhantomWithoutHeart(std::int64_t& heartValue)
     return data;
 }
 
-int changedPixels(const QImage& a, const QImage& b, int threshold = 30)
-{
-    if (a.size() != b.size())
-        return -1;
-    int changed = 0;
-    for (int y = 0; y < a.height(); ++y)
-        for (int x = 0; x < a.width(); ++x) {
-            const QColor p = a.pixelColor(x, y), q = b.pixelColor(x, y);
-            changed += std::abs(p.red() - q.red()) + std::abs(p.green() - q.green()) + std::abs(p.blue() - q.blue()) >
-                       threshold;
-        }
-    return changed;
-}
-
 } // namespace
 
 class PapercutsWindowGuiTest : public QObject {
@@ -178,8 +164,8 @@ private slots:
         QVERIFY(s.shading == ShadingMode::Tone && s.composition == CompositionMode::FrontToBack);
         QVERIFY(s.silhouetteDarkening > 0.0);
         // Textbook against photographic: tone colours and dark outlines change much of the body.
-        QVERIFY2(changedPixels(images[0], images[1]) > 2000,
-                 qPrintable(QString::number(changedPixels(images[0], images[1]))));
+        QVERIFY2(test::changedPixels(images[0], images[1]) > 2000,
+                 qPrintable(QString::number(test::changedPixels(images[0], images[1]))));
         // The outlines darken: the textbook image is darker than the plain tone-shaded one somewhere.
         panel->findChild<QDoubleSpinBox*>("silhouetteDarkening")->setValue(0.0);
         const QImage noOutlines = render();
@@ -387,7 +373,7 @@ private slots:
                 0);
         const QImage highlighted = render();
         // Each member's pixels change: those where the ID map shows the liver.
-        const int changed = changedPixels(before, highlighted);
+        const int changed = test::changedPixels(before, highlighted);
         QVERIFY2(changed > 1000, qPrintable(QString::number(changed)));
         // A structure: only it.
         m_window->selectSegment(segmentOf("Liver"));

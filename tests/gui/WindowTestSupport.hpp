@@ -2,6 +2,7 @@
 // Shared set-up of the tests that drive the real main window: the phantom at 4 mm in a window of
 // 900 x 600 with dialogs off, and a main() with a GL 4.5 core context and settings of their own.
 #include <clocale>
+#include <cstdlib>
 #include <memory>
 
 #include <QApplication>
@@ -65,6 +66,22 @@ template <typename Test> int runWindowTest(int argc, char** argv, const char* ap
     QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);
     checkForLeaksWhileThreadsAreIdle();
     return status;
+}
+
+// Pixels whose colour differs by more than `threshold` (sum over RGB) between two images; -1
+// when the sizes differ.
+inline int changedPixels(const QImage& a, const QImage& b, int threshold = 30)
+{
+    if (a.size() != b.size())
+        return -1;
+    int changed = 0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) {
+            const QColor p = a.pixelColor(x, y), q = b.pixelColor(x, y);
+            changed += std::abs(p.red() - q.red()) + std::abs(p.green() - q.green()) + std::abs(p.blue() - q.blue()) >
+                       threshold;
+        }
+    return changed;
 }
 
 } // namespace ves::test
