@@ -1,5 +1,5 @@
 #version 450 core
-// The selection outline (issue 12): drawn around the selected structure's visible pixels, outside
+// The selection outline: drawn around the selected structure's visible pixels, outside
 // them, so the structure keeps its own colour. From the structure outwards: a dark line one pixel
 // wide, the selection colour u_widthPx wide, and a soft dark rim one pixel wide, so the outline
 // reads on light and dark neighbours and on a structure of the selection colour itself.

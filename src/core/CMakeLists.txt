@@ -29,9 +29,15 @@ add_library(ves_core STATIC
   labels/LabelCoherence.cpp
   labels/LabelLayout.cpp
   labels/LabelLayoutCheck.cpp
+  labels/LabelPlacer.cpp
   labels/LayoutGeometry.cpp
+  labels/LeaderRouting.cpp
   labels/SegmentAnchors.cpp
   phantom/Phantom.cpp
+  phantom/PhantomGeometry.cpp
+  phantom/PhantomModel.cpp
+  phantom/PhantomSkeleton.cpp
+  phantom/PhantomSoftTissue.cpp
   quiz/Quiz.cpp
   util/Strings.cpp
   util/TextFile.cpp)
@@ -48,9 +54,13 @@ add_library(ves_io STATIC
   io/DicomFileCheck.cpp
   io/DicomSeries.cpp
   io/HeaderValidation.cpp
+  io/MetaImageHeader.cpp
+  io/NiftiHeader.cpp
+  io/NrrdHeader.cpp
   io/SessionFile.cpp
   io/TotalSegmentator.cpp
   io/VolumeIO.cpp
+  io/VtiHeader.cpp
   io/VtkReading.cpp)
 target_link_libraries(ves_io
   PUBLIC ves_core

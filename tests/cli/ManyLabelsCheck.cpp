@@ -1,4 +1,4 @@
-// ves_cli_many_labels RENDER OUTDIR: issue 13 item 4 as a user meets it. Writes a CT and a label
+// ves_cli_many_labels RENDER OUTDIR: a label map of 65535 values as a user meets it. Writes a CT and a label
 // map of 65535 distinct label values (1..65535, one per voxel of a 64 x 32 x 33 grid; the NIfTI
 // files tests and tools write), runs `RENDER --ct CT --labels LABELS --out A.png`, and checks the
 // command succeeds and the image shows the labels: many distinct colours (every label has a

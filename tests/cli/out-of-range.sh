@@ -1,6 +1,6 @@
 #!/bin/sh
 # Every numeric option of vesalius-render refuses a value outside its declared range
-# (core/SettingRanges.hpp, issue 13.5): exit status 2 before anything is loaded, and a message
+# (core/SettingRanges.hpp): exit status 2 before anything is loaded, and a message
 # that names the option and the range. Usage: out-of-range.sh VESALIUS_RENDER
 render=$1
 failures=0

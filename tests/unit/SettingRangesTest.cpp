@@ -1,4 +1,4 @@
-// The declared ranges of the numeric settings (issue 13.5): what they accept, how they read in
+// The declared ranges of the numeric settings: what they accept, how they read in
 // messages, and that the session and render-settings files refuse what lies outside them while
 // accepting both ends of every range (so a value the panel or the CLI can set always reloads).
 #include <clocale>

@@ -1,4 +1,4 @@
-// Fault injection for atomic saving (issue 7): a writer killed at any moment must leave the
+// Fault injection for atomic saving: a writer killed at any moment must leave the
 // previous file whole. The child process writes a large file through writeFileAtomically and is
 // killed with SIGKILL after a varying delay; the parent checks that the target then holds
 // either the complete old or the complete new content, never a mix or a truncation.
