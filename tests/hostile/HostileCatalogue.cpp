@@ -449,14 +449,72 @@ void addDicomCases(Builder& b)
 void addLabelCases(Builder& b)
 {
     {
-        HostileCase& c = b.add("labels_other_grid", "label map on a 4 x 3 x 3 grid for an 8 x 6 x 4 CT",
-                               {"labels.nii", "different grid"});
-        const Volume other = rampCt({4, 3, 3});
-        writeLabelMap(makeLabelMap(other.grid, ScalarType::UInt8, std::vector<std::int64_t>(36, 1), "t"),
+        HostileCase& c = b.add("labels_other_grid", "label map of 2 mm voxels for a CT of 1.5 mm voxels",
+                               {"labels.nii", "different grid", "spacing 2x2x2 vs 1.5x1.5x1.5 mm"});
+        Volume other = rampCt({6, 4, 3});
+        other.grid.voxelToWorld = glm::dmat4(2.0);
+        other.grid.voxelToWorld[3] = glm::dvec4(-6.0, -4.5, -3.0, 1.0);
+        writeLabelMap(makeLabelMap(other.grid, ScalarType::UInt8, std::vector<std::int64_t>(72, 1), "t"),
                       b.file(c, "labels.nii"));
         c.spec.labels = b.file(c, "labels.nii");
         c.spec.anatomy.clear();
     }
+    // The base labels on a grid moved by `change`; `name` and the rest as for add().
+    const auto movedLabels = [&](const std::string& name, const std::string& input, std::vector<std::string> fragments,
+                                 Outcome outcome, const std::function<void(VolumeGrid&)>& change) {
+        HostileCase& c = b.add(name, input, std::move(fragments), outcome);
+        const Volume ct = rampCt({8, 6, 4});
+        VolumeGrid grid = ct.grid;
+        change(grid);
+        std::vector<std::int64_t> raw(grid.voxelCount(), 0);
+        for (std::size_t i = 0; i < raw.size(); ++i)
+            raw[i] = (i % 3) == 0 ? 1 : 2;
+        writeLabelMap(makeLabelMap(grid, ScalarType::UInt8, raw, "t"), b.file(c, "labels.nii"));
+        c.spec.labels = b.file(c, "labels.nii");
+    };
+    movedLabels("labels_sheared_affine", "label map whose affine is sheared by 0.3 (corners 1.35 mm off)",
+                {"labels.nii", "different grid", "corner (7, 5, 3) is 1.35 mm from the CT's voxel (7, 5, 3)"},
+                Outcome::Rejected, [](VolumeGrid& g) { g.voxelToWorld[2][0] = 0.3 * 1.5; });
+    movedLabels("labels_half_voxel_off", "label map moved by half a voxel along x",
+                {"labels.nii", "its origin is (0.5, 0, 0) voxels off the CT's voxel centres"}, Outcome::Rejected,
+                [](VolumeGrid& g) { g.voxelToWorld[3][0] += 0.75; });
+    movedLabels("labels_cropped", "label map cropped to a 5 x 4 x 2 box of the CT's grid (3D Slicer's default)",
+                {"labels.nii", "covers 5x4x2 of the CT's 8x6x4 voxels", "placed at voxel offset (2, 1, 1)"},
+                Outcome::Warned, [](VolumeGrid& g) {
+                    g.dims = {5, 4, 2};
+                    g.voxelToWorld[3] = g.voxelToWorld * glm::dvec4(2.0, 1.0, 1.0, 1.0);
+                });
+    movedLabels("labels_reach_outside", "label map on the CT's lattice reaching 2 voxels beyond it along x",
+                {"labels.nii", "reaches outside the CT", "cropped to the CT", "labelled voxels outside the CT"},
+                Outcome::Warned, [](VolumeGrid& g) {
+                    g.dims = {8, 6, 4};
+                    g.voxelToWorld[3] = g.voxelToWorld * glm::dvec4(2.0, 0.0, 0.0, 1.0);
+                });
+    // A folder of masks, `offGrid` of which are on 2 mm voxels instead of the CT's 1.5 mm.
+    const auto maskFolder = [&](const std::string& name, const std::string& input, std::vector<std::string> fragments,
+                                Outcome outcome, int offGrid) {
+        HostileCase& c = b.add(name, input, std::move(fragments), outcome);
+        const fs::path folder = b.file(c, "masks");
+        fs::create_directories(folder);
+        const char* names[] = {"kidney_left", "liver", "spleen"};
+        for (int m = 0; m < 3; ++m) {
+            Volume v = rampCt({8, 6, 4});
+            if (m >= 3 - offGrid)
+                v.grid.voxelToWorld[0][0] = v.grid.voxelToWorld[1][1] = v.grid.voxelToWorld[2][2] = 2.0;
+            std::vector<std::int64_t> raw(v.grid.voxelCount(), 0);
+            for (std::size_t i = static_cast<std::size_t>(m); i < raw.size(); i += 3)
+                raw[i] = 1;
+            writeLabelMap(makeLabelMap(v.grid, ScalarType::UInt8, raw, "t"), folder / (std::string(names[m]) + ".nii"));
+        }
+        c.spec.labels = folder;
+        c.spec.anatomy.clear();
+    };
+    maskFolder(
+        "masks_one_off_grid", "mask folder with one of three masks on 2 mm voxels",
+        {"masks", "1 of 3 masks were left out, not on the CT's grid: spleen.nii", "spacing 2x2x2 vs 1.5x1.5x1.5"},
+        Outcome::Warned, 1);
+    maskFolder("masks_all_off_grid", "mask folder whose three masks are all on 2 mm voxels",
+               {"masks", "none of the 3 masks is on the CT's grid", "kidney_left.nii"}, Outcome::Rejected, 3);
     {
         HostileCase& c =
             b.add("labels_fractional", "label map with the value 0.5 (a probability map)", {"labels.nii", "integer"});

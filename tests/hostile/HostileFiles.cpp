@@ -1,6 +1,9 @@
 #include "HostileFiles.hpp"
 
+#include <algorithm>
+#include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include <gdcmAttribute.h>
@@ -40,6 +43,40 @@ void NiftiBytes::write(const std::filesystem::path& path, std::size_t dataBytes)
 void writeBytes(const std::filesystem::path& path, const std::string& bytes)
 {
     std::ofstream(path, std::ios::binary) << bytes;
+}
+
+void writeNrrdLabels(const std::filesystem::path& path, glm::ivec3 dims, const glm::dmat4& voxelToWorld,
+                     const std::vector<std::uint16_t>& values, const std::vector<std::string>& keyValues, int layers)
+{
+    const auto number = [](double v) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.17g", v + 0.0);
+        return std::string(buf);
+    };
+    // RAS to LPS: x and y change sign.
+    const auto lps = [&](const glm::dvec4& v) {
+        return "(" + number(-v.x) + "," + number(-v.y) + "," + number(v.z) + ")";
+    };
+    std::ostringstream header;
+    header << "NRRD0004\ntype: unsigned short\n";
+    if (layers > 1)
+        header << "dimension: 4\nspace: left-posterior-superior\nsizes: " << layers << " " << dims.x << " " << dims.y
+               << " " << dims.z << "\nspace directions: none " << lps(voxelToWorld[0]) << " " << lps(voxelToWorld[1])
+               << " " << lps(voxelToWorld[2]) << "\nkinds: list domain domain domain\n";
+    else
+        header << "dimension: 3\nspace: left-posterior-superior\nsizes: " << dims.x << " " << dims.y << " " << dims.z
+               << "\nspace directions: " << lps(voxelToWorld[0]) << " " << lps(voxelToWorld[1]) << " "
+               << lps(voxelToWorld[2]) << "\nkinds: domain domain domain\n";
+    header << "endian: little\nencoding: raw\nspace origin: " << lps(voxelToWorld[3]) << "\n";
+    for (const std::string& line : keyValues)
+        header << line << "\n";
+    header << "\n";
+    std::ofstream out(path, std::ios::binary);
+    out << header.str();
+    for (int l = 0; l < std::max(layers, 1); ++l)
+        out.write(reinterpret_cast<const char*>(values.data()), static_cast<std::streamsize>(values.size() * 2));
+    if (!out)
+        throw std::runtime_error("could not write " + path.string());
 }
 
 void writeDicomSlice(const std::filesystem::path& path, double zMm, int slice, const std::string& seriesUid,

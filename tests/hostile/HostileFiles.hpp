@@ -39,4 +39,12 @@ std::string usBytes(std::uint16_t value);
 
 void writeBytes(const std::filesystem::path& path, const std::string& bytes);
 
+// Writes a raw little-endian uint16 NRRD label map on the grid `voxelToWorld` (RAS; written in
+// LPS, as 3D Slicer writes), with `keyValues` ("Segment0_Name:=liver") in its header. With
+// `layers` > 1 it is a 4D NRRD whose first (list) axis holds `layers` copies of `values`, as 3D
+// Slicer stores overlapping segments. The first axis needs more than 9 voxels (VtkReading).
+void writeNrrdLabels(const std::filesystem::path& path, glm::ivec3 dims, const glm::dmat4& voxelToWorld,
+                     const std::vector<std::uint16_t>& values, const std::vector<std::string>& keyValues = {},
+                     int layers = 1);
+
 } // namespace ves::hostile

@@ -39,15 +39,28 @@ LabelMap combineMaskFolder(const fs::path& folder, const VolumeGrid* targetGrid,
     std::sort(files.begin(), files.end());
     std::vector<std::int64_t> combined;
     VolumeGrid grid;
+    bool haveGrid = false;
     std::size_t overlaps = 0;
+    // Masks left out for being on another grid (name and the numbers that differ), and the
+    // placement warnings of cropped masks, summarised below so that 100 masks give one line.
+    std::vector<std::pair<std::string, std::string>> offGrid;
+    std::vector<std::string> placements;
     classesOut.clear();
     for (std::size_t f = 0; f < files.size(); ++f) {
         LabelMap mask = loadLabelMap(files[f], diagnostics, limits);
-        if (f == 0) {
+        if (!haveGrid) {
             grid = targetGrid ? *targetGrid : mask.grid;
             combined.assign(grid.voxelCount(), 0);
+            haveGrid = true;
         }
-        mask = alignLabelMapToGrid(mask, grid, files[f].string());
+        const GridPlacement placement = placeGrid(mask.grid, grid, targetGrid ? "CT" : "first mask");
+        if (!placement.onLattice) {
+            offGrid.emplace_back(files[f].filename().string(), placement.difference);
+            continue;
+        }
+        Diagnostics placed;
+        mask = alignLabelMapToGrid(mask, grid, files[f].filename().string(), placed);
+        placements.insert(placements.end(), placed.warnings.begin(), placed.warnings.end());
         const auto id = static_cast<std::int64_t>(f + 1);
         classesOut.push_back({id, stemOf(files[f])});
         for (std::size_t i = 0; i < combined.size(); ++i) {
@@ -58,10 +71,30 @@ LabelMap combineMaskFolder(const fs::path& folder, const VolumeGrid* targetGrid,
             combined[i] = id;
         }
     }
+    const std::string folderName = folder.string();
+    if (!offGrid.empty() && offGrid.size() == files.size())
+        throw LoadError(folderName + ": none of the " + std::to_string(files.size()) + " masks is on the CT's grid (" +
+                        offGrid.front().first + ": " + offGrid.front().second +
+                        "). Use the masks that were computed from this CT.");
+    if (!offGrid.empty()) {
+        std::string names;
+        for (std::size_t i = 0; i < offGrid.size() && i < 3; ++i)
+            names += (i ? ", " : "") + offGrid[i].first;
+        if (offGrid.size() > 3)
+            names += " and " + std::to_string(offGrid.size() - 3) + " more";
+        diagnostics.warn(folderName + ": " + std::to_string(offGrid.size()) + " of " + std::to_string(files.size()) +
+                         " masks were left out, not on the CT's grid: " + names + " (" + offGrid.front().first + ": " +
+                         offGrid.front().second + ")");
+    }
+    if (!placements.empty())
+        diagnostics.warn(placements.front() +
+                         (placements.size() > 1
+                              ? " (and " + std::to_string(placements.size() - 1) + " more masks were placed likewise)"
+                              : std::string()));
     if (overlaps > 0)
-        diagnostics.warn(folder.string() + ": " + std::to_string(overlaps) +
+        diagnostics.warn(folderName + ": " + std::to_string(overlaps) +
                          " voxels belong to more than one mask; the mask later in name order wins");
-    return makeLabelMap(grid, ScalarType::UInt16, combined, folder.string());
+    return makeLabelMap(grid, ScalarType::UInt16, combined, folderName);
 }
 
 Dataset loadDataset(const DatasetSpec& spec, Diagnostics& diagnostics, const LoadLimits& limits)
@@ -86,9 +119,10 @@ Dataset loadDataset(const DatasetSpec& spec, Diagnostics& diagnostics, const Loa
         if (fs::is_directory(spec.labels, ec)) {
             data.labels = combineMaskFolder(spec.labels, &data.ct.grid, classes, diagnostics, limits);
         } else {
-            data.labels =
-                alignLabelMapToGrid(loadLabelMap(spec.labels, diagnostics, limits), data.ct.grid, spec.labels.string());
-            if (detectVolumeFormat(spec.labels) == VolumeFormat::Nifti)
+            const VolumeFormat format = detectVolumeFormat(spec.labels);
+            data.labels = alignLabelMapToGrid(loadLabelMap(spec.labels, diagnostics, limits), data.ct.grid,
+                                              spec.labels.string(), diagnostics);
+            if (format == VolumeFormat::Nifti)
                 for (const NiftiExtension& ext : readNiftiExtensions(spec.labels))
                     if (ext.content.find("LabelTable") != std::string::npos && classes.empty())
                         classes = parseTotalSegmentatorExtension(ext.content, spec.labels.string());

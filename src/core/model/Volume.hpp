@@ -1,14 +1,18 @@
 #pragma once
 // Volumes on a voxel grid placed in patient space. World space is RAS (+x right, +y anterior,
 // +z superior) in millimetres, the NIfTI convention; DICOM (LPS) is converted on load.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <glm/glm.hpp>
 
 namespace ves {
+
+struct Diagnostics;
 
 enum class ScalarType { Int8, UInt8, Int16, UInt16, Int32, UInt32, Int64, UInt64, Float32, Float64 };
 std::string toString(ScalarType type);
@@ -76,8 +80,44 @@ struct LabelMap {
 LabelMap makeLabelMap(const VolumeGrid& grid, ScalarType sourceType, const std::vector<std::int64_t>& rawValues,
                       const std::string& sourceName);
 
-// Resamples `labels` onto `target` when both describe the same physical grid in another axis
-// order or direction. Throws LoadError naming `sourceName` when the grids differ physically.
-LabelMap alignLabelMapToGrid(const LabelMap& labels, const VolumeGrid& target, const std::string& sourceName);
+// Two grids count as one when every corner of one lies within this fraction of the smallest voxel
+// spacing (of either grid) from the same corner of the other: a quarter voxel, so a nearest-voxel
+// lookup still finds the same voxel, while float rounding and tiny shears in exporters' affines
+// (0.08 mm on a 0.8 mm grid) are forgiven.
+inline constexpr double kSameGridVoxelFraction = 0.25;
+// That tolerance in mm for the two grids.
+double sameGridToleranceMm(const VolumeGrid& a, const VolumeGrid& b);
+
+// Where the voxels of grid `from` fall in grid `to`: on its lattice (every voxel centre of `from`
+// is a voxel centre of `to`, within sameGridToleranceMm), maybe in another axis order or direction,
+// maybe a sub-box (a cropped segmentation) or a box reaching outside `to`.
+struct GridPlacement {
+    bool onLattice = false;
+    std::array<int, 3> axisOf{0, 1, 2}; // axis of `to` along which each axis of `from` runs
+    std::array<int, 3> step{1, 1, 1};   // +1 or -1: index direction of `to` along that axis
+    glm::ivec3 offset{0};               // index in `to` of voxel (0, 0, 0) of `from`
+    glm::ivec3 boxLow{0}, boxHigh{0};   // the box `from` covers, in `to`'s indices (inclusive)
+    bool sameVoxels = false;            // the same box as `to` (maybe permuted or flipped)
+    bool identity = false;              // the same voxels in the same order
+    // When not on the lattice: the numbers that differ, e.g. "corner (511, 511, 399) is 3.2 mm
+    // from the CT's; spacing 0.8x0.8x5 vs 0.8x0.8x2.5 mm", with enough digits to tell them apart.
+    std::string difference;
+
+    bool insideTarget(const glm::ivec3& toDims) const
+    {
+        return glm::all(glm::greaterThanEqual(boxLow, glm::ivec3(0))) && glm::all(glm::lessThan(boxHigh, toDims));
+    }
+};
+// `toName` names grid `to` in `difference` ("CT", "first mask").
+GridPlacement placeGrid(const VolumeGrid& from, const VolumeGrid& to, std::string_view toName = "CT");
+
+// Puts `labels` onto `target`: as it is when the grids are the same (within the tolerance
+// above), permuted or flipped when they are the same voxels in another order, placed into the
+// target with background around it when it is a sub-box of the target's lattice, and cropped when
+// it reaches outside the target. Placing and cropping add a warning to `diagnostics` (with the
+// voxel offset and the labelled voxels lost). Throws LoadError naming `sourceName` and the numbers
+// that differ when `labels` is not on the target's lattice or does not overlap it.
+LabelMap alignLabelMapToGrid(const LabelMap& labels, const VolumeGrid& target, const std::string& sourceName,
+                             Diagnostics& diagnostics);
 
 } // namespace ves
