@@ -29,6 +29,7 @@ add_executable(ves_unit_tests
   unit/io/HostileCatalogueTest.cpp
   unit/io/SessionMatchingTest.cpp
   unit/io/SessionTest.cpp
+  unit/io/SlicerSegmentationTest.cpp
   unit/io/TotalSegmentatorTest.cpp
   unit/io/VolumeIOTest.cpp
   unit/labels/ConvexHullTest.cpp

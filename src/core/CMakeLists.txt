@@ -58,6 +58,7 @@ add_library(ves_io STATIC
   io/NiftiHeader.cpp
   io/NrrdHeader.cpp
   io/SessionFile.cpp
+  io/SlicerSegmentation.cpp
   io/TotalSegmentator.cpp
   io/VolumeIO.cpp
   io/VtiHeader.cpp

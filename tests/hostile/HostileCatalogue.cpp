@@ -515,6 +515,42 @@ void addLabelCases(Builder& b)
         Outcome::Warned, 1);
     maskFolder("masks_all_off_grid", "mask folder whose three masks are all on 2 mm voxels",
                {"masks", "none of the 3 masks is on the CT's grid", "kidney_left.nii"}, Outcome::Rejected, 3);
+    // 3D Slicer segmentations: a 12 x 6 x 4 CT (NRRD needs more than 9 voxels along x) and a
+    // seg.nrrd cropped to x 2..11 as Slicer saves it.
+    const auto slicerSeg = [&](const std::string& name, const std::string& input, std::vector<std::string> fragments,
+                               Outcome outcome, const std::vector<std::string>& keyValues, int layers) {
+        HostileCase& c = b.add(name, input, std::move(fragments), outcome);
+        const Volume ct = rampCt({12, 6, 4});
+        writeVolume(ct, b.file(c, "ct.nii"));
+        glm::dmat4 segGrid = ct.grid.voxelToWorld;
+        segGrid[3] = segGrid * glm::dvec4(2.0, 0.0, 0.0, 1.0);
+        std::vector<std::uint16_t> values(10 * 6 * 4, 0);
+        for (std::size_t i = 0; i < values.size(); ++i)
+            values[i] = static_cast<std::uint16_t>(i % 10 < 4 ? 1 : i % 10 > 6 ? 2 : 0);
+        writeNrrdLabels(b.file(c, "Segmentation.seg.nrrd"), {10, 6, 4}, segGrid, values, keyValues, layers);
+        c.spec.ct = b.file(c, "ct.nii");
+        c.spec.labels = b.file(c, "Segmentation.seg.nrrd");
+        c.spec.anatomy.clear();
+    };
+    const std::vector<std::string> segments = {
+        "Segment0_ID:=Segment_1", "Segment0_Name:=liver",        "Segment0_Color:=0.866667 0.509804 0.396078",
+        "Segment0_LabelValue:=1", "Segment0_Layer:=0",           "Segment1_ID:=Segment_2",
+        "Segment1_Name:=spleen",  "Segment1_Color:=0.6 0.2 0.8", "Segment1_LabelValue:=2",
+        "Segment1_Layer:=0"};
+    slicerSeg("slicer_seg_cropped", "3D Slicer .seg.nrrd cropped to x 2..11 of a 12 x 6 x 4 CT",
+              {"Segmentation.seg.nrrd", "placed at voxel offset (2, 0, 0)"}, Outcome::Warned, segments, 1);
+    {
+        std::vector<std::string> layered = segments;
+        layered.back() = "Segment1_Layer:=1";
+        slicerSeg("slicer_seg_two_layers", "3D Slicer .seg.nrrd with two layers (a 4D NRRD of overlapping segments)",
+                  {"Segmentation.seg.nrrd", "2 layers", "export it as a label map"}, Outcome::Rejected, layered, 2);
+    }
+    {
+        std::vector<std::string> badColour = segments;
+        badColour[2] = "Segment0_Color:=221 130 101";
+        slicerSeg("slicer_seg_bad_colour", "3D Slicer .seg.nrrd with a segment colour of 0..255 numbers",
+                  {"Segmentation.seg.nrrd", "Segment0_Color", "three numbers 0..1"}, Outcome::Rejected, badColour, 1);
+    }
     {
         HostileCase& c =
             b.add("labels_fractional", "label map with the value 0.5 (a probability map)", {"labels.nii", "integer"});

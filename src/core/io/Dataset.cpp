@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/io/SlicerSegmentation.hpp"
 #include "core/io/TotalSegmentator.hpp"
 #include "core/phantom/Phantom.hpp"
 
@@ -113,13 +114,19 @@ Dataset loadDataset(const DatasetSpec& spec, Diagnostics& diagnostics, const Loa
         throw LoadError("no CT given: name a CT file or DICOM folder (or use the phantom)");
     data.name = spec.ct.filename().string();
     data.ct = loadVolume(spec.ct, diagnostics, limits);
+    // Names from the label map itself: TotalSegmentator's NIfTI extension or a mask folder's file
+    // names (classes), or a 3D Slicer segmentation's segment table. A description or class list
+    // given in the spec takes precedence.
     std::vector<SegmentClass> classes;
+    std::optional<SlicerSegmentation> slicerSegments;
     if (!spec.labels.empty()) {
         std::error_code ec;
         if (fs::is_directory(spec.labels, ec)) {
             data.labels = combineMaskFolder(spec.labels, &data.ct.grid, classes, diagnostics, limits);
         } else {
             const VolumeFormat format = detectVolumeFormat(spec.labels);
+            if (format == VolumeFormat::Nrrd)
+                slicerSegments = readSlicerSegmentation(spec.labels); // before the voxels: refuses 4D clearly
             data.labels = alignLabelMapToGrid(loadLabelMap(spec.labels, diagnostics, limits), data.ct.grid,
                                               spec.labels.string(), diagnostics);
             if (format == VolumeFormat::Nifti)
@@ -134,6 +141,8 @@ Dataset loadDataset(const DatasetSpec& spec, Diagnostics& diagnostics, const Loa
         data.anatomy = buildTotalSegmentatorAnatomy(readClassListFile(spec.classes));
     else if (!classes.empty())
         data.anatomy = buildTotalSegmentatorAnatomy(classes);
+    else if (slicerSegments)
+        data.anatomy = buildSlicerSegmentationAnatomy(*slicerSegments, data.name);
     else
         data.anatomy.root.name[""] = data.name;
     if (data.labels)
