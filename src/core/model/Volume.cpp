@@ -156,7 +156,7 @@ GridPlacement placeGridWithin(const VolumeGrid& from, const VolumeGrid& to, std:
     }
     const glm::dvec3 origin(fromToTo[3]);
     for (int b = 0; b < 3 && mapped; ++b) {
-        if (!(std::abs(origin[b]) < 1e9)) {
+        if (!(std::abs(origin[b]) < 1e8)) { // int indices stay far from overflow (axes <= 2^28)
             mapped = false;
             break;
         }
