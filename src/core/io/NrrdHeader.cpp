@@ -44,8 +44,9 @@ ValidatedHeader validateNrrd(const fs::path& path, const LoadLimits& limits)
         ++lineNo;
         if (trimmedString(line).empty())
             break;
-        if (lineNo > 500 || line.size() > 8192)
-            fail(path, "header is longer than 500 lines or has an over-long line");
+        // 3D Slicer writes about ten key/value lines per segment: 117 segments take 1200 lines.
+        if (lineNo > 100000 || line.size() > 8192)
+            fail(path, "header is longer than 100000 lines or has an over-long line");
         checkNoNul(lineNo);
         if (line[0] == '#')
             continue;

@@ -15,9 +15,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A segmentation of 65535 segments with Slicer's ten keys each, and some slack; a header beyond
-// this is not a Slicer file.
-constexpr std::size_t kMaxHeaderLines = 1000000;
+// As many header lines as the NRRD check accepts (NrrdHeader.cpp): 3D Slicer writes about ten per
+// segment. A header beyond these is not one Slicer wrote.
+constexpr std::size_t kMaxHeaderLines = 100000;
 constexpr std::uintmax_t kMaxHeaderBytes = std::uintmax_t(64) << 20;
 
 struct NrrdHeaderText {
