@@ -144,7 +144,7 @@ void VolumeRenderer::setData(const Volume& ct, const LabelMap* labels, const Lim
                        glm::scale(glm::dmat4(1.0), glm::dvec3(dims));
     m_minSpacingMm = ct.grid.minSpacingMm() * f;
     m_centreMm = glm::dvec3(m_textureToWorld * glm::dvec4(0.5, 0.5, 0.5, 1.0));
-    m_radiusMm = 0.5 * glm::length(glm::dmat3(m_textureToWorld) * glm::dvec3(1.0));
+    m_radiusMm = halfLongestDiagonalMm(glm::dmat3(m_textureToWorld));
     m_tfRevision = ~std::uint64_t(0);
     m_tfStepMm = -1.0;
     m_tfTable = {}; // forces the TFs and the occupancy to be rebuilt for the new data

@@ -118,15 +118,17 @@ public:
             },
             std::move(fragments));
     }
-    // A DICOM folder whose slices `write` puts into it.
+    // A DICOM folder whose slices `write` puts into it; the CT named is the folder, or the file
+    // `open` in it (a slice, a DICOMDIR) when given.
     void dicom(const std::string& name, const std::string& input, const std::function<void(const fs::path&)>& write,
-               std::vector<std::string> fragments, Outcome outcome = Outcome::Rejected)
+               std::vector<std::string> fragments, Outcome outcome = Outcome::Rejected, const std::string& open = {})
     {
         HostileCase& c = add(name, input, std::move(fragments), outcome);
         c.spec = DatasetSpec{};
-        c.spec.ct = m_root / c.name / "series";
-        fs::create_directories(c.spec.ct);
-        write(c.spec.ct);
+        const fs::path folder = m_root / c.name / "series";
+        fs::create_directories(folder);
+        write(folder);
+        c.spec.ct = open.empty() ? folder : folder / open;
     }
     // The base CT and labels with this description.
     void anatomy(const std::string& name, const std::string& input, const std::function<void(const fs::path&)>& write,
@@ -446,6 +448,83 @@ void addDicomCases(Builder& b)
                 {"slice.dcm", "a structured report (Basic Text SR"});
 }
 
+// A disc's layout: DICOMDIR at the top, 3 slices of one series in PT000000/ST000000/SE000000 and
+// one of another in SE000001, the file names without extension.
+void writeDiscLayout(const fs::path& top)
+{
+    const fs::path study = top / "PT000000" / "ST000000";
+    fs::create_directories(study / "SE000000");
+    fs::create_directories(study / "SE000001");
+    writeDicomDir(top / "DICOMDIR");
+    for (int s = 0; s < 3; ++s)
+        writeDicomSlice(study / "SE000000" / ("IM00000" + std::to_string(s)), 2.0 * s, s, "1.2");
+    writeDicomSlice(study / "SE000001" / "IM000000", 0.0, 0, "3.4");
+}
+
+// DICOM series that are valid but unusual: each opens, with a warning saying what was assumed
+// or left out, or is refused saying what it is and what to do.
+void addDicomGeometryCases(Builder& b)
+{
+    const double t = 15.0 * 3.14159265358979323846 / 180.0;
+    const double tilted[6] = {1, 0, 0, 0, std::cos(t), std::sin(t)};
+    b.dicom(
+        "dicom_gantry_tilt", "DICOM slices tilted 15 degrees about x whose positions step along z (a gantry tilt)",
+        [&tilted](const fs::path& d) {
+            for (int s = 0; s < 4; ++s)
+                writeDicomSlice(d / ("s" + std::to_string(s) + ".dcm"), 2.0 * s, s, "1", 12, tilted);
+        },
+        {"gantry tilt of 15.0 degrees", "sheared (as recorded)"}, Outcome::Warned);
+    b.dicom("dicom_tilt_irregular", "gantry-tilted DICOM slices, one shifted 3 mm within its plane",
+            [&tilted](const fs::path& d) {
+                for (int s = 0; s < 4; ++s)
+                    writeDicomSlice(d / ("s" + std::to_string(s) + ".dcm"), 2.0 * s, s, "1", 12, tilted,
+                                    {s == 2 ? -17.0 : -20.0, 30.0});
+            },
+            {"s2.dcm", "regular grid"});
+    b.dicom("dicom_enhanced_ct", "an Enhanced CT file: 6 frames in one file, the geometry in functional groups",
+            [](const fs::path& d) { writeEnhancedCt(d / "enhanced.dcm", 6); },
+            {"enhanced.dcm", "an enhanced multi-frame CT image", "6 frames", "dcm2niix"});
+    b.dicom("dicom_disc_layout", "a disc's layout: DICOMDIR, slices in PT000000/ST000000/SE00000x, two series",
+            writeDiscLayout, {"2 series", "the largest (3 slices", "SE000001"}, Outcome::Warned);
+    b.dicom("dicom_dicomdir_named", "the DICOMDIR file of a disc's layout named as the CT", writeDiscLayout,
+            {"2 series", "the largest (3 slices", "SE000001"}, Outcome::Warned, "DICOMDIR");
+    b.dicom(
+        "dicom_without_positions", "DICOM slices without Image Position (Patient), in Instance Number order",
+        [](const fs::path& d) {
+            for (int s = 0; s < 3; ++s) {
+                const fs::path f = d / ("s" + std::to_string(s) + ".dcm");
+                writeDicomSlice(f, 2.0 * s, s, "1");
+                editDicomField(f, 0x0020, 0x0032, "");
+            }
+        },
+        {"no Image Position (Patient)", "Instance Number order", "assumed position"}, Outcome::Warned);
+    b.dicom("dicom_one_without_position", "one DICOM slice of three without Image Position (Patient)",
+            [](const fs::path& d) {
+                for (int s = 0; s < 3; ++s)
+                    writeDicomSlice(d / ("s" + std::to_string(s) + ".dcm"), 2.0 * s, s, "1");
+                editDicomField(d / "s1.dcm", 0x0020, 0x0032, "");
+            },
+            {"s1.dcm", "no Image Position (Patient)"});
+    b.dicom(
+        "dicom_named_file_broken_siblings",
+        "one DICOM slice named; beside its series a damaged file and a larger other series",
+        [](const fs::path& d) {
+            for (int s = 0; s < 3; ++s)
+                writeDicomSlice(d / ("a" + std::to_string(s) + ".dcm"), 2.0 * s, s, "1");
+            for (int s = 0; s < 4; ++s)
+                writeDicomSlice(d / ("b" + std::to_string(s) + ".dcm"), 2.0 * s, s, "2");
+            writeBytes(d / "broken.dcm", std::string(300, '\x7f'));
+        },
+        {"the one of a1.dcm (3 slices", "broken.dcm"}, Outcome::Warned, "a1.dcm");
+    b.dicom("dicom_damaged_middle_slice", "a DICOM series whose middle slice is damaged beyond reading",
+            [](const fs::path& d) {
+                for (int s = 0; s < 5; ++s)
+                    writeDicomSlice(d / ("s" + std::to_string(s) + ".dcm"), 2.0 * s, s, "1");
+                writeBytes(d / "s2.dcm", std::string(300, '\x7f'));
+            },
+            {"missing slices", "s2.dcm could not be read"});
+}
+
 void addLabelCases(Builder& b)
 {
     {
@@ -637,6 +716,7 @@ std::vector<HostileCase> writeCatalogue(const fs::path& dir)
     Builder b(dir);
     addVolumeCases(b);
     addDicomCases(b);
+    addDicomGeometryCases(b);
     addLabelCases(b);
     addAnatomyCases(b);
     addTransferFunctionCases(b);

@@ -7,6 +7,7 @@
 #include <gdcmImageWriter.h>
 #include <gdcmMediaStorage.h>
 #include <gdcmReader.h>
+#include <gdcmSequenceOfItems.h>
 #include <gdcmTrace.h>
 #include <gdcmWriter.h>
 
@@ -43,7 +44,7 @@ void writeBytes(const std::filesystem::path& path, const std::string& bytes)
 }
 
 void writeDicomSlice(const std::filesystem::path& path, double zMm, int slice, const std::string& seriesUid,
-                     unsigned columns, const double* rowDir)
+                     unsigned columns, const double* rowDir, glm::dvec2 xyMm)
 {
     gdcm::Trace::WarningOff(); // GDCM warns about the defaults it fills in for these minimal slices
     gdcm::ImageWriter writer;
@@ -56,7 +57,7 @@ void writeDicomSlice(const std::filesystem::path& path, double zMm, int slice, c
     image.SetSpacing(0, 0.7); // between columns
     image.SetSpacing(1, 0.9); // between rows
     image.SetSpacing(2, 1.0);
-    const double origin[3] = {-20.0, 30.0, zMm};
+    const double origin[3] = {xyMm.x, xyMm.y, zMm};
     image.SetOrigin(origin);
     image.SetOrigin(2, zMm); // SetOrigin(double*) keeps only NumberOfDimensions entries
     const double defaultDir[6] = {1, 0, 0, 0, 1, 0};
@@ -91,6 +92,87 @@ void writeDicomSlice(const std::filesystem::path& path, double zMm, int slice, c
     gdcm::Attribute<0x0008, 0x0060> modality;
     modality.SetValue("CT");
     ds.Replace(modality.GetAsDataElement());
+    gdcm::Attribute<0x0020, 0x0013> instance;
+    instance.SetValue(slice + 1);
+    ds.Replace(instance.GetAsDataElement());
+    writer.SetFileName(path.string().c_str());
+    if (!writer.Write())
+        throw std::runtime_error("GDCM could not write " + path.string());
+}
+
+void writeEnhancedCt(const std::filesystem::path& path, unsigned frames)
+{
+    gdcm::Trace::WarningOff();
+    gdcm::ImageWriter writer;
+    gdcm::Image& image = writer.GetImage();
+    image.SetNumberOfDimensions(3);
+    image.SetDimension(0, 12);
+    image.SetDimension(1, 8);
+    image.SetDimension(2, frames);
+    image.SetPixelFormat(gdcm::PixelFormat::INT16);
+    image.SetPhotometricInterpretation(gdcm::PhotometricInterpretation::MONOCHROME2);
+    image.SetSpacing(0, 0.7);
+    image.SetSpacing(1, 0.9);
+    image.SetSpacing(2, 2.0);
+    const double origin[3] = {-20.0, 30.0, 0.0};
+    image.SetOrigin(origin);
+    const double axial[6] = {1, 0, 0, 0, 1, 0};
+    image.SetDirectionCosines(axial);
+    image.SetIntercept(-1024.0);
+    image.SetSlope(1.0);
+    std::vector<std::int16_t> pixels(12u * 8u * frames);
+    for (std::size_t i = 0; i < pixels.size(); ++i)
+        pixels[i] = static_cast<std::int16_t>(1024 + 100 * static_cast<int>(i / 96) + static_cast<int>(i % 12));
+    gdcm::DataElement pixelData(gdcm::Tag(0x7fe0, 0x0010));
+    pixelData.SetByteValue(reinterpret_cast<const char*>(pixels.data()), static_cast<std::uint32_t>(pixels.size() * 2));
+    image.SetDataElement(pixelData);
+    gdcm::DataSet& ds = writer.GetFile().GetDataSet();
+    gdcm::Attribute<0x0008, 0x0016> sopClass;
+    sopClass.SetValue(gdcm::MediaStorage::GetMSString(gdcm::MediaStorage::EnhancedCTImageStorage));
+    ds.Replace(sopClass.GetAsDataElement());
+    gdcm::Attribute<0x0020, 0x000e> series;
+    series.SetValue("1.2.826.0.1.3680043.2.1125.7");
+    ds.Replace(series.GetAsDataElement());
+    gdcm::Attribute<0x0008, 0x0060> modality;
+    modality.SetValue("CT");
+    ds.Replace(modality.GetAsDataElement());
+    writer.SetFileName(path.string().c_str());
+    if (!writer.Write())
+        throw std::runtime_error("GDCM could not write " + path.string());
+}
+
+void writeDicomDir(const std::filesystem::path& path)
+{
+    gdcm::Writer writer;
+    gdcm::File& file = writer.GetFile();
+    gdcm::DataSet& ds = file.GetDataSet();
+    gdcm::Attribute<0x0004, 0x1130> fileSetId;
+    fileSetId.SetValue("VESALIUS");
+    ds.Replace(fileSetId.GetAsDataElement());
+    gdcm::Attribute<0x0004, 0x1200> firstRecord;
+    firstRecord.SetValue(0);
+    ds.Replace(firstRecord.GetAsDataElement());
+    gdcm::Attribute<0x0004, 0x1202> lastRecord;
+    lastRecord.SetValue(0);
+    ds.Replace(lastRecord.GetAsDataElement());
+    gdcm::Attribute<0x0004, 0x1212> consistency;
+    consistency.SetValue(0);
+    ds.Replace(consistency.GetAsDataElement());
+    gdcm::DataElement records(gdcm::Tag(0x0004, 0x1220));
+    records.SetVR(gdcm::VR::SQ);
+    gdcm::SmartPointer<gdcm::SequenceOfItems> items = new gdcm::SequenceOfItems;
+    items->SetLengthToUndefined();
+    records.SetValue(*items);
+    records.SetVLToUndefined();
+    ds.Replace(records);
+    gdcm::FileMetaInformation& meta = file.GetHeader();
+    meta.SetDataSetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
+    gdcm::Attribute<0x0002, 0x0002> mediaClass;
+    mediaClass.SetValue(gdcm::MediaStorage::GetMSString(gdcm::MediaStorage::MediaStorageDirectoryStorage));
+    meta.Replace(mediaClass.GetAsDataElement());
+    gdcm::Attribute<0x0002, 0x0003> mediaInstance;
+    mediaInstance.SetValue("1.2.826.0.1.3680043.2.1125.8");
+    meta.Replace(mediaInstance.GetAsDataElement());
     writer.SetFileName(path.string().c_str());
     if (!writer.Write())
         throw std::runtime_error("GDCM could not write " + path.string());

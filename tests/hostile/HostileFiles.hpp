@@ -23,11 +23,23 @@ struct NiftiBytes {
     void write(const std::filesystem::path& path, std::size_t dataBytes) const;
 };
 
-// Writes one 12 x 8 (or columns x 8) int16 CT slice at z = zMm (LPS) whose stored values are
-// 100 * slice + column, with rescale intercept -1024; rowDir (6 direction cosines) defaults to
-// axial. Throws std::runtime_error when GDCM cannot write it.
+// Writes one 12 x 8 (or columns x 8) int16 CT slice whose first pixel lies at LPS (xyMm, zMm) and
+// whose stored values are 100 * slice + column, with rescale intercept -1024 and Instance Number
+// slice + 1; rowDir (Image Orientation (Patient), 6 direction cosines) defaults to axial. Pixel
+// spacing 0.9 mm between rows, 0.7 mm between columns. Throws std::runtime_error when GDCM cannot
+// write it.
 void writeDicomSlice(const std::filesystem::path& path, double zMm, int slice, const std::string& seriesUid,
-                     unsigned columns = 12, const double* rowDir = nullptr);
+                     unsigned columns = 12, const double* rowDir = nullptr, glm::dvec2 xyMm = {-20.0, 30.0});
+
+// Writes an Enhanced CT Image Storage file (SOP class 1.2.840.10008.5.1.4.1.1.2.1): `frames` 12 x 8
+// int16 frames in one file, Number of Frames `frames`, the geometry in functional groups as GDCM
+// writes them. Throws std::runtime_error when GDCM cannot write it.
+void writeEnhancedCt(const std::filesystem::path& path, unsigned frames);
+
+// Writes a DICOMDIR (Media Storage Directory Storage) at `path` with an empty directory record
+// sequence: the index a disc carries beside its PT*/ST*/SE* folders. Throws std::runtime_error when
+// GDCM cannot write it.
+void writeDicomDir(const std::filesystem::path& path);
 
 // Rewrites one field of the DICOM file at `path` (e.g. one writeDicomSlice wrote): `value` as the raw
 // bytes of the field under the VR named by `vr` ("US", "IS", "UI", ...), or the field removed when

@@ -46,6 +46,27 @@ constexpr ClassEntry kClasses[] = {
     {"1.2.840.10008.5.1.4.1.1.104", "an encapsulated document", "a PDF or CDA file, not an image"},
 };
 
+// Enhanced and legacy-converted multi-frame classes: one file holds the whole series, each frame's
+// position and orientation in the per-frame functional groups rather than in Image Position
+// (Patient). Refused by name whatever their Number of Frames, so that none opens as a single slice.
+struct EnhancedEntry {
+    std::string_view uid;
+    std::string_view modality; // "CT"
+};
+constexpr EnhancedEntry kEnhancedClasses[] = {
+    {"1.2.840.10008.5.1.4.1.1.2.1", "CT"},  {"1.2.840.10008.5.1.4.1.1.2.2", "CT"},
+    {"1.2.840.10008.5.1.4.1.1.4.1", "MR"},  {"1.2.840.10008.5.1.4.1.1.4.4", "MR"},
+    {"1.2.840.10008.5.1.4.1.1.130", "PET"}, {"1.2.840.10008.5.1.4.1.1.128.1", "PET"},
+};
+
+const EnhancedEntry* enhancedEntry(std::string_view uid)
+{
+    for (const EnhancedEntry& e : kEnhancedClasses)
+        if (uid == e.uid)
+            return &e;
+    return nullptr;
+}
+
 const ClassEntry* classEntry(std::string_view uid)
 {
     for (const ClassEntry& e : kClasses)
@@ -247,6 +268,17 @@ DicomFileVerdict checkDicomFile(const gdcm::File& file)
     }
     if (entry && !entry->noun.empty()) {
         verdict.refusal = verdict.kind + ", " + std::string(entry->tail) + "; " + std::string(kWhatWeOpen);
+        return verdict;
+    }
+    if (const EnhancedEntry* enhanced = enhancedEntry(uid)) {
+        const std::string frames = textOf(ds, gdcm::Tag(0x0028, 0x0008));
+        verdict.kind = "an enhanced multi-frame " + std::string(enhanced->modality) + " image (" + name + ")";
+        verdict.refusal = "an enhanced multi-frame " + std::string(enhanced->modality) + " image (" + name + ", " +
+                          (frames.empty() ? std::string("no Number of Frames") : frames + " frames") +
+                          " in one file) that Vesalius cannot read: it keeps each slice's position in per-frame "
+                          "functional groups. Convert it to NIfTI with dcm2niix, or export the series from the "
+                          "scanner or PACS as classic single-frame " +
+                          std::string(enhanced->modality) + " slices";
         return verdict;
     }
     std::string unused;

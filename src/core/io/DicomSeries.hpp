@@ -15,8 +15,12 @@ struct DicomVolume {
     std::vector<float> values;
 };
 
-// `path` is a folder (every file in it, not recursive) or one file of the series (its folder is
-// read). Several series in the folder: the one with the most slices is read, with a warning.
+// `path` is a folder, one file of a series, or a DICOMDIR. A folder: every file in it (not
+// recursive); when it holds a DICOMDIR or no slice, also the files in its subfolders (a disc's
+// layout), a few levels deep. Several series: the one with the most slices is read, with a warning.
+// A file: the series of that file, from the files of its folder; the others are left out with a
+// warning. A DICOMDIR: as its folder. Slices without Image Position (Patient) are stacked by
+// Instance Number with a warning; a gantry-tilted series keeps its shear (a sheared voxelToWorld).
 DicomVolume readDicomSeries(const std::filesystem::path& path, Diagnostics& diagnostics, const LoadLimits& limits);
 
 } // namespace ves::detail

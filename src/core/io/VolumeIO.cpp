@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <clocale>
 #include <cmath>
+#include <fstream>
+#include <string_view>
 
 #include <vtkImageData.h>
 #include <vtkMatrix4x4.h>
@@ -124,8 +126,16 @@ VolumeFormat detectVolumeFormat(const fs::path& path)
         return VolumeFormat::Nrrd;
     if (endsWith(name, ".vti"))
         return VolumeFormat::VtkImage;
-    if (endsWith(name, ".dcm"))
+    if (endsWith(name, ".dcm") || name == "dicomdir")
         return VolumeFormat::DicomSeries;
+    // A DICOM file of any name: the "DICM" marker after the 128-byte preamble.
+    {
+        std::ifstream in(path, std::ios::binary);
+        char magic[4] = {};
+        in.seekg(128);
+        if (in.read(magic, 4) && std::string_view(magic, 4) == "DICM")
+            return VolumeFormat::DicomSeries;
+    }
     throw LoadError(
         path.string() +
         ": unknown volume format; open a .nii, .nii.gz, .mha, .mhd, .nrrd, .nhdr or .vti file, or a DICOM folder");
@@ -217,7 +227,13 @@ void writeImage(vtkImageData* image, const VolumeGrid& grid, const fs::path& pat
         vtkNew<vtkNIFTIImageWriter> writer;
         writer->SetInputData(image);
         writer->SetSFormMatrix(m);
-        if (glm::determinant(glm::dmat3(grid.voxelToWorld)) > 0)
+        // The qform is a rotation: written only for a proper orthogonal grid (a sheared one, from a
+        // gantry-tilted DICOM series, has only its sform).
+        const glm::dmat3 axes(grid.voxelToWorld);
+        const bool orthogonal = std::abs(glm::dot(axes[0], axes[1])) < 1e-6 * spacing.x * spacing.y &&
+                                std::abs(glm::dot(axes[0], axes[2])) < 1e-6 * spacing.x * spacing.z &&
+                                std::abs(glm::dot(axes[1], axes[2])) < 1e-6 * spacing.y * spacing.z;
+        if (orthogonal && glm::determinant(axes) > 0)
             writer->SetQFormMatrix(m);
         writer->SetFileName(path.string().c_str());
         writer->Write();

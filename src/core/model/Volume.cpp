@@ -52,13 +52,33 @@ glm::dvec3 VolumeGrid::spacingMm() const
 
 double VolumeGrid::minSpacingMm() const
 {
+    // The distance between neighbouring planes of voxel centres along each axis: the volume of a
+    // voxel cell over the area of its face. Equal to the axis length on an orthogonal grid, shorter
+    // on a sheared one (a gantry-tilted series), where it is what sampling must resolve.
+    const glm::dmat3 axes(voxelToWorld);
+    const double cellMm3 = std::abs(glm::determinant(axes));
     const glm::dvec3 s = spacingMm();
-    return std::min({s.x, s.y, s.z});
+    double smallest = std::min({s.x, s.y, s.z});
+    for (int a = 0; a < 3; ++a) {
+        const double faceMm2 = glm::length(glm::cross(axes[(a + 1) % 3], axes[(a + 2) % 3]));
+        if (faceMm2 > 0.0)
+            smallest = std::min(smallest, cellMm3 / faceMm2);
+    }
+    return smallest;
 }
 
 glm::dvec3 VolumeGrid::worldOf(const glm::dvec3& voxel) const
 {
     return glm::dvec3(voxelToWorld * glm::dvec4(voxel, 1.0));
+}
+
+double halfLongestDiagonalMm(const glm::dmat3& axes)
+{
+    double longest = 0.0;
+    for (const double sx : {-1.0, 1.0})
+        for (const double sy : {-1.0, 1.0})
+            longest = std::max(longest, glm::length(axes * glm::dvec3(sx, sy, 1.0)));
+    return 0.5 * longest;
 }
 
 bool VolumeGrid::sameGridAs(const VolumeGrid& other, double toleranceMm) const

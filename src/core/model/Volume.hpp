@@ -22,6 +22,8 @@ struct VolumeGrid {
     std::size_t voxelCount() const;
     // Length in mm of one step along each voxel axis.
     glm::dvec3 spacingMm() const;
+    // Smallest distance between neighbouring planes of voxel centres (the smallest spacing on an
+    // orthogonal grid; on a sheared one it can be shorter than every axis length).
     double minSpacingMm() const;
     // World position of voxel (i, j, k).
     glm::dvec3 worldOf(const glm::dvec3& voxel) const;
@@ -32,6 +34,10 @@ struct VolumeGrid {
     bool samePhysicalGridAs(const VolumeGrid& other, double toleranceMm = 1e-3) const;
     std::string describe() const;
 };
+
+// Half the longest of the four diagonals of the parallelepiped spanned by `axes` (world mm): the
+// radius of a sphere about its centre that holds it, also when the axes are sheared.
+double halfLongestDiagonalMm(const glm::dmat3& axes);
 
 // A CT (or any scalar) volume. Values in Hounsfield units for CT, x fastest, then y, then z.
 struct Volume {

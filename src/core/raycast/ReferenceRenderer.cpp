@@ -351,7 +351,7 @@ ReferenceImage renderReference(const Volume& ct, const LabelMap* labels, const S
     // As VolumeRenderer::setData without downsampling: voxel centres at (i + 0.5) / dims.
     const glm::dmat4 textureToWorld = ct.grid.voxelToWorld * glm::translate(glm::dmat4(1.0), glm::dvec3(-0.5)) *
                                       glm::scale(glm::dmat4(1.0), glm::dvec3(f.dims));
-    const double radiusMm = 0.5 * glm::length(glm::dmat3(textureToWorld) * glm::dvec3(1.0));
+    const double radiusMm = halfLongestDiagonalMm(glm::dmat3(textureToWorld));
     const double aspect = static_cast<double>(width) / height;
     const glm::dmat4 textureToClip =
         scene.camera.projectionMatrix(aspect, radiusMm) * scene.camera.viewMatrix() * textureToWorld;

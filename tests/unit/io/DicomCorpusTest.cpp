@@ -126,3 +126,23 @@ TEST(DicomCorpus, DataSetWithoutMetaHeaderOpens)
     ASSERT_EQ(repaired.grid.dims, reference.grid.dims);
     EXPECT_EQ(repaired.values, reference.values);
 }
+
+// GDCM prints notices through gdcm::Trace for some files it decodes anyway (693_J2KI.dcm: "Encapsulated
+// stream has more bits actually stored on disk", MR_truncated.dcm: "Incomplete Pixel Data found",
+// JPEG2000.dcm: spacing it does not handle); the reader turns those traces off, so the user sees our
+// messages only. The 12-bit JPEG files (JPEG-lossy.dcm) also print libjpeg's own messages, which
+// bypass gdcm::Trace and are not covered here.
+TEST(DicomCorpus, GdcmNoticesDoNotReachStderr)
+{
+    SKIP_WITHOUT_CORPUS();
+    TempDir dir;
+    for (const char* name : {"693_J2KI.dcm", "MR_truncated.dcm", "JPEG2000.dcm"}) {
+        SCOPED_TRACE(name);
+        Volume v;
+        testing::internal::CaptureStderr();
+        const std::string error = loadAlone(pydicomCorpusDir() / name, dir, v);
+        const std::string printed = testing::internal::GetCapturedStderr();
+        EXPECT_EQ(error, "");
+        EXPECT_EQ(printed, "");
+    }
+}
