@@ -18,8 +18,13 @@ OpenDatasetDialog::OpenDatasetDialog(QWidget* parent) : QDialog(parent)
     setWindowTitle(tr("Open data set"));
     auto* form = new QFormLayout;
     const QString volumes = tr("Volumes (*.nii *.nii.gz *.mha *.mhd *.nrrd *.nhdr *.vti);;All files (*)");
-    m_ct = addPathRow(form, tr("&CT:"), tr("A CT file, a DICOM folder, or a TotalSegmentator folder holding ct.nii.gz"),
-                      true, volumes);
+    // The CT may also be one slice of a DICOM series (its series is read) or a disc's DICOMDIR.
+    const QString ctVolumes =
+        tr("Volumes (*.nii *.nii.gz *.mha *.mhd *.nrrd *.nhdr *.vti *.dcm DICOMDIR);;All files (*)");
+    m_ct =
+        addPathRow(form, tr("&CT:"),
+                   tr("A CT file, a DICOM folder, slice or DICOMDIR, or a TotalSegmentator folder holding ct.nii.gz"),
+                   true, ctVolumes);
     m_ct->setObjectName("ctPath");
     m_labels = addPathRow(form, tr("&Label map:"), tr("A label map, or a folder of one-structure masks (optional)"),
                           true, volumes);
