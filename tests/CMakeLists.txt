@@ -30,6 +30,7 @@ add_executable(ves_unit_tests
   unit/io/SessionMatchingTest.cpp
   unit/io/SessionTest.cpp
   unit/io/TotalSegmentatorTest.cpp
+  unit/io/UnusualVolumeFilesTest.cpp
   unit/io/VolumeIOTest.cpp
   unit/labels/ConvexHullTest.cpp
   unit/labels/DistanceTransformTest.cpp
@@ -48,6 +49,7 @@ add_executable(ves_unit_tests
   unit/model/VolumeTest.cpp
   unit/phantom/PhantomTest.cpp
   unit/quiz/QuizTest.cpp
+  unit/raycast/BoxFilterTest.cpp
   unit/raycast/CompositionStabilityTest.cpp
   unit/raycast/ImageMetricsTest.cpp
   unit/raycast/LabelSmoothingTest.cpp
@@ -58,6 +60,7 @@ add_executable(ves_unit_tests
   unit/text/GlyphAtlasTest.cpp
   unit/text/TextImageTest.cpp
   unit/text/Utf8Test.cpp
+  unit/util/ParallelForTest.cpp
   unit/util/StringsTest.cpp)
 target_include_directories(ves_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
 target_link_libraries(ves_unit_tests PRIVATE ves_io ves_text ves_hostile ves_warnings GTest::gtest_main nlohmann_json::nlohmann_json ZLIB::ZLIB gdcmMSFF gdcmDSED gdcmCommon)

@@ -12,9 +12,11 @@
 #include "app/GuideTour.hpp"
 #include "app/MainWindow.hpp"
 #include "app/SceneCanvas.hpp"
+#include "core/util/HugePageMalloc.hpp"
 
 int main(int argc, char** argv)
 {
+    ves::reexecWithHugePageMalloc(argv);
     ves::useOpenGl45CoreByDefault();
     QApplication app(argc, argv);
     // VTK 9.1 parses numbers with the C library: keep them locale-independent (docs/RELIABILITY.md, "Locale").

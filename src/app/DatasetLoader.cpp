@@ -17,6 +17,7 @@ std::string probeInSeparateProcess(const DatasetSpec& spec)
     switch (result.status) {
     case ProbeResult::Status::Loaded:
     case ProbeResult::Status::Unavailable:
+    case ProbeResult::Status::NotNeeded:
         return {};
     case ProbeResult::Status::Refused:
     case ProbeResult::Status::Crashed:

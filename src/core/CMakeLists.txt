@@ -39,6 +39,8 @@ add_library(ves_core STATIC
   phantom/PhantomSkeleton.cpp
   phantom/PhantomSoftTissue.cpp
   quiz/Quiz.cpp
+  util/HugePageMalloc.cpp
+  util/ParallelFor.cpp
   util/Strings.cpp
   util/TextFile.cpp)
 target_include_directories(ves_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
@@ -60,6 +62,7 @@ add_library(ves_io STATIC
   io/SessionFile.cpp
   io/TotalSegmentator.cpp
   io/VolumeIO.cpp
+  io/VoxelDecoding.cpp
   io/VtiHeader.cpp
   io/VtkReading.cpp)
 target_link_libraries(ves_io

@@ -10,6 +10,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/raycast/LabelSmoothing.hpp"
+#include "core/util/ParallelFor.hpp"
 #include "render/ShaderProgram.hpp"
 
 namespace ves {
@@ -82,33 +83,37 @@ void VolumeRenderer::setData(const Volume& ct, const LabelMap* labels, const Lim
     const glm::ivec3 dims = (full + f - 1) / f;
     std::vector<std::uint16_t> intensity(static_cast<std::size_t>(dims.x) * dims.y * dims.z);
     std::vector<std::uint16_t> segments(labels ? intensity.size() : 0);
-    for (int z = 0; z < dims.z; ++z)
-        for (int y = 0; y < dims.y; ++y)
-            for (int x = 0; x < dims.x; ++x) {
-                const std::size_t out = static_cast<std::size_t>(x) +
-                                        static_cast<std::size_t>(dims.x) * (y + static_cast<std::size_t>(dims.y) * z);
-                if (f == 1) {
-                    intensity[out] = normalizedHu(ct.values[out]);
-                    if (labels)
-                        segments[out] = labels->segmentIndex[out];
-                    continue;
-                }
-                double sum = 0.0;
-                int n = 0;
-                for (int dz = 0; dz < f; ++dz)
-                    for (int dy = 0; dy < f; ++dy)
-                        for (int dx = 0; dx < f; ++dx) {
-                            const int i = x * f + dx, j = y * f + dy, k = z * f + dz;
-                            if (i < full.x && j < full.y && k < full.z) {
-                                sum += ct.at(i, j, k);
-                                ++n;
+    parallelFor(0, dims.z, [&](int z0, int z1) {
+        for (int z = z0; z < z1; ++z)
+            for (int y = 0; y < dims.y; ++y)
+                for (int x = 0; x < dims.x; ++x) {
+                    const std::size_t out =
+                        static_cast<std::size_t>(x) +
+                        static_cast<std::size_t>(dims.x) * (y + static_cast<std::size_t>(dims.y) * z);
+                    if (f == 1) {
+                        intensity[out] = normalizedHu(ct.values[out]);
+                        if (labels)
+                            segments[out] = labels->segmentIndex[out];
+                        continue;
+                    }
+                    double sum = 0.0;
+                    int n = 0;
+                    for (int dz = 0; dz < f; ++dz)
+                        for (int dy = 0; dy < f; ++dy)
+                            for (int dx = 0; dx < f; ++dx) {
+                                const int i = x * f + dx, j = y * f + dy, k = z * f + dz;
+                                if (i < full.x && j < full.y && k < full.z) {
+                                    sum += ct.at(i, j, k);
+                                    ++n;
+                                }
                             }
-                        }
-                intensity[out] = normalizedHu(static_cast<float>(sum / n));
-                if (labels)
-                    segments[out] = labels->at(std::min(x * f + f / 2, full.x - 1), std::min(y * f + f / 2, full.y - 1),
-                                               std::min(z * f + f / 2, full.z - 1));
-            }
+                    intensity[out] = normalizedHu(static_cast<float>(sum / n));
+                    if (labels)
+                        segments[out] =
+                            labels->at(std::min(x * f + f / 2, full.x - 1), std::min(y * f + f / 2, full.y - 1),
+                                       std::min(z * f + f / 2, full.z - 1));
+                }
+    });
     while (glGetError() != GL_NO_ERROR) {
     }
     m_intensity = gl::createTexture(GL_TEXTURE_3D);
@@ -127,11 +132,11 @@ void VolumeRenderer::setData(const Volume& ct, const LabelMap* labels, const Lim
     m_labelShare.reset();
     m_labelVoxels.clear();
     if (labels) {
-        m_labelVoxels = segments; // for the smooth-boundary shares, built on first use
         m_labels = gl::createNearestTexture3D(GL_R16UI, dims.x, dims.y, dims.z);
         glTextureSubImage3D(m_labels.id(), 0, 0, 0, 0, dims.x, dims.y, dims.z, GL_RED_INTEGER, GL_UNSIGNED_SHORT,
                             segments.data());
         gl::checkGlError("uploading the label texture");
+        m_labelVoxels = std::move(segments); // for the smooth-boundary shares, built on first use
     } else {
         m_labels.reset();
     }

@@ -9,8 +9,8 @@
 #include <chrono>
 #include <clocale>
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -30,6 +30,7 @@
 #include "core/labels/LabelLayout.hpp"
 #include "core/phantom/Phantom.hpp"
 #include "core/raycast/ImageMetrics.hpp"
+#include "core/util/HugePageMalloc.hpp"
 #include "render/LabelOverlay.hpp"
 #include "render/VolumeRenderer.hpp"
 #include "tools/EglContext.hpp"
@@ -586,6 +587,7 @@ Options parse(int argc, char** argv)
 
 int main(int argc, char** argv)
 {
+    ves::reexecWithHugePageMalloc(argv);
     for (int i = 1; i < argc; ++i)
         if (std::string(argv[i]) == "--interaction")
             return runInteractionBench(argc, argv);

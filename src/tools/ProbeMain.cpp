@@ -14,9 +14,11 @@
 #include <string>
 
 #include "core/io/Dataset.hpp"
+#include "core/util/HugePageMalloc.hpp"
 
 int main(int argc, char** argv)
 {
+    ves::reexecWithHugePageMalloc(argv);
     std::setlocale(LC_NUMERIC, "C");
     ves::DatasetSpec spec;
     for (int i = 1; i < argc; ++i) {

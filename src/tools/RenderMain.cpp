@@ -20,6 +20,7 @@
 #include "core/io/SessionFile.hpp"
 #include "core/labels/LabelCoherence.hpp"
 #include "core/model/RenderSettingsSchema.hpp"
+#include "core/util/HugePageMalloc.hpp"
 #include "render/LabelOverlay.hpp"
 #include "render/SelectionOutline.hpp"
 #include "render/VolumeRenderer.hpp"
@@ -422,6 +423,7 @@ void writeIdMap(const std::string& path, const ves::IdMap& map, const ves::Scene
 
 int main(int argc, char** argv)
 {
+    ves::reexecWithHugePageMalloc(argv);
     std::setlocale(LC_NUMERIC, "C");
     const Options options = parse(argc, argv);
     try {

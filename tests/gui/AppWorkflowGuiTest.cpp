@@ -288,14 +288,15 @@ private slots:
 
     void aReaderCrashIsReportedAndTheSceneSurvives()
     {
-        // A small valid CT, so that only the injected crash can fail its load.
+        // A small valid CT, so that only the injected crash can fail its load; a VTI file, read by
+        // VTK's reader, which runs in the probe.
         QTemporaryDir dir;
         Volume ct;
         ct.grid.dims = {6, 5, 4};
         ct.grid.voxelToWorld = glm::dmat4(2.0);
         ct.grid.voxelToWorld[3][3] = 1.0;
         ct.values.assign(ct.grid.voxelCount(), 300.0f);
-        const std::string path = dir.filePath("small.nii").toStdString();
+        const std::string path = dir.filePath("small.vti").toStdString();
         writeVolume(ct, path);
         DatasetSpec spec;
         spec.ct = path;
@@ -307,7 +308,7 @@ private slots:
         QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 20000);
         qunsetenv("VES_PROBE_CRASH_FOR_TESTS");
         QCOMPARE(finished.at(0).at(0).toBool(), false);
-        QVERIFY2(m_window->lastMessage().contains("crashed") && m_window->lastMessage().contains("small.nii"),
+        QVERIFY2(m_window->lastMessage().contains("crashed") && m_window->lastMessage().contains("small.vti"),
                  qPrintable(m_window->lastMessage()));
         QCOMPARE(m_window->scene().segments.size(), segments);
         QCOMPARE(m_window->dataset()->name, name);
@@ -326,6 +327,17 @@ private slots:
         const LoadResult loaded = loadDatasetIsolated(spec);
         QVERIFY2(loaded.error.empty(), loaded.error.c_str());
         QVERIFY(loaded.dataset && loaded.dataset->ct.grid.dims == glm::ivec3(6, 5, 4));
+        // A NIfTI file is decoded by our own code, in process: no probe runs for it, so the crash
+        // injected into the probe cannot happen and the file opens.
+        const std::string nifti = dir.filePath("small.nii").toStdString();
+        writeVolume(ct, nifti);
+        DatasetSpec niftiSpec;
+        niftiSpec.ct = nifti;
+        qputenv("VES_PROBE_CRASH_FOR_TESTS", "1");
+        const LoadResult own = loadDatasetIsolated(niftiSpec);
+        qunsetenv("VES_PROBE_CRASH_FOR_TESTS");
+        QVERIFY2(own.error.empty(), own.error.c_str());
+        QVERIFY(own.dataset && own.dataset->ct.grid.dims == glm::ivec3(6, 5, 4));
     }
 
     // The wheel zooms within limits that follow the data's size: a volume of 1e-3 mm voxels stays

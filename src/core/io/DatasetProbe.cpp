@@ -1,4 +1,5 @@
 #include "core/io/DatasetProbe.hpp"
+#include "core/io/VolumeIO.hpp"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -91,8 +92,28 @@ fs::path probeBesideExecutable()
     return probe;
 }
 
+bool needsCrashIsolation(const DatasetSpec& spec)
+{
+    const auto thirdParty = [](const fs::path& path) {
+        if (path.empty())
+            return false;
+        try {
+            const VolumeFormat format = detectVolumeFormat(path);
+            return format == VolumeFormat::DicomSeries || format == VolumeFormat::VtkImage;
+        } catch (const LoadError&) {
+            return false; // a missing file or unknown format: the load says so, no reader runs
+        }
+    };
+    std::error_code ec;
+    // A folder of labels is a TotalSegmentator mask folder (NIfTI); a folder CT is DICOM.
+    const bool labelFolder = !spec.labels.empty() && fs::is_directory(spec.labels, ec);
+    return thirdParty(spec.ct) || (!labelFolder && thirdParty(spec.labels));
+}
+
 ProbeResult probeDataset(const fs::path& probe, const DatasetSpec& spec)
 {
+    if (!needsCrashIsolation(spec))
+        return {ProbeResult::Status::NotNeeded, {}};
     if (probe.empty())
         return unavailable("no vesalius-probe to run");
     std::vector<std::string> args{probe.string(), "--ct", spec.ct.string()};

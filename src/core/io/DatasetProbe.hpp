@@ -16,7 +16,8 @@ struct ProbeResult {
         Loaded,     // the probe loaded the data set: loading it here is safe
         Refused,    // the probe reported a load error; `message` is it, for the user as is
         Crashed,    // the probe ended by a signal; `message` says so and names the data set
-        Unavailable // no probe to run (not installed, cannot start); `message` says why
+        Unavailable, // no probe to run (not installed, cannot start); `message` says why
+        NotNeeded    // no third-party reader is involved (needsCrashIsolation is false): load here
     };
     Status status = Status::Unavailable;
     std::string message;
@@ -26,7 +27,15 @@ struct ProbeResult {
 // empty path when there is none.
 std::filesystem::path probeBesideExecutable();
 
-// Runs `probe` on `spec` (not for the phantom, which has no reader) and waits for it.
+// True when loading `spec` runs a third-party reader that may abort the process on a file our
+// checks let through: GDCM for DICOM, VTK's XML reader for VTI. NIfTI, NRRD and MetaImage files
+// (and mask folders of them) are decoded by our own code (core/io/VoxelDecoding), which the fuzz
+// tests run on hostile bytes, as are the anatomy, class and TF files: no probe is needed, and the
+// data set is read once instead of twice.
+bool needsCrashIsolation(const DatasetSpec& spec);
+
+// Runs `probe` on `spec` (not for the phantom, which has no reader) and waits for it; returns
+// NotNeeded without running it when needsCrashIsolation(spec) is false.
 ProbeResult probeDataset(const std::filesystem::path& probe, const DatasetSpec& spec);
 
 } // namespace ves

@@ -124,8 +124,9 @@ void checkMatrix(const fs::path& path, const glm::dmat4& m)
 
 void checkDataFileName(const fs::path& path, const std::string& name)
 {
-    if (name.find('%') != std::string::npos || toLowerAscii(name).rfind("list", 0) == 0 ||
-        name.find(' ') != std::string::npos)
+    // Only a printf-style pattern ("slice%03d.raw 1 10 1") and LIST are lists; any other name, one
+    // with spaces included ("ct scan.raw", as ITK writes it), is one file.
+    if (name.find('%') != std::string::npos || toLowerAscii(name).rfind("list", 0) == 0)
         fail(path,
              "data file '" + name +
                  "' is a file pattern or list; only a single data file is supported (merge the slices into one file)");

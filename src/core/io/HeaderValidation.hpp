@@ -4,10 +4,12 @@
 // and throws LoadError for anything the VTK 9.1 readers would crash on or misread.
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/io/VolumeIO.hpp"
+#include "core/io/VoxelDecoding.hpp"
 
 namespace ves::detail {
 
@@ -18,6 +20,10 @@ struct ValidatedHeader {
     double slope = 1.0; // value = stored * slope + intercept
     double intercept = 0.0;
     std::vector<NiftiExtension> extensions;
+    // Where the voxels are, for our own decoder (core/io/VoxelDecoding): NIfTI, NRRD and MetaImage.
+    // VTI files leave it empty and go through VTK's reader.
+    std::optional<VoxelLayout> layout;
+    std::vector<std::string> warnings; // for the load's diagnostics, each naming the file
 };
 
 // Size of the voxel data in bytes, or throws when dims are not positive, the product overflows
@@ -25,6 +31,8 @@ struct ValidatedHeader {
 std::uint64_t checkedVoxelCount(const glm::ivec3& dims, const LoadLimits& limits, const std::string& where);
 int bytesOf(ScalarType type);
 
+// The header of a two-file NIfTI when `path` names its .img (or .img.gz), else `path`.
+std::filesystem::path niftiHeaderFileOf(const std::filesystem::path& path);
 ValidatedHeader validateNifti(const std::filesystem::path& path, const LoadLimits& limits);
 ValidatedHeader validateMetaImage(const std::filesystem::path& path, const LoadLimits& limits);
 ValidatedHeader validateNrrd(const std::filesystem::path& path, const LoadLimits& limits);

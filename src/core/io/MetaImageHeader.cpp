@@ -1,13 +1,12 @@
 // MetaImage header check (.mha with the data inline, .mhd with a separate data file): the text
-// header with MetaIO's buffer limits, grid, type, LPS matrix, data file and compressed data.
+// header within sane line and key lengths, grid, type, LPS matrix, byte order, data file, header
+// skip and compressed data.
 #include "core/io/HeaderChecks.hpp"
 #include "core/util/Strings.hpp"
 
 #include <algorithm>
 #include <fstream>
 #include <limits>
-
-#include <zlib.h>
 
 namespace ves::detail {
 
@@ -16,68 +15,13 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr std::size_t kMaxMetaKeyChars = 64;
-constexpr std::size_t kMaxMetaPathChars = 255; // MetaIO's char[255] name and value buffers
-
-// Inflates `size` bytes of `file` from `offset` (zlib or gzip, as MetaIO accepts) into a scratch
-// buffer and fails unless the stream is whole and holds exactly `expectedBytes`. VTK 9.1's MetaIO
-// loops forever on a stream that asks for a preset dictionary (found by fuzz.volume), and reads
-// corrupt or short streams without a word; this pass costs one extra decompression.
-void checkCompressedData(const fs::path& header, const fs::path& file, std::uint64_t offset, std::uint64_t size,
-                         std::uint64_t expectedBytes)
-{
-    std::ifstream in(file, std::ios::binary);
-    in.seekg(static_cast<std::streamoff>(offset));
-    z_stream z{};
-    if (inflateInit2(&z, 15 + 32) != Z_OK) // 15 + 32: zlib or gzip header, detected
-        fail(header, "cannot initialize zlib to check the compressed voxel data");
-    std::vector<unsigned char> input(1 << 16), output(1 << 16);
-    std::uint64_t produced = 0, remaining = size;
-    int status = Z_OK;
-    while (status != Z_STREAM_END) {
-        if (z.avail_in == 0 && remaining > 0) {
-            in.read(reinterpret_cast<char*>(input.data()),
-                    static_cast<std::streamsize>(std::min<std::uint64_t>(remaining, input.size())));
-            const auto got = static_cast<std::uint64_t>(in.gcount());
-            if (got == 0)
-                break;
-            remaining -= got;
-            z.next_in = input.data();
-            z.avail_in = static_cast<uInt>(got);
-        }
-        z.next_out = output.data();
-        z.avail_out = static_cast<uInt>(output.size());
-        status = inflate(&z, Z_NO_FLUSH);
-        produced += output.size() - z.avail_out;
-        if (status == Z_NEED_DICT || status == Z_DATA_ERROR || status == Z_MEM_ERROR || produced > expectedBytes ||
-            (status == Z_BUF_ERROR && z.avail_in == 0 && remaining == 0))
-            break;
-    }
-    inflateEnd(&z);
-    if (status == Z_NEED_DICT)
-        fail(header, "the compressed voxel data asks for a preset zlib dictionary, which MetaImage never uses; "
-                     "the data is corrupt");
-    if (status == Z_DATA_ERROR || status == Z_MEM_ERROR)
-        fail(header, "the compressed voxel data is corrupt (zlib: " + std::string(z.msg ? z.msg : "data error") + ")");
-    const std::string expected = std::to_string(expectedBytes) + " bytes DimSize and ElementType call for";
-    if (produced > expectedBytes)
-        fail(header, "the compressed voxel data holds more than the " + expected);
-    if (status != Z_STREAM_END)
-        fail(header, "the compressed voxel data is truncated: it ends after " + std::to_string(produced) + " of the " +
-                         expected);
-    if (produced < expectedBytes)
-        fail(header, "the compressed voxel data holds " + std::to_string(produced) + " of the " + expected);
-}
+constexpr std::size_t kMaxLineChars = 255; // real header lines are far shorter
 
 } // namespace
 
 ValidatedHeader validateMetaImage(const fs::path& path, const LoadLimits& limits)
 {
     requireReadableFile(path);
-    // MetaIO keeps file names in 255-byte buffers.
-    if (path.string().size() >= kMaxMetaPathChars)
-        fail(path, "the path is " + std::to_string(path.string().size()) +
-                       " characters long; VTK's MetaImage reader handles at most " +
-                       std::to_string(kMaxMetaPathChars - 1) + " (move the file to a shorter path)");
     std::ifstream in(path, std::ios::binary);
     HeaderFields fields;
     std::string line;
@@ -90,9 +34,9 @@ ValidatedHeader validateMetaImage(const fs::path& path, const LoadLimits& limits
             fail(path, "no ElementDataFile line in the first 200 lines; not a MetaImage header");
         // MetaIO copies string values (Comment, Name, ElementDataFile, ...) into 255-byte
         // buffers with strcpy; real header lines are far shorter.
-        if (line.size() >= kMaxMetaPathChars)
+        if (line.size() >= kMaxLineChars)
             fail(path, "header line " + std::to_string(lineNo) + " is longer than " +
-                           std::to_string(kMaxMetaPathChars - 1) + " characters; the header is corrupt");
+                           std::to_string(kMaxLineChars - 1) + " characters; the header is corrupt");
         // MetaIO reads header lines as C strings: after a NUL it sees another key than we do
         // (found by fuzz.volume: "ElementDataFile\0... = x" named a data file to VTK only).
         if (line.find('\0') != std::string::npos)
@@ -176,11 +120,6 @@ ValidatedHeader validateMetaImage(const fs::path& path, const LoadLimits& limits
 
     const std::string dataFile = fields["ElementDataFile"];
     checkDataFileName(path, dataFile);
-    if ((path.parent_path() / dataFile).string().size() >= kMaxMetaPathChars)
-        fail(path, "the data file name '" + dataFile.substr(0, 40) +
-                       "...' makes a path longer than VTK's MetaImage "
-                       "reader handles (" +
-                       std::to_string(kMaxMetaPathChars - 1) + " characters)");
     const bool compressed = toLowerAscii(fields["CompressedData"]) == "true";
     const std::uint64_t dataBytes = count * static_cast<std::uint64_t>(out.bytesPerVoxel);
     std::uint64_t compressedSize = std::numeric_limits<std::uint64_t>::max(); // MetaIO reads this many
@@ -191,27 +130,36 @@ ValidatedHeader validateMetaImage(const fs::path& path, const LoadLimits& limits
             fail(path, "CompressedDataSize '" + fields["CompressedDataSize"] + "' is invalid");
         compressedSize = static_cast<std::uint64_t>(csize[0]);
     }
-    std::uint64_t available = 0, dataOffset = 0;
-    fs::path dataPath = path;
-    // MetaIO reads inline data for exactly these spellings; any other (found by fuzz.volume:
-    // "lOCAL") names a data file, and VTK 9.1's MetaIO leaks a stream when it cannot open it.
+    VoxelLayout& layout = out.layout.emplace();
+    layout.file = path;
+    layout.compressed = compressed;
+    layout.compressedBytes = compressedSize;
+    for (const char* key : {"BinaryDataByteOrderMSB", "ElementByteOrderMSB"})
+        if (fields.count(key))
+            layout.bigEndian = toLowerAscii(fields[key]) == "true";
+    // Inline data for these spellings only, as MetaIO reads it; any other names a data file.
     if (dataFile == "LOCAL" || dataFile == "Local" || dataFile == "local") {
-        dataOffset = std::min(fileSize(path), headerBytes);
-        available = fileSize(path) - dataOffset;
+        layout.fileOffset = std::min(fileSize(path), headerBytes);
     } else {
-        dataPath = path.parent_path() / dataFile;
+        layout.file = path.parent_path() / dataFile;
         std::error_code ec;
-        if (!fs::is_regular_file(dataPath, ec))
-            fail(path, "its data file '" + dataPath.string() + "' is missing");
-        available = fileSize(dataPath);
+        if (!fs::is_regular_file(layout.file, ec))
+            fail(path, "its data file '" + layout.file.string() + "' is missing");
     }
-    if (!compressed && available < dataBytes)
-        fail(path, "the voxel data is truncated: " + std::to_string(available) + " of " + std::to_string(dataBytes) +
-                       " bytes present");
+    const std::uint64_t available = fileSize(layout.file) - std::min(fileSize(layout.file), layout.fileOffset);
+    if (fields.count("HeaderSize")) {
+        const auto skip = parseNumbers<long long>(fields["HeaderSize"], ok);
+        if (!ok || skip.size() != 1 || skip[0] < -1 || skip[0] > (1ll << 40) || (skip[0] == -1 && compressed))
+            fail(path, "HeaderSize '" + fields["HeaderSize"] + "' is invalid (a count of bytes, or -1 with raw data)");
+        layout.streamSkip =
+            skip[0] == -1 ? available - std::min(available, dataBytes) : static_cast<std::uint64_t>(skip[0]);
+    }
+    if (!compressed && available < layout.streamSkip + dataBytes)
+        fail(path,
+             "the voxel data is truncated: " + std::to_string(available - std::min(available, layout.streamSkip)) +
+                 " of " + std::to_string(dataBytes) + " bytes present");
     if (compressed && available == 0)
         fail(path, "the compressed voxel data is empty");
-    if (compressed)
-        checkCompressedData(path, dataPath, dataOffset, std::min(available, compressedSize), dataBytes);
     return out;
 }
 

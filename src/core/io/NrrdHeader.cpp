@@ -1,5 +1,5 @@
-// NRRD header check (.nrrd attached, .nhdr detached): the field lines as VTK's reader matches
-// them, grid, type, encoding, space directions and origin, and the data size.
+// NRRD header check (.nrrd attached, .nhdr detached): the field lines, grid, type, encoding, byte
+// order and skip, space directions and origin, where the voxels are and the data size.
 #include "core/io/HeaderChecks.hpp"
 #include "core/util/Strings.hpp"
 
@@ -86,10 +86,6 @@ ValidatedHeader validateNrrd(const fs::path& path, const LoadLimits& limits)
     for (long long s : sizes)
         if (s <= 0 || s > (1 << 30))
             fail(path, "sizes '" + fields["sizes"] + "' must be three positive integers");
-    if (sizes[0] <= 9)
-        fail(path, "the first axis has only " + std::to_string(sizes[0]) +
-                       " samples, which VTK's NRRD reader would take as vector components; resave with more than 9 "
-                       "samples along x");
     ValidatedHeader out;
     out.grid.dims = glm::ivec3(static_cast<int>(sizes[0]), static_cast<int>(sizes[1]), static_cast<int>(sizes[2]));
     const std::uint64_t count = checkedVoxelCount(out.grid.dims, limits, path.string());
@@ -100,8 +96,18 @@ ValidatedHeader validateNrrd(const fs::path& path, const LoadLimits& limits)
     const std::string encoding = toLowerAscii(fields.count("encoding") ? fields["encoding"] : "");
     if (encoding != "raw" && encoding != "gzip" && encoding != "gz")
         fail(path, "encoding '" + encoding + "' is not supported (use raw or gzip)");
-    if (out.bytesPerVoxel > 1 && fields.count("endian") && toLowerAscii(fields["endian"]) != "little")
-        fail(path, "big-endian data is not supported; resave as little endian");
+    const std::string endian = toLowerAscii(fields.count("endian") ? fields["endian"] : "little");
+    if (out.bytesPerVoxel > 1 && endian != "little" && endian != "big")
+        fail(path, "endian '" + fields["endian"] + "' is neither little nor big");
+    if (fields.count("line skip") && trimmedString(fields["line skip"]) != "0")
+        fail(path, "'line skip' is not supported; resave the file without it");
+    long long byteSkip = 0;
+    if (fields.count("byte skip")) {
+        const auto skip = parseNumbers<long long>(fields["byte skip"], ok);
+        if (!ok || skip.size() != 1 || skip[0] < -1 || skip[0] > (1ll << 40) || (skip[0] == -1 && encoding != "raw"))
+            fail(path, "'byte skip: " + fields["byte skip"] + "' is invalid (a count of bytes, or -1 with raw data)");
+        byteSkip = skip[0];
+    }
 
     glm::dvec3 origin(0.0);
     std::array<glm::dvec3, 3> axes{glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0), glm::dvec3(0, 0, 1)};
@@ -145,19 +151,30 @@ ValidatedHeader validateNrrd(const fs::path& path, const LoadLimits& limits)
     out.grid.voxelToWorld = m;
     checkMatrix(path, m);
 
-    std::uint64_t available = fileSize(path) - std::min(fileSize(path), headerBytes);
+    VoxelLayout& layout = out.layout.emplace();
+    layout.file = path;
+    layout.fileOffset = std::min(fileSize(path), headerBytes);
     std::string dataFile = fields.count("data file") ? fields["data file"] : fields["datafile"];
     if (!dataFile.empty()) {
         checkDataFileName(path, dataFile);
-        const fs::path data = path.parent_path() / dataFile;
+        layout.file = path.parent_path() / dataFile;
         std::error_code ec;
-        if (!fs::is_regular_file(data, ec))
-            fail(path, "its data file '" + data.string() + "' is missing");
-        available = fileSize(data);
+        if (!fs::is_regular_file(layout.file, ec))
+            fail(path, "its data file '" + layout.file.string() + "' is missing");
+        layout.fileOffset = 0;
     }
-    if (encoding == "raw" && available < count * static_cast<std::uint64_t>(out.bytesPerVoxel))
-        fail(path, "the voxel data is truncated: " + std::to_string(available) + " of " +
-                       std::to_string(count * static_cast<std::uint64_t>(out.bytesPerVoxel)) + " bytes present");
+    layout.compressed = encoding != "raw";
+    layout.bigEndian = endian == "big";
+    const std::uint64_t dataBytes = count * static_cast<std::uint64_t>(out.bytesPerVoxel);
+    const std::uint64_t available = fileSize(layout.file) - std::min(fileSize(layout.file), layout.fileOffset);
+    if (byteSkip == -1) // the data is the file's last bytes
+        layout.streamSkip = available - std::min(available, dataBytes);
+    else
+        layout.streamSkip = static_cast<std::uint64_t>(byteSkip);
+    if (encoding == "raw" && available < layout.streamSkip + dataBytes)
+        fail(path,
+             "the voxel data is truncated: " + std::to_string(available - std::min(available, layout.streamSkip)) +
+                 " of " + std::to_string(dataBytes) + " bytes present");
     if (encoding != "raw" && available == 0)
         fail(path, "the compressed voxel data is empty");
     return out;

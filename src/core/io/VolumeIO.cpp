@@ -3,15 +3,13 @@
 #include <algorithm>
 #include <clocale>
 #include <cmath>
+#include <type_traits>
 
 #include <vtkImageData.h>
 #include <vtkMatrix4x4.h>
-#include <vtkMetaImageReader.h>
 #include <vtkMetaImageWriter.h>
-#include <vtkNIFTIImageReader.h>
 #include <vtkNIFTIImageWriter.h>
 #include <vtkNew.h>
-#include <vtkNrrdReader.h>
 #include <vtkPointData.h>
 #include <vtkXMLImageDataReader.h>
 #include <vtkXMLImageDataWriter.h>
@@ -38,72 +36,100 @@ struct CNumericLocale {
     CNumericLocale() { std::setlocale(LC_NUMERIC, "C"); }
 };
 
-// Raw voxels of any supported file, with the grid our own header check computed.
-struct RawRead {
-    VolumeGrid grid;
-    ScalarType type = ScalarType::Float32;
-    double slope = 1.0, intercept = 0.0;
-    vtkSmartPointer<vtkImageData> image; // null for DICOM
-    std::vector<float> dicomValues;      // DICOM: rescaled values
-};
-
-RawRead readRaw(const fs::path& path, Diagnostics& diagnostics, const LoadLimits& limits)
+// The header check of a file our own decoder reads (its layout set), or of a VTI file.
+ValidatedHeader validateHeader(const fs::path& path, VolumeFormat format, const LoadLimits& limits)
 {
-    const CNumericLocale cLocale;
-    RawRead raw;
-    const VolumeFormat format = detectVolumeFormat(path);
-    if (format == VolumeFormat::DicomSeries) {
-        DicomVolume dicom = readDicomSeries(path, diagnostics, limits);
-        raw.grid = dicom.grid;
-        raw.type = dicom.sourceType;
-        raw.dicomValues = std::move(dicom.values);
-        return raw;
-    }
-    ValidatedHeader header;
     switch (format) {
-    case VolumeFormat::Nifti: {
-        header = validateNifti(path, limits);
-        vtkNew<vtkNIFTIImageReader> reader;
-        reader->SetFileName(path.string().c_str());
-        raw.image = runReader(reader, path, header.grid.dims, diagnostics);
-        if (reader->GetQFac() < 0.0) {
-            // VTK reversed the slice order; keep our matrix in step with its voxel order.
-            glm::dmat4 flip(1.0);
-            flip[2][2] = -1.0;
-            flip[3][2] = header.grid.dims.z - 1.0;
-            header.grid.voxelToWorld = header.grid.voxelToWorld * flip;
-        }
-        break;
-    }
-    case VolumeFormat::MetaImage: {
-        header = validateMetaImage(path, limits);
-        vtkNew<vtkMetaImageReader> reader;
-        reader->SetFileName(path.string().c_str());
-        raw.image = runReader(reader, path, header.grid.dims, diagnostics);
-        break;
-    }
-    case VolumeFormat::Nrrd: {
-        header = validateNrrd(path, limits);
-        vtkNew<vtkNrrdReader> reader;
-        reader->SetFileName(path.string().c_str());
-        raw.image = runReader(reader, path, header.grid.dims, diagnostics);
-        break;
-    }
-    case VolumeFormat::VtkImage: {
-        header = validateVti(path, limits);
-        vtkNew<vtkXMLImageDataReader> reader;
-        reader->SetFileName(path.string().c_str());
-        raw.image = runReader(reader, path, header.grid.dims, diagnostics);
-        break;
-    }
+    case VolumeFormat::Nifti:
+        return validateNifti(path, limits);
+    case VolumeFormat::MetaImage:
+        return validateMetaImage(path, limits);
+    case VolumeFormat::Nrrd:
+        return validateNrrd(path, limits);
+    case VolumeFormat::VtkImage:
+        return validateVti(path, limits);
     case VolumeFormat::DicomSeries:
         break;
     }
-    raw.grid = header.grid;
-    raw.type = header.type;
-    raw.slope = header.slope;
-    raw.intercept = header.intercept;
-    return raw;
+    throw LoadError(path.string() + ": not a single-file volume format");
+}
+
+// VTK's XML reader for a VTI file, checked against our header check.
+vtkSmartPointer<vtkImageData> readVti(const fs::path& path, const ValidatedHeader& header, Diagnostics& diagnostics)
+{
+    vtkNew<vtkXMLImageDataReader> reader;
+    reader->SetFileName(path.string().c_str());
+    return runReader(reader, path, header.grid.dims, diagnostics);
+}
+
+// Reads a CT of any format into `volume.values` (float, rescaled), in one pass for the formats we
+// decode ourselves.
+void readVolumeValues(const fs::path& path, Volume& volume, Diagnostics& diagnostics, const LoadLimits& limits)
+{
+    const VolumeFormat format = detectVolumeFormat(path);
+    if (format == VolumeFormat::DicomSeries) {
+        DicomVolume dicom = readDicomSeries(path, diagnostics, limits);
+        volume.grid = dicom.grid;
+        volume.sourceType = dicom.sourceType;
+        volume.values = std::move(dicom.values);
+        return;
+    }
+    const ValidatedHeader header = validateHeader(path, format, limits);
+    for (const std::string& w : header.warnings)
+        diagnostics.warn(w);
+    volume.grid = header.grid;
+    volume.sourceType = header.type;
+    const std::size_t count = header.grid.voxelCount();
+    const double slope = header.slope, intercept = header.intercept;
+    const bool rescale = slope != 1.0 || intercept != 0.0;
+    if (header.layout) {
+        volume.values.resize(count);
+        float* out = volume.values.data();
+        decodeVoxels(*header.layout, header.type, count, path.string(),
+                     [&](const auto* values, std::size_t n, std::size_t first) {
+                         for (std::size_t i = 0; i < n; ++i)
+                             out[first + i] =
+                                 rescale ? static_cast<float>(static_cast<double>(values[i]) * slope + intercept)
+                                         : static_cast<float>(values[i]);
+                     });
+        return;
+    }
+    vtkSmartPointer<vtkImageData> image = readVti(path, header, diagnostics);
+    copyScalars(image, volume.values);
+    image = nullptr;
+    if (rescale)
+        for (float& v : volume.values)
+            v = static_cast<float>(v * slope + intercept);
+}
+
+// The integer label values of a label map file of element type T, as a dense label map; fails for
+// fractional values.
+template <typename T> LabelMap decodeLabels(const fs::path& path, const ValidatedHeader& header)
+{
+    std::vector<T> values(header.grid.voxelCount());
+    bool fractional = false;
+    decodeVoxels(*header.layout, header.type, values.size(), path.string(),
+                 [&](const auto* v, std::size_t n, std::size_t first) {
+                     for (std::size_t i = 0; i < n; ++i) {
+                         const double d = static_cast<double>(v[i]) * header.slope + header.intercept;
+                         if constexpr (std::is_integral_v<T> && sizeof(T) <= 4) {
+                             if (header.slope == 1.0 && header.intercept == 0.0) {
+                                 values[first + i] = static_cast<T>(v[i]);
+                                 continue;
+                             }
+                         }
+                         if (!std::isfinite(d) || d != std::floor(d) || std::abs(d) > 9.0e15) {
+                             fractional = true;
+                             values[first + i] = 0;
+                         } else {
+                             values[first + i] = static_cast<T>(d);
+                         }
+                     }
+                 });
+    if (fractional)
+        throw LoadError(path.string() + ": a label map must hold integer values, but this one holds fractional or "
+                                        "non-finite values; is it a CT image or a probability map?");
+    return makeLabelMap(header.grid, header.type, values, path.string());
 }
 
 } // namespace
@@ -116,8 +142,9 @@ VolumeFormat detectVolumeFormat(const fs::path& path)
     if (fs::is_directory(path, ec))
         return VolumeFormat::DicomSeries;
     const std::string name = lowerName(path);
-    if (endsWith(name, ".nii") || endsWith(name, ".nii.gz"))
-        return VolumeFormat::Nifti;
+    if (endsWith(name, ".nii") || endsWith(name, ".nii.gz") || endsWith(name, ".hdr") || endsWith(name, ".hdr.gz") ||
+        endsWith(name, ".img") || endsWith(name, ".img.gz"))
+        return VolumeFormat::Nifti; // .hdr / .img: a two-file NIfTI pair
     if (endsWith(name, ".mha") || endsWith(name, ".mhd"))
         return VolumeFormat::MetaImage;
     if (endsWith(name, ".nrrd") || endsWith(name, ".nhdr"))
@@ -126,25 +153,15 @@ VolumeFormat detectVolumeFormat(const fs::path& path)
         return VolumeFormat::VtkImage;
     if (endsWith(name, ".dcm"))
         return VolumeFormat::DicomSeries;
-    throw LoadError(
-        path.string() +
-        ": unknown volume format; open a .nii, .nii.gz, .mha, .mhd, .nrrd, .nhdr or .vti file, or a DICOM folder");
+    throw LoadError(path.string() + ": unknown volume format; open a .nii, .nii.gz, .hdr/.img, .mha, .mhd, .nrrd, "
+                                    ".nhdr or .vti file, or a DICOM folder");
 }
 
 Volume loadVolume(const fs::path& path, Diagnostics& diagnostics, const LoadLimits& limits)
 {
-    RawRead raw = readRaw(path, diagnostics, limits);
+    const CNumericLocale cLocale;
     Volume volume;
-    volume.grid = raw.grid;
-    volume.sourceType = raw.type;
-    if (raw.image)
-        copyScalars(raw.image, volume.values);
-    else
-        volume.values = std::move(raw.dicomValues);
-    raw.image = nullptr;
-    if (raw.slope != 1.0 || raw.intercept != 0.0)
-        for (float& v : volume.values)
-            v = static_cast<float>(v * raw.slope + raw.intercept);
+    readVolumeValues(path, volume, diagnostics, limits);
     std::size_t nonFinite = 0;
     float lowest = 0.0f;
     bool haveLowest = false;
@@ -173,17 +190,45 @@ Volume loadVolume(const fs::path& path, Diagnostics& diagnostics, const LoadLimi
 
 LabelMap loadLabelMap(const fs::path& path, Diagnostics& diagnostics, const LoadLimits& limits)
 {
-    RawRead raw = readRaw(path, diagnostics, limits);
-    std::vector<std::int64_t> values;
-    if (raw.image) {
-        copyScalars(raw.image, values, path);
-    } else {
-        values.reserve(raw.dicomValues.size());
-        for (const float v : raw.dicomValues)
+    const CNumericLocale cLocale;
+    const VolumeFormat format = detectVolumeFormat(path);
+    if (format == VolumeFormat::DicomSeries) {
+        DicomVolume dicom = readDicomSeries(path, diagnostics, limits);
+        std::vector<std::int64_t> values;
+        values.reserve(dicom.values.size());
+        for (const float v : dicom.values)
             values.push_back(static_cast<std::int64_t>(std::lround(v)));
+        return makeLabelMap(dicom.grid, dicom.sourceType, values, path.string());
     }
-    raw.image = nullptr;
-    return makeLabelMap(raw.grid, raw.type, values, path.string());
+    const ValidatedHeader header = validateHeader(path, format, limits);
+    for (const std::string& w : header.warnings)
+        diagnostics.warn(w);
+    if (!header.layout) {
+        std::vector<std::int64_t> values;
+        vtkSmartPointer<vtkImageData> image = readVti(path, header, diagnostics);
+        copyScalars(image, values, path);
+        image = nullptr;
+        return makeLabelMap(header.grid, header.type, values, path.string());
+    }
+    // Decoded into the file's own integer type (an 8-bit label map takes one byte per voxel here).
+    if (header.slope != 1.0 || header.intercept != 0.0)
+        return decodeLabels<std::int64_t>(path, header);
+    switch (header.type) {
+    case ScalarType::Int8:
+        return decodeLabels<std::int8_t>(path, header);
+    case ScalarType::UInt8:
+        return decodeLabels<std::uint8_t>(path, header);
+    case ScalarType::Int16:
+        return decodeLabels<std::int16_t>(path, header);
+    case ScalarType::UInt16:
+        return decodeLabels<std::uint16_t>(path, header);
+    case ScalarType::Int32:
+        return decodeLabels<std::int32_t>(path, header);
+    case ScalarType::UInt32:
+        return decodeLabels<std::uint32_t>(path, header);
+    default:
+        return decodeLabels<std::int64_t>(path, header);
+    }
 }
 
 std::vector<NiftiExtension> readNiftiExtensions(const fs::path& path)

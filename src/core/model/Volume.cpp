@@ -149,7 +149,8 @@ int LabelMap::segmentOfValue(std::int64_t value) const
     return static_cast<int>(it - labelValues.begin());
 }
 
-LabelMap makeLabelMap(const VolumeGrid& grid, ScalarType sourceType, const std::vector<std::int64_t>& rawValues,
+template <typename T>
+LabelMap makeLabelMap(const VolumeGrid& grid, ScalarType sourceType, const std::vector<T>& rawValues,
                       const std::string& sourceName)
 {
     if (rawValues.size() != grid.voxelCount())
@@ -164,7 +165,8 @@ LabelMap makeLabelMap(const VolumeGrid& grid, ScalarType sourceType, const std::
         std::int64_t last = 0;
         bool haveLast = false;
         std::size_t runLength = 0;
-        for (const std::int64_t v : rawValues) {
+        for (const T raw : rawValues) {
+            const auto v = static_cast<std::int64_t>(raw);
             if (haveLast && v == last) {
                 ++runLength;
                 continue;
@@ -194,7 +196,7 @@ LabelMap makeLabelMap(const VolumeGrid& grid, ScalarType sourceType, const std::
     std::int64_t lastValue = 0;
     std::uint16_t lastIndex = 0;
     for (std::size_t i = 0; i < rawValues.size(); ++i) {
-        const std::int64_t v = rawValues[i];
+        const auto v = static_cast<std::int64_t>(rawValues[i]);
         if (v != lastValue) {
             lastValue = v;
             lastIndex = static_cast<std::uint16_t>(map.segmentOfValue(v));
@@ -202,6 +204,19 @@ LabelMap makeLabelMap(const VolumeGrid& grid, ScalarType sourceType, const std::
         map.segmentIndex[i] = lastIndex;
     }
     return map;
+}
+
+template LabelMap makeLabelMap(const VolumeGrid&, ScalarType, const std::vector<std::int8_t>&, const std::string&);
+template LabelMap makeLabelMap(const VolumeGrid&, ScalarType, const std::vector<std::uint8_t>&, const std::string&);
+template LabelMap makeLabelMap(const VolumeGrid&, ScalarType, const std::vector<std::int16_t>&, const std::string&);
+template LabelMap makeLabelMap(const VolumeGrid&, ScalarType, const std::vector<std::uint16_t>&, const std::string&);
+template LabelMap makeLabelMap(const VolumeGrid&, ScalarType, const std::vector<std::int32_t>&, const std::string&);
+template LabelMap makeLabelMap(const VolumeGrid&, ScalarType, const std::vector<std::uint32_t>&, const std::string&);
+
+LabelMap makeLabelMap(const VolumeGrid& grid, ScalarType sourceType, const std::vector<std::int64_t>& rawValues,
+                      const std::string& sourceName)
+{
+    return makeLabelMap<std::int64_t>(grid, sourceType, rawValues, sourceName);
 }
 
 LabelMap alignLabelMapToGrid(const LabelMap& labels, const VolumeGrid& target, const std::string& sourceName)

@@ -71,8 +71,11 @@ struct LabelMap {
     int segmentOfValue(std::int64_t value) const;
 };
 
-// Builds a dense label map from raw label values (any integer range). Throws LoadError when
-// there are more than 65535 distinct non-zero values.
+// Builds a dense label map from raw label values (any integer range; T one of the integer types
+// up to 64 bits). Throws LoadError when there are more than 65535 distinct non-zero values.
+template <typename T>
+LabelMap makeLabelMap(const VolumeGrid& grid, ScalarType sourceType, const std::vector<T>& rawValues,
+                      const std::string& sourceName);
 LabelMap makeLabelMap(const VolumeGrid& grid, ScalarType sourceType, const std::vector<std::int64_t>& rawValues,
                       const std::string& sourceName);
 

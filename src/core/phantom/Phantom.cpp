@@ -12,12 +12,12 @@
 #include <cstdint>
 #include <exception>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "core/Error.hpp"
 #include "core/Resources.hpp"
 #include "core/phantom/PhantomTorso.hpp"
+#include "core/util/ParallelFor.hpp"
 
 namespace ves {
 namespace {
@@ -69,24 +69,7 @@ PhantomData generatePhantom(double voxelMm)
     std::vector<float> values(count, hu::air);
     std::vector<std::uint8_t> labels(count, Background);
     // Threads over z slabs; every voxel's result is independent of the split, so the output is too.
-    const int threadCount = std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, std::min(8, grid.nz));
-    std::vector<std::thread> threads;
-    std::vector<std::exception_ptr> errors(static_cast<std::size_t>(threadCount));
-    for (int t = 0; t < threadCount; ++t) {
-        const int k0 = grid.nz * t / threadCount, k1 = grid.nz * (t + 1) / threadCount;
-        threads.emplace_back([&, t, k0, k1] {
-            try {
-                paintSlab(grid, slices, model, k0, k1, values, labels);
-            } catch (...) {
-                errors[static_cast<std::size_t>(t)] = std::current_exception();
-            }
-        });
-    }
-    for (std::thread& t : threads)
-        t.join();
-    for (const std::exception_ptr& e : errors)
-        if (e)
-            std::rethrow_exception(e);
+    parallelFor(0, grid.nz, [&](int k0, int k1) { paintSlab(grid, slices, model, k0, k1, values, labels); });
 
     PhantomData data;
     data.ct.grid.dims = {grid.nx, grid.ny, grid.nz};

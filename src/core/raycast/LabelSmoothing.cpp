@@ -4,6 +4,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/raycast/BoxFilter.hpp"
+#include "core/util/ParallelFor.hpp"
+
 namespace ves {
 
 namespace {
@@ -15,30 +18,69 @@ void checkGrid(const std::vector<std::uint16_t>& labels, const glm::ivec3& dims,
         throw std::invalid_argument(std::string(what) + ": label count does not match the dimensions");
 }
 
-// Running minimum or maximum over a window of 2 radius + 1 along one axis, clamped at the faces
-// (the window holds the edge voxel repeatedly, which does not change a minimum or maximum).
-template <typename Pick>
-void filterAxis(std::vector<std::uint16_t>& values, const glm::ivec3& dims, int axis, int radius, Pick pick)
+// Per voxel, bit 0: every voxel within Chebyshev distance 1 has its label; bit 1: within 2 (clamped
+// at the faces). The box minimum equals the maximum exactly where the box holds one label; the
+// radius-2 boxes are radius-1 boxes filtered once more.
+constexpr std::uint8_t kUniform1 = 1, kUniform2 = 2;
+
+std::vector<std::uint8_t> uniformMasks(const std::vector<std::uint16_t>& labels, const glm::ivec3& dims, bool radius2)
 {
-    const std::size_t stride = axis == 0   ? 1
-                               : axis == 1 ? static_cast<std::size_t>(dims.x)
-                                           : static_cast<std::size_t>(dims.x) * dims.y;
-    const int n = dims[axis];
-    std::vector<std::uint16_t> line(static_cast<std::size_t>(n));
-    const std::size_t total = values.size();
-    for (std::size_t start = 0; start < total; ++start) {
-        // Visit each line once, from its first voxel along `axis`.
-        if ((start / stride) % static_cast<std::size_t>(n) != 0)
-            continue;
-        for (int i = 0; i < n; ++i)
-            line[static_cast<std::size_t>(i)] = values[start + static_cast<std::size_t>(i) * stride];
-        for (int i = 0; i < n; ++i) {
-            std::uint16_t v = line[static_cast<std::size_t>(i)];
-            for (int d = std::max(0, i - radius); d <= std::min(n - 1, i + radius); ++d)
-                v = pick(v, line[static_cast<std::size_t>(d)]);
-            values[start + static_cast<std::size_t>(i) * stride] = v;
-        }
+    std::vector<std::uint16_t> low = labels, high = labels;
+    std::vector<std::uint8_t> masks(labels.size(), 0);
+    const auto mark = [&](std::uint8_t bit) {
+        parallelFor(0, dims.z, [&](int z0, int z1) {
+            const std::size_t plane = static_cast<std::size_t>(dims.x) * static_cast<std::size_t>(dims.y);
+            for (std::size_t i = plane * static_cast<std::size_t>(z0); i < plane * static_cast<std::size_t>(z1); ++i)
+                masks[i] |= low[i] == high[i] ? bit : 0;
+        });
+    };
+    boxfilter::filterInPlace(low, dims, 1, boxfilter::Min<std::uint16_t>{});
+    boxfilter::filterInPlace(high, dims, 1, boxfilter::Max<std::uint16_t>{});
+    mark(kUniform1);
+    if (radius2) {
+        boxfilter::filterInPlace(low, dims, 1, boxfilter::Min<std::uint16_t>{});
+        boxfilter::filterInPlace(high, dims, 1, boxfilter::Max<std::uint16_t>{});
+        mark(kUniform2);
     }
+    return masks;
+}
+
+// ownLabelShare given the radius-1 uniformity (bit 0 of `masks`).
+std::vector<std::uint8_t> ownLabelShare(const std::vector<std::uint16_t>& labels, const glm::ivec3& dims,
+                                        const std::vector<std::uint8_t>& masks)
+{
+    const auto index = [&dims](int x, int y, int z) {
+        return static_cast<std::size_t>(x) +
+               static_cast<std::size_t>(dims.x) * (static_cast<std::size_t>(y) + static_cast<std::size_t>(dims.y) * z);
+    };
+    static constexpr int kWeights[3] = {1, 2, 1}; // total 4 per axis, 64 in all
+    // A voxel whose whole 3x3x3 neighbourhood is its own has share 255 without the weighted sum;
+    // only the voxels next to a boundary pay for the 27 terms.
+    std::vector<std::uint8_t> share(labels.size(), 255);
+    parallelFor(0, dims.z, [&](int z0, int z1) {
+        for (int z = z0; z < z1; ++z)
+            for (int y = 0; y < dims.y; ++y)
+                for (int x = 0; x < dims.x; ++x) {
+                    if (masks[index(x, y, z)] & kUniform1)
+                        continue;
+                    const std::uint16_t own = labels[index(x, y, z)];
+                    int same = 0;
+                    for (int k = -1; k <= 1; ++k)
+                        for (int j = -1; j <= 1; ++j)
+                            for (int i = -1; i <= 1; ++i) {
+                                const int xi = std::clamp(x + i, 0, dims.x - 1);
+                                const int yj = std::clamp(y + j, 0, dims.y - 1);
+                                const int zk = std::clamp(z + k, 0, dims.z - 1);
+                                if (labels[index(xi, yj, zk)] == own)
+                                    same += kWeights[i + 1] * kWeights[j + 1] * kWeights[k + 1];
+                            }
+                    // At least kMinOwnShare: a voxel always stays inside its own label's 0.5 surface,
+                    // so structures one voxel thin do not vanish in the blur.
+                    share[index(x, y, z)] =
+                        static_cast<std::uint8_t>(std::max<long>(std::lround(same * 255.0 / 64.0), kMinOwnShare));
+                }
+    });
+    return share;
 }
 
 } // namespace
@@ -46,12 +88,9 @@ void filterAxis(std::vector<std::uint16_t>& values, const glm::ivec3& dims, int 
 std::vector<bool> uniformNeighbourhood(const std::vector<std::uint16_t>& labels, const glm::ivec3& dims, int radius)
 {
     checkGrid(labels, dims, "uniformNeighbourhood");
-    // The box minimum and maximum are separable: three passes each.
     std::vector<std::uint16_t> low = labels, high = labels;
-    for (int axis = 0; axis < 3; ++axis) {
-        filterAxis(low, dims, axis, radius, [](std::uint16_t a, std::uint16_t b) { return std::min(a, b); });
-        filterAxis(high, dims, axis, radius, [](std::uint16_t a, std::uint16_t b) { return std::max(a, b); });
-    }
+    boxfilter::filterInPlace(low, dims, radius, boxfilter::Min<std::uint16_t>{});
+    boxfilter::filterInPlace(high, dims, radius, boxfilter::Max<std::uint16_t>{});
     std::vector<bool> uniform(labels.size());
     for (std::size_t i = 0; i < labels.size(); ++i)
         uniform[i] = low[i] == high[i];
@@ -61,48 +100,19 @@ std::vector<bool> uniformNeighbourhood(const std::vector<std::uint16_t>& labels,
 std::vector<std::uint8_t> ownLabelShare(const std::vector<std::uint16_t>& labels, const glm::ivec3& dims)
 {
     checkGrid(labels, dims, "ownLabelShare");
-    const auto index = [&dims](int x, int y, int z) {
-        return static_cast<std::size_t>(x) +
-               static_cast<std::size_t>(dims.x) * (static_cast<std::size_t>(y) + static_cast<std::size_t>(dims.y) * z);
-    };
-    static constexpr int kWeights[3] = {1, 2, 1}; // total 4 per axis, 64 in all
-    // A voxel whose whole 3x3x3 neighbourhood is its own has share 255 without the weighted sum;
-    // only the voxels next to a boundary pay for the 27 terms.
-    const std::vector<bool> uniform = uniformNeighbourhood(labels, dims, 1);
-    std::vector<std::uint8_t> share(labels.size(), 255);
-    for (int z = 0; z < dims.z; ++z)
-        for (int y = 0; y < dims.y; ++y)
-            for (int x = 0; x < dims.x; ++x) {
-                if (uniform[index(x, y, z)])
-                    continue;
-                const std::uint16_t own = labels[index(x, y, z)];
-                int same = 0;
-                for (int k = -1; k <= 1; ++k)
-                    for (int j = -1; j <= 1; ++j)
-                        for (int i = -1; i <= 1; ++i) {
-                            const int xi = std::clamp(x + i, 0, dims.x - 1);
-                            const int yj = std::clamp(y + j, 0, dims.y - 1);
-                            const int zk = std::clamp(z + k, 0, dims.z - 1);
-                            if (labels[index(xi, yj, zk)] == own)
-                                same += kWeights[i + 1] * kWeights[j + 1] * kWeights[k + 1];
-                        }
-                // At least kMinOwnShare: a voxel always stays inside its own label's 0.5 surface, so
-                // structures one voxel thin do not vanish in the blur.
-                share[index(x, y, z)] =
-                    static_cast<std::uint8_t>(std::max<long>(std::lround(same * 255.0 / 64.0), kMinOwnShare));
-            }
-    return share;
+    return ownLabelShare(labels, dims, uniformMasks(labels, dims, false));
 }
 
 std::vector<std::uint32_t> packSmoothLabels(const std::vector<std::uint16_t>& labels, const glm::ivec3& dims)
 {
-    const std::vector<std::uint8_t> share = ownLabelShare(labels, dims);
+    checkGrid(labels, dims, "packSmoothLabels");
     // Radius 2: the 3x3x3 neighbours' own 3x3x3 neighbourhoods all lie in the 5x5x5 box.
-    const std::vector<bool> interior = uniformNeighbourhood(labels, dims, 2);
+    const std::vector<std::uint8_t> masks = uniformMasks(labels, dims, true);
+    const std::vector<std::uint8_t> share = ownLabelShare(labels, dims, masks);
     std::vector<std::uint32_t> packed(labels.size());
     for (std::size_t i = 0; i < packed.size(); ++i)
         packed[i] = labels[i] | (static_cast<std::uint32_t>(share[i]) << kSmoothShareShift) |
-                    (interior[i] ? kSmoothInteriorBit : 0u);
+                    ((masks[i] & kUniform2) ? kSmoothInteriorBit : 0u);
     return packed;
 }
 

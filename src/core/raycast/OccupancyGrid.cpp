@@ -4,41 +4,10 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "core/raycast/BoxFilter.hpp"
+#include "core/util/ParallelFor.hpp"
+
 namespace ves {
-
-namespace {
-
-std::size_t voxelIndex(const glm::ivec3& v, const glm::ivec3& dims)
-{
-    return static_cast<std::size_t>(v.x) +
-           static_cast<std::size_t>(dims.x) * (static_cast<std::size_t>(v.y) + static_cast<std::size_t>(dims.y) * v.z);
-}
-
-// Max filter over the 3x3x3 neighbourhood (clamped at the faces), one axis at a time.
-template <typename T> void dilate(std::vector<T>& values, const glm::ivec3& dims)
-{
-    std::vector<T> line;
-    for (int a = 0; a < 3; ++a) {
-        const int b = (a + 1) % 3, c = (a + 2) % 3;
-        line.resize(static_cast<std::size_t>(dims[a]));
-        glm::ivec3 at(0);
-        for (at[c] = 0; at[c] < dims[c]; ++at[c])
-            for (at[b] = 0; at[b] < dims[b]; ++at[b]) {
-                for (at[a] = 0; at[a] < dims[a]; ++at[a])
-                    line[static_cast<std::size_t>(at[a])] = values[voxelIndex(at, dims)];
-                for (at[a] = 0; at[a] < dims[a]; ++at[a]) {
-                    T m = line[static_cast<std::size_t>(at[a])];
-                    if (at[a] > 0)
-                        m = std::max(m, line[static_cast<std::size_t>(at[a] - 1)]);
-                    if (at[a] + 1 < dims[a])
-                        m = std::max(m, line[static_cast<std::size_t>(at[a] + 1)]);
-                    values[voxelIndex(at, dims)] = m;
-                }
-            }
-    }
-}
-
-} // namespace
 
 void OccupancyGrid::build(const std::vector<std::uint16_t>& intensity, const std::vector<std::uint16_t>* segments,
                           const glm::ivec3& dims)
@@ -50,77 +19,97 @@ void OccupancyGrid::build(const std::vector<std::uint16_t>& intensity, const std
     // voxel, so after a 3x3x3 max filter a voxel holds a bound for every sample it is nearest
     // to; the same filter on the intensity bounds the interpolated intensity.
     std::vector<float> difference(intensity.size());
-    for (int z = 0; z < dims.z; ++z)
-        for (int y = 0; y < dims.y; ++y)
-            for (int x = 0; x < dims.x; ++x) {
-                const glm::ivec3 at(x, y, z);
-                float squared = 0.0f;
-                for (int a = 0; a < 3; ++a) {
-                    glm::ivec3 lower = at, upper = at;
-                    lower[a] = std::max(at[a] - 1, 0);
-                    upper[a] = std::min(at[a] + 1, dims[a] - 1);
-                    const float d =
-                        float(intensity[voxelIndex(upper, dims)]) - float(intensity[voxelIndex(lower, dims)]);
-                    squared += d * d;
+    const std::size_t nx = static_cast<std::size_t>(dims.x);
+    const std::size_t planeSize = nx * static_cast<std::size_t>(dims.y);
+    parallelFor(0, dims.z, [&](int z0, int z1) {
+        for (int z = z0; z < z1; ++z)
+            for (int y = 0; y < dims.y; ++y) {
+                const std::size_t row = planeSize * static_cast<std::size_t>(z) + nx * static_cast<std::size_t>(y);
+                const std::uint16_t* at = intensity.data() + row;
+                // The neighbouring rows, clamped at the faces.
+                const std::uint16_t* yLow = at - (y > 0 ? nx : 0);
+                const std::uint16_t* yHigh = at + (y + 1 < dims.y ? nx : 0);
+                const std::uint16_t* zLow = at - (z > 0 ? planeSize : 0);
+                const std::uint16_t* zHigh = at + (z + 1 < dims.z ? planeSize : 0);
+                for (int x = 0; x < dims.x; ++x) {
+                    const int xLow = std::max(x - 1, 0), xHigh = std::min(x + 1, dims.x - 1);
+                    const float dx = float(at[xHigh]) - float(at[xLow]);
+                    const float dy = float(yHigh[x]) - float(yLow[x]);
+                    const float dz = float(zHigh[x]) - float(zLow[x]);
+                    difference[row + static_cast<std::size_t>(x)] = std::sqrt(dx * dx + dy * dy + dz * dz);
                 }
-                difference[voxelIndex(at, dims)] = std::sqrt(squared);
             }
-    dilate(difference, dims);
+    });
+    boxfilter::filterInPlace(difference, dims, 1, boxfilter::Max<float>{});
     std::vector<std::uint16_t> nearMax = intensity;
-    dilate(nearMax, dims);
+    boxfilter::filterInPlace(nearMax, dims, 1, boxfilter::Max<std::uint16_t>{});
 
     m_blockDims = (dims + kBlockVoxels - 1) / kBlockVoxels;
     const std::size_t blocks = static_cast<std::size_t>(m_blockDims.x) * m_blockDims.y * m_blockDims.z;
     m_minIntensity.assign(blocks, 0xffff);
     m_maxIntensity.assign(blocks, 0);
     m_segmentStart.assign(blocks + 1, 0);
+    // One layer of blocks (fixed bz) per task; the layers' lists are joined in order afterwards, so
+    // the result does not depend on the threads.
+    struct Layer {
+        std::vector<std::uint16_t> segments, maxIntensity;
+        std::vector<float> maxDifference;
+        std::vector<std::uint32_t> countPerBlock;
+    };
+    std::vector<Layer> layers(static_cast<std::size_t>(m_blockDims.z));
+    parallelFor(0, m_blockDims.z, [&](int bz0, int bz1) {
+        for (int bz = bz0; bz < bz1; ++bz) {
+            Layer& layer = layers[static_cast<std::size_t>(bz)];
+            for (int by = 0; by < m_blockDims.y; ++by)
+                for (int bx = 0; bx < m_blockDims.x; ++bx) {
+                    const std::size_t b =
+                        static_cast<std::size_t>(bx) +
+                        static_cast<std::size_t>(m_blockDims.x) * (by + static_cast<std::size_t>(m_blockDims.y) * bz);
+                    const glm::ivec3 lo = glm::max(glm::ivec3(bx, by, bz) * kBlockVoxels - 1, glm::ivec3(0));
+                    const glm::ivec3 hi = glm::min(glm::ivec3(bx + 1, by + 1, bz + 1) * kBlockVoxels + 1, dims);
+                    const std::size_t firstSegment = layer.segments.size();
+                    std::uint16_t mn = 0xffff, mx = 0;
+                    for (int z = lo.z; z < hi.z; ++z)
+                        for (int y = lo.y; y < hi.y; ++y) {
+                            const std::size_t row = nx * (y + static_cast<std::size_t>(dims.y) * z);
+                            for (int x = lo.x; x < hi.x; ++x) {
+                                const std::size_t i = row + static_cast<std::size_t>(x);
+                                mn = std::min(mn, intensity[i]);
+                                mx = std::max(mx, intensity[i]);
+                                const std::uint16_t s = segments ? (*segments)[i] : 0;
+                                std::size_t k = firstSegment;
+                                while (k < layer.segments.size() && layer.segments[k] != s)
+                                    ++k;
+                                if (k == layer.segments.size()) {
+                                    layer.segments.push_back(s);
+                                    layer.maxIntensity.push_back(nearMax[i]);
+                                    layer.maxDifference.push_back(difference[i]);
+                                } else {
+                                    layer.maxIntensity[k] = std::max(layer.maxIntensity[k], nearMax[i]);
+                                    layer.maxDifference[k] = std::max(layer.maxDifference[k], difference[i]);
+                                }
+                            }
+                        }
+                    m_minIntensity[b] = mn;
+                    m_maxIntensity[b] = mx;
+                    layer.countPerBlock.push_back(static_cast<std::uint32_t>(layer.segments.size() - firstSegment));
+                }
+        }
+    });
     m_segments.clear();
     m_segmentMaxIntensity.clear();
     m_segmentMaxDifference.clear();
-    std::vector<std::uint16_t> present, presentIntensity;
-    std::vector<float> presentDifference;
-    for (int bz = 0; bz < m_blockDims.z; ++bz)
-        for (int by = 0; by < m_blockDims.y; ++by)
-            for (int bx = 0; bx < m_blockDims.x; ++bx) {
-                const std::size_t b =
-                    static_cast<std::size_t>(bx) +
-                    static_cast<std::size_t>(m_blockDims.x) * (by + static_cast<std::size_t>(m_blockDims.y) * bz);
-                const glm::ivec3 lo = glm::max(glm::ivec3(bx, by, bz) * kBlockVoxels - 1, glm::ivec3(0));
-                const glm::ivec3 hi = glm::min(glm::ivec3(bx + 1, by + 1, bz + 1) * kBlockVoxels + 1, dims);
-                present.clear();
-                presentIntensity.clear();
-                presentDifference.clear();
-                std::uint16_t mn = 0xffff, mx = 0;
-                for (int z = lo.z; z < hi.z; ++z)
-                    for (int y = lo.y; y < hi.y; ++y) {
-                        const std::size_t row =
-                            static_cast<std::size_t>(dims.x) * (y + static_cast<std::size_t>(dims.y) * z);
-                        for (int x = lo.x; x < hi.x; ++x) {
-                            const std::size_t i = row + static_cast<std::size_t>(x);
-                            mn = std::min(mn, intensity[i]);
-                            mx = std::max(mx, intensity[i]);
-                            const std::uint16_t s = segments ? (*segments)[i] : 0;
-                            const auto k = static_cast<std::size_t>(std::find(present.begin(), present.end(), s) -
-                                                                    present.begin());
-                            if (k == present.size()) {
-                                present.push_back(s);
-                                presentIntensity.push_back(nearMax[i]);
-                                presentDifference.push_back(difference[i]);
-                            } else {
-                                presentIntensity[k] = std::max(presentIntensity[k], nearMax[i]);
-                                presentDifference[k] = std::max(presentDifference[k], difference[i]);
-                            }
-                        }
-                    }
-                m_minIntensity[b] = mn;
-                m_maxIntensity[b] = mx;
-                m_segments.insert(m_segments.end(), present.begin(), present.end());
-                m_segmentMaxIntensity.insert(m_segmentMaxIntensity.end(), presentIntensity.begin(),
-                                             presentIntensity.end());
-                m_segmentMaxDifference.insert(m_segmentMaxDifference.end(), presentDifference.begin(),
-                                              presentDifference.end());
-                m_segmentStart[b + 1] = static_cast<std::uint32_t>(m_segments.size());
-            }
+    std::size_t b = 0;
+    for (const Layer& layer : layers) {
+        m_segments.insert(m_segments.end(), layer.segments.begin(), layer.segments.end());
+        m_segmentMaxIntensity.insert(m_segmentMaxIntensity.end(), layer.maxIntensity.begin(), layer.maxIntensity.end());
+        m_segmentMaxDifference.insert(m_segmentMaxDifference.end(), layer.maxDifference.begin(),
+                                      layer.maxDifference.end());
+        for (const std::uint32_t count : layer.countPerBlock) {
+            m_segmentStart[b + 1] = m_segmentStart[b] + count;
+            ++b;
+        }
+    }
 }
 
 std::vector<std::uint32_t> OccupancyGrid::opacityPrefix(const std::vector<float>& tfTexels, int rows, int width)

@@ -284,7 +284,6 @@ TEST(VolumeIO, HostileNrrdProblems)
         {"type: uchar\ndimension: 3\nsizes: 0 0 0\nencoding: raw\n\n", "positive"},
         {"type: uchar\ndimension: 3\nsizes: 20 2 2\nencoding: raw\ndata file: s%03d.raw 0 9 0\n\n", "pattern"},
         {"type: uchar\ndimension: 3\nsizes: 20 2 2\nencoding: raw\n\nabc", "truncated"},
-        {"type: uchar\ndimension: 3\nsizes: 3 20 20\nencoding: raw\n\n", "vector components"},
         {"type: uchar\ndimension: 3\nsizes: 20 2 2\nencoding: bzip2\n\n", "encoding"},
         // Found by fuzzing (tests/fuzz/regressions/volume): each made VTK 9.1 hang, run out of
         // memory or crash behind a header we had accepted.
