@@ -13,7 +13,14 @@ mkdir -p "$OUT"
 [ -x build/bin/vesalius-bench ] || make build
 DATA=${VESALIUS_BENCH_DATA:-../shared/data/totalseg-abdomen}
 scripts/bench/requirements.sh
-build/bin/vesalius-bench "${QUICK[@]}" --data "$DATA" --out-dir "$OUT"
+# The load section's full-size CT (512 x 512 x 400), made once from the test CT in a scratch folder.
+FULL_SIZE=()
+if [ ${#QUICK[@]} -eq 0 ] && [ -f "$DATA/ct.nii.gz" ]; then
+  FULL=${VESALIUS_BENCH_FULL_SIZE:-${TMPDIR:-/tmp}/vesalius-full-size-ct}
+  [ -f "$FULL/labels.nii.gz" ] || /usr/bin/python3 bench/make-full-size-ct.py "$DATA" "$FULL"
+  FULL_SIZE=(--full-size "$FULL")
+fi
+build/bin/vesalius-bench "${QUICK[@]}" --data "$DATA" "${FULL_SIZE[@]}" --out-dir "$OUT"
 python3 scripts/bench/vtk_peer.py "${QUICK[@]}" --out-dir "$OUT"
 python3 scripts/bench/plots.py "$OUT"
 # The real window while dragging (section 7 of docs/BENCHMARKS.md): needs an X server.

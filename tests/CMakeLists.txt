@@ -5,6 +5,7 @@ include(GoogleTest)
 # need it skip with a message when it is empty or absent.
 set(VES_TEST_DATA_DIR "" CACHE PATH "Real CT data for tests (skipped when absent)")
 set(VES_PYDICOM_TEST_FILES "/usr/lib/python3/dist-packages/pydicom/data/test_files" CACHE PATH "pydicom's DICOM test files (python3-pydicom; the corpus tests skip when absent)")
+set(VES_NIBABEL_TEST_FILES "/usr/lib/python3/dist-packages/nibabel/tests/data" CACHE PATH "nibabel's NIfTI test files (python3-nibabel; the corpus tests skip when absent)")
 
 # The fuzz build holds only the core and the fuzz targets (the sanitize preset runs the unit tests
 # under ASan + UBSan).
@@ -27,10 +28,12 @@ add_executable(ves_unit_tests
   unit/io/DicomCorpusTest.cpp
   unit/io/DicomTest.cpp
   unit/io/HostileCatalogueTest.cpp
+  unit/io/NiftiCorpusTest.cpp
   unit/io/SessionMatchingTest.cpp
   unit/io/SessionTest.cpp
   unit/io/SlicerSegmentationTest.cpp
   unit/io/TotalSegmentatorTest.cpp
+  unit/io/UnusualVolumeFilesTest.cpp
   unit/io/VolumeIOTest.cpp
   unit/labels/ConvexHullTest.cpp
   unit/labels/DistanceTransformTest.cpp
@@ -49,6 +52,7 @@ add_executable(ves_unit_tests
   unit/model/VolumeTest.cpp
   unit/phantom/PhantomTest.cpp
   unit/quiz/QuizTest.cpp
+  unit/raycast/BoxFilterTest.cpp
   unit/raycast/CompositionStabilityTest.cpp
   unit/raycast/ImageMetricsTest.cpp
   unit/raycast/LabelSmoothingTest.cpp
@@ -59,11 +63,12 @@ add_executable(ves_unit_tests
   unit/text/GlyphAtlasTest.cpp
   unit/text/TextImageTest.cpp
   unit/text/Utf8Test.cpp
+  unit/util/ParallelForTest.cpp
   unit/util/StringsTest.cpp)
 target_include_directories(ves_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
 target_link_libraries(ves_unit_tests PRIVATE ves_io ves_text ves_hostile ves_warnings GTest::gtest_main nlohmann_json::nlohmann_json ZLIB::ZLIB gdcmMSFF gdcmDSED gdcmCommon)
 target_compile_definitions(ves_unit_tests PRIVATE VES_TEST_DATA_DIR="${VES_TEST_DATA_DIR}")
-target_compile_definitions(ves_unit_tests PRIVATE VES_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" VES_PYDICOM_TEST_FILES="${VES_PYDICOM_TEST_FILES}")
+target_compile_definitions(ves_unit_tests PRIVATE VES_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" VES_PYDICOM_TEST_FILES="${VES_PYDICOM_TEST_FILES}" VES_NIBABEL_TEST_FILES="${VES_NIBABEL_TEST_FILES}")
 gtest_discover_tests(ves_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/CMakeLists.txt)

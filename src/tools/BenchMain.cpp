@@ -9,8 +9,8 @@
 #include <chrono>
 #include <clocale>
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -30,9 +30,11 @@
 #include "core/labels/LabelLayout.hpp"
 #include "core/phantom/Phantom.hpp"
 #include "core/raycast/ImageMetrics.hpp"
+#include "core/util/HugePageMalloc.hpp"
 #include "render/LabelOverlay.hpp"
 #include "render/VolumeRenderer.hpp"
 #include "tools/EglContext.hpp"
+#include "tools/LoadBench.hpp"
 #include "tools/OffscreenTarget.hpp"
 
 namespace fs = std::filesystem;
@@ -48,7 +50,10 @@ const char* kUsage = R"(usage: vesalius-bench [options]
   --frames N      frames per measurement (default 12)
   --rounds N      interleaved rounds per measurement; the median is reported (default 3)
   --quick         a reduced set in well under two minutes (CI smoke; no assertions)
-  --only SECTION  run one section: thesis, accuracy, scaling, scene, boundaries
+  --full-size DIR a full-size CT folder (ct.nii.gz, labels.nii.gz; bench/make-full-size-ct.py makes
+                  one) for the load section (default: the environment variable
+                  VESALIUS_BENCH_FULL_SIZE; without either, the load section is skipped)
+  --only SECTION  run one section: thesis, accuracy, scaling, scene, load, boundaries
   --interaction [--ct CT --labels L --classes C] [--seconds S]
                   the real window (needs a display: xvfb-run) at 1280x800, dragged for S seconds
                   (default 10) with probe events; last lines event_latency_p99_ms and
@@ -58,7 +63,8 @@ const char* kUsage = R"(usage: vesalius-bench [options]
 
 struct Options {
     fs::path outDir = "docs/benchmarks";
-    fs::path dataDir; // empty: the phantom only
+    fs::path dataDir;     // empty: the phantom only
+    fs::path fullSizeDir; // empty: no load section
     int frames = 12;
     int rounds = 3;
     bool quick = false;
@@ -541,6 +547,8 @@ Options parse(int argc, char** argv)
     Options o;
     if (const char* data = std::getenv("VESALIUS_BENCH_DATA"))
         o.dataDir = data;
+    if (const char* fullSize = std::getenv("VESALIUS_BENCH_FULL_SIZE"))
+        o.fullSizeDir = fullSize;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         const auto value = [&]() -> std::string {
@@ -557,6 +565,8 @@ Options parse(int argc, char** argv)
             o.outDir = value();
         } else if (a == "--data") {
             o.dataDir = value();
+        } else if (a == "--full-size") {
+            o.fullSizeDir = value();
         } else if (a == "--frames") {
             o.frames = static_cast<int>(numberInRange(a, value(), ranges::kBenchFrames));
         } else if (a == "--rounds") {
@@ -566,8 +576,8 @@ Options parse(int argc, char** argv)
         } else if (a == "--only") {
             o.only = value();
             if (o.only != "thesis" && o.only != "accuracy" && o.only != "scaling" && o.only != "scene" &&
-                o.only != "boundaries") {
-                std::cerr << "vesalius-bench: --only must be thesis, accuracy, scaling, scene or boundaries\n";
+                o.only != "load" && o.only != "boundaries") {
+                std::cerr << "vesalius-bench: --only must be thesis, accuracy, scaling, scene, load or boundaries\n";
                 std::exit(2);
             }
         } else {
@@ -586,6 +596,7 @@ Options parse(int argc, char** argv)
 
 int main(int argc, char** argv)
 {
+    ves::reexecWithHugePageMalloc(argv);
     for (int i = 1; i < argc; ++i)
         if (std::string(argv[i]) == "--interaction")
             return runInteractionBench(argc, argv);
@@ -646,6 +657,16 @@ int main(int argc, char** argv)
             std::cout << "4. scene-aware work\n";
             Csv csv(o.outDir / "scene_aware.csv", "data,configuration,ms_median");
             sceneAware(o, data, csv, md);
+        }
+        if (o.runs("load")) {
+            if (o.fullSizeDir.empty()) {
+                std::cout << "8. load: skipped (no --full-size DIR or VESALIUS_BENCH_FULL_SIZE)\n";
+            } else {
+                std::cout << "8. opening a full-size CT\n";
+                std::error_code ec;
+                loadBench({o.fullSizeDir, fs::read_symlink("/proc/self/exe", ec).parent_path(), o.outDir, o.rounds},
+                          md);
+            }
         }
         if (o.runs("boundaries")) {
             std::cout << "6. smooth boundaries\n";

@@ -101,6 +101,11 @@ ves_cli_test(NAME cli.hostile_catalogue LABELS gpu TIMEOUT 600
 ves_cli_test(NAME cli.pydicom_dicom_corpus LABELS gpu SKIP_RETURN_CODE 77 TIMEOUT 900
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/dicom-corpus.sh $<TARGET_FILE:vesalius-render>
                      ${VES_PYDICOM_TEST_FILES} ${CMAKE_SOURCE_DIR}/tests/corpus/pydicom-dicom.tsv ${_out}/pydicom-corpus)
+# Every NIfTI and Analyze test file nibabel ships, alone in a folder: volumes render (4D series
+# with a warning), the rest exit 1 naming what they are (tests/corpus/nibabel-nifti.tsv).
+ves_cli_test(NAME cli.nibabel_nifti_corpus LABELS gpu SKIP_RETURN_CODE 77 TIMEOUT 600
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/nifti-corpus.sh $<TARGET_FILE:vesalius-render>
+                     ${VES_NIBABEL_TEST_FILES} ${CMAKE_SOURCE_DIR}/tests/corpus/nibabel-nifti.tsv ${_out}/nibabel-corpus)
 # A reader crash under vesalius-render is a message and exit 1 (the probe isolates it), not a signal.
 ves_cli_test(NAME cli.render_reader_crash_is_a_message
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/reader-crash.sh $<TARGET_FILE:vesalius-render> ${_out}/reader-crash)

@@ -81,3 +81,8 @@ ves_gui_test(NAME gui.labels COMMAND ves_gui_labels_tests -platform xcb TIMEOUT 
 ves_gui_test_program(ves_gui_dicom_corpus_tests DicomCorpusGuiTest.cpp)
 target_compile_definitions(ves_gui_dicom_corpus_tests PRIVATE VES_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}/tests" VES_PYDICOM_TEST_FILES="${VES_PYDICOM_TEST_FILES}")
 ves_gui_test(NAME gui.pydicom_dicom_corpus COMMAND ves_gui_dicom_corpus_tests -platform xcb TIMEOUT 900)
+
+# nibabel's NIfTI test files opened in the window (tests/corpus/nibabel-nifti.tsv).
+ves_gui_test_program(ves_gui_nifti_corpus_tests NiftiCorpusGuiTest.cpp)
+target_compile_definitions(ves_gui_nifti_corpus_tests PRIVATE VES_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}/tests" VES_NIBABEL_TEST_FILES="${VES_NIBABEL_TEST_FILES}")
+ves_gui_test(NAME gui.nibabel_nifti_corpus COMMAND ves_gui_nifti_corpus_tests -platform xcb TIMEOUT 600)

@@ -125,7 +125,9 @@ TEST(Volume, GridsWithinAQuarterVoxelAreTheSameGrid)
     ct.voxelToWorld[3] = glm::dvec4(-204.4, -180.2, 310.0, 1.0);
     VolumeGrid sheared = ct;
     sheared.voxelToWorld[1][0] = 2e-4 * 0.8;
-    EXPECT_DOUBLE_EQ(sameGridToleranceMm(ct, sheared), 0.2);
+    // A quarter of the smallest spacing: the sheared grid's planes of voxel centres are 0.8 mm
+    // apart to 1e-8 relative (cos of the 2e-4 lean).
+    EXPECT_NEAR(sameGridToleranceMm(ct, sheared), 0.2, 1e-7);
     const GridPlacement p = placeGrid(sheared, ct);
     EXPECT_TRUE(p.onLattice);
     EXPECT_TRUE(p.identity);
