@@ -24,6 +24,7 @@ struct ValidatedHeader {
     // VTI files leave it empty and go through VTK's reader.
     std::optional<VoxelLayout> layout;
     std::vector<std::string> warnings; // for the load's diagnostics, each naming the file
+    bool vtiCellData = false;          // a VTI whose values are on cells: one voxel per cell
 };
 
 // Size of the voxel data in bytes, or throws when dims are not positive, the product overflows

@@ -74,7 +74,7 @@ vtkSmartPointer<vtkImageData> readVti(const fs::path& path, const ValidatedHeade
 {
     vtkNew<vtkXMLImageDataReader> reader;
     reader->SetFileName(path.string().c_str());
-    return runReader(reader, path, header.grid.dims, diagnostics);
+    return runReader(reader, path, header.grid.dims, diagnostics, header.vtiCellData);
 }
 
 // Reads a CT of any format into `volume.values` (float, rescaled), in one pass for the formats we

@@ -132,6 +132,14 @@ ValidatedHeader validateVti(const fs::path& path, const LoadLimits& limits)
         dims[a] = (d > 0 && d < (1 << 30)) ? static_cast<int>(d) : 0;
     }
     ValidatedHeader out;
+    // Values on cells (<CellData> holds the first array): one voxel per cell, centred in it.
+    const auto cellStart = header.find("<CellData"), firstArray = header.find("<DataArray");
+    out.vtiCellData = cellStart != std::string::npos && firstArray != std::string::npos && firstArray > cellStart &&
+                      firstArray < header.find("</CellData", cellStart);
+    const glm::ivec3 pointDims = dims;
+    if (out.vtiCellData)
+        for (int a = 0; a < 3; ++a)
+            dims[a] = pointDims[a] > 1 ? pointDims[a] - 1 : pointDims[a];
     out.grid.dims = dims;
     checkedVoxelCount(dims, limits, path.string());
     const auto spacingV = parseNumbers<double>(attribute("ImageData", "Spacing"), ok);
@@ -155,8 +163,11 @@ ValidatedHeader validateVti(const fs::path& path, const LoadLimits& limits)
     for (int a = 0; a < 3; ++a)
         first += axes[static_cast<std::size_t>(a)] *
                  (spacing[a] * static_cast<double>(extent[static_cast<std::size_t>(2 * a)]));
-    for (int a = 0; a < 3; ++a)
+    for (int a = 0; a < 3; ++a) {
         axes[static_cast<std::size_t>(a)] *= spacing[a];
+        if (out.vtiCellData && pointDims[a] > 1)
+            first += 0.5 * axes[static_cast<std::size_t>(a)]; // the first cell's centre
+    }
     // VTK images carry no patient-space convention; we take them as RAS, like NIfTI.
     out.grid.voxelToWorld = gridMatrix(first, axes);
     checkMatrix(path, out.grid.voxelToWorld);

@@ -1,10 +1,12 @@
 #include "core/io/VtkReading.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <new>
 #include <string>
 
 #include <vtkAlgorithm.h>
+#include <vtkCellData.h>
 #include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkNew.h>
@@ -102,7 +104,7 @@ vtkDataArray* scalarsOf(vtkImageData* image)
 } // namespace
 
 vtkSmartPointer<vtkImageData> runReader(vtkAlgorithm* reader, const std::filesystem::path& path,
-                                        const glm::ivec3& expectedDims, Diagnostics& diagnostics)
+                                        const glm::ivec3& expectedDims, Diagnostics& diagnostics, bool cellData)
 {
     vtkNew<EventCollector> collector;
     reader->AddObserver(vtkCommand::ErrorEvent, collector);
@@ -127,6 +129,19 @@ vtkSmartPointer<vtkImageData> runReader(vtkAlgorithm* reader, const std::filesys
         throw LoadError(where + "the reader produced no image");
     int dims[3];
     image->GetDimensions(dims);
+    if (cellData) {
+        // One voxel per cell: the image's points are the cells' corners.
+        for (int a = 0; a < 3; ++a)
+            dims[a] = std::max(dims[a] - 1, 1);
+        vtkDataArray* cells = image->GetCellData()->GetScalars();
+        if (!cells && image->GetCellData()->GetNumberOfArrays() > 0)
+            cells = image->GetCellData()->GetArray(0);
+        auto voxels = vtkSmartPointer<vtkImageData>::New();
+        voxels->SetDimensions(dims);
+        if (cells)
+            voxels->GetPointData()->SetScalars(cells);
+        image = voxels;
+    }
     if (dims[0] != expectedDims.x || dims[1] != expectedDims.y || dims[2] != expectedDims.z)
         throw LoadError(where + "the reader produced " + std::to_string(dims[0]) + "x" + std::to_string(dims[1]) + "x" +
                         std::to_string(dims[2]) + " voxels but the header promises " + std::to_string(expectedDims.x) +

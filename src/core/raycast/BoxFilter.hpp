@@ -84,7 +84,7 @@ template <typename T, typename Pick> void filterZ(std::vector<T>& v, const glm::
     const auto slabBounds = [&](int s) { return std::pair(nz * s / slabCount, nz * (s + 1) / slabCount); };
     std::vector<std::vector<T>> before(static_cast<std::size_t>(slabCount)), after(before.size());
     for (int s = 0; s < slabCount; ++s) {
-        const auto [first, last] = slabBounds(s);
+        const int first = slabBounds(s).first, last = slabBounds(s).second;
         const int beforeStart = std::max(0, first - radius), afterEnd = std::min(nz, last + radius);
         before[static_cast<std::size_t>(s)].assign(planeAt(beforeStart), planeAt(first));
         after[static_cast<std::size_t>(s)].assign(planeAt(last), planeAt(afterEnd));
@@ -96,7 +96,7 @@ template <typename T, typename Pick> void filterZ(std::vector<T>& v, const glm::
             return ring.data() + planeSize * static_cast<std::size_t>(z % (radius + 1));
         };
         for (int s = s0; s < s1; ++s) {
-            const auto [first, last] = slabBounds(s);
+            const int first = slabBounds(s).first, last = slabBounds(s).second;
             const int beforeStart = std::max(0, first - radius);
             for (int z = first; z < last; ++z) {
                 // Input plane zz: saved before the slab, in the ring (overwritten already), in place

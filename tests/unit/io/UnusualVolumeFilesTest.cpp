@@ -310,3 +310,25 @@ TEST(UnusualVolumeFiles, EightBitLabelMapDecodesToItsSegments)
     for (int i = 0; i < kDims.x * kDims.y * kDims.z; ++i)
         ASSERT_EQ(map.segmentIndex[static_cast<std::size_t>(i)], i % 3) << "voxel " << i;
 }
+
+TEST(UnusualVolumeFiles, VtiWithItsValuesOnCellsHasOneVoxelPerCell)
+{
+    TempDir dir;
+    std::string values;
+    for (int k = 0; k < kDims.z; ++k)
+        for (int j = 0; j < kDims.y; ++j)
+            for (int i = 0; i < kDims.x; ++i)
+                values += std::to_string(rampValue(i, j, k)) + " ";
+    // 5 x 4 x 6 points: 4 x 3 x 5 cells.
+    writeText(dir / "cells.vti",
+              "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+              "<ImageData WholeExtent=\"0 4 0 3 0 5\" Origin=\"1 2 3\" Spacing=\"2 3 4\">\n"
+              "<Piece Extent=\"0 4 0 3 0 5\">\n<PointData>\n</PointData>\n<CellData Scalars=\"ct\">\n"
+              "<DataArray type=\"Int16\" Name=\"ct\" format=\"ascii\">\n" +
+                  values + "\n</DataArray>\n</CellData>\n</Piece>\n</ImageData>\n</VTKFile>\n");
+    Diagnostics d;
+    const Volume v = load(dir / "cells.vti", d);
+    expectRamp(v, kDims);
+    expectWorld(v, {0, 0, 0}, {2, 3.5, 5}); // the first cell's centre
+    expectWorld(v, {3, 2, 4}, {8, 9.5, 21});
+}
