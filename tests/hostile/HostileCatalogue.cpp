@@ -256,6 +256,19 @@ void addVolumeCases(Builder& b)
             writeVolume(v, p);
         },
         {"2 voxels were NaN or infinite"}, Outcome::Warned);
+    b.ct(
+        "nifti_4d_series", "NIfTI holding 3 volumes (a 4D series): the first is shown", "ct.nii",
+        [](const fs::path& p) {
+            NiftiBytes h({4, 4, 4});
+            h.set<std::int16_t>(40, 4); // dim[0]: four dimensions
+            h.set<std::int16_t>(48, 3); // dim[4]: three volumes
+            h.write(p, 4 * 4 * 4 * 2 * 3);
+        },
+        {"holds 3 volumes", "showing the first"}, Outcome::Warned);
+    b.ct(
+        "nifti_no_orientation", "NIfTI whose qform and sform codes are both 0", "ct.nii",
+        [](const fs::path& p) { NiftiBytes({4, 4, 4}).write(p, 4 * 4 * 4 * 2); }, {"left and right are unknown"},
+        Outcome::Warned);
     // MetaImage and NRRD carry sizes as text, so they can name sizes NIfTI-1 cannot.
     const std::string uchar = "ElementType = MET_UCHAR\nElementDataFile = LOCAL\n";
     b.ctText("mha_axis_2pow31", "MetaImage with 2^31 voxels along x", "ct.mha",
