@@ -10,7 +10,6 @@
 #include "../corpus/PydicomCorpus.hpp"
 #include "WindowTestSupport.hpp"
 #include "app/MainWindow.hpp"
-#include "core/io/SessionFile.hpp"
 
 using namespace ves;
 namespace fs = std::filesystem;
@@ -36,30 +35,9 @@ private slots:
             fs::copy_file(source, folder / name);
             DatasetSpec spec;
             spec.ct = folder;
-            const std::string before = m_window->dataset()->name;
-            const std::string scene = writeSessionJson(m_window->scene());
-            QSignalSpy finished(m_window.get(), &MainWindow::loadFinished);
-            m_window->openDataset(spec);
-            QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 60000);
-            const bool ok = finished.first().first().toBool();
-            const QString context = QString::fromStdString(name) + ": " + m_window->lastMessage();
-            QVERIFY2(ok == expectation.opens, qPrintable(context));
-            if (ok) {
-                const glm::ivec3 d = m_window->dataset()->ct.grid.dims;
-                const std::string dims = std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z);
-                QVERIFY2(dims == expectation.detail,
-                         qPrintable(context + " opened as " + QString::fromStdString(dims)));
-                ++opened;
-            } else {
-                QVERIFY2(m_window->lastMessage().contains(QString::fromStdString(expectation.detail)),
-                         qPrintable(context));
-                QVERIFY2(m_window->lastMessage().contains(QString::fromStdString(name)), qPrintable(context));
-                QVERIFY2(!m_window->lastMessage().contains("vesalius-probe"),
-                         qPrintable(context)); // its chatter stays out
-                QVERIFY2(m_window->dataset()->name == before, qPrintable(context));
-                QVERIFY2(writeSessionJson(m_window->scene()) == scene, qPrintable(context));
-                ++refused;
-            }
+            const QString failure = test::openCorpusCase(*m_window, spec, name, expectation.opens, expectation.detail);
+            QVERIFY2(failure.isEmpty(), qPrintable(failure));
+            ++(expectation.opens ? opened : refused);
         }
         qInfo("%d opened, %d refused with their kind named", opened, refused);
         QTRY_VERIFY_WITH_TIMEOUT(m_window->canvas()->frameCount() > 0, 20000);

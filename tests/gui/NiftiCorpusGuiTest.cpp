@@ -10,7 +10,6 @@
 #include "../corpus/NibabelCorpus.hpp"
 #include "WindowTestSupport.hpp"
 #include "app/MainWindow.hpp"
-#include "core/io/SessionFile.hpp"
 
 using namespace ves;
 namespace fs = std::filesystem;
@@ -30,28 +29,11 @@ private slots:
         for (const test::NibabelCase& row : test::readNibabelCorpusTable()) {
             DatasetSpec spec;
             spec.ct = test::layOutNibabelCase(row, fs::path(dir.path().toStdString()) / std::to_string(index++));
-            const std::string before = m_window->dataset()->name;
-            const std::string scene = writeSessionJson(m_window->scene());
-            QSignalSpy finished(m_window.get(), &MainWindow::loadFinished);
-            m_window->openDataset(spec);
-            QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 60000);
-            const bool ok = finished.first().first().toBool();
-            const QString context =
-                QString::fromStdString(row.name + " (" + row.outcome + "): ") + m_window->lastMessage();
-            QVERIFY2(ok == row.opens(), qPrintable(context));
-            if (ok) {
-                const glm::ivec3 d = m_window->dataset()->ct.grid.dims;
-                const std::string dims = std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z);
-                QVERIFY2(dims == row.detail, qPrintable(context + " opened as " + QString::fromStdString(dims)));
-                if (row.outcome == "warn")
-                    QVERIFY2(m_window->lastMessage().contains(QString::fromStdString(row.warning)),
-                             qPrintable(context));
-            } else {
-                QVERIFY2(m_window->lastMessage().contains(QString::fromStdString(row.detail)), qPrintable(context));
-                QVERIFY2(m_window->lastMessage().contains(QString::fromStdString(row.name)), qPrintable(context));
-                QVERIFY2(m_window->dataset()->name == before, qPrintable(context));
-                QVERIFY2(writeSessionJson(m_window->scene()) == scene, qPrintable(context));
-            }
+            const QString failure = test::openCorpusCase(*m_window, spec, row.name, row.opens(), row.detail);
+            QVERIFY2(failure.isEmpty(), qPrintable(QString::fromStdString(row.outcome + " ") + failure));
+            if (row.outcome == "warn")
+                QVERIFY2(m_window->lastMessage().contains(QString::fromStdString(row.warning)),
+                         qPrintable(QString::fromStdString(row.name + ": ") + m_window->lastMessage()));
         }
         QTRY_VERIFY_WITH_TIMEOUT(m_window->canvas()->frameCount() > 0, 20000);
         QVERIFY2(m_window->canvas()->lastError().isEmpty(), qPrintable(m_window->canvas()->lastError()));

@@ -12,6 +12,7 @@
 
 #include "app/MainWindow.hpp"
 #include "app/SceneCanvas.hpp"
+#include "core/io/SessionFile.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
 #include <sanitizer/lsan_interface.h>
@@ -66,6 +67,38 @@ template <typename Test> int runWindowTest(int argc, char** argv, const char* ap
     QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);
     checkForLeaksWhileThreadsAreIdle();
     return status;
+}
+
+// Opens `spec` in `window` as File > Open data set does and checks the outcome a corpus table
+// states for the file `name`: it opens with the size `detail` ("COLUMNSxROWSxSLICES"), or, when
+// `opens` is false, it is refused with a message holding `detail` and `name`, and the open data
+// set and its scene stay as they were. Returns "" when it did, else what went wrong.
+inline QString openCorpusCase(MainWindow& window, const DatasetSpec& spec, const std::string& name, bool opens,
+                              const std::string& detail)
+{
+    const std::string before = window.dataset()->name;
+    const std::string scene = writeSessionJson(window.scene());
+    QSignalSpy finished(&window, &MainWindow::loadFinished);
+    window.openDataset(spec);
+    if (finished.isEmpty() && !finished.wait(60000))
+        return QString::fromStdString(name) + ": the load did not finish within 60 s";
+    const bool ok = finished.first().first().toBool();
+    const QString context = QString::fromStdString(name) + ": " + window.lastMessage();
+    if (ok != opens)
+        return context + (ok ? " (opened; the table says refused)" : " (refused; the table says it opens)");
+    if (ok) {
+        const glm::ivec3 d = window.dataset()->ct.grid.dims;
+        const std::string dims = std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z);
+        return dims == detail ? QString() : context + " opened as " + QString::fromStdString(dims);
+    }
+    if (!window.lastMessage().contains(QString::fromStdString(detail)) ||
+        !window.lastMessage().contains(QString::fromStdString(name)))
+        return context + " (the message lacks \"" + QString::fromStdString(detail) + "\" or the file's name)";
+    if (window.lastMessage().contains("vesalius-probe"))
+        return context + " (the probe's protocol line leaked into the message)";
+    if (window.dataset()->name != before || writeSessionJson(window.scene()) != scene)
+        return context + " (the refused file changed the open data set or its scene)";
+    return {};
 }
 
 // Pixels whose colour differs by more than `threshold` (sum over RGB) between two images; -1
