@@ -59,6 +59,8 @@ add_executable(ves_unit_tests
   unit/raycast/OccupancyGridTest.cpp
   unit/raycast/ShaderVariantTest.cpp
   unit/raycast/TfTableTest.cpp
+  unit/slice/SliceGeometryTest.cpp
+  unit/slice/SliceImageTest.cpp
   unit/text/FontLocatorTest.cpp
   unit/text/GlyphAtlasTest.cpp
   unit/text/TextImageTest.cpp

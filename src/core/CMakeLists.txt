@@ -1,5 +1,5 @@
 # src/core: no GL, no Qt GUI. Three libraries, so that the heavy third-party links are visible:
-#   ves_core  the scene model, ray-casting math and its CPU twin, label layout, phantom, quiz, utils
+#   ves_core  the scene model, ray-casting math and its CPU twin, label layout, slices, phantom, quiz, utils
 #   ves_io    volume, DICOM, anatomy-table and session files (VTK, GDCM, zlib, nlohmann_json)
 #   ves_text  glyphs and label text (FreeType, fontconfig)
 # ves_io depends on ves_core; ves_core and ves_text depend on nothing of ours.
@@ -39,6 +39,8 @@ add_library(ves_core STATIC
   phantom/PhantomSkeleton.cpp
   phantom/PhantomSoftTissue.cpp
   quiz/Quiz.cpp
+  slice/SliceGeometry.cpp
+  slice/SliceImage.cpp
   util/HugePageMalloc.cpp
   util/ParallelFor.cpp
   util/Strings.cpp
