@@ -1,14 +1,17 @@
 // vesalius-render (T1): the renderer without a window, through EGL. Renders a data set and a
-// session to PNG; with --frames N it orbits the camera and prints the median frame time. A data set
+// session to PNG; with --frames N it orbits the camera and prints the median frame time; with
+// --slice it renders a cross-section on the CPU instead (core/slice, no GL needed). A data set
 // (not the phantom) is loaded by vesalius-probe in a process of its own first, so that a reader
 // crash is a message and exit status 1, never a signal.
 #include <algorithm>
 #include <chrono>
 #include <clocale>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <locale>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -20,6 +23,7 @@
 #include "core/io/SessionFile.hpp"
 #include "core/labels/LabelCoherence.hpp"
 #include "core/model/RenderSettingsSchema.hpp"
+#include "core/slice/SliceImage.hpp"
 #include "core/util/HugePageMalloc.hpp"
 #include "render/LabelOverlay.hpp"
 #include "render/SelectionOutline.hpp"
@@ -62,6 +66,14 @@ options:
                             displacement per degree with and without the previous layout (L3)
   --out FILE.png            output image (default vesalius.png)
   --frames N                render N frames orbiting the camera; prints ms_per_frame_median
+cross-sections (instead of the 3D view; radiological convention: patient's right on the left):
+  --slice ORIENTATION[:MM]  axial, coronal or sagittal, at MM along the world axis (RAS z, y or x;
+                            default the volume's centre); the image is --size or, without it,
+                            the slice at the volume's in-plane voxel size; --select, --hide,
+                            --ghost, --show and --idmap-out apply to it
+  --window NAME|W,L         CT window: soft-tissue (W400/L40, default), lung (W1500/L-600),
+                            bone (W1800/L400) or width,level in HU
+  --slice-labels MODE       segments over the slice: fill (default), outline or none
   --help                    this text
 render settings (override the session's; saved in sessions under the same names):
 )";
@@ -88,6 +100,12 @@ struct Options {
     double fontPx = 13.0;
     int labelCoherenceDegrees = 0;
     ves::RayMarchPath path = ves::RayMarchPath::Auto;
+    bool sizeGiven = false;
+    // --slice: the orientation and, when given, the position in mm along the world normal.
+    std::optional<ves::SliceOrientation> slice;
+    std::optional<double> slicePositionMm;
+    ves::SliceStyle sliceStyle;
+    bool sliceStyleGiven = false;
 };
 
 [[noreturn]] void usageError(const std::string& message)
@@ -201,6 +219,7 @@ Options parse(int argc, char** argv)
                 usageError("--size needs WxH, each in " + ves::ranges::kImageSizePx.text() + ", got '" + s + "'");
             o.width = w;
             o.height = h;
+            o.sizeGiven = true;
         } else if (arg == "--view") {
             const std::string v = value();
             o.view = ves::standardViewFromString(v);
@@ -241,6 +260,36 @@ Options parse(int argc, char** argv)
             o.fontPx = parseNumber(arg, value(), ves::ranges::kFontPx);
         } else if (arg == "--label-coherence") {
             o.labelCoherenceDegrees = static_cast<int>(parseNumber(arg, value(), ves::ranges::kLabelCoherenceDegrees));
+        } else if (arg == "--slice") {
+            const std::string v = value();
+            const std::size_t colon = v.find(':');
+            o.slice = ves::sliceOrientationFromString(v.substr(0, colon));
+            if (!o.slice)
+                usageError("--slice needs axial, coronal or sagittal, optionally with :MM (e.g. axial:-120), got '" +
+                           v + "'");
+            if (colon != std::string::npos) {
+                const std::optional<double> mm = ves::parseNumber(v.substr(colon + 1));
+                if (!mm)
+                    usageError("--slice " + v + ": the position after ':' must be a number of mm, got '" +
+                               v.substr(colon + 1) + "'");
+                o.slicePositionMm = *mm;
+            }
+        } else if (arg == "--window") {
+            const std::string v = value();
+            const std::optional<ves::CtWindow> window = ves::ctWindowFromString(v);
+            if (!window)
+                usageError("--window needs soft-tissue, lung, bone or W,L (width > 0 and level in HU, e.g. 400,40), "
+                           "got '" +
+                           v + "'");
+            o.sliceStyle.window = *window;
+            o.sliceStyleGiven = true;
+        } else if (arg == "--slice-labels") {
+            const std::string v = value();
+            const std::optional<ves::SliceLabelMode> mode = ves::sliceLabelModeFromString(v);
+            if (!mode)
+                usageError("--slice-labels needs fill, outline or none, got '" + v + "'");
+            o.sliceStyle.labels = *mode;
+            o.sliceStyleGiven = true;
         } else if (arg == "--out") {
             o.out = value();
         } else if (arg == "--frames") {
@@ -254,6 +303,12 @@ Options parse(int argc, char** argv)
     o.data.phantom = o.data.ct.empty();
     if (o.data.phantom && (!o.data.labels.empty() || !o.data.anatomy.empty() || !o.data.classes.empty()))
         usageError("--labels, --anatomy and --classes need --ct");
+    if (o.sliceStyleGiven && !o.slice)
+        usageError("--window and --slice-labels apply to cross-sections; add --slice axial|coronal|sagittal");
+    if (o.slice && (o.frames > 0 || o.labelsOverlay || !o.layoutOut.empty() || o.labelCoherenceDegrees > 0 || o.view ||
+                    !o.lens.empty()))
+        usageError("--slice renders a cross-section; --frames, --labels-overlay, --layout-out, --label-coherence, "
+                   "--view and --lens apply to the 3D view only");
     return o;
 }
 
@@ -419,6 +474,58 @@ void writeIdMap(const std::string& path, const ves::IdMap& map, const ves::Scene
     out << "]}\n";
 }
 
+// The cross-section of --slice: rendered on the CPU, written as PNG (and the ID map as JSON).
+int renderSliceImage(const Options& o, const ves::Dataset& data, const ves::Scene& scene)
+{
+    ves::SliceGeometry geometry = ves::SliceGeometry::atCentre(data.ct.grid, *o.slice);
+    if (o.slicePositionMm) {
+        const double mm = *o.slicePositionMm;
+        // A small tolerance so that positions printed with a few digits still name the end slices.
+        const double toleranceMm = 1e-3 + 1e-6 * std::abs(mm);
+        if (mm < geometry.firstPositionMm() - toleranceMm || mm > geometry.lastPositionMm() + toleranceMm) {
+            std::ostringstream message;
+            message.imbue(std::locale::classic());
+            message << "--slice " << ves::toString(*o.slice) << ":" << mm
+                    << ": the position is outside the volume; its " << ves::toString(*o.slice) << " slices run from "
+                    << geometry.firstPositionMm() << " to " << geometry.lastPositionMm() << " mm along world "
+                    << "xyz"[ves::normalWorldAxis(*o.slice)]
+                    << " (RAS); give a position in that range, or none for the centre";
+            throw std::runtime_error(message.str());
+        }
+        geometry = geometry.atPositionMm(mm);
+    }
+    if (o.sizeGiven)
+        geometry = geometry.fittedTo(o.width, o.height);
+    if (!o.idMapOut.empty() && !data.labels)
+        throw std::runtime_error("--idmap-out needs a label map (--labels)");
+    const ves::SliceImage image =
+        ves::renderSlice(geometry, data.ct, data.labels ? &*data.labels : nullptr, scene, o.sliceStyle);
+    if (!o.idMapOut.empty()) {
+        std::ofstream out(o.idMapOut);
+        if (!out)
+            throw std::runtime_error(o.idMapOut + ": cannot write the ID map");
+        out.imbue(std::locale::classic());
+        // Rows top first, like the PNG; label values of the data set (0 = background or outside).
+        out << "{\"width\": " << image.width << ", \"height\": " << image.height << ", \"orientation\": \""
+            << ves::toString(*o.slice) << "\", \"position_mm\": " << geometry.positionMm()
+            << ", \"pixel_mm\": " << geometry.pixelSizeMm() << ", \"label\": [";
+        const std::vector<std::int64_t> values = image.labelValueMap();
+        for (std::size_t p = 0; p < values.size(); ++p)
+            out << (p ? "," : "") << values[p];
+        out << "]}\n";
+        if (!out)
+            throw std::runtime_error(o.idMapOut + ": cannot write the ID map");
+    }
+    ves::writePng(o.out, image.width, image.height, image.rgba);
+    const ves::SliceEdgeLetters letters = geometry.edgeLetters();
+    std::printf("wrote %s (%dx%d, %s slice %d of %d at %.2f mm, %.3f mm per pixel, edges left %c right %c top %c "
+                "bottom %c)\n",
+                o.out.c_str(), image.width, image.height, ves::toString(*o.slice).c_str(), geometry.sliceIndex() + 1,
+                geometry.sliceCount(), geometry.positionMm(), geometry.pixelSizeMm(), letters.left, letters.right,
+                letters.top, letters.bottom);
+    return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -446,6 +553,8 @@ int main(int argc, char** argv)
             std::cerr << "warning: " << w << "\n";
         applyOptions(options, data, scene);
         applySelection(options, data, scene);
+        if (options.slice)
+            return renderSliceImage(options, data, scene);
         glm::dvec3 centre;
         double radius = 1;
         ves::boundingSphere(data.ct.grid, centre, radius);

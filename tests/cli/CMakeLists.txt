@@ -84,6 +84,26 @@ ves_cli_test(NAME cli.lens_changes_inside_keeps_outside LABELS gpu TIMEOUT 300
 ves_cli_test(NAME cli.options_outside_their_range_are_refused
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/out-of-range.sh $<TARGET_FILE:vesalius-render>)
 
+# Cross-sections (--slice): rendered on the CPU, so no GPU is needed. An axial slice of the
+# phantom at a given size is a real image (ves_cli_image_check); without --size the image has the
+# slice's natural size and the ID map holds label values; bad values are refused with a message.
+set(_s ${_out}/cli-slice)
+ves_cli_test(NAME cli.slice_axial_phantom COMMAND sh -c "\
+$<TARGET_FILE:vesalius-render> --phantom --phantom-voxel-mm 4 --slice axial --size 96x80 --out ${_s}-axial.png && \
+$<TARGET_FILE:ves_cli_image_check> ${_s}-axial.png 96 80")
+ves_cli_test(NAME cli.slice_outline_bone_window_phantom COMMAND sh -c "\
+$<TARGET_FILE:vesalius-render> --phantom --phantom-voxel-mm 4 --slice coronal --window bone --slice-labels outline \
+  --select Liver --size 80x96 --out ${_s}-coronal.png && \
+$<TARGET_FILE:ves_cli_image_check> ${_s}-coronal.png 80 96")
+ves_cli_test(NAME cli.slice_natural_size_and_id_map COMMAND sh -c "\
+$<TARGET_FILE:vesalius-render> --phantom --phantom-voxel-mm 4 --slice sagittal:0 --idmap-out ${_s}-idmap.json \
+  --out ${_s}-sagittal.png > ${_s}-sagittal.txt && \
+grep -q 'sagittal slice [0-9]* of [0-9]* at 0.00 mm, 4.000 mm per pixel, edges left A right P top S bottom I' ${_s}-sagittal.txt && \
+grep -q '\"orientation\": \"sagittal\", \"position_mm\": 0, \"pixel_mm\": 4, \"label\": \\[0' ${_s}-idmap.json && \
+grep -q ',[1-9][0-9]*,' ${_s}-idmap.json")
+ves_cli_test(NAME cli.slice_bad_values_are_refused
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/slice-errors.sh $<TARGET_FILE:vesalius-render> ${_s}-errors)
+
 # A label map of 65535 distinct values (the most the loader accepts) renders
 # through the CLI, and its labels show.
 add_executable(ves_cli_many_labels ManyLabelsCheck.cpp)
