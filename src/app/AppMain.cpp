@@ -2,6 +2,8 @@
 // command line: vesalius [CT] [--labels PATH] [--anatomy FILE] [--classes FILE] [--tf FILE]
 // [--session FILE]. A session given here overrides the render settings the window remembers.
 #include <clocale>
+#include <cstdio>
+#include <string_view>
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -12,10 +14,20 @@
 #include "app/GuideTour.hpp"
 #include "app/MainWindow.hpp"
 #include "app/SceneCanvas.hpp"
+#include "core/Version.hpp"
 #include "core/util/HugePageMalloc.hpp"
 
 int main(int argc, char** argv)
 {
+    // --version answers before Qt starts, so that it works without a display (package scripts,
+    // a terminal over ssh); QCommandLineParser lists it in --help.
+    for (int i = 1; i < argc; ++i) {
+        const std::string_view arg = argv[i];
+        if (arg == "--version" || arg == "-v") {
+            std::printf("%.*s\n", static_cast<int>(ves::kVersionLine.size()), ves::kVersionLine.data());
+            return 0;
+        }
+    }
     ves::reexecWithHugePageMalloc(argv);
     ves::useOpenGl45CoreByDefault();
     QApplication app(argc, argv);
@@ -23,10 +35,13 @@ int main(int argc, char** argv)
     std::setlocale(LC_NUMERIC, "C");
     QApplication::setApplicationName("Vesalius");
     QApplication::setOrganizationName("Vesalius");
+    QApplication::setApplicationVersion(QString::fromUtf8(ves::kVersion.data(), ves::kVersion.size()));
 
     QCommandLineParser parser;
-    parser.setApplicationDescription("Illustrative anatomy from segmented CT");
+    parser.setApplicationDescription(QString::fromUtf8(ves::kVersionLine.data(), ves::kVersionLine.size()) +
+                                     ": illustrative anatomy from segmented CT");
     parser.addHelpOption();
+    parser.addVersionOption();
     parser.addPositionalArgument("ct", "CT file or DICOM folder (default: the embedded torso phantom)");
     const QCommandLineOption labels("labels", "Label map file or folder of masks.", "path");
     const QCommandLineOption anatomy("anatomy", "Anatomy description XML.", "file");

@@ -3,6 +3,9 @@
 #   ves_io    volume, DICOM, anatomy-table and session files (VTK, GDCM, zlib, nlohmann_json)
 #   ves_text  glyphs and label text (FreeType, fontconfig)
 # ves_io depends on ves_core; ves_core and ves_text depend on nothing of ours.
+# core/Version.hpp: the project version, generated from project() so it is written in one place.
+configure_file(Version.hpp.in ${CMAKE_BINARY_DIR}/generated/core/Version.hpp @ONLY)
+
 ves_embed_files(ves_anatomy_data anatomyResource ${CMAKE_SOURCE_DIR}/anatomy
   phantom.xml totalsegmentator_classes.tsv)
 
@@ -43,7 +46,7 @@ add_library(ves_core STATIC
   util/ParallelFor.cpp
   util/Strings.cpp
   util/TextFile.cpp)
-target_include_directories(ves_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(ves_core PUBLIC ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(ves_core
   PUBLIC glm::glm
   PRIVATE ves_warnings ves_anatomy_data pugixml::pugixml nlohmann_json::nlohmann_json)

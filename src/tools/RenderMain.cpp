@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/SettingRanges.hpp"
+#include "core/Version.hpp"
 #include "core/io/Dataset.hpp"
 #include "core/io/DatasetProbe.hpp"
 #include "core/io/SessionFile.hpp"
@@ -63,12 +64,14 @@ options:
   --out FILE.png            output image (default vesalius.png)
   --frames N                render N frames orbiting the camera; prints ms_per_frame_median
   --help                    this text
+  --version                 print the version (Vesalius X.Y.Z) and exit
 render settings (override the session's; saved in sessions under the same names):
 )";
 
 void printUsage(std::ostream& out)
 {
-    out << kUsage << ves::renderSettingsUsage();
+    out << "vesalius-render, " << ves::kVersionLine << ": the renderer without a window\n"
+        << kUsage << ves::renderSettingsUsage();
 }
 
 struct Options {
@@ -174,6 +177,9 @@ Options parse(int argc, char** argv)
         };
         if (arg == "--help" || arg == "-h") {
             printUsage(std::cout);
+            std::exit(0);
+        } else if (arg == "--version") {
+            std::cout << ves::kVersionLine << '\n';
             std::exit(0);
         } else if (arg == "--phantom") {
             explicitPhantom = true;

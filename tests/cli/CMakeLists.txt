@@ -109,3 +109,16 @@ ves_cli_test(NAME cli.nibabel_nifti_corpus LABELS gpu SKIP_RETURN_CODE 77 TIMEOU
 # A reader crash under vesalius-render is a message and exit 1 (the probe isolates it), not a signal.
 ves_cli_test(NAME cli.render_reader_crash_is_a_message
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/reader-crash.sh $<TARGET_FILE:vesalius-render> ${_out}/reader-crash)
+
+# The version comes from project() in the top CMakeLists.txt: both programs print it, the window
+# without a display, and --help names it.
+string(REPLACE "." "\\." _version_regex "${PROJECT_VERSION}")
+ves_cli_test(NAME cli.render_prints_version COMMAND vesalius-render --version
+             PASS_REGULAR_EXPRESSION "^Vesalius ${_version_regex}\n$")
+ves_cli_test(NAME cli.render_help_names_version COMMAND vesalius-render --help
+             PASS_REGULAR_EXPRESSION "Vesalius ${_version_regex}")
+ves_cli_test(NAME cli.app_prints_version COMMAND vesalius --version ENVIRONMENT "DISPLAY=" "QT_QPA_PLATFORM=xcb"
+             PASS_REGULAR_EXPRESSION "^Vesalius ${_version_regex}\n$")
+ves_cli_test(NAME cli.app_help_names_version COMMAND vesalius --help ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+             PASS_REGULAR_EXPRESSION "Vesalius ${_version_regex}")
+
