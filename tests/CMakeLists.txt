@@ -24,6 +24,7 @@ add_executable(ves_unit_tests
   unit/SettingRangesTest.cpp
   unit/io/AtomicWriteFaultTest.cpp
   unit/io/DatasetCompanionsTest.cpp
+  unit/io/DatasetProbeTest.cpp
   unit/io/DatasetTest.cpp
   unit/io/DicomCorpusTest.cpp
   unit/io/DicomTest.cpp

@@ -441,7 +441,7 @@ int main(int argc, char** argv)
                 throw std::runtime_error(probe.message);
             if (probe.status == ves::ProbeResult::Status::Unavailable)
                 std::cerr << "warning: loading without crash isolation (" << probe.message
-                          << "; vesalius-probe belongs next to vesalius-render)\n";
+                          << "; vesalius-probe belongs next to vesalius-render or in ../libexec/vesalius/)\n";
         }
         ves::Diagnostics diagnostics;
         const ves::Dataset data = ves::loadDataset(options.data, diagnostics);

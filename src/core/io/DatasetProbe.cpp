@@ -80,16 +80,27 @@ ProbeResult unavailable(const std::string& why)
 
 } // namespace
 
+fs::path findProbe(const fs::path& executableDir)
+{
+    const auto runnable = [](const fs::path& probe) {
+        std::error_code ec;
+        return fs::is_regular_file(probe, ec) && ::access(probe.c_str(), X_OK) == 0;
+    };
+    for (const fs::path& probe :
+         {executableDir / "vesalius-probe", executableDir / ".." / "libexec" / "vesalius" / "vesalius-probe"}) {
+        if (runnable(probe))
+            return probe.lexically_normal();
+    }
+    return {};
+}
+
 fs::path probeBesideExecutable()
 {
     std::error_code ec;
     const fs::path self = fs::read_symlink("/proc/self/exe", ec);
     if (ec)
         return {};
-    const fs::path probe = self.parent_path() / "vesalius-probe";
-    if (!fs::is_regular_file(probe, ec) || ::access(probe.c_str(), X_OK) != 0)
-        return {};
-    return probe;
+    return findProbe(self.parent_path());
 }
 
 bool needsCrashIsolation(const DatasetSpec& spec)

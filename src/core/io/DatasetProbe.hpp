@@ -23,8 +23,12 @@ struct ProbeResult {
     std::string message;
 };
 
-// vesalius-probe in the folder of the running executable (the build and install layout), or an
-// empty path when there is none.
+// The vesalius-probe that goes with the programs in `executableDir`: beside them (the build tree),
+// else in ../libexec/vesalius/ (the installed layout: bin/ and libexec/vesalius/ under one prefix).
+// An empty path when neither is an executable file.
+std::filesystem::path findProbe(const std::filesystem::path& executableDir);
+
+// findProbe for the folder of the running executable.
 std::filesystem::path probeBesideExecutable();
 
 // True when loading `spec` runs a third-party reader that may abort the process on a file our
