@@ -54,6 +54,7 @@ if(NOT VES_FUZZ)
   add_subdirectory(src/tools)
   add_subdirectory(src/app)
   add_subdirectory(bench)
+  include(cmake/Packaging.cmake)
 endif()
 
 if(VES_BUILD_TESTS)

@@ -122,3 +122,13 @@ ves_cli_test(NAME cli.app_prints_version COMMAND vesalius --version ENVIRONMENT 
 ves_cli_test(NAME cli.app_help_names_version COMMAND vesalius --help ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
              PASS_REGULAR_EXPRESSION "Vesalius ${_version_regex}")
 
+# The install rules (cmake/Packaging.cmake) give a tree that runs without the source or build
+# tree: installed into a scratch prefix under the build folder, run from /.
+ves_cli_test(NAME cli.installed_tree_runs LABELS gpu TIMEOUT 300
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/installed-tree.sh ${CMAKE_BINARY_DIR} ${_out}/installed-tree
+                     ${PROJECT_VERSION})
+# The desktop entry, the AppStream metainfo (as configured) and the MIME package pass their validators.
+ves_cli_test(NAME cli.desktop_files_validate
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/desktop-files.sh ${CMAKE_SOURCE_DIR}/packaging/${VES_APP_ID}.desktop
+                     ${CMAKE_BINARY_DIR}/packaging/${VES_APP_ID}.metainfo.xml
+                     ${CMAKE_SOURCE_DIR}/packaging/${VES_APP_ID}.mime.xml ${_out}/desktop-files)
