@@ -1,4 +1,4 @@
-# Install rules. The installed layout, under one prefix:
+# Install rules and the Debian package (CPack DEB). The installed layout, under one prefix:
 #   bin/vesalius, bin/vesalius-render     the programs
 #   libexec/vesalius/vesalius-probe       the loader they start (found by findProbe relative to
 #                                         bin/: keep the two folders as they are)
@@ -10,6 +10,8 @@
 set(VES_HOMEPAGE "https://vesalius.example.org" CACHE STRING "Project homepage (AppStream metainfo, package)")
 # The date of the release named by project()'s version (the metainfo's <release>).
 set(VES_RELEASE_DATE "2026-12-17")
+set(VES_PACKAGE_MAINTAINER "Vesalius maintainers <maintainers@vesalius.example.org>"
+    CACHE STRING "Maintainer field of the Debian package")
 
 set(_packaging ${CMAKE_SOURCE_DIR}/packaging)
 set(VES_APP_ID org.vesalius.Vesalius)
@@ -25,3 +27,28 @@ install(FILES ${_packaging}/icons/${VES_APP_ID}.svg DESTINATION share/icons/hico
 foreach(size 48 128 256)
   install(FILES ${_packaging}/icons/${size}x${size}/${VES_APP_ID}.png DESTINATION share/icons/hicolor/${size}x${size}/apps)
 endforeach()
+
+# `make package` (a Release build in build-release/): vesalius_<version>_amd64.deb.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME vesalius)
+set(CPACK_PACKAGE_VENDOR "The Vesalius developers")
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "illustrative anatomy from segmented CT")
+set(CPACK_PACKAGE_DESCRIPTION
+    "Vesalius shows a real, segmented human body rendered straight from CT data, for students of\n\
+anatomy: a GPU ray caster with illustrative shading, an organ tree grouped by body system, labels\n\
+with leader lines, a focus lens, sessions and a quiz. It opens NIfTI, NRRD, MetaImage, VTK image\n\
+and DICOM data, and ships an embedded torso phantom. vesalius-render renders the same images\n\
+without a window.")
+set(CPACK_PACKAGE_CONTACT "${VES_PACKAGE_MAINTAINER}")
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER "${VES_PACKAGE_MAINTAINER}")
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "${VES_HOMEPAGE}")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT) # <name>_<version>-<release>_<arch>.deb, no release: vesalius_0.1.0_amd64.deb
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# Not found by dpkg-shlibdeps: a font for the labels (fontconfig picks it) and the Mesa drivers
+# behind libEGL/libGL (any other vendor's driver does as well).
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "fonts-dejavu-core | fonts-freefont-ttf | fonts-liberation2")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libegl-mesa0, libgl1-mesa-dri")
+set(CPACK_STRIP_FILES ON)
+include(CPack)

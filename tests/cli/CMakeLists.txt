@@ -132,3 +132,8 @@ ves_cli_test(NAME cli.desktop_files_validate
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/desktop-files.sh ${CMAKE_SOURCE_DIR}/packaging/${VES_APP_ID}.desktop
                      ${CMAKE_BINARY_DIR}/packaging/${VES_APP_ID}.metainfo.xml
                      ${CMAKE_SOURCE_DIR}/packaging/${VES_APP_ID}.mime.xml ${_out}/desktop-files)
+# The Debian package, packed by CPack from this build (make package packs a Release build the same
+# way), holds the runtime files and the dependencies dpkg-shlibdeps finds (scripts/check-package.sh).
+ves_cli_test(NAME cli.package_holds_the_runtime_files TIMEOUT 300 COMMAND sh -c "\
+rm -rf ${_out}/package && cpack --config ${CMAKE_BINARY_DIR}/CPackConfig.cmake -G DEB -B ${_out}/package >/dev/null && \
+${CMAKE_SOURCE_DIR}/scripts/check-package.sh ${_out}/package/vesalius_${PROJECT_VERSION}_amd64.deb")
