@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core/SettingRanges.hpp"
+#include "core/Version.hpp"
 #include "core/io/Dataset.hpp"
 #include "core/io/DatasetProbe.hpp"
 #include "core/io/SessionFile.hpp"
@@ -75,12 +76,14 @@ cross-sections (instead of the 3D view; radiological convention: patient's right
                             bone (W1800/L400) or width,level in HU
   --slice-labels MODE       segments over the slice: fill (default), outline or none
   --help                    this text
+  --version                 print the version (Vesalius X.Y.Z) and exit
 render settings (override the session's; saved in sessions under the same names):
 )";
 
 void printUsage(std::ostream& out)
 {
-    out << kUsage << ves::renderSettingsUsage();
+    out << "vesalius-render, " << ves::kVersionLine << ": the renderer without a window\n"
+        << kUsage << ves::renderSettingsUsage();
 }
 
 struct Options {
@@ -192,6 +195,9 @@ Options parse(int argc, char** argv)
         };
         if (arg == "--help" || arg == "-h") {
             printUsage(std::cout);
+            std::exit(0);
+        } else if (arg == "--version") {
+            std::cout << ves::kVersionLine << '\n';
             std::exit(0);
         } else if (arg == "--phantom") {
             explicitPhantom = true;
@@ -542,7 +548,7 @@ int main(int argc, char** argv)
                 throw std::runtime_error(probe.message);
             if (probe.status == ves::ProbeResult::Status::Unavailable)
                 std::cerr << "warning: loading without crash isolation (" << probe.message
-                          << "; vesalius-probe belongs next to vesalius-render)\n";
+                          << "; vesalius-probe belongs next to vesalius-render or in ../libexec/vesalius/)\n";
         }
         ves::Diagnostics diagnostics;
         const ves::Dataset data = ves::loadDataset(options.data, diagnostics);

@@ -129,3 +129,31 @@ ves_cli_test(NAME cli.nibabel_nifti_corpus LABELS gpu SKIP_RETURN_CODE 77 TIMEOU
 # A reader crash under vesalius-render is a message and exit 1 (the probe isolates it), not a signal.
 ves_cli_test(NAME cli.render_reader_crash_is_a_message
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/reader-crash.sh $<TARGET_FILE:vesalius-render> ${_out}/reader-crash)
+
+# The version comes from project() in the top CMakeLists.txt: both programs print it, the window
+# without a display, and --help names it.
+string(REPLACE "." "\\." _version_regex "${PROJECT_VERSION}")
+ves_cli_test(NAME cli.render_prints_version COMMAND vesalius-render --version
+             PASS_REGULAR_EXPRESSION "^Vesalius ${_version_regex}\n$")
+ves_cli_test(NAME cli.render_help_names_version COMMAND vesalius-render --help
+             PASS_REGULAR_EXPRESSION "Vesalius ${_version_regex}")
+ves_cli_test(NAME cli.app_prints_version COMMAND vesalius --version ENVIRONMENT "DISPLAY=" "QT_QPA_PLATFORM=xcb"
+             PASS_REGULAR_EXPRESSION "^Vesalius ${_version_regex}\n$")
+ves_cli_test(NAME cli.app_help_names_version COMMAND vesalius --help ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+             PASS_REGULAR_EXPRESSION "Vesalius ${_version_regex}")
+
+# The install rules (cmake/Packaging.cmake) give a tree that runs without the source or build
+# tree: installed into a scratch prefix under the build folder, run from /.
+ves_cli_test(NAME cli.installed_tree_runs LABELS gpu TIMEOUT 300
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/installed-tree.sh ${CMAKE_BINARY_DIR} ${_out}/installed-tree
+                     ${PROJECT_VERSION})
+# The desktop entry, the AppStream metainfo (as configured) and the MIME package pass their validators.
+ves_cli_test(NAME cli.desktop_files_validate
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/desktop-files.sh ${CMAKE_SOURCE_DIR}/packaging/${VES_APP_ID}.desktop
+                     ${CMAKE_BINARY_DIR}/packaging/${VES_APP_ID}.metainfo.xml
+                     ${CMAKE_SOURCE_DIR}/packaging/${VES_APP_ID}.mime.xml ${_out}/desktop-files)
+# The Debian package, packed by CPack from this build (make package packs a Release build the same
+# way), holds the runtime files and the dependencies dpkg-shlibdeps finds (scripts/check-package.sh).
+ves_cli_test(NAME cli.package_holds_the_runtime_files TIMEOUT 300 COMMAND sh -c "\
+rm -rf ${_out}/package && cpack --config ${CMAKE_BINARY_DIR}/CPackConfig.cmake -G DEB -B ${_out}/package >/dev/null && \
+${CMAKE_SOURCE_DIR}/scripts/check-package.sh ${_out}/package/vesalius_${PROJECT_VERSION}_amd64.deb")
