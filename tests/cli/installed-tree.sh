@@ -33,18 +33,8 @@ if readelf -d "$prefix/bin/vesalius-render" | grep -E 'R(UN)?PATH' | grep -q "$b
     fail "the installed vesalius-render keeps a RUNPATH into the build tree"
 fi
 
-# A 4 x 3 x 2 VTI CT of 24 int16 voxels of 100 (as tests/cli/reader-crash.sh writes it).
-{
-    printf '<?xml version="1.0"?>\n<VTKFile type="ImageData" version="0.1" byte_order="LittleEndian">\n'
-    printf '<ImageData WholeExtent="0 3 0 2 0 1" Origin="0 0 0" Spacing="1 1 1">\n<Piece Extent="0 3 0 2 0 1">\n'
-    printf '<PointData Scalars="ct">\n<DataArray type="Int16" Name="ct" format="ascii">\n'
-    i=0
-    while [ $i -lt 24 ]; do
-        printf '100 '
-        i=$((i + 1))
-    done
-    printf '\n</DataArray>\n</PointData>\n</Piece>\n</ImageData>\n</VTKFile>\n'
-} >"$work/ct.vti"
+# A 4 x 3 x 2 VTI CT of 24 int16 voxels of 100.
+sh "$(dirname "$0")/small-vti.sh" "$work/ct.vti"
 
 render=$prefix/bin/vesalius-render
 cd /

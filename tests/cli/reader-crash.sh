@@ -10,17 +10,7 @@ work=$2
 rm -rf "$work"
 mkdir -p "$work"
 # A 4 x 3 x 2 CT of 24 int16 voxels of 100: as VTI and as MetaImage.
-{
-    printf '<?xml version="1.0"?>\n<VTKFile type="ImageData" version="0.1" byte_order="LittleEndian">\n'
-    printf '<ImageData WholeExtent="0 3 0 2 0 1" Origin="0 0 0" Spacing="1 1 1">\n<Piece Extent="0 3 0 2 0 1">\n'
-    printf '<PointData Scalars="ct">\n<DataArray type="Int16" Name="ct" format="ascii">\n'
-    i=0
-    while [ $i -lt 24 ]; do
-        printf '100 '
-        i=$((i + 1))
-    done
-    printf '\n</DataArray>\n</PointData>\n</Piece>\n</ImageData>\n</VTKFile>\n'
-} >"$work/ct.vti"
+sh "$(dirname "$0")/small-vti.sh" "$work/ct.vti"
 printf 'ObjectType = Image\nNDims = 3\nDimSize = 4 3 2\nElementType = MET_SHORT\nElementSpacing = 1 1 1\nElementDataFile = ct.raw\n' >"$work/ct.mhd"
 i=0
 while [ $i -lt 24 ]; do

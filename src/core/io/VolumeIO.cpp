@@ -103,14 +103,16 @@ void readVolumeValues(const fs::path& path, Volume& volume, Diagnostics& diagnos
         decodeVoxels(*header.layout, header.type, count, path.string(),
                      [&](const auto* values, std::size_t n, std::size_t first) {
                          using T = std::remove_cv_t<std::remove_reference_t<decltype(*values)>>;
-                         for (std::size_t i = 0; i < n; ++i) {
-                             if (rescale)
-                                 out[first + i] = toFloat(static_cast<double>(values[i]) * slope + intercept);
-                             else if constexpr (std::is_same_v<T, double>)
-                                 out[first + i] = toFloat(values[i]);
-                             else
-                                 out[first + i] = static_cast<float>(values[i]); // defined for every integer
-                         }
+                         float* dst = out + first;
+                         if (rescale)
+                             for (std::size_t i = 0; i < n; ++i)
+                                 dst[i] = toFloat(static_cast<double>(values[i]) * slope + intercept);
+                         else if constexpr (std::is_same_v<T, double>)
+                             for (std::size_t i = 0; i < n; ++i)
+                                 dst[i] = toFloat(values[i]);
+                         else
+                             for (std::size_t i = 0; i < n; ++i)
+                                 dst[i] = static_cast<float>(values[i]); // defined for every integer
                      });
         return;
     }
