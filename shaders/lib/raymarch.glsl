@@ -127,9 +127,10 @@ vec3 worldGradient(vec3 p)
 // the surface normal) ---
 
 #if defined(SMOOTH_BOUNDARIES)
-// Per voxel (core/LabelSmoothing.hpp): dense label in bits 0-15, its blurred share of its own label
-// (0..255) in bits 16-23, and in bit 24 the interior flag (the 5x5x5 neighbourhood is one label),
-// packed so that one fetch gives all three.
+// Per voxel (core/LabelSmoothing.hpp), two words. The first: dense label in bits 0-15, its blurred
+// share of its own label (0..255) in bits 16-23, and in bit 24 the interior flag (the 5x5x5
+// neighbourhood is one label). The second: the central differences of the own share along x, y, z
+// (after - before, 1/255 units), 9 bits each, stored + 255. One fetch gives all of it.
 layout(binding = VES_UNIT_LABEL_SHARE) uniform usampler3D u_labelShare;
 const uint kLabelMask = 0xffffu;
 const uint kInteriorBit = 1u << 24;
@@ -142,21 +143,21 @@ float shareOf(uint labelWord, uint segment)
     return (labelWord & kLabelMask) == segment ? own : 1.0 - own;
 }
 
-float shareAt(ivec3 voxel, uint segment)
+vec3 shareDifferences(uint differenceWord)
 {
-    return shareOf(texelFetch(u_labelShare, clamp(voxel, ivec3(0), u_dims - 1), 0).r, segment);
+    return vec3(uvec3(differenceWord, differenceWord >> 9u, differenceWord >> 18u) & uvec3(0x1ffu)) - 255.0;
 }
 
 // The label field around a sample: the segment with the largest trilinear weight among the 8
 // voxels around p, its membership there (0..1, the trilinear blend of the corner voxels' shares of
-// it: smooth across voxel faces, so the 0.5 surface has neither staircase nor terraces), and what
-// its gradient needs.
+// it: smooth across voxel faces, so the 0.5 surface has neither staircase nor terraces), and the
+// membership's texture-space gradient (the blend of the corners' share differences, negated at
+// corners of another label: smooth across cell faces, where the analytic in-cell gradient of the
+// trilinear field jumps and would show as terraces).
 struct LabelSample {
     int segment;
     float membership;
-    ivec3 base;         // lowest of the 8 corner voxels; 8 corners unknown when interior
-    vec3 f;             // trilinear weights towards base + 1
-    float corner[8];    // the corners' shares of `segment`, corner i at base + (i & 1, i >> 1 & 1, i >> 2)
+    vec3 gradient; // texture space; only where membership < 1
 };
 
 LabelSample sampleLabels(vec3 p)
@@ -168,17 +169,18 @@ LabelSample sampleLabels(vec3 p)
     if ((nearest & kInteriorBit) != 0u) {
         s.segment = int(nearest & kLabelMask);
         s.membership = 1.0;
+        s.gradient = vec3(0.0);
         return s;
     }
     vec3 c = p * vec3(u_dims) - 0.5;
-    s.base = ivec3(floor(c));
-    s.f = c - vec3(s.base);
-    uint labelWord[8];
+    ivec3 base = ivec3(floor(c));
+    vec3 f = c - vec3(base);
+    uvec2 word[8];
     float weights[8];
     for (int i = 0; i < 8; ++i) {
         ivec3 o = ivec3(i & 1, (i >> 1) & 1, (i >> 2) & 1);
-        labelWord[i] = texelFetch(u_labelShare, clamp(s.base + o, ivec3(0), u_dims - 1), 0).r;
-        vec3 w = mix(1.0 - s.f, s.f, vec3(o));
+        word[i] = texelFetch(u_labelShare, clamp(base + o, ivec3(0), u_dims - 1), 0).rg;
+        vec3 w = mix(1.0 - f, f, vec3(o));
         weights[i] = w.x * w.y * w.z;
     }
     float bestWeight = -1.0;
@@ -186,18 +188,21 @@ LabelSample sampleLabels(vec3 p)
     for (int i = 0; i < 8; ++i) {
         float weight = 0.0;
         for (int j = 0; j < 8; ++j)
-            weight += (labelWord[j] & kLabelMask) == (labelWord[i] & kLabelMask) ? weights[j] : 0.0;
+            weight += (word[j].x & kLabelMask) == (word[i].x & kLabelMask) ? weights[j] : 0.0;
         if (weight > bestWeight) {
             bestWeight = weight;
-            best = labelWord[i] & kLabelMask;
+            best = word[i].x & kLabelMask;
         }
     }
     s.segment = int(best);
     s.membership = 0.0;
+    vec3 g = vec3(0.0);
     for (int i = 0; i < 8; ++i) {
-        s.corner[i] = shareOf(labelWord[i], best);
-        s.membership += weights[i] * s.corner[i];
+        s.membership += weights[i] * shareOf(word[i].x, best);
+        float sign = (word[i].x & kLabelMask) == best ? 1.0 : -1.0;
+        g += (weights[i] * sign) * shareDifferences(word[i].y);
     }
+    s.gradient = g * (0.5 / 255.0) * vec3(u_dims);
     return s;
 }
 
@@ -208,39 +213,11 @@ float boundaryOpacity(LabelSample s)
     return smoothstep(0.3, 0.7, s.membership);
 }
 
-// Central differences of the membership over one voxel (texture-space gradient): smooth across
-// cell faces, where the analytic in-cell gradient of the trilinear field jumps and would show as
-// terraces. The membership one voxel further along an axis blends the same weights over the next
-// corners, so with the 8 corners known only the 8 voxels beyond them per axis are fetched
-// (24 instead of 48). Only for samples that are not interior.
-vec3 membershipGradient(LabelSample s)
-{
-    uint segment = uint(s.segment);
-    vec3 g = vec3(0.0);
-    for (int i = 0; i < 4; ++i) {
-        // The 4 lines of 4 voxels along each axis through the corners: before, the two corners, after.
-        ivec2 o = ivec2(i & 1, i >> 1);
-        vec2 fx = mix(1.0 - s.f.yz, s.f.yz, vec2(o)), fy = mix(1.0 - s.f.xz, s.f.xz, vec2(o)),
-             fz = mix(1.0 - s.f.xy, s.f.xy, vec2(o));
-        float x0 = s.corner[0 + 2 * o.x + 4 * o.y], x1 = s.corner[1 + 2 * o.x + 4 * o.y];
-        float xb = shareAt(s.base + ivec3(-1, o.x, o.y), segment), xa = shareAt(s.base + ivec3(2, o.x, o.y), segment);
-        g.x += fx.x * fx.y * ((1.0 - s.f.x) * (x1 - xb) + s.f.x * (xa - x0));
-        float y0 = s.corner[o.x + 0 + 4 * o.y], y1 = s.corner[o.x + 2 + 4 * o.y];
-        float yb = shareAt(s.base + ivec3(o.x, -1, o.y), segment), ya = shareAt(s.base + ivec3(o.x, 2, o.y), segment);
-        g.y += fy.x * fy.y * ((1.0 - s.f.y) * (y1 - yb) + s.f.y * (ya - y0));
-        float z0 = s.corner[o.x + 2 * o.y + 0], z1 = s.corner[o.x + 2 * o.y + 4];
-        float zb = shareAt(s.base + ivec3(o.x, o.y, -1), segment), za = shareAt(s.base + ivec3(o.x, o.y, 2), segment);
-        g.z += fz.x * fz.y * ((1.0 - s.f.z) * (z1 - zb) + s.f.z * (za - z0));
-    }
-    return g * 0.5 * vec3(u_dims);
-}
-
 // On a segment boundary the membership gradient gives the surface normal; inside (membership 1)
 // the CT gradient does. Membership is scaled to read like intensity.
 vec3 surfaceGradient(vec3 p, LabelSample s)
 {
-    return s.membership < 0.999 ? (u_gradientToWorld * membershipGradient(s)) * (u_gradientScale * 4.0)
-                                : worldGradient(p);
+    return s.membership < 0.999 ? (u_gradientToWorld * s.gradient) * (u_gradientScale * 4.0) : worldGradient(p);
 }
 
 #elif defined(SEGMENTED)

@@ -111,7 +111,7 @@ public:
     void classification(GLuint tf, int rowsPerLayer, GLuint tfSegments);
     // SEGMENTED without SMOOTH_BOUNDARIES: the dense segment index per voxel (R16UI, 3D).
     void nearestLabels(GLuint labels);
-    // SMOOTH_BOUNDARIES: the packSmoothLabels word per voxel (R32UI, 3D).
+    // SMOOTH_BOUNDARIES: the packSmoothLabels words per voxel (RG32UI, 3D).
     void smoothBoundaries(GLuint labelShare);
     // NEEDS_GRADIENT: texture-space gradient to world gradient (inverse transpose of the direction
     // matrix) and the settings' full-scale gradient.

@@ -287,9 +287,9 @@ GLuint VolumeRenderer::labelShare()
 {
     if (!m_labelShare) {
         const std::vector<std::uint32_t> packed = packSmoothLabels(m_labelVoxels, m_dims);
-        m_labelShare = gl::createNearestTexture3D(GL_R32UI, m_dims.x, m_dims.y, m_dims.z);
-        glTextureSubImage3D(m_labelShare.id(), 0, 0, 0, 0, m_dims.x, m_dims.y, m_dims.z, GL_RED_INTEGER,
-                            GL_UNSIGNED_INT, packed.data());
+        m_labelShare = gl::createNearestTexture3D(GL_RG32UI, m_dims.x, m_dims.y, m_dims.z);
+        glTextureSubImage3D(m_labelShare.id(), 0, 0, 0, 0, m_dims.x, m_dims.y, m_dims.z, GL_RG_INTEGER, GL_UNSIGNED_INT,
+                            packed.data());
         gl::checkGlError("uploading the smooth-boundary labels");
     }
     return m_labelShare.id();

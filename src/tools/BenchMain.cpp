@@ -4,6 +4,7 @@
 // scene-aware work. Every frame time is the median over an orbit of the camera, two warm-up
 // frames excluded, glFinish around each frame; every ratio is measured in the same run.
 #include <sys/resource.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -58,6 +59,9 @@ const char* kUsage = R"(usage: vesalius-bench [options]
                   the real window (needs a display: xvfb-run) at 1280x800, dragged for S seconds
                   (default 10) with probe events; last lines event_latency_p99_ms and
                   drag_ms_per_frame_median
+  --cpu-time      time frames by the process's CPU time (all threads) instead of the wall clock:
+                  the work per frame, steadier on a busy shared machine (ms columns then mean
+                  CPU ms; ratios stay comparable)
   --help          this text
 )";
 
@@ -85,6 +89,20 @@ double median(std::vector<double> v)
     return v[v.size() / 2];
 }
 
+// --cpu-time: frames are timed by the CPU time of the whole process (every llvmpipe thread
+// summed) instead of the wall clock, the work a frame takes, which a busy shared machine
+// disturbs far less than the wall clock. Set once from the options, before any measurement.
+bool g_cpuTime = false;
+
+double nowMs()
+{
+    if (!g_cpuTime)
+        return std::chrono::duration<double, std::milli>(Clock::now().time_since_epoch()).count();
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+}
+
 // Milliseconds per frame, median over `frames` frames orbiting 360 degrees about world z.
 double frameTimeMs(VolumeRenderer& renderer, Scene scene, OffscreenTarget& target, int frames,
                    const RenderOptions& options = {})
@@ -95,11 +113,11 @@ double frameTimeMs(VolumeRenderer& renderer, Scene scene, OffscreenTarget& targe
         scene.camera = start;
         scene.camera.orbit({0, 0, 1}, 360.0 * f / std::max(frames, 1));
         glFinish();
-        const auto t0 = Clock::now();
+        const double t0 = nowMs();
         renderer.render(scene, target.target(), options);
         glFinish();
         if (f >= 2)
-            ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+            ms.push_back(nowMs() - t0);
     }
     return median(ms);
 }
@@ -573,6 +591,8 @@ Options parse(int argc, char** argv)
             o.rounds = static_cast<int>(numberInRange(a, value(), ranges::kBenchRounds));
         } else if (a == "--quick") {
             o.quick = true;
+        } else if (a == "--cpu-time") {
+            g_cpuTime = true;
         } else if (a == "--only") {
             o.only = value();
             if (o.only != "thesis" && o.only != "accuracy" && o.only != "scaling" && o.only != "scene" &&

@@ -109,10 +109,35 @@ std::vector<std::uint32_t> packSmoothLabels(const std::vector<std::uint16_t>& la
     // Radius 2: the 3x3x3 neighbours' own 3x3x3 neighbourhoods all lie in the 5x5x5 box.
     const std::vector<std::uint8_t> masks = uniformMasks(labels, dims, true);
     const std::vector<std::uint8_t> share = ownLabelShare(labels, dims, masks);
-    std::vector<std::uint32_t> packed(labels.size());
-    for (std::size_t i = 0; i < packed.size(); ++i)
-        packed[i] = labels[i] | (static_cast<std::uint32_t>(share[i]) << kSmoothShareShift) |
-                    ((masks[i] & kUniform2) ? kSmoothInteriorBit : 0u);
+    const auto index = [&dims](int x, int y, int z) {
+        return static_cast<std::size_t>(x) +
+               static_cast<std::size_t>(dims.x) * (static_cast<std::size_t>(y) + static_cast<std::size_t>(dims.y) * z);
+    };
+    std::vector<std::uint32_t> packed(2 * labels.size());
+    parallelFor(0, dims.z, [&](int z0, int z1) {
+        for (int z = z0; z < z1; ++z)
+            for (int y = 0; y < dims.y; ++y)
+                for (int x = 0; x < dims.x; ++x) {
+                    const std::size_t i = index(x, y, z);
+                    const std::uint16_t own = labels[i];
+                    packed[2 * i] = own | (static_cast<std::uint32_t>(share[i]) << kSmoothShareShift) |
+                                    ((masks[i] & kUniform2) ? kSmoothInteriorBit : 0u);
+                    // The share of this voxel's label at a neighbour (clamped at the faces), 0..255.
+                    const auto ownShareAt = [&](int xn, int yn, int zn) {
+                        const std::size_t n = index(std::clamp(xn, 0, dims.x - 1), std::clamp(yn, 0, dims.y - 1),
+                                                    std::clamp(zn, 0, dims.z - 1));
+                        return labels[n] == own ? int(share[n]) : 255 - int(share[n]);
+                    };
+                    const int difference[3] = {ownShareAt(x + 1, y, z) - ownShareAt(x - 1, y, z),
+                                               ownShareAt(x, y + 1, z) - ownShareAt(x, y - 1, z),
+                                               ownShareAt(x, y, z + 1) - ownShareAt(x, y, z - 1)};
+                    std::uint32_t word = 0;
+                    for (int a = 0; a < 3; ++a)
+                        word |= static_cast<std::uint32_t>(difference[a] + kSmoothDifferenceOffset)
+                                << (kSmoothDifferenceBits * a);
+                    packed[2 * i + 1] = word;
+                }
+    });
     return packed;
 }
 

@@ -6,11 +6,18 @@
 // smooth across voxel faces: the surface at membership 0.5 no longer follows the voxel staircase or its terraces. Where
 // exactly two labels meet, a voxel's share of the other label is 1 - own share.
 //
-// The GPU reads one 32-bit word per voxel (packSmoothLabels): the dense label in bits 0-15, the own
-// share in bits 16-23 and, in bit 24, an interior flag: the voxel's 5x5x5 neighbourhood carries one
-// label, so every voxel of its 3x3x3 neighbourhood has share 255 and any sample whose nearest voxel
-// it is has membership exactly 1 in that label. Such samples take one fetch instead of the 8 of the
-// trilinear blend, with the same result.
+// The GPU reads two 32-bit words per voxel (packSmoothLabels, an RG32UI texel). The first: the dense
+// label in bits 0-15, the own share in bits 16-23 and, in bit 24, an interior flag: the voxel's 5x5x5
+// neighbourhood carries one label, so every voxel of its 3x3x3 neighbourhood has share 255 and any
+// sample whose nearest voxel it is has membership exactly 1 in that label. Such samples need one
+// fetch instead of the 8 of the trilinear blend, with the same result (on hardware that branches;
+// llvmpipe runs both sides of a branch under a mask, so there the saving is the second word's).
+// The second word: the central differences, along x, y and z, of the share of the voxel's own label
+// over its two axis neighbours (after - before, in 1/255 units: exact integers in -255..255), 9 bits
+// each stored + 255. A sample's membership gradient for a segment is the trilinear blend of the 8
+// corners' differences, negated at corners of another label (where two labels meet, a voxel's
+// share of the other label is 1 - its own share, so its difference is the negative): the 8 fetches
+// of the membership give the surface normal too, instead of 24 more.
 #include <cstdint>
 #include <vector>
 
@@ -24,6 +31,8 @@ inline constexpr int kMinOwnShare = 140;
 inline constexpr std::uint32_t kSmoothLabelMask = 0xffffu;
 inline constexpr int kSmoothShareShift = 16;
 inline constexpr std::uint32_t kSmoothInteriorBit = 1u << 24;
+inline constexpr int kSmoothDifferenceBits = 9;     // per axis in the second word, x lowest
+inline constexpr int kSmoothDifferenceOffset = 255; // stored value = difference + offset
 
 // labels: dense segment index per voxel, x fastest. Result: kMinOwnShare..255 per voxel (255 =
 // all own).
@@ -33,7 +42,14 @@ std::vector<std::uint8_t> ownLabelShare(const std::vector<std::uint16_t>& labels
 // has the voxel's own label.
 std::vector<bool> uniformNeighbourhood(const std::vector<std::uint16_t>& labels, const glm::ivec3& dims, int radius);
 
-// The words the smooth-boundary ray march reads: label | share << 16 | interior bit.
+// The words the smooth-boundary ray march reads, two per voxel, interleaved (voxel i at 2i and
+// 2i + 1): label | share << 16 | interior bit, then the own-share differences.
 std::vector<std::uint32_t> packSmoothLabels(const std::vector<std::uint16_t>& labels, const glm::ivec3& dims);
+// The own-share difference along `axis` (0..2) held in a second word, in 1/255 units.
+inline int smoothShareDifference(std::uint32_t differenceWord, int axis)
+{
+    return static_cast<int>((differenceWord >> (kSmoothDifferenceBits * axis)) & ((1u << kSmoothDifferenceBits) - 1u)) -
+           kSmoothDifferenceOffset;
+}
 
 } // namespace ves

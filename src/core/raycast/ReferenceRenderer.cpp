@@ -64,24 +64,22 @@ double smoothstep(double edge0, double edge1, double x)
 }
 
 // Smooth segment boundaries (R9) from their definition (core/raycast/LabelSmoothing.hpp), without the
-// GPU's shortcuts (the one-fetch interior path, the shared fetches of the gradient): a segment's
-// membership at p is the trilinear blend of the 8 nearest voxels' shares of it.
+// GPU's shortcut (the one-fetch interior path): a segment's membership at p is the trilinear blend of
+// the 8 nearest voxels' shares of it, and its gradient the blend of their own-share differences
+// (negated at voxels of another label). Reads the words the GPU reads (packSmoothLabels).
 class SmoothLabels {
 public:
     SmoothLabels(const LabelMap& labels)
-        : m_dims(labels.grid.dims), m_labels(labels.segmentIndex), m_share(ownLabelShare(labels.segmentIndex, m_dims))
+        : m_dims(labels.grid.dims), m_words(packSmoothLabels(labels.segmentIndex, m_dims))
     {
     }
 
     // A voxel's share of `segment` (clamped to the volume): its own share, or 1 - that for another label.
     double share(glm::ivec3 v, int segment) const
     {
-        v = glm::clamp(v, glm::ivec3(0), m_dims - 1);
-        const std::size_t i = static_cast<std::size_t>(v.x) +
-                              static_cast<std::size_t>(m_dims.x) *
-                                  (static_cast<std::size_t>(v.y) + static_cast<std::size_t>(m_dims.y) * v.z);
-        const double own = m_share[i] / 255.0;
-        return m_labels[i] == segment ? own : 1.0 - own;
+        const std::uint32_t word = m_words[2 * indexOf(v)];
+        const double own = static_cast<double>((word >> kSmoothShareShift) & 0xffu) / 255.0;
+        return static_cast<int>(word & kSmoothLabelMask) == segment ? own : 1.0 - own;
     }
 
     double membership(const glm::dvec3& p, int segment) const
@@ -113,17 +111,21 @@ public:
         return best;
     }
 
-    // Texture-space gradient by central differences over one voxel.
+    // Texture-space gradient of the membership of `segment`: per corner the central difference of
+    // its own label's share over one voxel each way (negated where the corner has another label:
+    // its share of `segment` is then 1 - its own), blended with the trilinear weights.
     glm::dvec3 membershipGradient(const glm::dvec3& p, int segment) const
     {
-        const glm::dvec3 h = 1.0 / glm::dvec3(m_dims);
-        glm::dvec3 g;
-        for (int a = 0; a < 3; ++a) {
-            glm::dvec3 d(0.0);
-            d[a] = h[a];
-            g[a] = (membership(p + d, segment) - membership(p - d, segment)) / (2.0 * h[a]);
+        const Corners c = corners(p);
+        glm::dvec3 g(0.0);
+        for (int i = 0; i < 8; ++i) {
+            const std::size_t v = indexOf(c.voxel[i]);
+            const double sign = static_cast<int>(m_words[2 * v] & kSmoothLabelMask) == segment ? 1.0 : -1.0;
+            for (int a = 0; a < 3; ++a)
+                g[a] += c.weight[i] * sign * smoothShareDifference(m_words[2 * v + 1], a);
         }
-        return g;
+        // Differences span two voxels and are in 1/255 units.
+        return g * (0.5 / 255.0) * glm::dvec3(m_dims);
     }
 
 private:
@@ -144,17 +146,17 @@ private:
         }
         return out;
     }
-    int labelAt(glm::ivec3 v) const
+    std::size_t indexOf(glm::ivec3 v) const
     {
         v = glm::clamp(v, glm::ivec3(0), m_dims - 1);
-        return m_labels[static_cast<std::size_t>(v.x) +
-                        static_cast<std::size_t>(m_dims.x) *
-                            (static_cast<std::size_t>(v.y) + static_cast<std::size_t>(m_dims.y) * v.z)];
+        return static_cast<std::size_t>(v.x) +
+               static_cast<std::size_t>(m_dims.x) *
+                   (static_cast<std::size_t>(v.y) + static_cast<std::size_t>(m_dims.y) * v.z);
     }
+    int labelAt(glm::ivec3 v) const { return static_cast<int>(m_words[2 * indexOf(v)] & kSmoothLabelMask); }
 
     glm::ivec3 m_dims;
-    const std::vector<std::uint16_t>& m_labels;
-    std::vector<std::uint8_t> m_share;
+    std::vector<std::uint32_t> m_words; // packSmoothLabels: two per voxel
 };
 
 // Per-frame constants: what VolumeRenderer::render sets as uniforms, in double.

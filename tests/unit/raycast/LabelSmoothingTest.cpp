@@ -133,9 +133,9 @@ TEST(LabelSmoothing, InteriorBitOnlyWhereTheNeighbourhoodIsWhole)
     const std::vector<std::uint16_t> labels = randomLabels(dims, 3);
     const std::vector<std::uint32_t> packed = packSmoothLabels(labels, dims);
     const auto word = [&](int x, int y, int z) {
-        return packed[static_cast<std::size_t>(
-            std::clamp(x, 0, dims.x - 1) +
-            dims.x * (std::clamp(y, 0, dims.y - 1) + dims.y * std::clamp(z, 0, dims.z - 1)))];
+        return packed[2 * static_cast<std::size_t>(
+                              std::clamp(x, 0, dims.x - 1) +
+                              dims.x * (std::clamp(y, 0, dims.y - 1) + dims.y * std::clamp(z, 0, dims.z - 1)))];
     };
     int interior = 0;
     for (int z = 0; z < dims.z; ++z)
@@ -161,7 +161,50 @@ TEST(LabelSmoothing, InteriorBitOnlyWhereTheNeighbourhoodIsWhole)
     std::vector<std::uint16_t> one(static_cast<std::size_t>(9 * 9 * 9), 2);
     one[static_cast<std::size_t>(4 + 9 * (4 + 9 * 4))] = 3;
     const std::vector<std::uint32_t> p = packSmoothLabels(one, {9, 9, 9});
-    EXPECT_FALSE(p[static_cast<std::size_t>(2 + 9 * (2 + 9 * 2))] & kSmoothInteriorBit);
-    EXPECT_FALSE(p[static_cast<std::size_t>(6 + 9 * (4 + 9 * 3))] & kSmoothInteriorBit);
-    EXPECT_TRUE(p[static_cast<std::size_t>(1 + 9 * (4 + 9 * 4))] & kSmoothInteriorBit);
+    EXPECT_FALSE(p[2 * static_cast<std::size_t>(2 + 9 * (2 + 9 * 2))] & kSmoothInteriorBit);
+    EXPECT_FALSE(p[2 * static_cast<std::size_t>(6 + 9 * (4 + 9 * 3))] & kSmoothInteriorBit);
+    EXPECT_TRUE(p[2 * static_cast<std::size_t>(1 + 9 * (4 + 9 * 4))] & kSmoothInteriorBit);
+}
+
+// The second word holds, per axis, the central difference of the voxel's own label's share over its
+// two neighbours, in 1/255 units. The oracle recomputes the shares from their definition
+// (ownLabelShare) and takes the differences here, with the other label's share as 255 - its own.
+TEST(LabelSmoothing, SecondWordHoldsOwnShareDifferences)
+{
+    const glm::ivec3 dims(11, 9, 7);
+    const std::vector<std::uint16_t> labels = randomLabels(dims, 4);
+    const std::vector<std::uint8_t> share = ownLabelShare(labels, dims);
+    const std::vector<std::uint32_t> packed = packSmoothLabels(labels, dims);
+    ASSERT_EQ(packed.size(), 2 * labels.size());
+    const auto at = [&](int x, int y, int z) {
+        return static_cast<std::size_t>(std::clamp(x, 0, dims.x - 1) +
+                                        dims.x *
+                                            (std::clamp(y, 0, dims.y - 1) + dims.y * std::clamp(z, 0, dims.z - 1)));
+    };
+    int nonZero = 0;
+    for (int z = 0; z < dims.z; ++z)
+        for (int y = 0; y < dims.y; ++y)
+            for (int x = 0; x < dims.x; ++x) {
+                const std::size_t i = at(x, y, z);
+                const auto ownShare = [&](std::size_t n) {
+                    return labels[n] == labels[i] ? int(share[n]) : 255 - int(share[n]);
+                };
+                const int expected[3] = {ownShare(at(x + 1, y, z)) - ownShare(at(x - 1, y, z)),
+                                         ownShare(at(x, y + 1, z)) - ownShare(at(x, y - 1, z)),
+                                         ownShare(at(x, y, z + 1)) - ownShare(at(x, y, z - 1))};
+                EXPECT_EQ(packed[2 * i] >> kSmoothShareShift & 0xffu, share[i]);
+                for (int a = 0; a < 3; ++a) {
+                    ASSERT_EQ(smoothShareDifference(packed[2 * i + 1], a), expected[a]) << x << "," << y << "," << z;
+                    nonZero += expected[a] != 0;
+                }
+                EXPECT_EQ(packed[2 * i + 1] >> (3 * kSmoothDifferenceBits), 0u);
+            }
+    EXPECT_GT(nonZero, 0);
+    // The extremes fit: a share step from 0 to 255 across a voxel (a 1-voxel sheet between two
+    // labels cannot reach it, but the field is clamped to 9 bits either way).
+    for (int d : {-255, -1, 0, 1, 255}) {
+        const std::uint32_t word = static_cast<std::uint32_t>(d + kSmoothDifferenceOffset) << kSmoothDifferenceBits;
+        EXPECT_EQ(smoothShareDifference(word, 1), d);
+        EXPECT_EQ(smoothShareDifference(word, 0), -kSmoothDifferenceOffset);
+    }
 }
