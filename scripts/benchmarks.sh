@@ -1,14 +1,18 @@
 #!/usr/bin/env bash
 # The whole benchmark suite, one command (issue 6): vesalius-bench (thesis tables, accuracy
 # against time, scaling, scene-aware work), the VTK peer side by side, then the plots. Writes
-# CSV, Markdown and PNG under docs/benchmarks/. Installs the Python benchmark packages
+# CSV, Markdown and PNG under docs/benchmarks/ (with --quick under $TMPDIR/vesalius-benchmarks-quick). Installs the Python benchmark packages
 # (python3-vtk9, python3-matplotlib, python3-numpy) first; they are never linked into the app.
 # Usage: scripts/benchmarks.sh [--quick]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 OUT=docs/benchmarks
 QUICK=()
-[ "${1:-}" = "--quick" ] && QUICK=(--quick)
+# A quick (smoke) run writes to a scratch folder: the tracked figures and plots stay the full run's.
+if [ "${1:-}" = "--quick" ]; then
+  QUICK=(--quick)
+  OUT=${TMPDIR:-/tmp}/vesalius-benchmarks-quick
+fi
 mkdir -p "$OUT"
 [ -x build/bin/vesalius-bench ] || make build
 DATA=${VESALIUS_BENCH_DATA:-../shared/data/totalseg-abdomen}
