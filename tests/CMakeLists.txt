@@ -62,6 +62,7 @@ add_executable(ves_unit_tests
   unit/raycast/TfTableTest.cpp
   unit/slice/SliceGeometryTest.cpp
   unit/slice/SliceImageTest.cpp
+  unit/slice/SliceViewStateTest.cpp
   unit/text/FontLocatorTest.cpp
   unit/text/GlyphAtlasTest.cpp
   unit/text/TextImageTest.cpp

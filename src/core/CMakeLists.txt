@@ -44,6 +44,7 @@ add_library(ves_core STATIC
   quiz/Quiz.cpp
   slice/SliceGeometry.cpp
   slice/SliceImage.cpp
+  slice/SliceViewState.cpp
   util/HugePageMalloc.cpp
   util/ParallelFor.cpp
   util/Strings.cpp

@@ -273,9 +273,56 @@ private:
     bool m_available = false;
 };
 
+// The slice views' state as the session's "slices" object.
+json slicesJson(const SliceViewState& s)
+{
+    return {{"layout", toString(s.layout)},
+            {"large_slice", toString(s.largeSlice)},
+            {"crosshair_mm", s.crosshairMm ? vec(*s.crosshairMm) : json(nullptr)},
+            {"window_width_hu", s.window.widthHu},
+            {"window_level_hu", s.window.levelHu},
+            {"labels", toString(s.labels)},
+            {"planes_in_3d", s.planesIn3d}};
+}
+
+// Reads "slices" into `out` (the fields it holds), failing on a bad value.
+void readSlices(const Reader& r, const json& j, SliceViewState& out)
+{
+    r.checkKeys(
+        j, "slices",
+        {"layout", "large_slice", "crosshair_mm", "window_width_hu", "window_level_hu", "labels", "planes_in_3d"});
+    const std::string layout = r.string(j, "layout", "slices.", toString(out.layout));
+    const std::optional<ViewLayout> l = viewLayoutFromString(layout);
+    if (!l)
+        r.fail("slices.layout", "is \"" + layout + "\"; expected 3d, four-up or one-slice");
+    out.layout = *l;
+    const std::string large = r.string(j, "large_slice", "slices.", toString(out.largeSlice));
+    const std::optional<SliceOrientation> o = sliceOrientationFromString(large);
+    if (!o)
+        r.fail("slices.large_slice", "is \"" + large + "\"; expected axial, coronal or sagittal");
+    out.largeSlice = *o;
+    if (j.contains("crosshair_mm")) {
+        if (j["crosshair_mm"].is_null())
+            out.crosshairMm.reset();
+        else
+            out.crosshairMm = r.vector3(j, "crosshair_mm", "slices.", glm::dvec3(0.0),
+                                        {ranges::kCameraTargetMm, ranges::kCameraTargetMm, ranges::kCameraTargetMm});
+    }
+    const NumericRange width{kMinWindowWidthHu, kMaxWindowWidthHu, "HU"};
+    const NumericRange level{-kMaxWindowLevelHu, kMaxWindowLevelHu, "HU"};
+    out.window.widthHu = r.number(j, "window_width_hu", "slices.", width, out.window.widthHu);
+    out.window.levelHu = r.number(j, "window_level_hu", "slices.", level, out.window.levelHu);
+    const std::string labels = r.string(j, "labels", "slices.", toString(out.labels));
+    const std::optional<SliceLabelMode> m = sliceLabelModeFromString(labels);
+    if (!m)
+        r.fail("slices.labels", "is \"" + labels + "\"; expected fill, outline or none");
+    out.labels = *m;
+    out.planesIn3d = r.boolean(j, "planes_in_3d", "slices.", out.planesIn3d);
+}
+
 } // namespace
 
-std::string writeSessionJson(const Scene& scene, const Anatomy* anatomy)
+std::string writeSessionJson(const Scene& scene, const Anatomy* anatomy, const SliceViewState* slices)
 {
     json j;
     j["version"] = kVersion;
@@ -289,6 +336,8 @@ std::string writeSessionJson(const Scene& scene, const Anatomy* anatomy)
                  {"centre", {scene.lens.centre.x, scene.lens.centre.y}},
                  {"radius", scene.lens.radius},
                  {"soft_width", scene.lens.softWidth}};
+    if (slices)
+        j["slices"] = slicesJson(*slices);
     // The structure's default caption, by which another data set finds it; none for the unlabelled
     // tissue (label 0, the same in every label map) and for values the description does not name.
     const auto described = anatomy ? anatomy->labelIndex() : std::unordered_map<std::int64_t, const AnatomyLabel*>{};
@@ -320,7 +369,7 @@ std::string writeSessionJson(const Scene& scene, const Anatomy* anatomy)
 }
 
 void applySessionJson(Scene& scene, std::string_view text, const std::string& sourceName, Diagnostics& diagnostics,
-                      const Anatomy* anatomy)
+                      const Anatomy* anatomy, SliceViewState* slices)
 {
     json j;
     try {
@@ -330,7 +379,8 @@ void applySessionJson(Scene& scene, std::string_view text, const std::string& so
     }
     Diagnostics local;
     const Reader r(sourceName, local);
-    r.checkKeys(j, "", {"version", "camera", "settings", "lens", "selected_label", "selected_name", "segments"});
+    r.checkKeys(j, "",
+                {"version", "camera", "settings", "lens", "selected_label", "selected_name", "segments", "slices"});
     if (!j.contains("version") || !j["version"].is_number_integer())
         r.fail("version", "is missing or not an integer; not a Vesalius session file");
     if (j["version"].get<long long>() > kVersion)
@@ -360,6 +410,9 @@ void applySessionJson(Scene& scene, std::string_view text, const std::string& so
     }
     if (j.contains("settings"))
         readSettings(r, j["settings"], next.settings);
+    SliceViewState nextSlices = slices ? *slices : SliceViewState{};
+    if (j.contains("slices") && slices)
+        readSlices(r, j["slices"], nextSlices);
     if (j.contains("lens")) {
         const json& l = j["lens"];
         r.checkKeys(l, "lens", {"enabled", "centre", "radius", "soft_width"});
@@ -438,19 +491,23 @@ void applySessionJson(Scene& scene, std::string_view text, const std::string& so
     }
     next.touch();
     scene = std::move(next);
+    if (slices)
+        *slices = nextSlices;
     for (std::string& w : local.warnings)
         diagnostics.warn(std::move(w));
 }
 
-void saveSessionFile(const Scene& scene, const std::filesystem::path& path, const Anatomy* anatomy)
+void saveSessionFile(const Scene& scene, const std::filesystem::path& path, const Anatomy* anatomy,
+                     const SliceViewState* slices)
 {
-    writeFileAtomically(path, writeSessionJson(scene, anatomy));
+    writeFileAtomically(path, writeSessionJson(scene, anatomy, slices));
 }
 
-void loadSessionFile(Scene& scene, const std::filesystem::path& path, Diagnostics& diagnostics, const Anatomy* anatomy)
+void loadSessionFile(Scene& scene, const std::filesystem::path& path, Diagnostics& diagnostics, const Anatomy* anatomy,
+                     SliceViewState* slices)
 {
     applySessionJson(scene, readTextFile(path, "session file", kMaxSessionFileBytes), path.string(), diagnostics,
-                     anatomy);
+                     anatomy, slices);
 }
 
 std::string writeRenderSettingsJson(const RenderSettings& settings)

@@ -1,9 +1,9 @@
 #pragma once
-// Session files: the scene state (camera, segment states, selection, lens, render settings) as
-// JSON. Each segment is saved with its label value and, when the data names it, the structure's
-// default caption ("name"). Given the data's anatomy, a session is applied by name, so that a
-// session saved on one data set applies to another whose label values differ; entries without a
-// name (sessions of older versions, the unlabelled tissue) are matched by label value.
+// Session files: the scene state (camera, segment states, selection, lens, render settings) and,
+// when given, the slice views' state (layout, crosshair, window, label display) as JSON. Each segment is saved with its
+// label value and, when the data names it, the structure's default caption ("name"). Given the data's anatomy, a
+// session is applied by name, so that a session saved on one data set applies to another whose label values differ;
+// entries without a name (sessions of older versions, the unlabelled tissue) are matched by label value.
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -12,6 +12,7 @@
 #include "core/Error.hpp"
 #include "core/model/Anatomy.hpp"
 #include "core/model/Scene.hpp"
+#include "core/slice/SliceViewState.hpp"
 
 namespace ves {
 
@@ -22,19 +23,24 @@ inline constexpr std::uintmax_t kMaxSessionFileBytes = std::uintmax_t(64) << 20;
 
 // `anatomy` (the scene's data set's description) adds the structures' names; without it only
 // label values are written.
-std::string writeSessionJson(const Scene& scene, const Anatomy* anatomy = nullptr);
+// `slices`, when given, is written as "slices".
+std::string writeSessionJson(const Scene& scene, const Anatomy* anatomy = nullptr,
+                             const SliceViewState* slices = nullptr);
 // Applies a session to `scene`. Everything is validated before anything is changed: on error
 // (LoadError naming the source and the key) the scene is untouched. Unknown keys and structures
 // the data lacks are warned about (by name, or by label value for entries without one) and ignored.
 // With `anatomy`, named entries are matched by name (default caption first, then any caption or
-// synonym, case-insensitive), never by label value; without it, by label value.
+// synonym, case-insensitive), never by label value; without it, by label value. With `slices`, the
+// file's "slices" (validated with the rest) replace the fields it holds; a file without them
+// leaves `slices` as it is. Without `slices`, a file's "slices" are ignored.
 void applySessionJson(Scene& scene, std::string_view json, const std::string& sourceName, Diagnostics& diagnostics,
-                      const Anatomy* anatomy = nullptr);
+                      const Anatomy* anatomy = nullptr, SliceViewState* slices = nullptr);
 
-void saveSessionFile(const Scene& scene, const std::filesystem::path& path, const Anatomy* anatomy = nullptr);
+void saveSessionFile(const Scene& scene, const std::filesystem::path& path, const Anatomy* anatomy = nullptr,
+                     const SliceViewState* slices = nullptr);
 // Also rejects files above kMaxSessionFileBytes before reading them.
 void loadSessionFile(Scene& scene, const std::filesystem::path& path, Diagnostics& diagnostics,
-                     const Anatomy* anatomy = nullptr);
+                     const Anatomy* anatomy = nullptr, SliceViewState* slices = nullptr);
 
 // The render settings alone, as the window remembers them between runs: a JSON object in the
 // session's "settings" format holding only the fields that differ from RenderSettings{}, so that

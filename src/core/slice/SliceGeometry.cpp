@@ -139,13 +139,13 @@ SliceGeometry SliceGeometry::atCentre(const VolumeGrid& grid, SliceOrientation o
     return g.atPositionMm(0.5 * (g.m_firstPositionMm + g.m_lastPositionMm));
 }
 
-void SliceGeometry::placeImage(int widthPx, int heightPx, double pixelSizeMm)
+void SliceGeometry::placeImage(int widthPx, int heightPx, double pixelSizeMm, const glm::dvec2& panMm)
 {
     m_widthPx = widthPx;
     m_heightPx = heightPx;
     m_pixelSizeMm = pixelSizeMm;
-    m_topLeftMm = m_boxCentreMm - (0.5 * widthPx * pixelSizeMm) * m_columnDirection -
-                  (0.5 * heightPx * pixelSizeMm) * m_rowDirection;
+    m_topLeftMm = m_boxCentreMm + (panMm.x - 0.5 * widthPx * pixelSizeMm) * m_columnDirection +
+                  (panMm.y - 0.5 * heightPx * pixelSizeMm) * m_rowDirection;
 }
 
 SliceGeometry SliceGeometry::fittedTo(int widthPx, int heightPx) const
@@ -155,6 +155,15 @@ SliceGeometry SliceGeometry::fittedTo(int widthPx, int heightPx) const
     SliceGeometry g = *this;
     const double pixelMm = std::max(m_boxSizeMm.x / widthPx, m_boxSizeMm.y / heightPx);
     g.placeImage(widthPx, heightPx, pixelMm > 0.0 ? pixelMm : m_pixelSizeMm);
+    return g;
+}
+
+SliceGeometry SliceGeometry::viewed(int widthPx, int heightPx, double zoom, const glm::dvec2& panMm) const
+{
+    if (!(zoom > 0.0) || !std::isfinite(zoom) || !std::isfinite(panMm.x) || !std::isfinite(panMm.y))
+        throw std::invalid_argument("SliceGeometry::viewed: the zoom must be a positive number and the pan finite");
+    SliceGeometry g = fittedTo(widthPx, heightPx);
+    g.placeImage(widthPx, heightPx, g.m_pixelSizeMm / zoom, panMm);
     return g;
 }
 
@@ -219,6 +228,15 @@ SliceEdgeLetters SliceGeometry::edgeLetters() const
 {
     return {letterOf(-m_columnDirection), letterOf(m_columnDirection), letterOf(-m_rowDirection),
             letterOf(m_rowDirection)};
+}
+
+std::array<glm::dvec3, 4> SliceGeometry::boxCornersMm() const
+{
+    const glm::dvec3 centre = m_boxCentreMm + m_positionMm * m_normal;
+    const glm::dvec3 halfColumn = 0.5 * m_boxSizeMm.x * m_columnDirection;
+    const glm::dvec3 halfRow = 0.5 * m_boxSizeMm.y * m_rowDirection;
+    return {centre - halfColumn - halfRow, centre + halfColumn - halfRow, centre + halfColumn + halfRow,
+            centre - halfColumn + halfRow};
 }
 
 } // namespace ves

@@ -10,6 +10,7 @@
 //   sagittal  image +x = world -y (anterior on the left),          image +y (down) = world -z (superior up)
 // The plane is always perpendicular to a world axis (not to a voxel axis): on an oblique or sheared
 // grid the slice cuts the voxels obliquely and is resampled.
+#include <array>
 #include <optional>
 #include <string>
 
@@ -49,6 +50,10 @@ public:
     // The same slice shown in an image of `widthPx` x `heightPx` (each >= 1), the bounding box
     // fitted into it whole (square pixels, the image centred on the box).
     SliceGeometry fittedTo(int widthPx, int heightPx) const;
+    // The slice as a viewer shows it in `widthPx` x `heightPx`: fitted (fittedTo), magnified
+    // `zoom` times (> 0; 2 = twice as large), and the image centre moved `panMm` (mm along
+    // columnDirection() and rowDirection()) away from the centre of the box.
+    SliceGeometry viewed(int widthPx, int heightPx, double zoom, const glm::dvec2& panMm) const;
     // The same frame at another position (clamped), or `slices` steps of stepMm() away (clamped).
     SliceGeometry atPositionMm(double positionMm) const;
     SliceGeometry steppedBy(int slices) const;
@@ -88,10 +93,14 @@ public:
     double clampPositionMm(double positionMm) const;
 
     SliceEdgeLetters edgeLetters() const;
+    // World corners (mm, on the plane) of the volume's bounding box in the plane, as the image
+    // shows them: top left, top right, bottom right, bottom left. The outline of the slice.
+    std::array<glm::dvec3, 4> boxCornersMm() const;
 
 private:
     SliceGeometry() = default;
-    void placeImage(int widthPx, int heightPx, double pixelSizeMm);
+    // The image centre lies `panMm` (along columns and rows) from the box centre.
+    void placeImage(int widthPx, int heightPx, double pixelSizeMm, const glm::dvec2& panMm = glm::dvec2(0.0));
 
     SliceOrientation m_orientation = SliceOrientation::Axial;
     glm::dvec3 m_columnDirection{0.0}, m_rowDirection{0.0}, m_normal{0.0};

@@ -24,33 +24,64 @@ struct VoxelLocator {
     glm::dmat4 worldToVoxel;
 };
 
-std::optional<double> trilinear(const Volume& ct, const VoxelLocator& locator, const glm::dvec3& worldMm)
+// Trilinear CT value at continuous voxel coordinates inside the box of all voxels (the border
+// voxels extended by half a voxel).
+double trilinearAtVoxel(const Volume& ct, const glm::ivec3& dims, const glm::dvec3& voxel)
 {
-    const glm::dvec3 voxel = locator.voxelOf(worldMm);
-    if (!locator.inside(voxel))
-        return std::nullopt;
-    const glm::dvec3 last = glm::dvec3(locator.dims) - 1.0;
+    const glm::dvec3 last = glm::dvec3(dims) - 1.0;
     const glm::dvec3 v = glm::clamp(voxel, glm::dvec3(0.0), last);
     const glm::ivec3 i0 = glm::ivec3(glm::floor(v));
-    const glm::ivec3 i1 = glm::min(i0 + 1, locator.dims - 1);
     const glm::dvec3 f = v - glm::dvec3(i0);
-    const auto at = [&](int x, int y, int z) { return static_cast<double>(ct.at(x, y, z)); };
-    const double c00 = at(i0.x, i0.y, i0.z) * (1 - f.x) + at(i1.x, i0.y, i0.z) * f.x;
-    const double c10 = at(i0.x, i1.y, i0.z) * (1 - f.x) + at(i1.x, i1.y, i0.z) * f.x;
-    const double c01 = at(i0.x, i0.y, i1.z) * (1 - f.x) + at(i1.x, i0.y, i1.z) * f.x;
-    const double c11 = at(i0.x, i1.y, i1.z) * (1 - f.x) + at(i1.x, i1.y, i1.z) * f.x;
+    // The eight neighbours from one base index; at the last voxel of an axis its neighbour is itself.
+    const std::size_t rowStride = static_cast<std::size_t>(dims.x);
+    const std::size_t sliceStride = rowStride * static_cast<std::size_t>(dims.y);
+    const float* p = ct.values.data() + static_cast<std::size_t>(i0.x) + rowStride * static_cast<std::size_t>(i0.y) +
+                     sliceStride * static_cast<std::size_t>(i0.z);
+    const std::size_t dx = i0.x + 1 < dims.x ? 1 : 0;
+    const std::size_t dy = i0.y + 1 < dims.y ? rowStride : 0;
+    const std::size_t dz = i0.z + 1 < dims.z ? sliceStride : 0;
+    const auto at = [p](std::size_t offset) { return static_cast<double>(p[offset]); };
+    const double c00 = at(0) * (1 - f.x) + at(dx) * f.x;
+    const double c10 = at(dy) * (1 - f.x) + at(dy + dx) * f.x;
+    const double c01 = at(dz) * (1 - f.x) + at(dz + dx) * f.x;
+    const double c11 = at(dz + dy) * (1 - f.x) + at(dz + dy + dx) * f.x;
     const double c0 = c00 * (1 - f.y) + c10 * f.y;
     const double c1 = c01 * (1 - f.y) + c11 * f.y;
     return c0 * (1 - f.z) + c1 * f.z;
 }
 
-std::uint16_t nearest(const LabelMap& labels, const VoxelLocator& locator, const glm::dvec3& worldMm)
+std::optional<double> trilinear(const Volume& ct, const VoxelLocator& locator, const glm::dvec3& worldMm)
 {
     const glm::dvec3 voxel = locator.voxelOf(worldMm);
     if (!locator.inside(voxel))
-        return 0;
-    const glm::ivec3 i = glm::clamp(glm::ivec3(glm::floor(voxel + 0.5)), glm::ivec3(0), locator.dims - 1);
+        return std::nullopt;
+    return trilinearAtVoxel(ct, locator.dims, voxel);
+}
+
+// The segment of the voxel nearest to continuous voxel coordinates inside the box of all voxels.
+std::uint16_t nearestAtVoxel(const LabelMap& labels, const glm::ivec3& dims, const glm::dvec3& voxel)
+{
+    const glm::ivec3 i = glm::clamp(glm::ivec3(glm::floor(voxel + 0.5)), glm::ivec3(0), dims - 1);
     return labels.at(i.x, i.y, i.z);
+}
+
+// Voxel coordinates of the pixel centres of one image row, for stepping along it: the centre of
+// column c lies at first + c * perColumn (the map from the image to the voxels is affine).
+struct RowVoxels {
+    glm::dvec3 first, perColumn;
+    glm::dvec3 at(int column) const { return first + static_cast<double>(column) * perColumn; }
+};
+
+RowVoxels rowVoxels(const SliceGeometry& geometry, const VoxelLocator& locator, int row)
+{
+    return {locator.voxelOf(geometry.pixelCentreToWorldMm(0, row)),
+            glm::dmat3(locator.worldToVoxel) * (geometry.pixelSizeMm() * geometry.columnDirection())};
+}
+
+std::uint16_t nearest(const LabelMap& labels, const VoxelLocator& locator, const glm::dvec3& worldMm)
+{
+    const glm::dvec3 voxel = locator.voxelOf(worldMm);
+    return locator.inside(voxel) ? nearestAtVoxel(labels, locator.dims, voxel) : std::uint16_t(0);
 }
 
 std::uint8_t toByte(float linear)
@@ -138,10 +169,14 @@ std::vector<std::uint16_t> sampleSliceSegments(const SliceGeometry& geometry, co
     std::vector<std::uint16_t> segments(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0);
     const VoxelLocator locator(labels.grid);
     parallelFor(0, height, [&](int first, int last) {
-        for (int row = first; row < last; ++row)
-            for (int column = 0; column < width; ++column)
-                segments[static_cast<std::size_t>(row) * width + column] =
-                    nearest(labels, locator, geometry.pixelCentreToWorldMm(column, row));
+        for (int row = first; row < last; ++row) {
+            const RowVoxels voxels = rowVoxels(geometry, locator, row);
+            std::uint16_t* out = segments.data() + static_cast<std::size_t>(row) * width;
+            for (int column = 0; column < width; ++column) {
+                const glm::dvec3 voxel = voxels.at(column);
+                out[column] = locator.inside(voxel) ? nearestAtVoxel(labels, locator.dims, voxel) : std::uint16_t(0);
+            }
+        }
     });
     return segments;
 }
@@ -190,28 +225,34 @@ SliceImage renderSlice(const SliceGeometry& geometry, const Volume& ct, const La
 
     const VoxelLocator locator(ct.grid);
     parallelFor(0, image.height, [&](int first, int last) {
-        for (int row = first; row < last; ++row)
+        for (int row = first; row < last; ++row) {
+            const RowVoxels voxels = rowVoxels(geometry, locator, row);
             for (int column = 0; column < image.width; ++column) {
                 const std::size_t p = static_cast<std::size_t>(row) * image.width + column;
-                const std::optional<double> hu = trilinear(ct, locator, geometry.pixelCentreToWorldMm(column, row));
-                const float grey = hu ? windowedGrey(*hu, style.window) / 255.0f : 0.0f;
-                glm::vec3 colour(grey);
+                const glm::dvec3 voxel = voxels.at(column);
+                const std::uint8_t grey =
+                    locator.inside(voxel) ? windowedGrey(trilinearAtVoxel(ct, locator.dims, voxel), style.window) : 0;
+                std::uint8_t* out = image.rgba.data() + 4 * p;
                 const std::uint16_t s = image.segments[p];
-                if (drawLabels && s > 0 && s < scene.segments.size() &&
-                    scene.segments[s].visibility != SegmentVisibility::Hidden) {
-                    const SegmentState& state = scene.segments[s];
-                    const bool ghosted = state.visibility == SegmentVisibility::Ghosted;
-                    if (outline[p] && marked[s])
-                        colour = style.selectionColor;
-                    else if (style.labels == SliceLabelMode::Fill)
-                        colour = glm::mix(colour, state.color, ghosted ? style.ghostedFillOpacity : style.fillOpacity);
-                    else if (outline[p])
-                        colour = glm::mix(colour, state.color, ghosted ? style.ghostedOutlineOpacity : 1.0f);
+                if (!drawLabels || s == 0 || s >= scene.segments.size() ||
+                    scene.segments[s].visibility == SegmentVisibility::Hidden) {
+                    out[0] = out[1] = out[2] = grey; // most pixels: the grey value alone
+                    continue;
                 }
-                image.rgba[4 * p + 0] = toByte(colour.r);
-                image.rgba[4 * p + 1] = toByte(colour.g);
-                image.rgba[4 * p + 2] = toByte(colour.b);
+                glm::vec3 colour(grey / 255.0f);
+                const SegmentState& state = scene.segments[s];
+                const bool ghosted = state.visibility == SegmentVisibility::Ghosted;
+                if (outline[p] && marked[s])
+                    colour = style.selectionColor;
+                else if (style.labels == SliceLabelMode::Fill)
+                    colour = glm::mix(colour, state.color, ghosted ? style.ghostedFillOpacity : style.fillOpacity);
+                else if (outline[p])
+                    colour = glm::mix(colour, state.color, ghosted ? style.ghostedOutlineOpacity : 1.0f);
+                out[0] = toByte(colour.r);
+                out[1] = toByte(colour.g);
+                out[2] = toByte(colour.b);
             }
+        }
     });
     return image;
 }

@@ -216,6 +216,44 @@ TEST(SliceGeometry, FittedImageHoldsTheWholeBoxCentred)
     EXPECT_THROW((void)axial.fittedTo(0, 10), std::invalid_argument);
 }
 
+TEST(SliceGeometry, ViewedZoomsAboutTheCentreAndPansInMillimetres)
+{
+    const VolumeGrid grid = alignedGrid({10, 8, 6}, {1.0, 2.0, 3.0});
+    const SliceGeometry axial = SliceGeometry::atCentre(grid, SliceOrientation::Axial); // box 10 x 16 mm
+    // Fitted: 0.16 mm a pixel, the box centre (4.5, 7.0) at the image centre (100, 50).
+    const SliceGeometry twice = axial.viewed(200, 100, 2.0, glm::dvec2(0.0));
+    EXPECT_DOUBLE_EQ(twice.pixelSizeMm(), 0.08);
+    expectNear(twice.pixelToWorldMm({100, 50}), {4.5, 7.0, axial.positionMm()}, 1e-9);
+    // Panning 3 mm along the columns (world -x in axial) and 1 mm along the rows (world -y)
+    // moves the image centre there: the box centre shows 3 mm left of and 1 mm above it.
+    const SliceGeometry panned = axial.viewed(200, 100, 2.0, {3.0, 1.0});
+    expectNear(panned.pixelToWorldMm({100, 50}), {4.5 - 3.0, 7.0 - 1.0, axial.positionMm()}, 1e-9);
+    EXPECT_NEAR(panned.worldToPixel({4.5, 7.0, 0.0}).x, 100.0 - 3.0 / 0.08, 1e-9);
+    EXPECT_NEAR(panned.worldToPixel({4.5, 7.0, 0.0}).y, 50.0 - 1.0 / 0.08, 1e-9);
+    // Zoom 1 without a pan is fittedTo.
+    const SliceGeometry same = axial.viewed(200, 100, 1.0, glm::dvec2(0.0));
+    EXPECT_DOUBLE_EQ(same.pixelSizeMm(), axial.fittedTo(200, 100).pixelSizeMm());
+    EXPECT_THROW((void)axial.viewed(200, 100, 0.0, glm::dvec2(0.0)), std::invalid_argument);
+    EXPECT_THROW((void)axial.viewed(200, 100, 1.0, {std::nan(""), 0.0}), std::invalid_argument);
+}
+
+TEST(SliceGeometry, BoxCornersOutlineTheVolumeOnThePlane)
+{
+    // Voxels 0..9 x 0..7 x 0..5 at 1 x 2 x 3 mm: the box of all voxels runs from -0.5 to 9.5 in x,
+    // -1 to 15 in y and -1.5 to 16.5 in z.
+    const VolumeGrid grid = alignedGrid({10, 8, 6}, {1.0, 2.0, 3.0});
+    const SliceGeometry coronal(grid, SliceOrientation::Coronal, 5.0);
+    const std::array<glm::dvec3, 4> c = coronal.boxCornersMm();
+    // Coronal: image left is the patient's right (+x), top is superior (+z); the plane is y = 5.
+    expectNear(c[0], {9.5, 5.0, 16.5}, 1e-9);
+    expectNear(c[1], {-0.5, 5.0, 16.5}, 1e-9);
+    expectNear(c[2], {-0.5, 5.0, -1.5}, 1e-9);
+    expectNear(c[3], {9.5, 5.0, -1.5}, 1e-9);
+    // The natural image's corners are the box's.
+    expectNear(coronal.pixelToWorldMm({0.0, 0.0}), c[0], 1e-9);
+    expectNear(coronal.pixelToWorldMm({double(coronal.widthPx()), double(coronal.heightPx())}), c[2], 1e-9);
+}
+
 TEST(SliceGeometry, RefusesAnEmptyGridAndABadPixelSize)
 {
     EXPECT_THROW(SliceGeometry(alignedGrid({0, 4, 4}, glm::dvec3(1.0)), SliceOrientation::Axial, 0.0),
