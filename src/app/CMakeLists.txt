@@ -9,12 +9,17 @@ add_library(ves_app STATIC
   MainWindow.cpp
   MainWindowAnatomy.cpp
   MainWindowMenus.cpp
+  MainWindowSlices.cpp
   OpenDatasetDialog.cpp
   QuizPanel.cpp
   RenderSettingsPanel.cpp
   SceneCanvas.cpp
   SceneCanvasFraming.cpp
-  SceneCanvasInput.cpp)
+  SceneCanvasInput.cpp
+  SceneCanvasSlicePlanes.cpp
+  SliceView.cpp
+  SliceViewInput.cpp
+  ViewArea.cpp)
 target_include_directories(ves_app PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(ves_app PUBLIC ves_render ves_io ves_core Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Concurrent PRIVATE ves_warnings)
 

@@ -124,6 +124,14 @@ void runGuideTour(MainWindow& window, const QString& directory)
              mode->setCurrentIndex(mode->findData(static_cast<int>(QuizMode::Names)));
              quiz->findChild<QPushButton*>("quizStart")->click();
          }},
+        {"guide-cross-sections.png",
+         [w] {
+             w->quizPanel()->findChild<QPushButton*>("quizStop")->click();
+             dock(*w, "quizDock")->hide();
+             select(*w, "Liver");
+             w->showMe(); // the camera frames it and the slices go through it
+             w->setViewLayout(ViewLayout::FourUp);
+         }},
     });
     auto index = std::make_shared<std::size_t>(0);
     auto* timer = new QTimer(&window);

@@ -41,6 +41,8 @@
 #include "app/QuizPanel.hpp"
 #include "app/RenderSettingsPanel.hpp"
 #include "app/SceneCanvas.hpp"
+#include "app/SliceView.hpp"
+#include "app/ViewArea.hpp"
 #include "core/io/DatasetCompanions.hpp"
 #include "core/io/SessionFile.hpp"
 
@@ -56,7 +58,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     setWindowTitle(tr("Vesalius"));
     setAcceptDrops(true);
     m_canvas = new SceneCanvas(m_scene, this);
-    setCentralWidget(m_canvas);
+    m_canvas->setSlicePlanes(&m_slices);
+    m_viewArea = new ViewArea(m_canvas, m_scene, m_slices, this);
+    setCentralWidget(m_viewArea);
     buildAnatomyDock();
     m_settingsPanel = new RenderSettingsPanel(m_scene);
     m_settingsPanel->setObjectName("renderSettingsPanel");
@@ -82,12 +86,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
         m_scene.highlightedSegments.clear();
         m_scene.touch();
         m_canvas->revealSegment(segment); // framed and uncovered until it shows large enough
-        m_canvas->update();
+        updateViews();
     });
     // After the quiz a mistake in the review is a structure to read about: selected in the tree.
     connect(m_quizPanel, &QuizPanel::reviewSelected, this, &MainWindow::selectSegment);
     connect(m_quizPanel, &QuizPanel::quizActiveChanged, this, &MainWindow::onQuizActive);
     buildMenus();
+    buildSliceActions();
     m_settingsDockAction = settingsDock->toggleViewAction();
     m_settingsDockAction->setText(tr("&Rendering settings"));
     m_settingsDockAction->setShortcut(QKeySequence(tr("Ctrl+R")));
@@ -149,6 +154,10 @@ void MainWindow::showDataset(Dataset dataset)
     m_info->setHtml(tr("<p><i>Select a structure to read about it.</i></p>"));
     m_canvas->setCaptionLanguage(m_language);
     m_canvas->setData(m_data.get());
+    m_slices.crosshairMm.reset(); // the slices start at the centre of the new data
+    m_viewArea->setData(m_data.get());
+    for (const SliceOrientation o : kSliceOrientations)
+        sliceView(o)->setCaptionLanguage(m_language);
     {
         const QSignalBlocker block(m_lensAction);
         m_lensAction->setChecked(m_scene.lens.enabled);
@@ -246,7 +255,7 @@ void MainWindow::dropEvent(QDropEvent* event)
 bool MainWindow::saveSession(const QString& path)
 {
     try {
-        saveSessionFile(m_scene, path.toStdString(), m_data ? &m_data->anatomy : nullptr);
+        saveSessionFile(m_scene, path.toStdString(), m_data ? &m_data->anatomy : nullptr, &m_slices);
         statusBar()->showMessage(tr("Saved session %1").arg(path), 5000);
         return true;
     } catch (const std::exception& e) {
@@ -260,7 +269,7 @@ bool MainWindow::openSession(const QString& path)
     try {
         Diagnostics diagnostics;
         // All or nothing; structures matched by name, so a session saved on other data applies.
-        loadSessionFile(m_scene, path.toStdString(), diagnostics, m_data ? &m_data->anatomy : nullptr);
+        loadSessionFile(m_scene, path.toStdString(), diagnostics, m_data ? &m_data->anatomy : nullptr, &m_slices);
         m_treeModel->refreshStates();
         m_settingsPanel->refresh();
         {
@@ -269,7 +278,9 @@ bool MainWindow::openSession(const QString& path)
         }
         if (m_scene.selectedSegment > 0)
             selectSegment(m_scene.selectedSegment);
-        m_canvas->update();
+        syncSliceActions();
+        m_viewArea->applyLayout();
+        updateViews();
         statusBar()->showMessage(tr("Opened session %1").arg(path), 5000);
         if (!diagnostics.warnings.empty()) {
             QString text;
@@ -286,7 +297,15 @@ bool MainWindow::openSession(const QString& path)
 
 QImage MainWindow::exportImage(QSize sizePx)
 {
-    return m_canvas->renderImage(sizePx);
+    if (m_slices.layout == ViewLayout::Only3d)
+        return m_canvas->renderImage(sizePx);
+    return m_viewArea->renderImage(sizePx);
+}
+
+void MainWindow::updateViews()
+{
+    m_canvas->update();
+    m_viewArea->updateSlices();
 }
 
 void MainWindow::closeEvent(QCloseEvent* event)

@@ -14,6 +14,7 @@
 #include "app/DatasetLoader.hpp"
 #include "core/io/Dataset.hpp"
 #include "core/model/Scene.hpp"
+#include "core/slice/SliceViewState.hpp"
 
 class QAction;
 class QDockWidget;
@@ -32,6 +33,8 @@ class AnatomyTreeModel;
 class QuizPanel;
 class RenderSettingsPanel;
 class SceneCanvas;
+class SliceView;
+class ViewArea;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -49,8 +52,24 @@ public:
     // Sessions (I8): atomic save; a damaged file gives an error and changes nothing.
     bool saveSession(const QString& path);
     bool openSession(const QString& path);
-    // The view as an image with labels, at the view's size or `sizePx` (device pixels).
+    // The view as an image with labels, at the view's size or `sizePx` (device pixels). In a
+    // layout with slices, every view shown, composed as on screen (ViewArea::renderImage).
     QImage exportImage(QSize sizePx = {});
+
+    // Slice views (Cross-sections): the layout of the view area, and the state the slice views
+    // share (crosshair, window, label display). Switching the layout updates the actions.
+    void setViewLayout(ViewLayout layout);
+    // The one-slice layout with `orientation` large.
+    void showLargeSlice(SliceOrientation orientation);
+    void setSliceWindow(const CtWindow& window);
+    void setSliceLabelMode(SliceLabelMode mode);
+    void setSlicePlanesIn3d(bool shown);
+    const SliceViewState& sliceState() const { return m_slices; }
+    SliceView* sliceView(SliceOrientation orientation) const;
+    ViewArea* viewArea() const { return m_viewArea; }
+    // Repaints every view shown after a change of the scene (each slice view renders again only
+    // when what it shows changed).
+    void updateViews();
 
     // Caption language for the tree, the labels and the info text ("" = English default).
     void setLanguage(const std::string& language);
@@ -100,6 +119,10 @@ private:
     // "Torso phantom" or the CT's path, for the status bar and the recent-files menu.
     static QString describeSpec(const DatasetSpec& spec);
     void buildMenus();
+    // The Layout and Slices menus and the Slices toolbar (MainWindowSlices.cpp).
+    void buildSliceActions();
+    // Checks the layout, window, label and plane actions that match m_slices.
+    void syncSliceActions();
     void buildAnatomyDock();
     void showInfo(const QModelIndex& proxyIndex);
     void showTreeMenu(const QPoint& position);
@@ -129,6 +152,12 @@ private:
     void rememberRenderSettings();
 
     Scene m_scene;
+    SliceViewState m_slices;
+    ViewArea* m_viewArea = nullptr;
+    QList<QAction*> m_layoutActions;     // 3D only, four-up, axial, coronal, sagittal large
+    QList<QAction*> m_windowActions;     // soft tissue, lung, bone
+    QList<QAction*> m_sliceLabelActions; // fill, outline, off
+    QAction* m_planesAction = nullptr;
     std::unique_ptr<Dataset> m_data;
     std::string m_language;
     SceneCanvas* m_canvas = nullptr;

@@ -40,6 +40,7 @@
 #include "app/QuizPanel.hpp"
 #include "app/RenderSettingsPanel.hpp"
 #include "app/SceneCanvas.hpp"
+#include "app/SliceView.hpp"
 #include "core/io/DatasetCompanions.hpp"
 #include "core/io/SessionFile.hpp"
 
@@ -117,7 +118,7 @@ void MainWindow::buildAnatomyDock()
     dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
     addDockWidget(Qt::LeftDockWidgetArea, dock);
 
-    connect(m_treeModel, &AnatomyTreeModel::sceneChanged, m_canvas, qOverload<>(&QWidget::update));
+    connect(m_treeModel, &AnatomyTreeModel::sceneChanged, this, &MainWindow::updateViews);
     connect(m_tree->selectionModel(), &QItemSelectionModel::currentChanged, this,
             [this](const QModelIndex& current) { showInfo(current); });
 }
@@ -285,7 +286,7 @@ void MainWindow::hideOthers()
         m_scene.segments[0].visibility = SegmentVisibility::Hidden;
     m_scene.touch();
     m_treeModel->refreshStates();
-    m_canvas->update();
+    updateViews();
 }
 
 void MainWindow::showAll()
@@ -301,15 +302,23 @@ void MainWindow::showAll()
     }
     m_scene.touch();
     m_treeModel->refreshStates();
-    m_canvas->update();
+    updateViews();
 }
 
 void MainWindow::showMe()
 {
     // The camera turns to the structure, or to the box around a system's members, in view.
     const std::vector<std::size_t> segments = m_treeModel->segmentsUnder(currentItem());
-    if (!m_canvas->frameSegments(segments))
+    if (!m_canvas->frameSegments(segments)) {
         statusBar()->showMessage(tr("Nothing of this is in the scan to show."), 4000);
+        return;
+    }
+    // The slices go through it too (a voxel of it near its centre).
+    if (m_data && m_data->labels)
+        if (const std::optional<glm::dvec3> centre = segmentsCentreVoxelMm(*m_data->labels, segments)) {
+            m_slices.crosshairMm = *centre;
+            updateViews();
+        }
 }
 
 void MainWindow::showTreeMenu(const QPoint& position)
@@ -346,7 +355,7 @@ void MainWindow::editImportance()
     for (std::size_t s : segments)
         m_scene.segments[s].importance = value;
     m_scene.touch();
-    m_canvas->update();
+    updateViews();
 }
 
 void MainWindow::editColour()
@@ -362,7 +371,7 @@ void MainWindow::editColour()
         m_scene.segments[s].color = {static_cast<float>(chosen.redF()), static_cast<float>(chosen.greenF()),
                                      static_cast<float>(chosen.blueF())};
     m_scene.touch();
-    m_canvas->update();
+    updateViews();
 }
 
 void MainWindow::editOpacity()
@@ -378,7 +387,7 @@ void MainWindow::editOpacity()
     for (std::size_t s : segments)
         m_scene.segments[s].opacityPerMm = value;
     m_scene.touch();
-    m_canvas->update();
+    updateViews();
 }
 
 void MainWindow::onCanvasClick(int segment)
@@ -403,11 +412,13 @@ void MainWindow::onQuizActive(bool active)
         m_scene.selectedSegment = -1;
         m_scene.highlightedSegments.clear();
         m_scene.touch();
-        m_canvas->update();
+        updateViews();
         m_info->setHtml(tr("<p><i>Select a structure to read about it.</i></p>"));
     }
     m_labelsAction->setEnabled(!active);
     m_canvas->setHoverCaptionsEnabled(!active);
+    for (const SliceOrientation o : kSliceOrientations)
+        sliceView(o)->setHoverCaptionsEnabled(!active);
     m_anatomyDock->widget()->setEnabled(!active);
 }
 
@@ -435,7 +446,7 @@ void MainWindow::showInfo(const QModelIndex& proxyIndex)
         m_scene.selectedSegment = -1;
         m_scene.highlightedSegments.clear();
         m_scene.touch();
-        m_canvas->update();
+        updateViews();
         return;
     }
     const QModelIndex index = m_treeProxy->mapToSource(proxyIndex);
@@ -451,7 +462,7 @@ void MainWindow::showInfo(const QModelIndex& proxyIndex)
             if (segment > 0)
                 m_scene.highlightedSegments.push_back(static_cast<int>(segment));
     m_scene.touch();
-    m_canvas->update();
+    updateViews();
 }
 
 } // namespace ves

@@ -39,6 +39,7 @@
 #include "app/QuizPanel.hpp"
 #include "app/RenderSettingsPanel.hpp"
 #include "app/SceneCanvas.hpp"
+#include "app/SliceView.hpp"
 #include "core/io/DatasetCompanions.hpp"
 #include "core/io/SessionFile.hpp"
 
@@ -226,6 +227,8 @@ void MainWindow::setLanguage(const std::string& language)
     QSettings().setValue("language", QString::fromStdString(language));
     rebuildTree();
     m_canvas->setCaptionLanguage(m_language);
+    for (const SliceOrientation o : kSliceOrientations)
+        sliceView(o)->setCaptionLanguage(m_language);
     m_quizPanel->setLanguage(m_language);
     rebuildLanguageMenu();
 }

@@ -161,6 +161,7 @@ void SceneCanvas::paintGL()
             if (m_outline && m_scene.selectedSegment > 0)
                 m_outline->draw(*m_idMap, m_scene.selectedSegment, target, static_cast<float>(2.0 * dpr));
         }
+        drawSlicePlanes(target);
         // The lens ring goes beneath the labels, so that it never runs across their text.
         if (m_scene.lens.enabled)
             drawLens(target);
@@ -390,6 +391,7 @@ QImage SceneCanvas::renderImage(QSize sizePx)
         const double scale = std::max(1.0, static_cast<double>(sizePx.width()) / std::max(1, width()));
         if (segmented && m_outline && m_scene.selectedSegment > 0)
             m_outline->draw(m_renderer->readIdMap(), m_scene.selectedSegment, target, static_cast<float>(2.0 * scale));
+        drawSlicePlanes(target);
         if (m_scene.lens.enabled)
             drawLens(target); // beneath the labels, as on screen
         if (segmented && m_labelsVisible) {

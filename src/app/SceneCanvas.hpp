@@ -2,6 +2,7 @@
 // The OpenGL canvas: a QOpenGLWidget adapter that gives the renderer its context and framebuffer,
 // and turns mouse input into camera changes on the shared scene.
 #include <algorithm>
+#include <array>
 #include <map>
 #include <memory>
 #include <optional>
@@ -19,6 +20,7 @@
 #include "core/labels/LabelLayout.hpp"
 #include "core/model/Scene.hpp"
 #include "core/model/SegmentFraming.hpp"
+#include "core/slice/SliceViewState.hpp"
 
 namespace ves {
 
@@ -66,6 +68,13 @@ public:
     int segmentAt(QPointF positionLogical) const;
     // The centre of a placed label's box in widget (logical) coordinates, if it is placed.
     std::optional<QPointF> labelCentre(int segment) const;
+
+    // The slice views' state: in a layout with slices and with planesIn3d, the three slice planes
+    // are outlined over the 3D view in their colours (nullptr: never). The state outlives the canvas.
+    void setSlicePlanes(const SliceViewState* state) { m_slicePlanes = state; }
+    // Outlines of the slice planes as the last paint drew them: device pixels, y down, four
+    // corners each (axial, coronal, sagittal); empty when none were drawn.
+    const std::vector<std::array<glm::vec2, 4>>& slicePlaneOutlinesPx() const { return m_slicePlaneOutlinesPx; }
 
     // Hover tooltips with the structure's name (off during a quiz, where they would give it away).
     void setHoverCaptionsEnabled(bool enabled) { m_hoverCaptions = enabled; }
@@ -148,6 +157,10 @@ private:
     Drag m_drag = Drag::None;
     Drag lensDragAt(QPointF positionLogical) const;
     void drawLens(const RenderTarget& target);
+    // The slice planes' outlines over the view (SceneCanvasSlicePlanes.cpp).
+    void drawSlicePlanes(const RenderTarget& target);
+    const SliceViewState* m_slicePlanes = nullptr;
+    std::vector<std::array<glm::vec2, 4>> m_slicePlaneOutlinesPx;
     // Without a renderer (no OpenGL 4.5, a shader that failed to build) the view says why instead
     // of staying black; QPainter needs only OpenGL 2.
     void paintUnavailable();

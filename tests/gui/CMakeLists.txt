@@ -86,3 +86,9 @@ ves_gui_test(NAME gui.pydicom_dicom_corpus COMMAND ves_gui_dicom_corpus_tests -p
 ves_gui_test_program(ves_gui_nifti_corpus_tests NiftiCorpusGuiTest.cpp)
 target_compile_definitions(ves_gui_nifti_corpus_tests PRIVATE VES_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}/tests" VES_NIBABEL_TEST_FILES="${VES_NIBABEL_TEST_FILES}")
 ves_gui_test(NAME gui.nibabel_nifti_corpus COMMAND ves_gui_nifti_corpus_tests -platform xcb TIMEOUT 600)
+
+# The slice views: layouts, click-to-select and crosshair, stepping, window/level, 3D planes,
+# sessions, export, and the orientation on the real CT (skipped without it).
+ves_gui_test_program(ves_gui_slice_views_tests SliceViewsWindowGuiTest.cpp)
+target_compile_definitions(ves_gui_slice_views_tests PRIVATE VES_TEST_DATA_DIR="${VES_TEST_DATA_DIR}")
+ves_gui_test(NAME gui.slice_views COMMAND ves_gui_slice_views_tests -platform xcb TIMEOUT 600)

@@ -1,0 +1,353 @@
+// SliceView: the slice image (rendered when what it shows changed), its overlays (letters,
+// position, window, scale bar, crosshair lines, frame) and the mapping between widget points and
+// the world. Input is in SliceViewInput.cpp.
+#include "app/SliceView.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include <QFontMetricsF>
+#include <QPainter>
+#include <QPainterPath>
+
+namespace ves {
+
+namespace {
+
+// A "nice" scale-bar length: 1, 2 or 5 times a power of ten, at most `maxMm`.
+double niceLengthMm(double maxMm)
+{
+    if (!(maxMm > 0.0))
+        return 0.0;
+    const double power = std::pow(10.0, std::floor(std::log10(maxMm)));
+    for (const double m : {5.0, 2.0, 1.0})
+        if (m * power <= maxMm)
+            return m * power;
+    return power;
+}
+
+// The world axis (0..2) a unit axis direction runs along.
+int axisOf(const glm::dvec3& direction)
+{
+    return std::abs(direction.x) > 0.5 ? 0 : std::abs(direction.y) > 0.5 ? 1 : 2;
+}
+
+// Text with a dark outline, readable over any grey value.
+void outlinedText(QPainter& painter, QPointF baseline, const QString& text, const QColor& color)
+{
+    QPainterPath path;
+    path.addText(baseline, painter.font(), text);
+    painter.setPen(QPen(QColor(0, 0, 0, 200), 3.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    painter.setBrush(Qt::NoBrush);
+    painter.drawPath(path);
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(color);
+    painter.drawPath(path);
+}
+
+} // namespace
+
+SliceView::SliceView(SliceOrientation orientation, Scene& scene, SliceViewState& state, QWidget* parent)
+    : QWidget(parent), m_orientation(orientation), m_scene(scene), m_state(state)
+{
+    setObjectName(QString::fromStdString(toString(orientation)) + "SliceView");
+    setMinimumSize(160, 120);
+    setFocusPolicy(Qt::StrongFocus);
+    setMouseTracking(true); // hover names
+    setAttribute(Qt::WA_OpaquePaintEvent);
+}
+
+QColor SliceView::orientationColor(SliceOrientation orientation)
+{
+    const glm::vec3 c = sliceColor(orientation);
+    return QColor::fromRgbF(c.r, c.g, c.b);
+}
+
+void SliceView::setData(const Dataset* dataset)
+{
+    m_data = dataset;
+    m_zoom = 1.0;
+    m_panMm = glm::dvec2(0.0);
+    m_image = {};
+    m_imageKey = {};
+    update();
+}
+
+void SliceView::resetZoom()
+{
+    m_zoom = 1.0;
+    m_panMm = glm::dvec2(0.0);
+    update();
+}
+
+void SliceView::zoomBy(double factor, QPointF anchorLogical)
+{
+    const std::optional<SliceGeometry> before = viewGeometry();
+    if (!before || !(factor > 0.0))
+        return;
+    const double zoom = std::clamp(m_zoom * factor, 0.5, 32.0);
+    // The point under the anchor stays: pan' = pan + (anchor - centre) * (old - new pixel size).
+    const double dpr = devicePixelRatioF();
+    const glm::dvec2 anchorPx(anchorLogical.x() * dpr, anchorLogical.y() * dpr);
+    const glm::dvec2 centrePx(0.5 * before->widthPx(), 0.5 * before->heightPx());
+    const double newPixelMm = before->pixelSizeMm() * m_zoom / zoom;
+    m_panMm += (anchorPx - centrePx) * (before->pixelSizeMm() - newPixelMm);
+    m_zoom = zoom;
+    update();
+}
+
+SliceGeometry SliceView::geometryAt(QSize sizePx) const
+{
+    return sliceThroughCrosshair(m_state, m_data->ct.grid, m_orientation)
+        .viewed(std::max(1, sizePx.width()), std::max(1, sizePx.height()), m_zoom, m_panMm);
+}
+
+std::optional<SliceGeometry> SliceView::viewGeometry() const
+{
+    if (!m_data)
+        return std::nullopt;
+    const double dpr = devicePixelRatioF();
+    return geometryAt(
+        QSize(static_cast<int>(std::lround(width() * dpr)), static_cast<int>(std::lround(height() * dpr))));
+}
+
+std::optional<glm::dvec3> SliceView::worldAt(QPointF p) const
+{
+    const std::optional<SliceGeometry> g = viewGeometry();
+    if (!g)
+        return std::nullopt;
+    const double dpr = devicePixelRatioF();
+    return g->pixelToWorldMm({p.x() * dpr, p.y() * dpr});
+}
+
+std::optional<QPointF> SliceView::widgetPointOf(const glm::dvec3& worldMm) const
+{
+    const std::optional<SliceGeometry> g = viewGeometry();
+    if (!g)
+        return std::nullopt;
+    const double dpr = devicePixelRatioF();
+    const glm::dvec2 px = g->worldToPixel(worldMm);
+    return QPointF(px.x / dpr, px.y / dpr);
+}
+
+int SliceView::segmentAt(QPointF p) const
+{
+    const std::optional<SliceGeometry> g = viewGeometry();
+    if (!g || !m_data->labels)
+        return -1;
+    // The centre of the device pixel under the point: the sample the image shows there.
+    const double dpr = devicePixelRatioF();
+    const glm::dvec2 px(std::floor(p.x() * dpr) + 0.5, std::floor(p.y() * dpr) + 0.5);
+    if (px.x < 0 || px.y < 0 || px.x >= g->widthPx() || px.y >= g->heightPx())
+        return -1;
+    const int s = sampleSegment(*m_data->labels, g->pixelToWorldMm(px));
+    if (s <= 0 || static_cast<std::size_t>(s) >= m_scene.segments.size() ||
+        m_scene.segments[static_cast<std::size_t>(s)].visibility == SegmentVisibility::Hidden)
+        return -1;
+    return s;
+}
+
+QString SliceView::segmentName(int segment) const
+{
+    if (!m_data || segment <= 0 || static_cast<std::size_t>(segment) >= m_scene.segments.size())
+        return {};
+    const std::int64_t value = m_scene.segments[static_cast<std::size_t>(segment)].labelValue;
+    const AnatomyLabel* label = m_data->anatomy.findLabel(value);
+    return label ? QString::fromStdString(localized(label->caption, m_language)) : tr("Label %1").arg(value);
+}
+
+std::uint64_t SliceView::segmentsHash() const
+{
+    // FNV-1a over what renderSlice reads from the scene.
+    std::uint64_t h = 1469598103934665603ull;
+    const auto mix = [&h](const void* bytesPtr, std::size_t bytes) {
+        const auto* p = static_cast<const unsigned char*>(bytesPtr);
+        for (std::size_t i = 0; i < bytes; ++i)
+            h = (h ^ p[i]) * 1099511628211ull;
+    };
+    for (const SegmentState& s : m_scene.segments) {
+        const int visibility = static_cast<int>(s.visibility);
+        mix(&visibility, sizeof visibility);
+        mix(&s.color, sizeof s.color);
+    }
+    mix(&m_scene.selectedSegment, sizeof m_scene.selectedSegment);
+    for (const int s : m_scene.highlightedSegments)
+        mix(&s, sizeof s);
+    return h;
+}
+
+SliceView::ImageKey SliceView::keyFor(const SliceGeometry& g) const
+{
+    return {g.widthPx(),
+            g.heightPx(),
+            m_zoom,
+            m_panMm.x,
+            m_panMm.y,
+            g.positionMm(),
+            m_state.window.widthHu,
+            m_state.window.levelHu,
+            m_state.labels,
+            segmentsHash(),
+            m_data};
+}
+
+QImage SliceView::sliceImage(const SliceGeometry& geometry, bool cacheImage)
+{
+    const ImageKey key = keyFor(geometry);
+    if (cacheImage && !m_image.isNull() && key == m_imageKey)
+        return m_image;
+    SliceStyle style;
+    style.window = m_state.window;
+    style.labels = m_state.labels;
+    const SliceImage slice =
+        renderSlice(geometry, m_data->ct, m_data->labels ? &*m_data->labels : nullptr, m_scene, style);
+    QImage image(slice.width, slice.height, QImage::Format_RGBA8888);
+    for (int row = 0; row < slice.height; ++row)
+        std::memcpy(image.scanLine(row), slice.rgba.data() + 4 * static_cast<std::size_t>(row) * slice.width,
+                    4 * static_cast<std::size_t>(slice.width));
+    ++m_renders;
+    if (cacheImage) {
+        m_image = image;
+        m_imageKey = key;
+    }
+    return image;
+}
+
+void SliceView::paintEvent(QPaintEvent*)
+{
+    QPainter painter(this);
+    const double dpr = devicePixelRatioF();
+    paintView(painter,
+              QSize(static_cast<int>(std::lround(width() * dpr)), static_cast<int>(std::lround(height() * dpr))), dpr,
+              true);
+}
+
+QImage SliceView::renderImage(QSize sizePx)
+{
+    const double widgetDpr = devicePixelRatioF();
+    if (sizePx.isEmpty())
+        sizePx = QSize(static_cast<int>(std::lround(width() * widgetDpr)),
+                       static_cast<int>(std::lround(height() * widgetDpr)));
+    // Overlays scale with the image: an export twice the view's height gets text twice as large.
+    const double dpr = std::max(0.1, sizePx.height() / std::max(1.0, double(height())));
+    QImage out(sizePx, QImage::Format_ARGB32_Premultiplied);
+    out.setDevicePixelRatio(dpr);
+    out.fill(Qt::black);
+    QPainter painter(&out);
+    paintView(painter, sizePx, dpr, false);
+    return out;
+}
+
+void SliceView::paintView(QPainter& painter, QSize sizePx, double dpr, bool cacheImage)
+{
+    const QSizeF logical(sizePx.width() / dpr, sizePx.height() / dpr);
+    painter.fillRect(QRectF(QPointF(0, 0), logical), Qt::black);
+    painter.setRenderHint(QPainter::Antialiasing);
+    if (!m_data) {
+        painter.setPen(QColor(200, 200, 200));
+        painter.drawText(QRectF(QPointF(0, 0), logical), Qt::AlignCenter, tr("No data"));
+        return;
+    }
+    const SliceGeometry geometry = geometryAt(sizePx);
+    const QImage image = sliceImage(geometry, cacheImage);
+    painter.drawImage(QRectF(QPointF(0, 0), logical), image);
+    paintOverlays(painter, geometry, dpr, logical);
+}
+
+void SliceView::paintOverlays(QPainter& painter, const SliceGeometry& g, double dpr, QSizeF size) const
+{
+    // Crosshair: the lines where the other two slices cut this one, in their colours, with a gap
+    // around the point so that what lies there stays visible.
+    const glm::dvec3 point = crosshairPointMm(m_state, m_data->ct.grid);
+    const glm::dvec2 c = g.worldToPixel(point) / dpr;
+    const double gap = 10.0;
+    const int columnAxis = axisOf(g.columnDirection());
+    for (const SliceOrientation other : kSliceOrientations) {
+        if (other == m_orientation)
+            continue;
+        QColor color = orientationColor(other);
+        color.setAlphaF(0.75f);
+        painter.setPen(QPen(color, 1.0));
+        if (normalWorldAxis(other) == columnAxis) { // a vertical line at the point's column
+            painter.drawLine(QPointF(c.x, 0), QPointF(c.x, c.y - gap));
+            painter.drawLine(QPointF(c.x, c.y + gap), QPointF(c.x, size.height()));
+        } else {
+            painter.drawLine(QPointF(0, c.y), QPointF(c.x - gap, c.y));
+            painter.drawLine(QPointF(c.x + gap, c.y), QPointF(size.width(), c.y));
+        }
+    }
+
+    // Orientation letters at the middle of each edge.
+    QFont font = painter.font();
+    font.setPointSizeF(11.0);
+    font.setBold(true);
+    painter.setFont(font);
+    const QFontMetricsF metrics(font);
+    const SliceEdgeLetters letters = g.edgeLetters();
+    const QColor letterColor(255, 230, 120);
+    const double m = 6.0; // margin, logical px
+    const auto letterAt = [&](char letter, double x, double y) {
+        const QString text(QChar::fromLatin1(letter));
+        outlinedText(painter, QPointF(x - 0.5 * metrics.horizontalAdvance(text), y), text, letterColor);
+    };
+    letterAt(letters.left, m + 0.5 * metrics.horizontalAdvance("W"), 0.5 * size.height() + 0.35 * metrics.height());
+    letterAt(letters.right, size.width() - m - 0.5 * metrics.horizontalAdvance("W"),
+             0.5 * size.height() + 0.35 * metrics.height());
+    letterAt(letters.top, 0.5 * size.width(), m + metrics.ascent());
+    letterAt(letters.bottom, 0.5 * size.width(), size.height() - m - metrics.descent());
+
+    // Name and position (top left), window (bottom left).
+    font.setPointSizeF(9.5);
+    painter.setFont(font);
+    const QFontMetricsF small(font);
+    static const char* kAxisNames = "xyz";
+    const QString name = m_orientation == SliceOrientation::Axial     ? tr("Axial")
+                         : m_orientation == SliceOrientation::Coronal ? tr("Coronal")
+                                                                      : tr("Sagittal");
+    outlinedText(painter, QPointF(m, m + small.ascent()), name, orientationColor(m_orientation));
+    font.setBold(false);
+    painter.setFont(font);
+    const QString position = tr("%1 = %2 mm   slice %3 / %4")
+                                 .arg(QChar::fromLatin1(kAxisNames[normalWorldAxis(m_orientation)]))
+                                 .arg(g.positionMm(), 0, 'f', 1)
+                                 .arg(g.sliceIndex() + 1)
+                                 .arg(g.sliceCount());
+    outlinedText(painter, QPointF(m, m + small.ascent() + small.height()), position, Qt::white);
+    const QString windowText =
+        tr("W %1  L %2").arg(m_state.window.widthHu, 0, 'f', 0).arg(m_state.window.levelHu, 0, 'f', 0);
+    outlinedText(painter, QPointF(m, size.height() - m - small.descent()), windowText, Qt::white);
+
+    // Scale bar (bottom right): a nice length of about a fifth of the width.
+    const double mmPerLogicalPx = g.pixelSizeMm() * dpr;
+    const double lengthMm = niceLengthMm(0.2 * size.width() * mmPerLogicalPx);
+    if (lengthMm > 0.0) {
+        const double lengthPx = lengthMm / mmPerLogicalPx;
+        const double y = size.height() - m - small.height() - 4.0;
+        const double x1 = size.width() - 3.0 * m, x0 = x1 - lengthPx;
+        QPainterPath bar;
+        bar.moveTo(x0, y - 4);
+        bar.lineTo(x0, y);
+        bar.lineTo(x1, y);
+        bar.lineTo(x1, y - 4);
+        painter.setBrush(Qt::NoBrush);
+        painter.setPen(QPen(QColor(0, 0, 0, 200), 4.0, Qt::SolidLine, Qt::FlatCap, Qt::MiterJoin));
+        painter.drawPath(bar);
+        painter.setPen(QPen(Qt::white, 1.6, Qt::SolidLine, Qt::FlatCap, Qt::MiterJoin));
+        painter.drawPath(bar);
+        const QString text = tr("%1 mm").arg(lengthMm, 0, 'g', 4);
+        outlinedText(
+            painter,
+            QPointF(0.5 * (x0 + x1) - 0.5 * small.horizontalAdvance(text), size.height() - m - small.descent()), text,
+            Qt::white);
+    }
+
+    // Frame in the orientation's colour; brighter while the view has the keyboard focus.
+    QColor frame = orientationColor(m_orientation);
+    frame.setAlphaF(hasFocus() ? 1.0f : 0.55f);
+    painter.setBrush(Qt::NoBrush);
+    painter.setPen(QPen(frame, 2.0));
+    painter.drawRect(QRectF(1.0, 1.0, size.width() - 2.0, size.height() - 2.0));
+}
+
+} // namespace ves
