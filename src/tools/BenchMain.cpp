@@ -36,6 +36,7 @@
 #include "tools/EglContext.hpp"
 #include "tools/LoadBench.hpp"
 #include "tools/OffscreenTarget.hpp"
+#include "tools/SliceBench.hpp"
 
 namespace fs = std::filesystem;
 using namespace ves;
@@ -53,7 +54,7 @@ const char* kUsage = R"(usage: vesalius-bench [options]
   --full-size DIR a full-size CT folder (ct.nii.gz, labels.nii.gz; bench/make-full-size-ct.py makes
                   one) for the load section (default: the environment variable
                   VESALIUS_BENCH_FULL_SIZE; without either, the load section is skipped)
-  --only SECTION  run one section: thesis, accuracy, scaling, scene, load, boundaries
+  --only SECTION  run one section: thesis, accuracy, scaling, scene, load, boundaries, slice
   --interaction [--ct CT --labels L --classes C] [--seconds S]
                   the real window (needs a display: xvfb-run) at 1280x800, dragged for S seconds
                   (default 10) with probe events; last lines event_latency_p99_ms and
@@ -576,8 +577,9 @@ Options parse(int argc, char** argv)
         } else if (a == "--only") {
             o.only = value();
             if (o.only != "thesis" && o.only != "accuracy" && o.only != "scaling" && o.only != "scene" &&
-                o.only != "load" && o.only != "boundaries") {
-                std::cerr << "vesalius-bench: --only must be thesis, accuracy, scaling, scene, load or boundaries\n";
+                o.only != "load" && o.only != "boundaries" && o.only != "slice") {
+                std::cerr
+                    << "vesalius-bench: --only must be thesis, accuracy, scaling, scene, load, boundaries or slice\n";
                 std::exit(2);
             }
         } else {
@@ -671,6 +673,13 @@ int main(int argc, char** argv)
         if (o.runs("boundaries")) {
             std::cout << "6. smooth boundaries\n";
             boundaries(o, data, o.outDir, md);
+        }
+        if (o.runs("slice")) {
+            std::cout << "9. slice views\n";
+            std::vector<SliceBenchData> slices;
+            for (const Data& d : data)
+                slices.push_back({d.name, &d.dataset});
+            sliceBench(slices, o.rounds, o.quick, (o.outDir / "slice_views.csv").string(), md);
         }
         std::cout << "wrote " << o.outDir.string() << "\n";
         return 0;

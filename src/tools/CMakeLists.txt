@@ -5,7 +5,7 @@ target_link_libraries(ves_headless PUBLIC ves_render PkgConfig::EPOXY PRIVATE ve
 add_executable(vesalius-render RenderMain.cpp)
 target_link_libraries(vesalius-render PRIVATE ves_headless ves_io ves_warnings)
 
-add_executable(vesalius-bench BenchMain.cpp LoadBench.cpp)
+add_executable(vesalius-bench BenchMain.cpp LoadBench.cpp SliceBench.cpp)
 # --interaction drives the real window (src/app), the rest is headless.
 target_link_libraries(vesalius-bench PRIVATE ves_headless ves_app ves_io ves_warnings)
 
