@@ -6,7 +6,7 @@
 // Input: left click selects the structure and moves the crosshair there (left drag keeps moving
 // it), wheel / PageUp / PageDown / arrow keys step one voxel (Shift: ten), Ctrl + wheel zooms
 // about the cursor, middle or Shift + left drag pans, right drag sets window and level, a right
-// click without a drag opens the view's menu, double-click or Home-on-the-view resets the zoom.
+// click without a drag opens the view's menu (Reset zoom), a double-click resets the zoom.
 #include <cstdint>
 #include <optional>
 #include <string>

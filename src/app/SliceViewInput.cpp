@@ -143,9 +143,6 @@ void SliceView::keyPressEvent(QKeyEvent* event)
     case Qt::Key_Down:
         step(-amount);
         break;
-    case Qt::Key_Home:
-        resetZoom();
-        break;
     default:
         QWidget::keyPressEvent(event);
         return;
