@@ -34,6 +34,7 @@ add_executable(ves_unit_tests
   unit/io/SessionTest.cpp
   unit/io/SlicerSegmentationTest.cpp
   unit/io/TotalSegmentatorTest.cpp
+  unit/io/TotalSegmentatorTextTest.cpp
   unit/io/UnusualVolumeFilesTest.cpp
   unit/io/VolumeIOTest.cpp
   unit/labels/ConvexHullTest.cpp
@@ -44,6 +45,7 @@ add_executable(ves_unit_tests
   unit/labels/LabelLayoutTest.cpp
   unit/labels/LayoutGeometryTest.cpp
   unit/labels/SegmentAnchorsTest.cpp
+  unit/model/AnatomyExportTest.cpp
   unit/model/AnatomyTest.cpp
   unit/model/CameraTest.cpp
   unit/model/LensDefaultsTest.cpp
@@ -51,6 +53,7 @@ add_executable(ves_unit_tests
   unit/model/SegmentFramingTest.cpp
   unit/model/TransferFunctionTest.cpp
   unit/model/VolumeTest.cpp
+  unit/phantom/PhantomAnatomyTest.cpp
   unit/phantom/PhantomTest.cpp
   unit/quiz/QuizTest.cpp
   unit/raycast/BoxFilterTest.cpp

@@ -66,7 +66,11 @@ void AnatomyTreeModel::rebuild(const Anatomy& anatomy, const std::string& langua
                 auto* item = new QStandardItem(QString::fromStdString(localized(label.caption, language)));
                 item->setData(QVariant::fromValue<qlonglong>(label.id), kLabelRole);
                 item->setData(QString::fromStdString(localized(label.info, language)), kInfoRole);
-                item->setData(searchText(label.caption, label.synonyms), kSearchRole);
+                item->setData(searchText(label.caption, label.allSynonyms()), kSearchRole);
+                QStringList synonyms;
+                for (const std::string& s : localized(label.synonyms, language))
+                    synonyms << QString::fromStdString(s);
+                item->setData(synonyms, kSynonymsRole);
                 item->setData("label:" + QString::number(label.id), kKeyRole);
                 item->setEditable(false);
                 const int segment = m_scene.segmentOfLabel(label.id);

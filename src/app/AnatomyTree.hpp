@@ -22,6 +22,8 @@ public:
     // shown: "label:ID" for a label, "group:I/J/..." (indices in the description) for a group,
     // "unlabelled" for the unlabelled tissue.
     static constexpr int kKeyRole = Qt::UserRole + 4;
+    // Synonyms of a label in the caption language (QStringList; the English ones where it has none).
+    static constexpr int kSynonymsRole = Qt::UserRole + 5;
 
     AnatomyTreeModel(Scene& scene, QObject* parent = nullptr);
     // Builds the tree from the description, captions and info in `language` ("" = default).

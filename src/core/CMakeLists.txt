@@ -7,11 +7,12 @@
 configure_file(Version.hpp.in ${CMAKE_BINARY_DIR}/generated/core/Version.hpp @ONLY)
 
 ves_embed_files(ves_anatomy_data anatomyResource ${CMAKE_SOURCE_DIR}/anatomy
-  phantom.xml totalsegmentator_classes.tsv)
+  phantom.xml totalsegmentator_classes.tsv totalsegmentator_text.tsv)
 
 add_library(ves_core STATIC
   SettingRanges.cpp
   model/Anatomy.cpp
+  model/AnatomyExport.cpp
   model/Camera.cpp
   model/RenderSettingsSchema.cpp
   model/Scene.cpp
@@ -67,6 +68,7 @@ add_library(ves_io STATIC
   io/SessionFile.cpp
   io/SlicerSegmentation.cpp
   io/TotalSegmentator.cpp
+  io/TotalSegmentatorText.cpp
   io/VolumeIO.cpp
   io/VoxelDecoding.cpp
   io/VtiHeader.cpp

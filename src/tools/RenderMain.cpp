@@ -19,10 +19,12 @@
 
 #include "core/SettingRanges.hpp"
 #include "core/Version.hpp"
+#include "core/io/AtomicFile.hpp"
 #include "core/io/Dataset.hpp"
 #include "core/io/DatasetProbe.hpp"
 #include "core/io/SessionFile.hpp"
 #include "core/labels/LabelCoherence.hpp"
+#include "core/model/AnatomyExport.hpp"
 #include "core/model/RenderSettingsSchema.hpp"
 #include "core/slice/SliceImage.hpp"
 #include "core/util/HugePageMalloc.hpp"
@@ -61,7 +63,10 @@ options:
   --layout-out FILE.json    write the label placement (segment, caption, anchor, box, leader line)
   --select NAME|ID          the selected structure: outlined in the selection colour, brightened,
                             the most important one for the lens, always labelled when visible
-  --language LANG           caption language of the description (e.g. la, sv; default English)
+  --language LANG           caption language of the description (e.g. la, sv, de; default English)
+  --anatomy-out FILE.xml    write the effective anatomy description of the data (captions and
+                            synonyms per language, info, colours, states, groups; the format of
+                            --anatomy); renders nothing unless --out or another output is given
   --font-px N               caption size in pixels (default 13)
   --label-coherence DEG     orbit DEG degrees in 1-degree steps with labels; prints the mean label
                             displacement per degree with and without the previous layout (L3)
@@ -92,6 +97,8 @@ struct Options {
     int width = 512, height = 512;
     std::optional<ves::StandardView> view;
     std::string out = "vesalius.png";
+    bool outGiven = false;
+    std::string anatomyOut;
     int frames = 0;
     std::vector<double> lens;
     // Render settings given on the command line, in order: applied over the session's.
@@ -298,6 +305,9 @@ Options parse(int argc, char** argv)
             o.sliceStyleGiven = true;
         } else if (arg == "--out") {
             o.out = value();
+            o.outGiven = true;
+        } else if (arg == "--anatomy-out") {
+            o.anatomyOut = value();
         } else if (arg == "--frames") {
             o.frames = static_cast<int>(parseNumber(arg, value(), ves::ranges::kFrameCount));
         } else {
@@ -559,6 +569,21 @@ int main(int argc, char** argv)
             std::cerr << "warning: " << w << "\n";
         applyOptions(options, data, scene);
         applySelection(options, data, scene);
+        if (!options.anatomyOut.empty()) {
+            const ves::Anatomy effective = ves::effectiveAnatomy(data.anatomy, scene);
+            try {
+                ves::writeFileAtomically(options.anatomyOut, ves::writeAnatomyXml(effective));
+            } catch (const std::exception& e) {
+                throw std::runtime_error(std::string("--anatomy-out: ") + e.what() +
+                                         "; give a file in a folder you can write to");
+            }
+            std::cout << "wrote " << options.anatomyOut << " (" << effective.labelCount() << " structures)\n";
+            const bool renderWanted = options.outGiven || options.frames > 0 || !options.idMapOut.empty() ||
+                                      !options.layoutOut.empty() || options.labelsOverlay ||
+                                      options.labelCoherenceDegrees > 0 || options.slice;
+            if (!renderWanted)
+                return 0;
+        }
         if (options.slice)
             return renderSliceImage(options, data, scene);
         glm::dvec3 centre;

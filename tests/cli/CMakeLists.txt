@@ -38,6 +38,15 @@ ves_cli_test(NAME cli.frames_prints_median LABELS gpu
 ves_cli_test(NAME cli.bad_input_fails_with_message COMMAND vesalius-render --ct ${_out}/missing.nii WILL_FAIL)
 ves_cli_test(NAME cli.bad_input_message
              COMMAND sh -c "$<TARGET_FILE:vesalius-render> --ct /nonexistent/ct.nii 2>&1 | grep -q 'ct.nii: file or folder not found'")
+# --anatomy-out: descriptions, languages and states of a TotalSegmentator data set, the round trip
+# through --anatomy, and the message for an unwritable path (no GL needed: it renders nothing).
+ves_cli_test(NAME cli.anatomy_out_round_trips
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/anatomy-out.sh $<TARGET_FILE:vesalius-render> ${_out}
+             PASS_REGULAR_EXPRESSION "anatomy-out: ok")
+ves_cli_test(NAME cli.anatomy_out_of_the_phantom COMMAND sh -c "\
+$<TARGET_FILE:vesalius-render> --phantom --phantom-voxel-mm 8 --anatomy-out ${_out}/cli-phantom-anatomy.xml && \
+grep -q '<caption lang=\"de\">Leber</caption>' ${_out}/cli-phantom-anatomy.xml && \
+grep -q '<name lang=\"de\">Rumpfphantom</name>' ${_out}/cli-phantom-anatomy.xml")
 ves_cli_test(NAME cli.labels_overlay_and_layout_json LABELS gpu
              COMMAND sh -c "$<TARGET_FILE:vesalius-render> --phantom --phantom-voxel-mm 4 --size 480x360 --labels-overlay --select Liver --out ${_out}/cli-labels.png --layout-out ${_out}/cli-layout.json && grep -q '\"caption\": \"Liver\", .*\"selected\": true' ${_out}/cli-layout.json")
 ves_cli_test(NAME cli.label_coherence_prints_figures LABELS gpu

@@ -253,7 +253,7 @@ public:
         anatomy->forEachLabel([&](const AnatomyLabel& label) {
             for (const auto& [language, caption] : label.caption)
                 add(label, caption);
-            for (const std::string& synonym : label.synonyms)
+            for (const std::string& synonym : label.allSynonyms())
                 add(label, synonym);
         });
         m_available = true;

@@ -14,6 +14,7 @@
 
 #include "core/Error.hpp"
 #include "core/Resources.hpp"
+#include "core/io/TotalSegmentatorText.hpp"
 #include "core/util/Strings.hpp"
 
 namespace ves {
@@ -25,39 +26,13 @@ const std::string kTableSource = "anatomy/totalsegmentator_classes.tsv";
 // Table rows with this system go to the same group as unknown class names.
 const std::string kOtherSystem = "Other";
 const std::string kOtherGroup = "Other structures";
+const std::string kRootGroup = "Body";
 
 // Display order of the body systems; systems the table names beyond these follow in table order,
 // "Other structures" is always last.
 const std::array<std::string_view, 9> kSystemOrder = {
     "Digestive system", "Urinary system",  "Reproductive system", "Circulatory system", "Respiratory system",
     "Skeletal system",  "Muscular system", "Endocrine system",    "Nervous system",
-};
-
-// Latin names of the groups the table uses (the table itself has Latin names for labels only).
-const std::map<std::string, std::string, std::less<>> kGroupLatin = {
-    {"Body", "Corpus humanum"},
-    {"Digestive system", "Systema digestorium"},
-    {"Urinary system", "Systema urinarium"},
-    {"Reproductive system", "Systema genitale"},
-    {"Circulatory system", "Systema cardiovasculare"},
-    {"Respiratory system", "Systema respiratorium"},
-    {"Skeletal system", "Systema skeletale"},
-    {"Muscular system", "Systema musculare"},
-    {"Endocrine system", "Glandulae endocrinae"},
-    {"Nervous system", "Systema nervosum"},
-    {"Heart", "Cor"},
-    {"Arteries", "Arteriae"},
-    {"Veins", "Venae"},
-    {"Lymphoid organs", "Organa lymphoidea"},
-    {"Lungs", "Pulmones"},
-    {"Skull", "Cranium"},
-    {"Vertebral column", "Columna vertebralis"},
-    {"Thoracic cage", "Compages thoracis"},
-    {"Ribs", "Costae"},
-    {"Pelvis", "Pelvis"},
-    {"Upper limb", "Membrum superius"},
-    {"Lower limb", "Membrum inferius"},
-    {"Gluteal muscles", "Musculi glutei"},
 };
 
 enum class IntParse { Ok, NotInteger, OutOfRange };
@@ -267,6 +242,29 @@ ClassTable parseClassTable(std::string_view text, const std::string& sourceName)
     return table;
 }
 
+// Every key of the text table names a class or a group of the class table (a typo there would
+// silently lose a description). Throws LoadError naming the line of the text table.
+void checkTextKeys(const ClassTable& table, const TotalSegmentatorTexts& texts)
+{
+    const std::string textSource = "anatomy/totalsegmentator_text.tsv";
+    for (const auto& [name, text] : texts.classes)
+        if (const TableEntry* e = table.find(name); !e || e->name != name)
+            throw LoadError(textSource + ":" + std::to_string(text.firstLine) + ": '" + name +
+                            "' is not a class name of " + kTableSource +
+                            "; use the class name exactly as the class table spells it, or "
+                            "'group:<name>' for a group, and rebuild");
+    std::vector<std::string> groups = {kRootGroup, kOtherGroup};
+    for (const TableEntry& e : table.entries) {
+        groups.push_back(e.system);
+        groups.insert(groups.end(), e.subgroups.begin(), e.subgroups.end());
+    }
+    for (const auto& [name, text] : texts.groups)
+        if (std::find(groups.begin(), groups.end(), name) == groups.end())
+            throw LoadError(textSource + ":" + std::to_string(text.firstLine) + ": group '" + name +
+                            "' is not a system or subgroup of " + kTableSource + " (nor '" + kRootGroup + "' or '" +
+                            kOtherGroup + "'); fix the key and rebuild");
+}
+
 // The table, parsed once. Throws LoadError when the build did not embed it or it is malformed (both
 // build defects); a throwing initialisation is retried on the next call.
 const ClassTable& classTable()
@@ -276,19 +274,24 @@ const ClassTable& classTable()
         if (text.empty())
             throw LoadError(kTableSource + " is not embedded in this build, so TotalSegmentator class names cannot be "
                                            "grouped; rebuild (src/core/CMakeLists.txt embeds it via ves_embed_files)");
-        return parseClassTable(text, kTableSource);
+        ClassTable parsed = parseClassTable(text, kTableSource);
+        checkTextKeys(parsed, totalSegmentatorTexts());
+        return parsed;
     }();
     return table;
 }
 
 // ---- Building the description ----
 
+// A group named `name` in English, with its Latin, Swedish, German... names and descriptions from
+// the text table.
 AnatomyGroup makeGroup(const std::string& name)
 {
     AnatomyGroup group;
     group.name[""] = name;
-    if (const auto it = kGroupLatin.find(name); it != kGroupLatin.end())
-        group.name["la"] = it->second;
+    const auto& groups = totalSegmentatorTexts().groups;
+    if (const auto it = groups.find(name); it != groups.end())
+        applyStructureText(it->second, group);
     return group;
 }
 
@@ -311,8 +314,9 @@ void addSynonym(AnatomyLabel& label, const std::string& synonym)
 {
     if (synonym.empty() || synonym == label.defaultCaption())
         return;
-    if (std::find(label.synonyms.begin(), label.synonyms.end(), synonym) == label.synonyms.end())
-        label.synonyms.push_back(synonym);
+    std::vector<std::string>& english = label.synonyms[""];
+    if (std::find(english.begin(), english.end(), synonym) == english.end())
+        english.push_back(synonym);
 }
 
 AnatomyLabel knownLabel(const SegmentClass& cls, const TableEntry& e)
@@ -322,12 +326,19 @@ AnatomyLabel knownLabel(const SegmentClass& cls, const TableEntry& e)
     label.caption[""] = e.caption;
     if (!e.latin.empty())
         label.caption["la"] = e.latin;
-    const std::string system = e.system == kOtherSystem ? kOtherGroup : e.system;
-    label.info[""] = system + sideInfo(sideOfClass(cls.name)) + ".";
     label.color = e.color;
     addSynonym(label, std::string(bareClassName(cls.name)));
     for (const std::string& s : e.synonyms)
         addSynonym(label, s);
+    // The description and the other languages; without a description (a table row added without
+    // one) the info says at least where the structure belongs.
+    const auto& texts = totalSegmentatorTexts().classes;
+    if (const auto it = texts.find(e.name); it != texts.end())
+        applyStructureText(it->second, label);
+    if (!label.info.count("")) {
+        const std::string system = e.system == kOtherSystem ? kOtherGroup : e.system;
+        label.info[""] = system + sideInfo(sideOfClass(cls.name)) + ".";
+    }
     return label;
 }
 
@@ -514,6 +525,11 @@ bool isKnownTotalSegmentatorClass(const std::string& className)
     return classTable().find(className) != nullptr;
 }
 
+void checkTotalSegmentatorTextKeys(const TotalSegmentatorTexts& texts)
+{
+    checkTextKeys(classTable(), texts);
+}
+
 Anatomy buildTotalSegmentatorAnatomy(const std::vector<SegmentClass>& classes)
 {
     const ClassTable& table = classTable();
@@ -557,8 +573,6 @@ Anatomy buildTotalSegmentatorAnatomy(const std::vector<SegmentClass>& classes)
                                   : AnatomyRole::Unspecified;
     }
     systems.push_back(makeGroup(kOtherGroup)); // no role: guessed from each name
-    systems.back().info[""] = "Structures outside the body systems, and class names the TotalSegmentator class "
-                              "table does not know (captions made from the names).";
 
     for (const Placed& p : known) {
         const auto sys = std::find(systemNames.begin(), systemNames.end(), p.entry->system);
@@ -572,8 +586,7 @@ Anatomy buildTotalSegmentatorAnatomy(const std::vector<SegmentClass>& classes)
         systems.back().labels.push_back(unknownLabel(*p.cls, generated++));
 
     Anatomy anatomy;
-    anatomy.root = makeGroup("Body");
-    anatomy.root.info[""] = "Structures segmented by TotalSegmentator, grouped by body system.";
+    anatomy.root = makeGroup(kRootGroup);
     // Subgroups exist only once a label was put in them, so only system groups can be empty.
     for (AnatomyGroup& g : systems)
         if (!g.labels.empty() || !g.groups.empty())

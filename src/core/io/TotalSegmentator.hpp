@@ -2,7 +2,9 @@
 // Import of TotalSegmentator output (feature D2): class names become a description grouped by
 // body system with readable captions and distinct colours. The class-to-system table is the data
 // file anatomy/totalsegmentator_classes.tsv (embedded at build time), covering the 104-class v1
-// and the 117-class v2 "total" schemes.
+// and the 117-class v2 "total" schemes. Descriptions and the Swedish and German captions and
+// synonyms come from anatomy/totalsegmentator_text.tsv (core/io/TotalSegmentatorText.hpp), group
+// names in Latin too.
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -41,5 +43,11 @@ Anatomy buildTotalSegmentatorAnatomy(const std::vector<SegmentClass>& classes);
 
 // True when the class name is in the embedded table.
 bool isKnownTotalSegmentatorClass(const std::string& className);
+
+struct TotalSegmentatorTexts;
+// Throws LoadError (naming the text table's line) when a key of `texts` is neither a class name of
+// the embedded class table, spelled exactly so, nor one of its groups ("Body", the systems, their
+// subgroups, "Other structures"). The embedded texts are checked so when the table is first used.
+void checkTotalSegmentatorTextKeys(const TotalSegmentatorTexts& texts);
 
 } // namespace ves

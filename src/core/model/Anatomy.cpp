@@ -175,7 +175,7 @@ struct Parser {
         label.role = readRole(node, "label " + idText);
         for (const pugi::xml_node s : node.children("synonym"))
             if (const std::string t = trimmed(s.text().get()); !t.empty())
-                label.synonyms.push_back(t);
+                label.synonyms[s.attribute("lang").as_string()].push_back(t);
         return label;
     }
 
@@ -254,8 +254,13 @@ void writeGroup(pugi::xml_node node, const AnatomyGroup& group)
             o << *label.opacity;
             l.append_child("opacity").text().set(o.str().c_str());
         }
-        for (const std::string& s : label.synonyms)
-            l.append_child("synonym").text().set(s.c_str());
+        for (const auto& [lang, names] : label.synonyms) // "" (the default) sorts first
+            for (const std::string& s : names) {
+                pugi::xml_node n = l.append_child("synonym");
+                if (!lang.empty())
+                    n.append_attribute("lang").set_value(lang.c_str());
+                n.text().set(s.c_str());
+            }
         if (!label.initialState.empty())
             l.append_child("state").text().set(label.initialState.c_str());
         if (label.role != AnatomyRole::Unspecified)
@@ -328,10 +333,27 @@ std::string localized(const LocalizedText& text, const std::string& language)
     return text.empty() ? std::string() : text.begin()->second;
 }
 
+std::vector<std::string> localized(const LocalizedList& lists, const std::string& language)
+{
+    if (auto it = lists.find(language); it != lists.end() && !it->second.empty())
+        return it->second;
+    if (auto it = lists.find(""); it != lists.end())
+        return it->second;
+    return {};
+}
+
 const std::string& AnatomyLabel::defaultCaption() const
 {
     const auto it = caption.find("");
     return it == caption.end() ? kEmpty : it->second;
+}
+
+std::vector<std::string> AnatomyLabel::allSynonyms() const
+{
+    std::vector<std::string> all;
+    for (const auto& [lang, names] : synonyms)
+        all.insert(all.end(), names.begin(), names.end());
+    return all;
 }
 
 const std::string& AnatomyGroup::defaultName() const

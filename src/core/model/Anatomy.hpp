@@ -4,7 +4,7 @@
 //   <group><name>Digestive system</name><name lang="la">Systema digestorium</name><info>...</info>
 //     <label><id>5</id><caption>Liver</caption><caption lang="la">Hepar</caption>
 //       <info>...</info><color>#a0522d</color><opacity>0.8</opacity><synonym>Hepar</synonym>
-//       <state>visible</state>
+//       <synonym lang="de">Leber</synonym><state>visible</state>
 //     </label>
 // <state> (visible, ghosted or hidden) is the state the structure starts in; default visible.
 //   </group>
@@ -13,7 +13,8 @@
 // covers and surrounds) gets a low default importance, focus (organs, vessels) a high one. A
 // label without a role takes that of its nearest group with one; without any, resolveRoles
 // guesses from the names (see there).
-// A caption or name without `lang` is the default (English) text.
+// A caption, name, info or synonym without `lang` is the default (English) text. The format is
+// documented in docs/ANATOMY_FORMAT.md.
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -31,6 +32,10 @@ namespace ves {
 // Text in several languages; the entry with key "" is the default (English).
 using LocalizedText = std::map<std::string, std::string>;
 std::string localized(const LocalizedText& text, const std::string& language);
+// Lists of names in several languages (synonyms); key "" is the default (English) list.
+using LocalizedList = std::map<std::string, std::vector<std::string>>;
+// The list in `language`; when it has none there, the default list (possibly empty).
+std::vector<std::string> localized(const LocalizedList& lists, const std::string& language);
 
 // What a structure is to the focus lens: see the <role> element above.
 enum class AnatomyRole { Unspecified, Context, Focus };
@@ -42,14 +47,16 @@ struct AnatomyLabel {
     LocalizedText info;
     std::optional<glm::vec3> color; // linear 0..1 RGB
     std::optional<float> opacity;   // 0..1
-    std::vector<std::string> synonyms;
-    std::string initialState; // "", "visible", "ghosted" or "hidden"
+    LocalizedList synonyms;         // other names per language, for search and the info box
+    std::string initialState;       // "", "visible", "ghosted" or "hidden"
     AnatomyRole role = AnatomyRole::Unspecified;
     bool generated = false; // created for a label value the description lacked
     bool empty = false;     // described, but absent from the label map
     int sourceLine = 0;
 
     const std::string& defaultCaption() const;
+    // Synonyms of every language, default language first (what search matches).
+    std::vector<std::string> allSynonyms() const;
 };
 
 struct AnatomyGroup {

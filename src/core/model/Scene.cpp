@@ -200,7 +200,8 @@ std::vector<std::size_t> segmentsMatching(const Anatomy& anatomy, const Scene& s
     } else {
         const std::string q = toLowerAscii(query);
         anatomy.forEachLabel([&](const AnatomyLabel& l) {
-            if (textMatches(l.caption, q) || std::any_of(l.synonyms.begin(), l.synonyms.end(),
+            const std::vector<std::string> synonyms = l.allSynonyms();
+            if (textMatches(l.caption, q) || std::any_of(synonyms.begin(), synonyms.end(),
                                                          [&](const std::string& s) { return toLowerAscii(s) == q; }))
                 ids.push_back(l.id);
         });

@@ -15,7 +15,7 @@ AnatomyLabel label(std::int64_t id, const std::string& caption, std::vector<std:
     AnatomyLabel l;
     l.id = id;
     l.caption[""] = caption;
-    l.synonyms = std::move(synonyms);
+    l.synonyms[""] = std::move(synonyms);
     return l;
 }
 

@@ -12,6 +12,7 @@
 
 #include <glm/glm.hpp>
 
+#include "TotalSegmentatorClassNames.hpp"
 #include "core/Error.hpp"
 #include "core/io/TotalSegmentator.hpp"
 
@@ -26,51 +27,8 @@ using ves::SegmentClass;
 const std::filesystem::path kRealClasses =
     std::filesystem::path(VES_TEST_DATA_DIR) / "totalseg-abdomen" / "classes.tsv";
 
-// The blank-separated words of `text`.
-std::vector<std::string> words(const std::string& text)
-{
-    std::istringstream in(text);
-    std::vector<std::string> out;
-    for (std::string w; in >> w;)
-        out.push_back(w);
-    return out;
-}
-
-// TotalSegmentator v1 "total" task, ids 1..104 in order.
-const std::vector<std::string> kV1Classes = words(
-    "spleen kidney_right kidney_left gallbladder liver stomach aorta inferior_vena_cava portal_vein_and_splenic_vein "
-    "pancreas adrenal_gland_right adrenal_gland_left lung_upper_lobe_left lung_lower_lobe_left lung_upper_lobe_right "
-    "lung_middle_lobe_right lung_lower_lobe_right vertebrae_L5 vertebrae_L4 vertebrae_L3 vertebrae_L2 vertebrae_L1 "
-    "vertebrae_T12 vertebrae_T11 vertebrae_T10 vertebrae_T9 vertebrae_T8 vertebrae_T7 vertebrae_T6 vertebrae_T5 "
-    "vertebrae_T4 vertebrae_T3 vertebrae_T2 vertebrae_T1 vertebrae_C7 vertebrae_C6 vertebrae_C5 vertebrae_C4 "
-    "vertebrae_C3 vertebrae_C2 vertebrae_C1 esophagus trachea heart_myocardium heart_atrium_left heart_ventricle_left "
-    "heart_atrium_right heart_ventricle_right pulmonary_artery brain iliac_artery_left iliac_artery_right "
-    "iliac_vena_left iliac_vena_right small_bowel duodenum colon rib_left_1 rib_left_2 rib_left_3 rib_left_4 "
-    "rib_left_5 rib_left_6 rib_left_7 rib_left_8 rib_left_9 rib_left_10 rib_left_11 rib_left_12 rib_right_1 "
-    "rib_right_2 rib_right_3 rib_right_4 rib_right_5 rib_right_6 rib_right_7 rib_right_8 rib_right_9 rib_right_10 "
-    "rib_right_11 rib_right_12 humerus_left humerus_right scapula_left scapula_right clavicula_left clavicula_right "
-    "femur_left femur_right hip_left hip_right sacrum face gluteus_maximus_left gluteus_maximus_right "
-    "gluteus_medius_left gluteus_medius_right gluteus_minimus_left gluteus_minimus_right autochthon_left "
-    "autochthon_right iliopsoas_left iliopsoas_right urinary_bladder");
-
-// TotalSegmentator v2 "total" task, ids 1..117 in order.
-const std::vector<std::string> kV2Classes = words(
-    "spleen kidney_right kidney_left gallbladder liver stomach pancreas adrenal_gland_right adrenal_gland_left "
-    "lung_upper_lobe_left lung_lower_lobe_left lung_upper_lobe_right lung_middle_lobe_right lung_lower_lobe_right "
-    "esophagus trachea thyroid_gland small_bowel duodenum colon urinary_bladder prostate kidney_cyst_left "
-    "kidney_cyst_right sacrum vertebrae_S1 vertebrae_L5 vertebrae_L4 vertebrae_L3 vertebrae_L2 vertebrae_L1 "
-    "vertebrae_T12 vertebrae_T11 vertebrae_T10 vertebrae_T9 vertebrae_T8 vertebrae_T7 vertebrae_T6 vertebrae_T5 "
-    "vertebrae_T4 vertebrae_T3 vertebrae_T2 vertebrae_T1 vertebrae_C7 vertebrae_C6 vertebrae_C5 vertebrae_C4 "
-    "vertebrae_C3 vertebrae_C2 vertebrae_C1 heart aorta pulmonary_vein brachiocephalic_trunk subclavian_artery_right "
-    "subclavian_artery_left common_carotid_artery_right common_carotid_artery_left brachiocephalic_vein_left "
-    "brachiocephalic_vein_right atrial_appendage_left superior_vena_cava inferior_vena_cava "
-    "portal_vein_and_splenic_vein iliac_artery_left iliac_artery_right iliac_vena_left iliac_vena_right humerus_left "
-    "humerus_right scapula_left scapula_right clavicula_left clavicula_right femur_left femur_right hip_left "
-    "hip_right spinal_cord gluteus_maximus_left gluteus_maximus_right gluteus_medius_left gluteus_medius_right "
-    "gluteus_minimus_left gluteus_minimus_right autochthon_left autochthon_right iliopsoas_left iliopsoas_right brain "
-    "skull rib_left_1 rib_left_2 rib_left_3 rib_left_4 rib_left_5 rib_left_6 rib_left_7 rib_left_8 rib_left_9 "
-    "rib_left_10 rib_left_11 rib_left_12 rib_right_1 rib_right_2 rib_right_3 rib_right_4 rib_right_5 rib_right_6 "
-    "rib_right_7 rib_right_8 rib_right_9 rib_right_10 rib_right_11 rib_right_12 sternum costal_cartilages");
+using ves::test::kV1Classes;
+using ves::test::kV2Classes;
 
 std::vector<SegmentClass> numbered(const std::vector<std::string>& names)
 {
@@ -148,7 +106,8 @@ void expectAllInSystems(const std::vector<std::string>& names, std::size_t count
         ASSERT_NE(label, nullptr);
         EXPECT_EQ(label->defaultCaption(), ves::captionForClass(names[i]));
         EXPECT_TRUE(label->color.has_value());
-        EXPECT_NE(std::find(label->synonyms.begin(), label->synonyms.end(), names[i]), label->synonyms.end());
+        const std::vector<std::string> synonyms = label->allSynonyms();
+        EXPECT_NE(std::find(synonyms.begin(), synonyms.end(), names[i]), synonyms.end());
     }
 }
 
@@ -384,9 +343,9 @@ TEST(TotalSegmentator, AnatomyGroupsVertebraeUnderTheVertebralColumn)
     ASSERT_NE(kidney, nullptr);
     EXPECT_EQ(kidney->defaultCaption(), "Kidney (left)");
     EXPECT_EQ(kidney->caption.at("la"), "Ren sinister");
-    EXPECT_NE(kidney->info.at("").find("Urinary system"), std::string::npos);
-    EXPECT_NE(kidney->info.at("").find("left"), std::string::npos);
-    EXPECT_EQ(kidney->synonyms.front(), "kidney_left");
+    // The description of the text table (TotalSegmentatorTextTest checks all of them).
+    EXPECT_EQ(kidney->info.at("").rfind("The left kidney lies retroperitoneally", 0), 0u);
+    EXPECT_EQ(kidney->synonyms.at("").front(), "kidney_left");
     EXPECT_EQ(childNamed(anatomy.root, "Urinary system")->name.at("la"), "Systema urinarium");
 }
 

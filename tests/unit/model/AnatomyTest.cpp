@@ -50,9 +50,28 @@ TEST(Anatomy, ExtensionsRoundTrip)
     ASSERT_TRUE(l->color);
     EXPECT_NEAR(l->color->r, 0xa0 / 255.0, 1e-6);
     EXPECT_FLOAT_EQ(*l->opacity, 0.25f);
-    EXPECT_EQ(l->synonyms, (std::vector<std::string>{"Esophagus", "Gullet"}));
+    EXPECT_EQ(l->synonyms.at(""), (std::vector<std::string>{"Esophagus", "Gullet"}));
     EXPECT_EQ(b.languages(), (std::vector<std::string>{"", "de", "sv"}));
     EXPECT_EQ(l->initialState, "ghosted");
+}
+
+TEST(Anatomy, SynonymsAndInfoPerLanguageRoundTrip)
+{
+    const char* xml = R"(<group><name>Body</name>
+      <label><id>5</id><caption>Liver</caption><caption lang="de">Leber</caption>
+        <info>The largest internal organ.</info><info lang="sv">Kroppens största inre organ.</info>
+        <synonym>Hepar</synonym><synonym lang="de">Hepar</synonym><synonym lang="sv">Levern</synonym>
+        <synonym lang="de">Jecur</synonym></label></group>)";
+    const Anatomy b = parseAnatomyXml(writeAnatomyXml(parseAnatomyXml(xml, "x.xml")), "written.xml");
+    const AnatomyLabel* l = b.findLabel(5);
+    ASSERT_NE(l, nullptr);
+    EXPECT_EQ(l->synonyms.at(""), (std::vector<std::string>{"Hepar"}));
+    EXPECT_EQ(l->synonyms.at("de"), (std::vector<std::string>{"Hepar", "Jecur"}));
+    EXPECT_EQ(l->synonyms.at("sv"), (std::vector<std::string>{"Levern"}));
+    // Search sees every language, the default first.
+    EXPECT_EQ(l->allSynonyms(), (std::vector<std::string>{"Hepar", "Hepar", "Jecur", "Levern"}));
+    EXPECT_EQ(localized(l->info, "sv"), "Kroppens största inre organ.");
+    EXPECT_EQ(localized(l->info, "de"), "The largest internal organ."); // no German text: English
 }
 
 TEST(Anatomy, ErrorsNameTheLine)
