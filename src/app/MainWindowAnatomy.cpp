@@ -441,7 +441,12 @@ void MainWindow::showInfo(const QModelIndex& proxyIndex)
     const QModelIndex index = m_treeProxy->mapToSource(proxyIndex);
     const QString title = index.data(Qt::DisplayRole).toString().toHtmlEscaped();
     const QString info = index.data(AnatomyTreeModel::kInfoRole).toString().toHtmlEscaped();
-    m_info->setHtml(QString("<h3>%1</h3><p>%2</p>").arg(title, info));
+    // Other names in the caption language (what search finds the structure by).
+    const QStringList synonyms = index.data(AnatomyTreeModel::kSynonymsRole).toStringList();
+    const QString also = synonyms.isEmpty()
+                             ? QString()
+                             : QString("<p><i>%1</i></p>").arg(tr("Also: %1").arg(synonyms.join("; ").toHtmlEscaped()));
+    m_info->setHtml(QString("<h3>%1</h3><p>%2</p>%3").arg(title, info, also));
     const QVariant label = index.data(AnatomyTreeModel::kLabelRole);
     m_scene.selectedSegment = label.isValid() ? m_scene.segmentOfLabel(label.toLongLong()) : -1;
     // A body system: its members are highlighted in the view (the unlabelled tissue is no member).

@@ -206,10 +206,11 @@ void MainWindow::rebuildLanguageMenu()
             return tr("English (default)");
         if (code == "la")
             return tr("Latin");
+        // The language's own name beside it, so that a speaker finds it in any interface language.
         if (code == "sv")
-            return tr("Swedish");
+            return tr("Swedish (Svenska)");
         if (code == "de")
-            return tr("German");
+            return tr("German (Deutsch)");
         return QString::fromStdString(code);
     };
     for (const std::string& code : m_data ? m_data->anatomy.languages() : std::vector<std::string>{""}) {

@@ -255,6 +255,37 @@ private slots:
         QVERIFY(findItem("Liver") != nullptr);
     }
 
+    void germanFromTheLanguageMenuAppliesToTreeInfoAndSearch()
+    {
+        QAction* german = nullptr;
+        for (QAction* a : m_window->findChildren<QAction*>())
+            if (a->text() == "German (Deutsch)")
+                german = a;
+        QVERIFY2(german, "the caption-language menu offers no German");
+        german->trigger();
+        QVERIFY(german->isChecked());
+        QVERIFY(findItem("Leber") != nullptr);
+        QVERIFY(findItem("Verdauungssystem") != nullptr);
+        m_window->selectSegment(segmentOf("Leber"));
+        const QString info = m_window->infoView()->toPlainText();
+        QVERIFY2(info.startsWith("Leber"), qPrintable(info));
+        QVERIFY2(info.contains("The largest internal organ"), qPrintable(info)); // no German text: English
+        QVERIFY2(info.contains("Also: Hepar"), qPrintable(info));                // the German synonyms
+        // Search finds German and Swedish synonyms.
+        QLineEdit* search = m_window->searchField();
+        search->setText("zwerchfellmuskel");
+        QCOMPARE(visibleCaptions().filter("Zwerchfell").size(), 1);
+        QVERIFY(!visibleCaptions().contains("Leber"));
+        search->setText("mellang\u00e4rdet");
+        QVERIFY(visibleCaptions().contains("Zwerchfell"));
+        search->clear();
+        m_window->setLanguage("");
+        QVERIFY(findItem("Liver") != nullptr);
+        m_window->selectSegment(segmentOf("Liver"));
+        QVERIFY2(m_window->infoView()->toPlainText().contains("Also: Hepar"),
+                 qPrintable(m_window->infoView()->toPlainText()));
+    }
+
     void aQuizRoundInTheWindowHidesNamesAndScoresClicks()
     {
         QuizPanel* quiz = m_window->quizPanel();
