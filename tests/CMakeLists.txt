@@ -30,6 +30,7 @@ add_executable(ves_unit_tests
   unit/io/DicomTest.cpp
   unit/io/HostileCatalogueTest.cpp
   unit/io/NiftiCorpusTest.cpp
+  unit/io/SessionCutsTest.cpp
   unit/io/SessionMatchingTest.cpp
   unit/io/SessionTest.cpp
   unit/io/SlicerSegmentationTest.cpp
@@ -46,6 +47,7 @@ add_executable(ves_unit_tests
   unit/labels/SegmentAnchorsTest.cpp
   unit/model/AnatomyTest.cpp
   unit/model/CameraTest.cpp
+  unit/model/CutsTest.cpp
   unit/model/LensDefaultsTest.cpp
   unit/model/RenderSettingsSchemaTest.cpp
   unit/model/SegmentFramingTest.cpp
@@ -55,6 +57,7 @@ add_executable(ves_unit_tests
   unit/quiz/QuizTest.cpp
   unit/raycast/BoxFilterTest.cpp
   unit/raycast/CompositionStabilityTest.cpp
+  unit/raycast/CutCapsTest.cpp
   unit/raycast/ImageMetricsTest.cpp
   unit/raycast/LabelSmoothingTest.cpp
   unit/raycast/OccupancyGridTest.cpp

@@ -13,6 +13,7 @@
 //   sampleImportance, composite, importanceScaleAt   IMPORTANCE with MEASURE_INTENSITY,
 //                    MEASURE_GRADIENT, MEASURE_SILHOUETTE, MEASURE_SEGMENT; focusWeight  LENS
 //   finishRay        MEASURE_BACKGROUND
+//   clipRay, capCut  every variant (a loop over no planes when the scene has no cuts)
 // An effect's uniforms are declared with it, under its define; those several effects read are at
 // the top. The renderer's table of them (src/render/RayCastProgram.cpp) states the variants whose
 // code reads each one; linking a variant checks that the two agree, so a misspelt name fails there,
@@ -575,6 +576,72 @@ uvec2 rayId(RayState state)
 }
 #endif
 
+// --- Cuts (every variant): the ray's interval clipped by the removed half-spaces, and the cap ---
+
+// Texture space: p is removed where dot(xyz, p) > w (core/raycast/CutClipping.hpp). The renderer
+// checks at link time that the array holds kMaxClipHalfSpaces (core/model/Cuts.hpp).
+uniform vec4 u_clipPlanes[9];
+uniform int u_clipPlaneCount;
+// Normalized intensity: the cap window's low end and width, the threshold below which there is no
+// cap (air); w: 1 for label colours, 0 for CT grey.
+uniform vec4 u_cap;
+
+// What is left of the ray, in mm from its entry into the volume's box: [startMm, endMm) (empty
+// when endMm <= startMm); onCut when the start was moved onto a cut plane or crop face.
+struct Clip {
+    float startMm;
+    float endMm;
+    bool onCut;
+};
+
+Clip clipRay(Ray ray)
+{
+    Clip c = Clip(0.0, ray.lengthMm, false);
+    for (int i = 0; i < u_clipPlaneCount; ++i) {
+        vec4 plane = u_clipPlanes[i];
+        float removedAtEntry = dot(plane.xyz, ray.entry) - plane.w; // > 0: removed at t = 0
+        float perMm = dot(plane.xyz, ray.direction) / ray.lengthMm;
+        if (perMm == 0.0) {
+            if (removedAtEntry > 0.0)
+                c.endMm = -1.0; // parallel to the plane, on its removed side
+            continue;
+        }
+        float tMm = -removedAtEntry / perMm;
+        if (perMm > 0.0) {
+            c.endMm = min(c.endMm, tMm);
+        } else if (tMm > c.startMm) {
+            c.startMm = tMm;
+            c.onCut = true;
+        }
+    }
+    return c;
+}
+
+// The cap where the ray enters the kept part through a cut at tMm (docs/RENDERING.md, "Cuts"):
+// over tissue (intensity at least the threshold) an opaque, unshaded sample of the CT's grey
+// under the cap window, or of the visible structure's colour; over air nothing. Composited as the
+// ray's first sample, with the importance of the sample there, so that importance-aware
+// composition and the lens still show what matters behind it. True when the ray may stop.
+bool capCut(Ray ray, float tMm, inout RayState state)
+{
+    Sample s = sampleAt(ray.entry + ray.direction * (tMm / ray.lengthMm));
+    if (s.intensity < u_cap.z)
+        return false;
+    vec3 color = vec3(clamp((s.intensity - u_cap.x) / u_cap.y, 0.0, 1.0));
+    if (u_cap.w > 0.5 && s.labels.segment > 0 && s.classified.a > 0.0)
+        color = s.classified.rgb;
+    s.classified.a = 1.0;
+    recordId(state, s, tMm);
+    return composite(state, color, 1.0, sampleImportance(s, Surface(0.0, ray.viewDir, 0.0), 0.0));
+}
+
+// The first sample position at or after startMm on the ray's lattice (offset + k * step), so that
+// a cut leaves the samples it does not remove where they were.
+float firstSampleMm(float offsetMm, float startMm)
+{
+    return startMm > offsetMm ? offsetMm + ceil((startMm - offsetMm) / u_stepMm) * u_stepMm : offsetMm;
+}
+
 // --- The march ---
 
 RayState startRay(vec2 fragCoord)
@@ -597,7 +664,10 @@ RayResult marchRay(vec2 fragCoord)
         return RayResult(vec4(u_background, 1.0), noId());
     RayState state = startRay(fragCoord);
     if (ray.lengthMm > 0.0) {
-        for (float tMm = jitterOffset(fragCoord) * u_stepMm; tMm < ray.lengthMm; tMm += u_stepMm) {
+        Clip clip = clipRay(ray);
+        bool stopped = clip.onCut && clip.startMm < clip.endMm && capCut(ray, clip.startMm, state);
+        float firstMm = firstSampleMm(jitterOffset(fragCoord) * u_stepMm, clip.startMm);
+        for (float tMm = firstMm; !stopped && tMm < clip.endMm; tMm += u_stepMm) {
             vec3 p = ray.entry + ray.direction * (tMm / ray.lengthMm);
             if (skipEmptyBlock(ray, p, state, tMm))
                 continue;

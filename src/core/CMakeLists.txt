@@ -13,11 +13,14 @@ add_library(ves_core STATIC
   SettingRanges.cpp
   model/Anatomy.cpp
   model/Camera.cpp
+  model/CtWindow.cpp
+  model/Cuts.cpp
   model/RenderSettingsSchema.cpp
   model/Scene.cpp
   model/SegmentFraming.cpp
   model/TransferFunction.cpp
   model/Volume.cpp
+  raycast/CutClipping.cpp
   raycast/ImageMetrics.cpp
   raycast/LabelSmoothing.cpp
   raycast/OccupancyGrid.cpp
@@ -64,6 +67,7 @@ add_library(ves_io STATIC
   io/MetaImageHeader.cpp
   io/NiftiHeader.cpp
   io/NrrdHeader.cpp
+  io/SessionCuts.cpp
   io/SessionFile.cpp
   io/SlicerSegmentation.cpp
   io/TotalSegmentator.cpp

@@ -143,6 +143,9 @@ constexpr UniformSpec kUniforms[] = {
     {RayUniform::WeightBackground, "u_weightBackground", backgroundMeasure},
     {RayUniform::BlockVoxels, "u_blockVoxels", emptySpaceSkipping},
     {RayUniform::Tile, "u_tile", computePath},
+    {RayUniform::ClipPlanes, "u_clipPlanes[0]", always},
+    {RayUniform::ClipPlaneCount, "u_clipPlaneCount", always},
+    {RayUniform::Cap, "u_cap", always},
 };
 static_assert(std::size(kUniforms) == static_cast<std::size_t>(RayUniform::Count), "one entry per RayUniform");
 static_assert(
@@ -239,6 +242,15 @@ RayCastProgram::RayCastProgram(const ShaderVariant& variant, bool compute, GLuin
                                " is not an active uniform of the GLSL (misspelt, or read under another condition)");
         m_locations[static_cast<std::size_t>(spec.uniform)] = location;
     }
+    // The clip planes' array must hold what the cuts can produce (core/model/Cuts.hpp).
+    if (const GLuint index = glGetProgramResourceIndex(p, GL_UNIFORM, "u_clipPlanes[0]"); index != GL_INVALID_INDEX) {
+        const GLenum property = GL_ARRAY_SIZE;
+        GLint size = 0;
+        glGetProgramResourceiv(p, GL_UNIFORM, index, 1, &property, 1, nullptr, &size);
+        if (size != static_cast<GLint>(kMaxClipHalfSpaces))
+            problems.push_back("u_clipPlanes holds " + std::to_string(size) + " planes in the GLSL, the cuts need " +
+                               std::to_string(kMaxClipHalfSpaces));
+    }
     const auto checkUnits = [&](const auto& specs) {
         for (const UnitSpec& spec : specs) {
             if (!spec.readBy(variant, compute))
@@ -301,6 +313,7 @@ constexpr HelperSpec kHelpers[] = {
     {RayCastBindings::kLensHelper, "lens", lens},
     {RayCastBindings::kEmptySpaceSkippingHelper, "emptySpaceSkipping", emptySpaceSkipping},
     {RayCastBindings::kComputeTargetsHelper, "computeTargets", computePath},
+    {RayCastBindings::kCutsHelper, "cuts", always},
 };
 
 const char* helperName(RayCastBindings::Helper helper)
@@ -515,6 +528,22 @@ void RayCastBindings::emptySpaceSkipping(GLuint occupancy, GLuint blockImportanc
         bindTexture(VES_UNIT_BLOCK_IMPORTANCE, blockImportance);
     else if (blockImportance != 0)
         throw std::logic_error("RayCastBindings::emptySpaceSkipping: block importance without IMPORTANCE");
+}
+
+void RayCastBindings::cuts(const CutFrame& frame)
+{
+    begin(kCutsHelper);
+    if (frame.planes.size() > kMaxClipHalfSpaces)
+        throw std::logic_error("RayCastBindings::cuts: " + std::to_string(frame.planes.size()) +
+                               " clip planes, the shader holds " + std::to_string(kMaxClipHalfSpaces));
+    std::vector<glm::vec4> planes(kMaxClipHalfSpaces, glm::vec4(0.0f));
+    for (std::size_t i = 0; i < frame.planes.size(); ++i)
+        planes[i] = glm::vec4(frame.planes[i]);
+    glProgramUniform4fv(m_program.id(), m_program.location(RayUniform::ClipPlanes), static_cast<GLsizei>(planes.size()),
+                        glm::value_ptr(planes[0]));
+    const Setter set{m_program};
+    set(RayUniform::ClipPlaneCount, static_cast<int>(frame.planes.size()));
+    set(RayUniform::Cap, glm::vec4(frame.cap));
 }
 
 void RayCastBindings::computeTargets(const glm::ivec4& tile, GLuint colorImage, GLuint idImage)

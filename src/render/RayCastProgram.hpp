@@ -13,6 +13,7 @@
 #include <glm/glm.hpp>
 
 #include "core/model/Scene.hpp"
+#include "core/raycast/CutClipping.hpp"
 #include "core/raycast/ShaderVariant.hpp"
 #include "render/GlObjects.hpp"
 
@@ -49,6 +50,9 @@ enum class RayUniform : std::uint8_t {
     WeightBackground,
     BlockVoxels,
     Tile,
+    ClipPlanes,
+    ClipPlaneCount,
+    Cap,
     Count
 };
 
@@ -132,6 +136,9 @@ public:
     // EMPTY_SPACE_SKIPPING: the occupancy per block (3D) and, with IMPORTANCE, the bound on a
     // visible sample's measure per block (3D; pass 0 without IMPORTANCE).
     void emptySpaceSkipping(GLuint occupancy, GLuint blockImportance);
+    // Every variant: the cuts' removed half-spaces (texture space, at most kMaxClipHalfSpaces;
+    // none when the scene has no cuts) and the cap (core/raycast/CutClipping.hpp).
+    void cuts(const CutFrame& frame);
     // Compute path: the tile (x, y, width, height in pixels) and the images it writes: the colour
     // and, with ID_OUTPUT, the ID map.
     void computeTargets(const glm::ivec4& tile, GLuint colorImage, GLuint idImage);
@@ -156,6 +163,7 @@ public:
         kLensHelper = 1u << 10,
         kEmptySpaceSkippingHelper = 1u << 11,
         kComputeTargetsHelper = 1u << 12,
+        kCutsHelper = 1u << 13,
     };
 
 private:

@@ -463,6 +463,7 @@ void VolumeRenderer::renderDirect(const Scene& scene, const RenderTarget& target
         bind.ray({toFloat(glm::inverse(textureToClip)), glm::mat3(texToWorldDir), m_dims, static_cast<float>(stepMm)},
                  rs, m_entry.id(), m_exit.id(), m_intensity.id());
         bind.classification(m_tf.id(), m_tfRowsPerLayer, m_tfSegments.id());
+        bind.cuts(cutFrame(scene, m_textureToWorld));
         if (variant.has(kSmoothBoundaries))
             bind.smoothBoundaries(labelShare());
         else if (variant.has(kSegmented))

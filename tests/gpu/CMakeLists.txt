@@ -4,6 +4,7 @@ add_executable(ves_gpu_tests
   AnalyticCompositionGpuTest.cpp
   AnalyticImagesGpuTest.cpp
   CompositionGpuTest.cpp
+  CutPlanesGpuTest.cpp
   EdgeCasesGpuTest.cpp
   EmptySpaceSkippingGpuTest.cpp
   GridGeometryGpuTest.cpp

@@ -194,6 +194,11 @@ TEST(RayCastProgram, AMisspeltUniformSamplerOrConditionFailsTheLinkNamingIt)
                     "smoothstep(9.0 - 0.5 * soft, 9.0 + 0.5 * soft, d)"}},
                   ShaderVariant{kImportance | kMeasureIntensity | kLens});
     EXPECT_NE(condition.find("u_lens is not an active uniform"), std::string::npos) << condition;
+    // Fewer clip planes in the GLSL than the cuts can produce (core/model/Cuts.hpp).
+    const std::string planes =
+        linkError({{"lib/raymarch.glsl", "uniform vec4 u_clipPlanes[9];", "uniform vec4 u_clipPlanes[8];"}},
+                  ShaderVariant{kSegmented});
+    EXPECT_NE(planes.find("u_clipPlanes holds 8 planes in the GLSL, the cuts need 9"), std::string::npos) << planes;
 }
 
 TEST(RayCastProgram, TheVertexStageIsCompiledOncePerRendererNotPerVariant)
@@ -249,7 +254,11 @@ TEST(RayCastProgram, BindingsBindEachEffectsUnitsAndUnbindEveryOneAfterwards)
         bind.importance(settings, 1.0, 0.01);
         bind.segmentMeasure(segmentImportance.id());
         bind.lens(glm::vec4(1.0f));
-        EXPECT_THROW(bind.checkComplete(), std::logic_error); // skipping and the compute targets are missing
+        EXPECT_THROW(bind.checkComplete(), std::logic_error); // skipping, cuts and the compute targets are missing
+        CutFrame tooMany;
+        tooMany.planes.assign(kMaxClipHalfSpaces + 1, glm::dvec4(0.0));
+        EXPECT_THROW(bind.cuts(tooMany), std::logic_error); // more planes than u_clipPlanes holds
+        bind.cuts(CutFrame{});
         bind.emptySpaceSkipping(occupancy.id(), blockImportance.id());
         bind.computeTargets(glm::ivec4(0, 0, 1, 1), color.id(), id.id());
         EXPECT_NO_THROW(bind.checkComplete());
@@ -273,6 +282,8 @@ TEST(RayCastProgram, BindingsBindEachEffectsUnitsAndUnbindEveryOneAfterwards)
         EXPECT_THROW(bind.lens(glm::vec4(1.0f)), std::logic_error);
         EXPECT_THROW(bind.checkComplete(), std::logic_error);
         bind.nearestLabels(labels.id());
+        EXPECT_THROW(bind.checkComplete(), std::logic_error); // every variant reads the cuts
+        bind.cuts(CutFrame{});
         EXPECT_NO_THROW(bind.checkComplete());
         EXPECT_EQ(boundOn(VES_UNIT_LABELS), static_cast<GLint>(labels.id()));
         units |= bind.textureUnits();

@@ -13,6 +13,7 @@
 
 #include "core/SettingRanges.hpp"
 #include "core/io/AtomicFile.hpp"
+#include "core/io/SessionCuts.hpp"
 #include "core/model/RenderSettingsSchema.hpp"
 #include "core/util/Strings.hpp"
 #include "core/util/TextFile.hpp"
@@ -285,6 +286,7 @@ std::string writeSessionJson(const Scene& scene, const Anatomy* anatomy)
                    {"orientation_wxyz", {c.orientation.w, c.orientation.x, c.orientation.y, c.orientation.z}},
                    {"fov_y_degrees", c.fovYDegrees}};
     j["settings"] = settingsJson(scene.settings);
+    j["cuts"] = cutsJson(scene.cuts);
     j["lens"] = {{"enabled", scene.lens.enabled},
                  {"centre", {scene.lens.centre.x, scene.lens.centre.y}},
                  {"radius", scene.lens.radius},
@@ -330,7 +332,8 @@ void applySessionJson(Scene& scene, std::string_view text, const std::string& so
     }
     Diagnostics local;
     const Reader r(sourceName, local);
-    r.checkKeys(j, "", {"version", "camera", "settings", "lens", "selected_label", "selected_name", "segments"});
+    r.checkKeys(j, "",
+                {"version", "camera", "settings", "lens", "cuts", "selected_label", "selected_name", "segments"});
     if (!j.contains("version") || !j["version"].is_number_integer())
         r.fail("version", "is missing or not an integer; not a Vesalius session file");
     if (j["version"].get<long long>() > kVersion)
@@ -360,6 +363,8 @@ void applySessionJson(Scene& scene, std::string_view text, const std::string& so
     }
     if (j.contains("settings"))
         readSettings(r, j["settings"], next.settings);
+    if (j.contains("cuts"))
+        next.cuts = readCutsJson(j["cuts"], next.cuts, sourceName, local);
     if (j.contains("lens")) {
         const json& l = j["lens"];
         r.checkKeys(l, "lens", {"enabled", "centre", "radius", "soft_width"});

@@ -1,5 +1,5 @@
 #pragma once
-// Session files: the scene state (camera, segment states, selection, lens, render settings) as
+// Session files: the scene state (camera, segment states, selection, lens, cuts, render settings) as
 // JSON. Each segment is saved with its label value and, when the data names it, the structure's
 // default caption ("name"). Given the data's anatomy, a session is applied by name, so that a
 // session saved on one data set applies to another whose label values differ; entries without a

@@ -11,6 +11,7 @@
 
 #include "core/model/Anatomy.hpp"
 #include "core/model/Camera.hpp"
+#include "core/model/Cuts.hpp"
 #include "core/model/TransferFunction.hpp"
 #include "core/model/Volume.hpp"
 
@@ -110,6 +111,7 @@ struct Scene {
     std::vector<int> highlightedSegments;
     RenderSettings settings;
     FocusLens lens;
+    Cuts cuts; // cut planes, crop box and what their faces show (core/model/Cuts.hpp)
     Camera camera;
     // Counters observers compare to decide what to recompute.
     std::uint64_t revision = 0;

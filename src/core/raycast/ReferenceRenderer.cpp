@@ -12,6 +12,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/raycast/Composition.hpp"
+#include "core/raycast/CutClipping.hpp"
 #include "core/raycast/LabelSmoothing.hpp"
 
 namespace ves {
@@ -170,7 +171,38 @@ struct Frame {
     double gradientScale = 1.0;            // normalized gradient per mm that counts as |g| = 1
     double importanceBound = 0.0;
     glm::dvec4 lens{0.0}; // centre x, y, radius, soft width in pixels
+    CutFrame cuts;        // u_clipPlanes, u_cap
 };
+
+// clipRay() of the shader: the kept interval [start, end) in mm from the box entry, and whether
+// the start lies on a cut.
+struct Clip {
+    double startMm = 0.0, endMm = 0.0;
+    bool onCut = false;
+};
+
+Clip clipRay(const Frame& f, const glm::dvec3& entry, const glm::dvec3& direction, double lengthMm)
+{
+    Clip c{0.0, lengthMm, false};
+    for (const glm::dvec4& plane : f.cuts.planes) {
+        const glm::dvec3 n(plane);
+        const double removedAtEntry = glm::dot(n, entry) - plane.w;
+        const double perMm = glm::dot(n, direction) / lengthMm;
+        if (perMm == 0.0) {
+            if (removedAtEntry > 0.0)
+                c.endMm = -1.0;
+            continue;
+        }
+        const double tMm = -removedAtEntry / perMm;
+        if (perMm > 0.0) {
+            c.endMm = std::min(c.endMm, tMm);
+        } else if (tMm > c.startMm) {
+            c.startMm = tMm;
+            c.onCut = true;
+        }
+    }
+    return c;
+}
 
 // focusWeight() of the shader at window position (x, y) in pixels.
 double focusWeight(const Frame& f, double x, double y)
@@ -237,15 +269,11 @@ glm::dvec3 castRay(const Frame& f, const Scene& scene, const IntensityTexture& i
     const double importanceScale = rs.weights.global * focusWeight(f, fragX, fragY);
     if (lengthMm > 0.0) {
         const glm::dvec3 viewDir = glm::normalize(-(f.textureToWorldDir * rayTexture));
-        // The GPU accumulates tMm in float; here sample k is at exactly (k + 0.5) * step.
-        for (long k = 0;; ++k) {
-            const double tMm = (static_cast<double>(k) + 0.5) * f.stepMm;
-            if (!(tMm < lengthMm))
-                break;
-            const glm::dvec3 p = entry + rayTexture * (tMm / lengthMm);
-            const double value = intensity.sample(p);
-            int segment = 0;
-            double membership = 1.0;
+        // sampleAt() of the shader: the CT, the segment and the classified sample at p.
+        const auto sampleAt = [&](const glm::dvec3& p, double& value, int& segment, double& membership) {
+            value = intensity.sample(p);
+            segment = 0;
+            membership = 1.0;
             if (smooth) {
                 segment = smooth->segmentAt(p);
                 membership = smooth->membership(p, segment);
@@ -257,6 +285,56 @@ glm::dvec3 castRay(const Frame& f, const Scene& scene, const IntensityTexture& i
             glm::dvec4 classified = classifySample(f.tf, value, segment);
             if (smooth)
                 classified.a *= smoothstep(0.3, 0.7, membership); // the surface at membership 0.5
+            return classified;
+        };
+        // sampleImportance() and composite() of the shader; true when the ray may stop.
+        const auto composite = [&](const glm::dvec3& color, double alpha, double value, double gradientMagnitude,
+                                   double sil, int segment) {
+            if (e.has(kImportance)) {
+                double measure = 0.0;
+                if (e.has(kMeasureIntensity))
+                    measure += rs.weights.intensity * value;
+                if (e.has(kMeasureGradient))
+                    measure += rs.weights.gradient * gradientMagnitude;
+                if (e.has(kMeasureSilhouette))
+                    measure += rs.weights.silhouette * sil;
+                if (e.has(kMeasureSegment) && static_cast<std::size_t>(segment) < f.segmentImportance.size())
+                    measure += rs.weights.segment * f.segmentImportance[static_cast<std::size_t>(segment)];
+                compositeImportanceAware(ray, color, alpha, importanceScale * measure);
+                // The early exit of shaders/lib/raymarch.glsl, with the same slack.
+                return ray.alpha >= rs.ertThreshold &&
+                       ray.importance + importanceExitSlack(rs) >= importanceScale * f.importanceBound;
+            }
+            compositeFrontToBack(ray, color, alpha);
+            return ray.alpha >= rs.ertThreshold;
+        };
+        const Clip clip = clipRay(f, entry, rayTexture, lengthMm);
+        bool stopped = false;
+        if (clip.onCut && clip.startMm < clip.endMm) {
+            // capCut() of the shader: an opaque, unshaded first sample over tissue.
+            double value = 0.0, membership = 1.0;
+            int segment = 0;
+            const glm::dvec4 classified =
+                sampleAt(entry + rayTexture * (clip.startMm / lengthMm), value, segment, membership);
+            if (value >= f.cuts.cap.z) {
+                glm::dvec3 color(std::clamp((value - f.cuts.cap.x) / f.cuts.cap.y, 0.0, 1.0));
+                if (f.cuts.cap.w > 0.5 && segment > 0 && classified.a > 0.0)
+                    color = glm::dvec3(classified);
+                stopped = composite(color, 1.0, value, 0.0, 0.0, segment);
+            }
+        }
+        // The first sample at or after the clipped start on the lattice (k + 0.5) * step; the GPU
+        // accumulates tMm in float, here sample k is at exactly (k + 0.5) * step.
+        const long firstK =
+            clip.startMm > 0.5 * f.stepMm ? static_cast<long>(std::ceil(clip.startMm / f.stepMm - 0.5)) : 0;
+        for (long k = firstK; !stopped; ++k) {
+            const double tMm = (static_cast<double>(k) + 0.5) * f.stepMm;
+            if (!(tMm < clip.endMm))
+                break;
+            const glm::dvec3 p = entry + rayTexture * (tMm / lengthMm);
+            double value = 0.0, membership = 1.0;
+            int segment = 0;
+            const glm::dvec4 classified = sampleAt(p, value, segment, membership);
             if (classified.a <= 0.0)
                 continue; // only visible samples are shaded and composited
             glm::dvec3 color(classified);
@@ -288,26 +366,8 @@ glm::dvec3 castRay(const Frame& f, const Scene& scene, const IntensityTexture& i
                                      rs.silhouetteP);
             if (e.has(kSilhouetteDarkening))
                 color *= std::exp(-rs.silhouetteDarkening * sil);
-            if (e.has(kImportance)) {
-                double measure = 0.0;
-                if (e.has(kMeasureIntensity))
-                    measure += rs.weights.intensity * value;
-                if (e.has(kMeasureGradient))
-                    measure += rs.weights.gradient * gradientMagnitude;
-                if (e.has(kMeasureSilhouette))
-                    measure += rs.weights.silhouette * sil;
-                if (e.has(kMeasureSegment) && static_cast<std::size_t>(segment) < f.segmentImportance.size())
-                    measure += rs.weights.segment * f.segmentImportance[static_cast<std::size_t>(segment)];
-                compositeImportanceAware(ray, color, classified.a, importanceScale * measure);
-                // The early exit of shaders/lib/raymarch.glsl, with the same slack.
-                if (ray.alpha >= rs.ertThreshold &&
-                    ray.importance + importanceExitSlack(rs) >= importanceScale * f.importanceBound)
-                    break;
-            } else {
-                compositeFrontToBack(ray, color, classified.a);
-                if (ray.alpha >= rs.ertThreshold)
-                    break;
-            }
+            if (composite(color, classified.a, value, gradientMagnitude, sil, segment))
+                break;
         }
     }
     if (e.has(kMeasureBackground)) {
@@ -367,6 +427,7 @@ ReferenceImage renderReference(const Volume& ct, const LabelMap* labels, const S
     const double lensUnit = std::min(width, height);
     f.lens = {scene.lens.centre.x * width, scene.lens.centre.y * height, scene.lens.radius * lensUnit,
               scene.lens.softWidth * lensUnit};
+    f.cuts = cutFrame(scene, textureToWorld);
 
     const IntensityTexture intensity(ct);
     std::optional<SmoothLabels> smooth;

@@ -7,7 +7,8 @@
 //
 // It shares with the GPU renderer, rather than re-deriving, what decides the image: the effect set
 // (ShaderVariant::forScene), the TF table (buildTfTable, the very floats the GPU samples, read by classifySample), the
-// importance bound and the composition and shading formulas (Composition.hpp). Smooth boundaries
+// importance bound, the composition and shading formulas (Composition.hpp) and the cuts
+// (cutFrame: the clip half-spaces and the cap, core/raycast/CutClipping.hpp). Smooth boundaries
 // (R9) are modelled from their definition (the label shares of core/LabelSmoothing), without the
 // shader's one-fetch interior path and shared gradient fetches, so tests see those shortcuts.
 #include <vector>

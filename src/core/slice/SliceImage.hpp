@@ -9,24 +9,12 @@
 
 #include <glm/glm.hpp>
 
+#include "core/model/CtWindow.hpp"
 #include "core/model/Scene.hpp"
 #include "core/model/Volume.hpp"
 #include "core/slice/SliceGeometry.hpp"
 
 namespace ves {
-
-// A CT display window in Hounsfield units: grey 0 at level - width / 2, 255 at level + width / 2.
-struct CtWindow {
-    double widthHu = 400.0;
-    double levelHu = 40.0;
-};
-inline constexpr CtWindow kSoftTissueWindow{400.0, 40.0};
-inline constexpr CtWindow kLungWindow{1500.0, -600.0};
-inline constexpr CtWindow kBoneWindow{1800.0, 400.0};
-// "soft-tissue", "lung", "bone" or "W,L" (width > 0, both finite numbers); nullopt otherwise.
-std::optional<CtWindow> ctWindowFromString(const std::string& text);
-// The grey value of `hu` under `window`, 0..255 (rounded, clamped).
-std::uint8_t windowedGrey(double hu, const CtWindow& window);
 
 enum class SliceLabelMode { Fill, Outline, None };
 std::string toString(SliceLabelMode mode); // "fill", "outline", "none"
