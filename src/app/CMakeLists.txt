@@ -3,6 +3,7 @@ set(CMAKE_AUTOMOC ON)
 add_library(ves_app STATIC
   AnatomyTree.cpp
   ColorButton.cpp
+  CutPanel.cpp
   DatasetLoader.cpp
   GuideTour.cpp
   InteractionBench.cpp

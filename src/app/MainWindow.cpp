@@ -37,6 +37,7 @@
 #include <QVBoxLayout>
 
 #include "app/AnatomyTree.hpp"
+#include "app/CutPanel.hpp"
 #include "app/OpenDatasetDialog.hpp"
 #include "app/QuizPanel.hpp"
 #include "app/RenderSettingsPanel.hpp"
@@ -87,7 +88,21 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     // After the quiz a mistake in the review is a structure to read about: selected in the tree.
     connect(m_quizPanel, &QuizPanel::reviewSelected, this, &MainWindow::selectSegment);
     connect(m_quizPanel, &QuizPanel::quizActiveChanged, this, &MainWindow::onQuizActive);
+    m_cutPanel = new CutPanel(m_scene);
+    m_cutPanel->setObjectName("cutPanel");
+    auto* cutDock = new QDockWidget(tr("Cuts"), this);
+    cutDock->setObjectName("cutDock");
+    cutDock->setWidget(m_cutPanel);
+    addDockWidget(Qt::RightDockWidgetArea, cutDock);
+    cutDock->hide(); // opened from the View menu
+    connect(m_cutPanel, &CutPanel::cutsChanged, m_canvas, qOverload<>(&QWidget::update));
     buildMenus();
+    QAction* cutAction = cutDock->toggleViewAction();
+    cutAction->setText(tr("C&uts"));
+    cutAction->setObjectName("cutsAction");
+    cutAction->setShortcut(QKeySequence(tr("Ctrl+Shift+X")));
+    cutAction->setToolTip(tr("Cut the body open along a slice plane or crop it to a box (Ctrl+Shift+X)"));
+    m_viewMenu->addAction(cutAction);
     m_settingsDockAction = settingsDock->toggleViewAction();
     m_settingsDockAction->setText(tr("&Rendering settings"));
     m_settingsDockAction->setShortcut(QKeySequence(tr("Ctrl+R")));
@@ -155,6 +170,7 @@ void MainWindow::showDataset(Dataset dataset)
     }
     rebuildLanguageMenu();
     m_settingsPanel->refresh();
+    m_cutPanel->setVolume(&m_data->ct.grid);
     m_quizPanel->setAnatomy(m_data->anatomy);
     m_quizPanel->setLanguage(m_language);
     setWindowTitle(tr("Vesalius - %1").arg(QString::fromStdString(m_data->name)));
@@ -263,6 +279,7 @@ bool MainWindow::openSession(const QString& path)
         loadSessionFile(m_scene, path.toStdString(), diagnostics, m_data ? &m_data->anatomy : nullptr);
         m_treeModel->refreshStates();
         m_settingsPanel->refresh();
+        m_cutPanel->refresh();
         {
             const QSignalBlocker block(m_lensAction);
             m_lensAction->setChecked(m_scene.lens.enabled);

@@ -29,6 +29,7 @@ class QTreeView;
 namespace ves {
 
 class AnatomyTreeModel;
+class CutPanel;
 class QuizPanel;
 class RenderSettingsPanel;
 class SceneCanvas;
@@ -70,6 +71,7 @@ public:
     QTextBrowser* infoView() const { return m_info; }
     RenderSettingsPanel* settingsPanel() const { return m_settingsPanel; }
     QuizPanel* quizPanel() const { return m_quizPanel; }
+    CutPanel* cutPanel() const { return m_cutPanel; }
     // Selects a segment (dense index) in the tree, scrolled into view, and highlights it.
     void selectSegment(int segment);
     // Tree actions on the current item (I1): show, hide, hide all others, show everything.
@@ -148,6 +150,7 @@ private:
     QMenu* m_viewMenu = nullptr;
     RenderSettingsPanel* m_settingsPanel = nullptr;
     QuizPanel* m_quizPanel = nullptr;
+    CutPanel* m_cutPanel = nullptr;
     QDockWidget* m_anatomyDock = nullptr;
     Anatomy m_noAnatomy; // what the quiz panel sees before the first data set
     bool m_labelsBeforeQuiz = true;

@@ -33,6 +33,7 @@
 #include "core/util/HugePageMalloc.hpp"
 #include "render/LabelOverlay.hpp"
 #include "render/VolumeRenderer.hpp"
+#include "tools/CutBench.hpp"
 #include "tools/EglContext.hpp"
 #include "tools/LoadBench.hpp"
 #include "tools/OffscreenTarget.hpp"
@@ -53,7 +54,7 @@ const char* kUsage = R"(usage: vesalius-bench [options]
   --full-size DIR a full-size CT folder (ct.nii.gz, labels.nii.gz; bench/make-full-size-ct.py makes
                   one) for the load section (default: the environment variable
                   VESALIUS_BENCH_FULL_SIZE; without either, the load section is skipped)
-  --only SECTION  run one section: thesis, accuracy, scaling, scene, load, boundaries
+  --only SECTION  run one section: thesis, accuracy, scaling, scene, load, boundaries, cut
   --interaction [--ct CT --labels L --classes C] [--seconds S]
                   the real window (needs a display: xvfb-run) at 1280x800, dragged for S seconds
                   (default 10) with probe events; last lines event_latency_p99_ms and
@@ -576,8 +577,9 @@ Options parse(int argc, char** argv)
         } else if (a == "--only") {
             o.only = value();
             if (o.only != "thesis" && o.only != "accuracy" && o.only != "scaling" && o.only != "scene" &&
-                o.only != "load" && o.only != "boundaries") {
-                std::cerr << "vesalius-bench: --only must be thesis, accuracy, scaling, scene, load or boundaries\n";
+                o.only != "load" && o.only != "boundaries" && o.only != "cut") {
+                std::cerr
+                    << "vesalius-bench: --only must be thesis, accuracy, scaling, scene, load, boundaries or cut\n";
                 std::exit(2);
             }
         } else {
@@ -671,6 +673,13 @@ int main(int argc, char** argv)
         if (o.runs("boundaries")) {
             std::cout << "6. smooth boundaries\n";
             boundaries(o, data, o.outDir, md);
+        }
+        if (o.runs("cut")) {
+            std::cout << "9. cuts\n";
+            std::vector<CutBenchData> cutData;
+            for (const Data& d : data)
+                cutData.push_back({d.name, &d.dataset});
+            cutBench(cutData, o.frames, o.rounds, o.quick ? 256 : 512, o.outDir, md);
         }
         std::cout << "wrote " << o.outDir.string() << "\n";
         return 0;

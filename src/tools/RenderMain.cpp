@@ -29,6 +29,7 @@
 #include "render/LabelOverlay.hpp"
 #include "render/SelectionOutline.hpp"
 #include "render/VolumeRenderer.hpp"
+#include "tools/CutOptions.hpp"
 #include "tools/EglContext.hpp"
 #include "tools/OffscreenTarget.hpp"
 
@@ -75,6 +76,12 @@ cross-sections (instead of the 3D view; radiological convention: patient's right
   --window NAME|W,L         CT window: soft-tissue (W400/L40, default), lung (W1500/L-600),
                             bone (W1800/L400) or width,level in HU
   --slice-labels MODE       segments over the slice: fill (default), outline or none
+cuts of the 3D view (the cut faces capped with the CT under --window):
+  --cut ORIENTATION[:MM]    cut through the axial, coronal or sagittal plane at MM along world
+                            z, y or x (RAS; default the volume's centre), removing the side that
+                            faces the camera (repeatable, up to 3 planes)
+  --cut-face ct|labels      what the cut faces show: the CT's grey (default) or the structures' colours
+  --crop X0,X1,Y0,Y1,Z0,Z1  keep only this box (world RAS mm); its faces are capped like cuts
   --help                    this text
   --version                 print the version (Vesalius X.Y.Z) and exit
 render settings (override the session's; saved in sessions under the same names):
@@ -108,7 +115,8 @@ struct Options {
     std::optional<ves::SliceOrientation> slice;
     std::optional<double> slicePositionMm;
     ves::SliceStyle sliceStyle;
-    bool sliceStyleGiven = false;
+    bool sliceLabelsGiven = false, windowGiven = false;
+    ves::CutOptions cuts; // --cut, --crop, --cut-face (tools/CutOptions.hpp)
 };
 
 [[noreturn]] void usageError(const std::string& message)
@@ -288,14 +296,22 @@ Options parse(int argc, char** argv)
                            "got '" +
                            v + "'");
             o.sliceStyle.window = *window;
-            o.sliceStyleGiven = true;
+            o.cuts.window = *window;
+            o.windowGiven = true;
         } else if (arg == "--slice-labels") {
             const std::string v = value();
             const std::optional<ves::SliceLabelMode> mode = ves::sliceLabelModeFromString(v);
             if (!mode)
                 usageError("--slice-labels needs fill, outline or none, got '" + v + "'");
             o.sliceStyle.labels = *mode;
-            o.sliceStyleGiven = true;
+            o.sliceLabelsGiven = true;
+        } else if (arg == "--cut" || arg == "--crop" || arg == "--cut-face") {
+            const std::string v = value();
+            const std::optional<std::string> error = arg == "--cut"    ? ves::parseCutOption(v, o.cuts)
+                                                     : arg == "--crop" ? ves::parseCropOption(v, o.cuts)
+                                                                       : ves::parseCutFaceOption(v, o.cuts);
+            if (error)
+                usageError(*error);
         } else if (arg == "--out") {
             o.out = value();
         } else if (arg == "--frames") {
@@ -309,8 +325,14 @@ Options parse(int argc, char** argv)
     o.data.phantom = o.data.ct.empty();
     if (o.data.phantom && (!o.data.labels.empty() || !o.data.anatomy.empty() || !o.data.classes.empty()))
         usageError("--labels, --anatomy and --classes need --ct");
-    if (o.sliceStyleGiven && !o.slice)
-        usageError("--window and --slice-labels apply to cross-sections; add --slice axial|coronal|sagittal");
+    if (o.sliceLabelsGiven && !o.slice)
+        usageError("--slice-labels applies to cross-sections; add --slice axial|coronal|sagittal");
+    if (o.windowGiven && !o.slice && !o.cuts.any())
+        usageError("--window applies to cross-sections and cut faces; add --slice, --cut or --crop");
+    if (o.cuts.face && o.cuts.planes.empty() && !o.cuts.crop)
+        usageError("--cut-face applies to cut faces; add --cut axial|coronal|sagittal or --crop");
+    if (o.slice && o.cuts.any())
+        usageError("--cut, --crop and --cut-face cut the 3D view; --slice renders a cross-section");
     if (o.slice && (o.frames > 0 || o.labelsOverlay || !o.layoutOut.empty() || o.labelCoherenceDegrees > 0 || o.view ||
                     !o.lens.empty()))
         usageError("--slice renders a cross-section; --frames, --labels-overlay, --layout-out, --label-coherence, "
@@ -561,6 +583,7 @@ int main(int argc, char** argv)
         applySelection(options, data, scene);
         if (options.slice)
             return renderSliceImage(options, data, scene);
+        ves::applyCutOptions(options.cuts, data.ct.grid, scene);
         glm::dvec3 centre;
         double radius = 1;
         ves::boundingSphere(data.ct.grid, centre, radius);

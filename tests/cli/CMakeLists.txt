@@ -104,6 +104,23 @@ grep -q ',[1-9][0-9]*,' ${_s}-idmap.json")
 ves_cli_test(NAME cli.slice_bad_values_are_refused
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/slice-errors.sh $<TARGET_FILE:vesalius-render> ${_s}-errors)
 
+# Cuts of the 3D view (--cut, --crop, --cut-face): a coronal cut of the phantom seen from the
+# front and an axial cut with label faces inside a crop box seen from above render and differ from
+# the uncut views (ves_cli_image_check does not apply: a cap is black where the window says so);
+# what the caps show is tested in tests/gpu (CutPlanes); bad values are refused with a message.
+set(_c ${_out}/cli-cut)
+ves_cli_test(NAME cli.cut_coronal_phantom LABELS gpu COMMAND sh -c "\
+$<TARGET_FILE:vesalius-render> --phantom --phantom-voxel-mm 4 --size 96x128 --out ${_c}-uncut.png && \
+$<TARGET_FILE:vesalius-render> --phantom --phantom-voxel-mm 4 --size 96x128 --cut coronal --out ${_c}-coronal.png && \
+! cmp -s ${_c}-uncut.png ${_c}-coronal.png")
+ves_cli_test(NAME cli.cut_axial_labels_in_crop_box LABELS gpu COMMAND sh -c "\
+$<TARGET_FILE:vesalius-render> --phantom --phantom-voxel-mm 4 --size 96x96 --view superior --out ${_c}-top.png && \
+$<TARGET_FILE:vesalius-render> --phantom --phantom-voxel-mm 4 --size 96x96 --view superior --cut axial:0 \
+  --cut-face labels --crop -120,120,-90,90,-400,400 --window lung --out ${_c}-axial.png && \
+! cmp -s ${_c}-top.png ${_c}-axial.png")
+ves_cli_test(NAME cli.cut_bad_values_are_refused
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cut-errors.sh $<TARGET_FILE:vesalius-render> ${_c}-errors)
+
 # A label map of 65535 distinct values (the most the loader accepts) renders
 # through the CLI, and its labels show.
 add_executable(ves_cli_many_labels ManyLabelsCheck.cpp)

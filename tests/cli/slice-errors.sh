@@ -31,7 +31,9 @@ check 2 "the position after ':' must be a number of mm, got ''" --slice coronal:
 check 2 "--window needs soft-tissue, lung, bone or W,L (width > 0 and level in HU, e.g. 400,40), got '0,40'" --slice axial --window 0,40
 check 2 "got 'brain'" --slice axial --window brain
 check 2 "--slice-labels needs fill, outline or none, got 'dotted'" --slice axial --slice-labels dotted
-check 2 "--window and --slice-labels apply to cross-sections; add --slice" --window lung
+check 2 "--window applies to cross-sections and cut faces; add --slice, --cut or --crop" --window lung
+check 2 "--slice-labels applies to cross-sections; add --slice" --slice-labels fill
+check 2 "--cut, --crop and --cut-face cut the 3D view; --slice renders a cross-section" --slice axial --cut coronal
 check 2 "--frames, --labels-overlay, --layout-out, --label-coherence, --view and --lens apply to the 3D view only" --slice axial --frames 3
 check 2 "apply to the 3D view only" --slice sagittal --view left
 check 1 "--slice axial:99999: the position is outside the volume; its axial slices run from" --slice axial:99999

@@ -67,6 +67,10 @@ ves_gui_test(NAME gui.responsive_window COMMAND ves_gui_responsive_tests -platfo
 ves_gui_test_program(ves_gui_lens_selection_tests LensSelectionWindowGuiTest.cpp)
 ves_gui_test(NAME gui.lens_and_selection COMMAND ves_gui_lens_selection_tests -platform xcb TIMEOUT 600)
 
+# The Cuts panel: cutting, the cap's CT grey, the label face, the crop sliders, sessions.
+ves_gui_test_program(ves_gui_cut_panel_tests CutPanelGuiTest.cpp)
+ves_gui_test(NAME gui.cut_panel COMMAND ves_gui_cut_panel_tests -platform xcb)
+
 # The interaction benchmark runs (its figures are docs/BENCHMARKS.md's, not asserted here).
 ves_gui_test(NAME gui.bench_interaction_runs COMMAND vesalius-bench --interaction --seconds 1
              PASS_REGULAR_EXPRESSION "event_latency_p99_ms: [0-9.]+\ndrag_ms_per_frame_median: [0-9.]+")
