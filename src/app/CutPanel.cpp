@@ -72,7 +72,7 @@ CutPanel::CutPanel(Scene& scene, QWidget* parent) : QWidget(parent), m_scene(sce
     auto* positionRow = new QHBoxLayout;
     positionRow->addWidget(m_position, 1);
     positionRow->addWidget(m_positionLabel);
-    cutForm->addRow(tr("P&osition:"), positionRow);
+    cutForm->addRow(tr("Position:"), positionRow);
     m_side = new QComboBox(cutBox);
     m_side->setObjectName("cutSide");
     m_side->addItems({tr("The side facing the camera"), tr("Superior / anterior / right side"),
