@@ -14,11 +14,14 @@ add_library(ves_core STATIC
   model/Anatomy.cpp
   model/AnatomyExport.cpp
   model/Camera.cpp
+  model/CtWindow.cpp
+  model/Cuts.cpp
   model/RenderSettingsSchema.cpp
   model/Scene.cpp
   model/SegmentFraming.cpp
   model/TransferFunction.cpp
   model/Volume.cpp
+  raycast/CutClipping.cpp
   raycast/ImageMetrics.cpp
   raycast/LabelSmoothing.cpp
   raycast/OccupancyGrid.cpp
@@ -66,6 +69,7 @@ add_library(ves_io STATIC
   io/MetaImageHeader.cpp
   io/NiftiHeader.cpp
   io/NrrdHeader.cpp
+  io/SessionCuts.cpp
   io/SessionFile.cpp
   io/SlicerSegmentation.cpp
   io/TotalSegmentator.cpp

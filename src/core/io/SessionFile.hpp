@@ -1,9 +1,10 @@
 #pragma once
-// Session files: the scene state (camera, segment states, selection, lens, render settings) and,
-// when given, the slice views' state (layout, crosshair, window, label display) as JSON. Each segment is saved with its
-// label value and, when the data names it, the structure's default caption ("name"). Given the data's anatomy, a
-// session is applied by name, so that a session saved on one data set applies to another whose label values differ;
-// entries without a name (sessions of older versions, the unlabelled tissue) are matched by label value.
+// Session files: the scene state (camera, segment states, selection, lens, cuts, render settings)
+// and, when given, the slice views' state (layout, crosshair, window, label display) as JSON. Each
+// segment is saved with its label value and, when the data names it, the structure's default
+// caption ("name"). Given the data's anatomy, a session is applied by name, so that a session saved
+// on one data set applies to another whose label values differ; entries without a name (sessions of
+// older versions, the unlabelled tissue) are matched by label value.
 #include <cstdint>
 #include <filesystem>
 #include <string>
