@@ -3,8 +3,11 @@
 #   libexec/vesalius/vesalius-probe       the loader they start (found by findProbe relative to
 #                                         bin/: keep the two folders as they are)
 #   share/applications, share/icons/hicolor, share/metainfo, share/mime/packages
+#   share/vesalius/samples/abdomen-ct     the abdominal CT sample, when the build has it
+#                                         (cmake/Samples.cmake; found relative to bin/ too)
 # Shaders and the anatomy files are compiled into the programs; fonts come from fontconfig. So
 # the installed tree needs nothing from the source or build tree.
+include(${CMAKE_CURRENT_LIST_DIR}/Samples.cmake)
 
 # Where the metainfo's homepage and screenshots point.
 set(VES_HOMEPAGE "https://vesalius.example.org" CACHE STRING "Project homepage (AppStream metainfo, package)")

@@ -30,6 +30,7 @@ add_executable(ves_unit_tests
   unit/io/DicomTest.cpp
   unit/io/HostileCatalogueTest.cpp
   unit/io/NiftiCorpusTest.cpp
+  unit/io/SamplesTest.cpp
   unit/io/SessionMatchingTest.cpp
   unit/io/SessionTest.cpp
   unit/io/SlicerSegmentationTest.cpp
@@ -71,6 +72,10 @@ add_executable(ves_unit_tests
 target_include_directories(ves_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
 target_link_libraries(ves_unit_tests PRIVATE ves_io ves_text ves_hostile ves_warnings GTest::gtest_main nlohmann_json::nlohmann_json ZLIB::ZLIB gdcmMSFF gdcmDSED gdcmCommon)
 target_compile_definitions(ves_unit_tests PRIVATE VES_TEST_DATA_DIR="${VES_TEST_DATA_DIR}")
+# Whether the build copied the abdominal CT sample into <build>/share (cmake/Samples.cmake).
+# On its one test file only, so that the other files keep their flags (and their ccache entries).
+set_source_files_properties(unit/io/SamplesTest.cpp PROPERTIES
+                            COMPILE_DEFINITIONS VES_BUILD_HAS_SAMPLE=$<BOOL:${VES_HAVE_SAMPLE_DATA}>)
 target_compile_definitions(ves_unit_tests PRIVATE VES_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}" VES_PYDICOM_TEST_FILES="${VES_PYDICOM_TEST_FILES}" VES_NIBABEL_TEST_FILES="${VES_NIBABEL_TEST_FILES}")
 gtest_discover_tests(ves_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 

@@ -1,12 +1,14 @@
 // vesalius: the anatomy application. Opens the embedded phantom, or the data named on the
 // command line: vesalius [CT] [--labels PATH] [--anatomy FILE] [--classes FILE] [--tf FILE]
-// [--session FILE]. A session given here overrides the render settings the window remembers.
+// [--sample NAME] [--session FILE]. A session given here overrides the render settings the window
+// remembers. --version and --help answer without a display (package scripts, help2man, ssh).
 #include <clocale>
 #include <cstdio>
 #include <string_view>
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QCoreApplication>
 #include <QMessageBox>
 #include <QTimer>
 
@@ -15,7 +17,71 @@
 #include "app/MainWindow.hpp"
 #include "app/SceneCanvas.hpp"
 #include "core/Version.hpp"
+#include "core/io/Samples.hpp"
 #include "core/util/HugePageMalloc.hpp"
+
+namespace {
+
+// The command line of the window, for the parser of the window and for --help alone.
+void describeCommandLine(QCommandLineParser& parser)
+{
+    parser.setApplicationDescription(QString::fromUtf8(ves::kVersionLine.data(), ves::kVersionLine.size()) +
+                                     ": illustrative anatomy from segmented CT");
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addPositionalArgument("ct", "CT file or DICOM folder (default: the embedded torso phantom)", "[ct]");
+    parser.addOptions({
+        {"labels", "Label map file or folder of masks.", "path"},
+        {"anatomy", "Anatomy description XML.", "file"},
+        {"classes", "TotalSegmentator class list.", "file"},
+        {"tf", "Transfer function JSON for an unsegmented CT.", "file"},
+        {"sample",
+         "Open a sample data set instead of a CT: abdomen-ct (TotalSegmentator's abdominal CT with its labels, "
+         "installed with the package) or phantom.",
+         "name"},
+        {"session",
+         "Session to apply once the data is shown (camera, structures, settings; structures matched by name).",
+         "file.json"},
+        {"screenshot", "Save a screenshot of the window once it has drawn, then quit.", "file.png"},
+        {"guide-screenshots", "Take the user guide's screenshots into a folder, then quit.", "folder"},
+    });
+}
+
+// The data set the command line names. Exits with a message on standard error when it names a
+// sample that is unknown (status 2) or not installed (status 1), or a sample with a CT.
+ves::DatasetSpec datasetFromCommandLine(const QCommandLineParser& parser)
+{
+    ves::DatasetSpec spec;
+    const QStringList positional = parser.positionalArguments();
+    if (parser.isSet("sample")) {
+        const std::string name = parser.value("sample").toStdString();
+        const auto fail = [](const std::string& message, int status) {
+            std::fprintf(stderr, "vesalius: %s\n", message.c_str());
+            std::exit(status);
+        };
+        if (!positional.isEmpty() || parser.isSet("labels") || parser.isSet("anatomy") || parser.isSet("classes") ||
+            parser.isSet("tf"))
+            fail("--sample opens a data set of its own; give either --sample or a CT (with --labels, --anatomy, "
+                 "--classes, --tf)",
+                 2);
+        if (!ves::findSampleInfo(name))
+            fail("unknown sample '" + name + "': the samples are " + ves::sampleNames(), 2);
+        const ves::SampleLookup found = ves::locateSample(name, ves::sampleRootsBesideExecutable());
+        if (!found.spec)
+            fail(found.error, 1);
+        return *found.spec;
+    }
+    spec.phantom = positional.isEmpty();
+    if (!positional.isEmpty())
+        spec.ct = positional.first().toStdString();
+    spec.labels = parser.value("labels").toStdString();
+    spec.anatomy = parser.value("anatomy").toStdString();
+    spec.classes = parser.value("classes").toStdString();
+    spec.tf = parser.value("tf").toStdString();
+    return spec;
+}
+
+} // namespace
 
 int main(int argc, char** argv)
 {
@@ -27,6 +93,26 @@ int main(int argc, char** argv)
             std::printf("%.*s\n", static_cast<int>(ves::kVersionLine.size()), ves::kVersionLine.data());
             return 0;
         }
+        if (arg == "--help" || arg == "-h" || arg == "--help-all") {
+            QCoreApplication core(argc, argv); // no display needed
+            QCoreApplication::setApplicationName("vesalius");
+            QCommandLineParser help;
+            describeCommandLine(help);
+            help.process(core); // prints the help and exits
+        }
+    }
+    // A sample that is unknown or not installed is named before Qt starts, without a display.
+    // parse() needs no application object; Qt's own options (-platform, ...) are unknown to it and
+    // left to process() below.
+    {
+        QStringList arguments;
+        for (int i = 0; i < argc; ++i)
+            arguments << QString::fromLocal8Bit(argv[i]);
+        QCommandLineParser early;
+        describeCommandLine(early);
+        (void)early.parse(arguments);
+        if (early.isSet("sample"))
+            (void)datasetFromCommandLine(early); // exits with the message when it cannot be opened
     }
     ves::reexecWithHugePageMalloc(argv);
     ves::useOpenGl45CoreByDefault();
@@ -38,35 +124,9 @@ int main(int argc, char** argv)
     QApplication::setApplicationVersion(QString::fromUtf8(ves::kVersion.data(), ves::kVersion.size()));
 
     QCommandLineParser parser;
-    parser.setApplicationDescription(QString::fromUtf8(ves::kVersionLine.data(), ves::kVersionLine.size()) +
-                                     ": illustrative anatomy from segmented CT");
-    parser.addHelpOption();
-    parser.addVersionOption();
-    parser.addPositionalArgument("ct", "CT file or DICOM folder (default: the embedded torso phantom)");
-    const QCommandLineOption labels("labels", "Label map file or folder of masks.", "path");
-    const QCommandLineOption anatomy("anatomy", "Anatomy description XML.", "file");
-    const QCommandLineOption classes("classes", "TotalSegmentator class list.", "file");
-    const QCommandLineOption tf("tf", "Transfer function JSON for an unsegmented CT.", "file");
-    const QCommandLineOption session("session",
-                                     "Session to apply once the data is shown (camera, structures, settings; "
-                                     "structures matched by name).",
-                                     "file.json");
-    const QCommandLineOption screenshot("screenshot", "Save a screenshot of the window once it has drawn, then quit.",
-                                        "file.png");
-    const QCommandLineOption guide("guide-screenshots", "Take the user guide's screenshots into a folder, then quit.",
-                                   "folder");
-    parser.addOptions({labels, anatomy, classes, tf, session, screenshot, guide});
+    describeCommandLine(parser);
     parser.process(app);
-
-    ves::DatasetSpec spec;
-    const QStringList positional = parser.positionalArguments();
-    spec.phantom = positional.isEmpty();
-    if (!positional.isEmpty())
-        spec.ct = positional.first().toStdString();
-    spec.labels = parser.value(labels).toStdString();
-    spec.anatomy = parser.value(anatomy).toStdString();
-    spec.classes = parser.value(classes).toStdString();
-    spec.tf = parser.value(tf).toStdString();
+    const ves::DatasetSpec spec = datasetFromCommandLine(parser);
 
     ves::MainWindow window;
     // Through the crash-isolating probe, as File > Open does: a reader crashing on the file
@@ -92,23 +152,23 @@ int main(int argc, char** argv)
             text += QString::fromStdString(w) + "\n";
         QMessageBox::warning(&window, QObject::tr("Warnings while loading"), text);
     }
-    if (parser.isSet(session))
-        window.openSession(parser.value(session)); // errors and warnings in a dialog; the scene kept on error
+    if (parser.isSet("session"))
+        window.openSession(parser.value("session")); // errors and warnings in a dialog; the scene kept on error
     window.show();
-    if (parser.isSet(guide)) {
+    if (parser.isSet("guide-screenshots")) {
         window.setDialogsEnabled(false);
         window.resize(1280, 800);
-        ves::runGuideTour(window, parser.value(guide));
-    } else if (parser.isSet(screenshot)) {
+        ves::runGuideTour(window, parser.value("guide-screenshots"));
+    } else if (parser.isSet("screenshot")) {
         // For documentation: wait until the canvas has painted, then grab the whole window.
         auto* poll = new QTimer(&window);
-        QObject::connect(poll, &QTimer::timeout, &window, [&window, &parser, &screenshot, poll] {
+        QObject::connect(poll, &QTimer::timeout, &window, [&window, &parser, poll] {
             if (window.canvas()->frameCount() < 2) {
                 window.canvas()->update();
                 return;
             }
             poll->stop();
-            const bool saved = window.grab().save(parser.value(screenshot));
+            const bool saved = window.grab().save(parser.value("screenshot"));
             QApplication::exit(saved ? 0 : 1);
         });
         poll->start(200);

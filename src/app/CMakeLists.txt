@@ -1,6 +1,7 @@
 # src/app: the Qt 6 Widgets application.
 set(CMAKE_AUTOMOC ON)
 add_library(ves_app STATIC
+  AboutDialog.cpp
   AnatomyTree.cpp
   ColorButton.cpp
   DatasetLoader.cpp
@@ -8,6 +9,7 @@ add_library(ves_app STATIC
   InteractionBench.cpp
   MainWindow.cpp
   MainWindowAnatomy.cpp
+  MainWindowHelp.cpp
   MainWindowMenus.cpp
   OpenDatasetDialog.cpp
   QuizPanel.cpp

@@ -45,6 +45,9 @@ public:
     // failure an error dialog names the problem and the current scene stays as it was.
     void openDataset(const DatasetSpec& spec);
     bool loading() const;
+    // Opens a sample data set (core/io/Samples.hpp) as File > Open sample does; one that is not
+    // installed gives the message saying where it was looked for.
+    void openSample(const std::string& name);
 
     // Sessions (I8): atomic save; a damaged file gives an error and changes nothing.
     bool saveSession(const QString& path);
@@ -100,6 +103,10 @@ private:
     // "Torso phantom" or the CT's path, for the status bar and the recent-files menu.
     static QString describeSpec(const DatasetSpec& spec);
     void buildMenus();
+    void buildSampleMenu(QMenu* file);
+    void refreshSampleMenu(); // enabled and tooltip per sample, from where it is found now
+    void buildHelpMenu();
+    void showAbout();
     void buildAnatomyDock();
     void showInfo(const QModelIndex& proxyIndex);
     void showTreeMenu(const QPoint& position);
@@ -138,6 +145,7 @@ private:
     QLineEdit* m_search = nullptr;
     QTextBrowser* m_info = nullptr;
     QMenu* m_recentMenu = nullptr;
+    QMenu* m_sampleMenu = nullptr;
     QMenu* m_languageMenu = nullptr;
     QAction* m_lensAction = nullptr;
     QAction* m_labelsAction = nullptr;

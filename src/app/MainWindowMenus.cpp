@@ -1,4 +1,5 @@
-// MainWindow: the menu bar and its menus (File with recent data sets, View, Language, Help).
+// MainWindow: the menu bar and its menus (File with recent data sets, View, Language); File > Open
+// sample and Help are in MainWindowHelp.cpp.
 #include "app/MainWindow.hpp"
 
 #include <filesystem>
@@ -57,11 +58,7 @@ void MainWindow::buildMenus()
     open->setObjectName("openDatasetAction");
     open->setToolTip(tr("Open a CT (file or DICOM folder) with its label map and description"));
     m_recentMenu = file->addMenu(tr("Open &recent"));
-    file->addAction(tr("Open the torso &phantom"), this, [this] {
-        DatasetSpec spec;
-        spec.phantom = true;
-        openDataset(spec);
-    });
+    buildSampleMenu(file); // MainWindowHelp.cpp
     file->addSeparator();
     file->addAction(tr("Open &session..."), QKeySequence(tr("Ctrl+Shift+O")), this, [this] {
         const QString path = QFileDialog::getOpenFileName(this, tr("Open session"), {}, tr("Sessions (*.json)"));
@@ -150,6 +147,7 @@ void MainWindow::buildMenus()
     connect(m_showAbsentAction, &QAction::toggled, this, &MainWindow::setShowAbsentStructures);
     view->addSeparator();
     m_viewMenu = view;
+    buildHelpMenu(); // MainWindowHelp.cpp
 
     // Keyboard access to the tree actions while the tree has focus.
     const auto treeKey = [this](const char* key, void (MainWindow::*slot)()) {

@@ -8,6 +8,9 @@ configure_file(Version.hpp.in ${CMAKE_BINARY_DIR}/generated/core/Version.hpp @ON
 
 ves_embed_files(ves_anatomy_data anatomyResource ${CMAKE_SOURCE_DIR}/anatomy
   phantom.xml totalsegmentator_classes.tsv)
+# The samples' attribution texts: shown by the About box, installed beside the sample data.
+ves_embed_files(ves_sample_notes sampleNoteResource ${CMAKE_SOURCE_DIR}/packaging/samples
+  abdomen-ct/ATTRIBUTION)
 
 add_library(ves_core STATIC
   SettingRanges.cpp
@@ -61,9 +64,11 @@ add_library(ves_io STATIC
   io/DicomFileCheck.cpp
   io/DicomSeries.cpp
   io/HeaderValidation.cpp
+  io/IoLibraries.cpp
   io/MetaImageHeader.cpp
   io/NiftiHeader.cpp
   io/NrrdHeader.cpp
+  io/Samples.cpp
   io/SessionFile.cpp
   io/SlicerSegmentation.cpp
   io/TotalSegmentator.cpp
@@ -73,7 +78,7 @@ add_library(ves_io STATIC
   io/VtkReading.cpp)
 target_link_libraries(ves_io
   PUBLIC ves_core
-  PRIVATE ves_warnings ves_anatomy_data pugixml::pugixml nlohmann_json::nlohmann_json ZLIB::ZLIB
+  PRIVATE ves_warnings ves_anatomy_data ves_sample_notes pugixml::pugixml nlohmann_json::nlohmann_json ZLIB::ZLIB
           VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::IOXML
           gdcmMSFF gdcmDSED gdcmCommon)
 
@@ -81,6 +86,7 @@ add_library(ves_text STATIC
   text/FontLocator.cpp
   text/FreeTypeError.cpp
   text/GlyphAtlas.cpp
+  text/TextLibraries.cpp
   text/TextImage.cpp
   text/Utf8.cpp)
 target_include_directories(ves_text PUBLIC ${CMAKE_SOURCE_DIR}/src)

@@ -21,6 +21,7 @@
 #include "core/Version.hpp"
 #include "core/io/Dataset.hpp"
 #include "core/io/DatasetProbe.hpp"
+#include "core/io/Samples.hpp"
 #include "core/io/SessionFile.hpp"
 #include "core/labels/LabelCoherence.hpp"
 #include "core/model/RenderSettingsSchema.hpp"
@@ -34,15 +35,17 @@
 
 namespace {
 
-const char* kUsage = R"(usage: vesalius-render [data] [options]
-data (one of):
+const char* kUsage = R"(data (one of):
   --phantom                 the embedded torso phantom (default when no --ct is given)
   --phantom-voxel-mm X      phantom voxel size in mm (default 2)
+  --sample NAME             a sample data set: abdomen-ct (TotalSegmentator's abdominal CT with its
+                            labels; installed with the package) or phantom
   --ct PATH                 CT file (.nii, .nii.gz, .mha, .mhd, .nrrd, .nhdr, .vti) or DICOM folder
   --labels PATH             label map file or folder of one-structure masks
   --anatomy PATH            anatomy description XML
   --classes PATH            TotalSegmentator class list (id and name per line)
   --tf FILE                 transfer function JSON for an unsegmented CT
+
 options:
   --session FILE            apply a saved session (camera, states, settings)
   --size WxH                image size in pixels (default 512x512)
@@ -67,6 +70,7 @@ options:
                             displacement per degree with and without the previous layout (L3)
   --out FILE.png            output image (default vesalius.png)
   --frames N                render N frames orbiting the camera; prints ms_per_frame_median
+
 cross-sections (instead of the 3D view; radiological convention: patient's right on the left):
   --slice ORIENTATION[:MM]  axial, coronal or sagittal, at MM along the world axis (RAS z, y or x;
                             default the volume's centre); the image is --size or, without it,
@@ -77,12 +81,16 @@ cross-sections (instead of the 3D view; radiological convention: patient's right
   --slice-labels MODE       segments over the slice: fill (default), outline or none
   --help                    this text
   --version                 print the version (Vesalius X.Y.Z) and exit
+
 render settings (override the session's; saved in sessions under the same names):
 )";
 
 void printUsage(std::ostream& out)
 {
-    out << "vesalius-render, " << ves::kVersionLine << ": the renderer without a window\n"
+    // "Usage:" first, then a blank line before each section: the layout help2man turns into the
+    // man page's SYNOPSIS, DESCRIPTION and sections (cmake/ManPages.cmake).
+    out << "Usage: vesalius-render [data] [options]\n\nvesalius-render, " << ves::kVersionLine
+        << ": the renderer without a window\n\n"
         << kUsage << ves::renderSettingsUsage();
 }
 
@@ -186,6 +194,7 @@ Options parse(int argc, char** argv)
 {
     Options o;
     bool explicitPhantom = false;
+    std::string sample; // --sample NAME
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
         const auto value = [&]() -> std::string {
@@ -201,6 +210,8 @@ Options parse(int argc, char** argv)
             std::exit(0);
         } else if (arg == "--phantom") {
             explicitPhantom = true;
+        } else if (arg == "--sample") {
+            sample = value();
         } else if (arg == "--phantom-voxel-mm") {
             o.data.phantomVoxelMm = parseNumber(arg, value(), ves::ranges::kPhantomVoxelMm);
         } else if (arg == "--ct") {
@@ -306,6 +317,22 @@ Options parse(int argc, char** argv)
     }
     if (explicitPhantom && !o.data.ct.empty())
         usageError("give either --phantom or --ct, not both");
+    if (!sample.empty()) {
+        if (explicitPhantom || !o.data.ct.empty())
+            usageError("give one of --sample, --phantom and --ct");
+        if (!o.data.labels.empty() || !o.data.anatomy.empty() || !o.data.classes.empty() || !o.data.tf.empty())
+            usageError("--sample brings its own labels and names; --labels, --anatomy, --classes and --tf need --ct");
+        if (!ves::findSampleInfo(sample))
+            usageError("unknown sample '" + sample + "': the samples are " + ves::sampleNames());
+        const ves::SampleLookup found = ves::locateSample(sample, ves::sampleRootsBesideExecutable());
+        if (!found.spec) { // not a usage error: the command is right, the data is not installed
+            std::cerr << "vesalius-render: " << found.error << "\n";
+            std::exit(1);
+        }
+        const double phantomVoxelMm = o.data.phantomVoxelMm;
+        o.data = *found.spec;
+        o.data.phantomVoxelMm = phantomVoxelMm;
+    }
     o.data.phantom = o.data.ct.empty();
     if (o.data.phantom && (!o.data.labels.empty() || !o.data.anatomy.empty() || !o.data.classes.empty()))
         usageError("--labels, --anatomy and --classes need --ct");

@@ -25,7 +25,9 @@ endfunction()
 
 add_executable(ves_cli_lens_check LensCheck.cpp)
 add_executable(ves_cli_image_check ImageCheck.cpp)
+add_executable(ves_cli_colour_check ColourCheck.cpp)
 target_link_libraries(ves_cli_image_check PRIVATE ves_warnings PkgConfig::PNG)
+target_link_libraries(ves_cli_colour_check PRIVATE ves_warnings PkgConfig::PNG)
 target_link_libraries(ves_cli_lens_check PRIVATE ves_warnings PkgConfig::PNG)
 
 set(_out ${CMAKE_CURRENT_BINARY_DIR})
@@ -139,8 +141,41 @@ ves_cli_test(NAME cli.render_help_names_version COMMAND vesalius-render --help
              PASS_REGULAR_EXPRESSION "Vesalius ${_version_regex}")
 ves_cli_test(NAME cli.app_prints_version COMMAND vesalius --version ENVIRONMENT "DISPLAY=" "QT_QPA_PLATFORM=xcb"
              PASS_REGULAR_EXPRESSION "^Vesalius ${_version_regex}\n$")
-ves_cli_test(NAME cli.app_help_names_version COMMAND vesalius --help ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
-             PASS_REGULAR_EXPRESSION "Vesalius ${_version_regex}")
+ves_cli_test(NAME cli.app_help_names_version COMMAND vesalius --help ENVIRONMENT "DISPLAY=" "QT_QPA_PLATFORM=xcb"
+             PASS_REGULAR_EXPRESSION "Vesalius ${_version_regex}.*--sample <name>")
+
+# The samples (core/io/Samples.hpp): --sample phantom always renders; --sample abdomen-ct renders
+# the real CT when the build copied it (build/share/vesalius/samples, cmake/Samples.cmake), else
+# skips saying so; a sample that is not installed is named with where it was looked for and what
+# to do, an unknown one with the names, for vesalius-render and the window alike (the window
+# before it needs a display: none is given here).
+ves_cli_test(NAME cli.sample_phantom_renders LABELS gpu COMMAND sh -c "\
+$<TARGET_FILE:vesalius-render> --sample phantom --phantom-voxel-mm 4 --size 96x80 --out ${_out}/cli-sample-phantom.png && \
+$<TARGET_FILE:ves_cli_image_check> ${_out}/cli-sample-phantom.png 96 80")
+ves_cli_test(NAME cli.sample_abdomen_ct_renders LABELS gpu SKIP_RETURN_CODE 77 COMMAND sh -c "\
+if [ '${VES_HAVE_SAMPLE_DATA}' != ON ]; then echo 'SKIPPED: this build has no abdominal CT sample (VES_SAMPLE_DATA_DIR)'; exit 77; fi; \
+$<TARGET_FILE:vesalius-render> --sample abdomen-ct --size 160x160 --out ${_out}/cli-sample-ct.png && \
+$<TARGET_FILE:ves_cli_colour_check> ${_out}/cli-sample-ct.png 160 160 '#86401f'")
+ves_cli_test(NAME cli.sample_not_installed_is_named ENVIRONMENT "VES_SAMPLES_DIR=${_out}/no-samples"
+             COMMAND ${_expect_failure}
+                     "the sample 'abdomen-ct', Abdominal CT (TotalSegmentator), is not installed; looked in:
+  ${_out}/no-samples/abdomen-ct (no ct.nii.gz, labels.nii.gz, classes.tsv)
+Install the vesalius package"
+                     $<TARGET_FILE:vesalius-render> --sample abdomen-ct --out ${_out}/cli-no-sample.png)
+ves_cli_test(NAME cli.sample_unknown_is_refused
+             COMMAND ${_expect_failure} "unknown sample 'knee': the samples are abdomen-ct, phantom"
+                     $<TARGET_FILE:vesalius-render> --sample knee)
+ves_cli_test(NAME cli.sample_with_ct_is_refused
+             COMMAND ${_expect_failure} "give one of --sample, --phantom and --ct"
+                     $<TARGET_FILE:vesalius-render> --sample phantom --ct ${_out}/ct.nii)
+ves_cli_test(NAME cli.app_sample_not_installed_is_named ENVIRONMENT "VES_SAMPLES_DIR=${_out}/no-samples" "DISPLAY="
+             "QT_QPA_PLATFORM=xcb"
+             COMMAND ${_expect_failure} "vesalius: the sample 'abdomen-ct', Abdominal CT (TotalSegmentator), is not installed"
+                     $<TARGET_FILE:vesalius> --sample abdomen-ct)
+ves_cli_test(NAME cli.app_sample_unknown_is_refused ENVIRONMENT "DISPLAY=" "QT_QPA_PLATFORM=xcb"
+             COMMAND ${_expect_failure} "vesalius: unknown sample 'knee': the samples are abdomen-ct, phantom"
+                     $<TARGET_FILE:vesalius> --sample knee)
+
 
 # The install rules (cmake/Packaging.cmake) give a tree that runs without the source or build
 # tree: installed into a scratch prefix under the build folder, run from /.

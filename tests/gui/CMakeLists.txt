@@ -86,3 +86,9 @@ ves_gui_test(NAME gui.pydicom_dicom_corpus COMMAND ves_gui_dicom_corpus_tests -p
 ves_gui_test_program(ves_gui_nifti_corpus_tests NiftiCorpusGuiTest.cpp)
 target_compile_definitions(ves_gui_nifti_corpus_tests PRIVATE VES_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}/tests" VES_NIBABEL_TEST_FILES="${VES_NIBABEL_TEST_FILES}")
 ves_gui_test(NAME gui.nibabel_nifti_corpus COMMAND ves_gui_nifti_corpus_tests -platform xcb TIMEOUT 600)
+
+# Help > About Vesalius (version, data and library licences) and File > Open sample (greyed with
+# the reason when not installed; the real abdominal CT opened when the build has it).
+ves_gui_test_program(ves_gui_about_samples_tests AboutAndSamplesGuiTest.cpp)
+target_compile_definitions(ves_gui_about_samples_tests PRIVATE VES_BUILD_HAS_SAMPLE=$<BOOL:${VES_HAVE_SAMPLE_DATA}>)
+ves_gui_test(NAME gui.about_and_samples COMMAND ves_gui_about_samples_tests -platform xcb TIMEOUT 300)
