@@ -6,7 +6,8 @@
 #   make test-sanitize / make test-fuzz   one of the two extra jobs alone
 #   make package       the Debian package vesalius_<version>_amd64.deb, here, from a Release build
 #                      (build-release/: -O2 as Debian builds, no tests; cmake/Packaging.cmake says
-#                      what goes in), checked by scripts/check-package.sh
+#                      what goes in: the programs, their man pages, the desktop files and, when
+#                      ../shared/data has it, the abdominal CT sample), checked by scripts/check-package.sh
 PRESET ?= strict
 BUILD_DIR := $(if $(filter sanitize,$(PRESET)),build-sanitize,build)
 JOBS ?= $(shell nproc)
@@ -45,7 +46,7 @@ test-fuzz: deps
 
 package: deps
 	@cmake --preset release >/dev/null
-	@cmake --build --preset release -j $(JOBS) --target vesalius vesalius-render vesalius-probe
+	@cmake --build --preset release -j $(JOBS) --target vesalius vesalius-render vesalius-probe vesalius-man vesalius-render-man
 	@cd build-release && cpack -G DEB >/dev/null
 	@cp build-release/$(DEB) .
 	@./scripts/check-package.sh $(DEB)

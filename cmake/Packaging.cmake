@@ -5,14 +5,16 @@
 #   share/applications, share/icons/hicolor, share/metainfo, share/mime/packages
 #   share/vesalius/samples/abdomen-ct     the abdominal CT sample, when the build has it
 #                                         (cmake/Samples.cmake; found relative to bin/ too)
+#   share/man/man1                        vesalius.1.gz, vesalius-render.1.gz (cmake/ManPages.cmake)
 # Shaders and the anatomy files are compiled into the programs; fonts come from fontconfig. So
 # the installed tree needs nothing from the source or build tree.
 include(${CMAKE_CURRENT_LIST_DIR}/Samples.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/ManPages.cmake)
 
 # Where the metainfo's homepage and screenshots point.
 set(VES_HOMEPAGE "https://vesalius.example.org" CACHE STRING "Project homepage (AppStream metainfo, package)")
-# The date of the release named by project()'s version (the metainfo's <release>).
-set(VES_RELEASE_DATE "2026-12-17")
+# The metainfo's <releases> and the date of project()'s version, from CHANGELOG.md.
+include(${CMAKE_CURRENT_LIST_DIR}/Releases.cmake)
 set(VES_PACKAGE_MAINTAINER "Vesalius maintainers <maintainers@vesalius.example.org>"
     CACHE STRING "Maintainer field of the Debian package")
 

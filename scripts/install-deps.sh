@@ -16,6 +16,7 @@ PACKAGES=(
   locales
   desktop-file-utils appstream shared-mime-info librsvg2-bin # validate the desktop files; render the icon PNGs
   dpkg-dev # dpkg-shlibdeps, for the package's dependencies (make package)
+  help2man # the man pages, from --help (cmake/ManPages.cmake)
   python3-pydicom python3-nibabel # their DICOM and NIfTI test files are corpora of the tests (tests/corpus/)
 )
 

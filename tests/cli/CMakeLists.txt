@@ -176,6 +176,10 @@ ves_cli_test(NAME cli.app_sample_unknown_is_refused ENVIRONMENT "DISPLAY=" "QT_Q
              COMMAND ${_expect_failure} "vesalius: unknown sample 'knee': the samples are abdomen-ct, phantom"
                      $<TARGET_FILE:vesalius> --sample knee)
 
+# The man pages (cmake/ManPages.cmake) render with groff and man without a warning, and say what
+# --help says.
+ves_cli_test(NAME cli.man_pages_render SKIP_RETURN_CODE 77
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/man-pages.sh ${CMAKE_BINARY_DIR}/man)
 
 # The install rules (cmake/Packaging.cmake) give a tree that runs without the source or build
 # tree: installed into a scratch prefix under the build folder, run from /.
@@ -187,8 +191,27 @@ ves_cli_test(NAME cli.desktop_files_validate
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/desktop-files.sh ${CMAKE_SOURCE_DIR}/packaging/${VES_APP_ID}.desktop
                      ${CMAKE_BINARY_DIR}/packaging/${VES_APP_ID}.metainfo.xml
                      ${CMAKE_SOURCE_DIR}/packaging/${VES_APP_ID}.mime.xml ${_out}/desktop-files)
+# The metainfo's releases are CHANGELOG.md's, its screenshots images of the repository.
+ves_cli_test(NAME cli.metainfo_follows_the_changelog
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/metainfo-sources.sh ${CMAKE_BINARY_DIR}/packaging/${VES_APP_ID}.metainfo.xml
+                     ${CMAKE_SOURCE_DIR}/CHANGELOG.md ${CMAKE_SOURCE_DIR} ${VES_HOMEPAGE} ${PROJECT_VERSION})
 # The Debian package, packed by CPack from this build (make package packs a Release build the same
 # way), holds the runtime files and the dependencies dpkg-shlibdeps finds (scripts/check-package.sh).
+set(_deb ${_out}/package/vesalius_${PROJECT_VERSION}_amd64.deb)
 ves_cli_test(NAME cli.package_holds_the_runtime_files TIMEOUT 300 COMMAND sh -c "\
 rm -rf ${_out}/package && cpack --config ${CMAKE_BINARY_DIR}/CPackConfig.cmake -G DEB -B ${_out}/package >/dev/null && \
-${CMAKE_SOURCE_DIR}/scripts/check-package.sh ${_out}/package/vesalius_${PROJECT_VERSION}_amd64.deb")
+${CMAKE_SOURCE_DIR}/scripts/check-package.sh ${_deb}")
+# That package installed as a user has it (tests/cli/installed-package.sh): it reuses the .deb of
+# the test above (a fixture), packed from this build's tree rather than a Release build of its own,
+# which would take the suite longer than CI gives it. Not in the sanitizer build: its programs
+# start the window outside a test harness, where LeakSanitizer would judge Qt's and Mesa's exit,
+# and the strict build checks the same packed files.
+if(NOT VES_SANITIZE)
+  set_tests_properties(cli.package_holds_the_runtime_files PROPERTIES FIXTURES_SETUP vesalius_deb)
+  ves_cli_test(NAME cli.installed_package_shows_the_samples LABELS gpu TIMEOUT 600
+               COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/installed-package.sh ${_deb} ${_out}/installed-package
+                       ${PROJECT_VERSION} "${VES_HAVE_SAMPLE_DATA}" $<TARGET_FILE:ves_cli_colour_check>)
+  # It starts the window on the suite's X display when there is one.
+  set_tests_properties(cli.installed_package_shows_the_samples PROPERTIES FIXTURES_REQUIRED vesalius_deb
+                       RESOURCE_LOCK x_display)
+endif()

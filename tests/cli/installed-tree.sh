@@ -1,6 +1,6 @@
 #!/bin/sh
 # `cmake --install` gives a tree that runs on its own: the programs, the probe in libexec, the
-# desktop files; the installed vesalius-render, started from / with no path into the build or
+# desktop files, the man pages; the installed vesalius-render, started from / with no path into the build or
 # source tree, prints the version, renders the phantom, and opens a VTI CT through the installed
 # probe (VTK's reader runs only in the probe, so a missing probe would fail the load).
 # Usage: installed-tree.sh BUILD_DIR WORK_DIR VERSION
@@ -22,7 +22,8 @@ for f in bin/vesalius bin/vesalius-render libexec/vesalius/vesalius-probe \
     share/applications/org.vesalius.Vesalius.desktop share/metainfo/org.vesalius.Vesalius.metainfo.xml \
     share/mime/packages/org.vesalius.Vesalius.xml share/icons/hicolor/scalable/apps/org.vesalius.Vesalius.svg \
     share/icons/hicolor/48x48/apps/org.vesalius.Vesalius.png share/icons/hicolor/128x128/apps/org.vesalius.Vesalius.png \
-    share/icons/hicolor/256x256/apps/org.vesalius.Vesalius.png; do
+    share/icons/hicolor/256x256/apps/org.vesalius.Vesalius.png share/man/man1/vesalius.1.gz \
+    share/man/man1/vesalius-render.1.gz; do
     [ -f "$prefix/$f" ] || fail "not installed: $f"
 done
 for f in bin/vesalius-probe bin/vesalius-bench; do
