@@ -96,3 +96,8 @@ ves_gui_test(NAME gui.nibabel_nifti_corpus COMMAND ves_gui_nifti_corpus_tests -p
 ves_gui_test_program(ves_gui_slice_views_tests SliceViewsWindowGuiTest.cpp)
 target_compile_definitions(ves_gui_slice_views_tests PRIVATE VES_TEST_DATA_DIR="${VES_TEST_DATA_DIR}")
 ves_gui_test(NAME gui.slice_views COMMAND ves_gui_slice_views_tests -platform xcb TIMEOUT 600)
+# Help > About Vesalius (version, data and library licences) and File > Open sample (greyed with
+# the reason when not installed; the real abdominal CT opened when the build has it).
+ves_gui_test_program(ves_gui_about_samples_tests AboutAndSamplesGuiTest.cpp)
+target_compile_definitions(ves_gui_about_samples_tests PRIVATE VES_BUILD_HAS_SAMPLE=$<BOOL:${VES_HAVE_SAMPLE_DATA}>)
+ves_gui_test(NAME gui.about_and_samples COMMAND ves_gui_about_samples_tests -platform xcb TIMEOUT 300)
