@@ -214,6 +214,7 @@ void MainWindow::rebuildLanguageMenu()
     };
     for (const std::string& code : m_data ? m_data->anatomy.languages() : std::vector<std::string>{""}) {
         QAction* a = m_languageMenu->addAction(name(code), this, [this, code] { setLanguage(code); });
+        a->setData(QString::fromStdString(code));
         a->setCheckable(true);
         a->setChecked(code == m_language);
         group->addAction(a);
@@ -229,7 +230,10 @@ void MainWindow::setLanguage(const std::string& language)
     for (const SliceOrientation o : kSliceOrientations)
         sliceView(o)->setCaptionLanguage(m_language);
     m_quizPanel->setLanguage(m_language);
-    rebuildLanguageMenu();
+    // Only the check mark moves: the menu's actions stay, since this runs inside one's triggered
+    // signal (rebuilding the menu here deleted the sender while Qt still used it).
+    for (QAction* a : m_languageMenu->actions())
+        a->setChecked(a->data().toString().toStdString() == m_language);
 }
 
 void MainWindow::setShowAbsentStructures(bool show)
