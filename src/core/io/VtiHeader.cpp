@@ -181,7 +181,11 @@ ValidatedHeader validateVti(const fs::path& path, const LoadLimits& limits)
     const std::string components = attribute("DataArray", "NumberOfComponents");
     if (!components.empty() && components != "1")
         fail(path, "the voxel array has " + components + " components; only scalar volumes are supported");
-    if (attribute("DataArray", "format") == "appended") {
+    const std::string format = attribute("DataArray", "format");
+    if (format != "ascii" && format != "binary" && format != "appended")
+        fail(path, "DataArray format '" + format +
+                       "' is not one of ascii, binary or appended (the file is damaged or not written by VTK)");
+    if (format == "appended") {
         if (appended == std::string::npos)
             fail(path, "the data is declared as appended but there is no <AppendedData> section");
         const auto offsetV = parseNumbers<long long>(attribute("DataArray", "offset"), ok);

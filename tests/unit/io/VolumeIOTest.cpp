@@ -312,6 +312,15 @@ TEST(VolumeIO, HostileVtiDeepNestingAndTruncatedAppendedData)
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     writeText(dir / "cut.vti", bytes.substr(0, bytes.size() - 200));
     expectThrowsWith([&] { load(dir / "cut.vti"); }, {"cut.vti"});
+
+    // A DataArray format VTK does not know (found by the fuzzer: VTK then read the appended block
+    // unchecked and allocated 600 MB) is refused by name before VTK sees the file.
+    const std::string::size_type at = bytes.find("format=\"");
+    ASSERT_NE(at, std::string::npos);
+    std::string odd = bytes;
+    odd.replace(at, std::string("format=\"").size(), "format=\"x");
+    writeText(dir / "odd.vti", odd);
+    expectThrowsWith([&] { load(dir / "odd.vti"); }, {"odd.vti", "format", "ascii, binary or appended"});
 }
 
 // --- real data ------------------------------------------------------------------------------------
