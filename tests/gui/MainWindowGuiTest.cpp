@@ -70,6 +70,12 @@ private slots:
         // The frame painted while dragging is a reduced one: at most the interaction resolution.
         const int frames = canvas->frameCount();
         QTRY_VERIFY_WITH_TIMEOUT(canvas->frameCount() > frames, 20000);
+        // The drag goes on (a frame under a sanitizer on a busy machine can outlast the pause after
+        // which a still mouse counts as released).
+        QMouseEvent stillDragging(QEvent::MouseMove, centre + QPoint(41, 10),
+                                  canvas->mapToGlobal(centre + QPoint(41, 10)), Qt::NoButton, Qt::LeftButton,
+                                  Qt::NoModifier);
+        QApplication::sendEvent(canvas, &stillDragging);
         QVERIFY(canvas->interacting());
         QVERIFY2(canvas->lastResolutionScale() <= m_window->scene().settings.interactionResolution &&
                      canvas->lastResolutionScale() < 1.0,
