@@ -4,7 +4,6 @@
 // scene-aware work. Every frame time is the median over an orbit of the camera, two warm-up
 // frames excluded, glFinish around each frame; every ratio is measured in the same run.
 #include <sys/resource.h>
-#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -34,6 +33,7 @@
 #include "core/util/HugePageMalloc.hpp"
 #include "render/LabelOverlay.hpp"
 #include "render/VolumeRenderer.hpp"
+#include "tools/BenchTiming.hpp"
 #include "tools/CutBench.hpp"
 #include "tools/EglContext.hpp"
 #include "tools/LoadBench.hpp"
@@ -82,61 +82,6 @@ struct Data {
     std::string name; // "phantom" or "ct"
     Dataset dataset;
 };
-
-double median(std::vector<double> v)
-{
-    if (v.empty())
-        return 0.0;
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-}
-
-// --cpu-time: frames are timed by the CPU time of the whole process (every llvmpipe thread
-// summed) instead of the wall clock, the work a frame takes, which a busy shared machine
-// disturbs far less than the wall clock. Set once from the options, before any measurement.
-bool g_cpuTime = false;
-
-double nowMs()
-{
-    if (!g_cpuTime)
-        return std::chrono::duration<double, std::milli>(Clock::now().time_since_epoch()).count();
-    timespec t{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
-}
-
-// Milliseconds per frame, median over `frames` frames orbiting 360 degrees about world z.
-double frameTimeMs(VolumeRenderer& renderer, Scene scene, OffscreenTarget& target, int frames,
-                   const RenderOptions& options = {})
-{
-    const Camera start = scene.camera;
-    std::vector<double> ms;
-    for (int f = 0; f < frames + 2; ++f) {
-        scene.camera = start;
-        scene.camera.orbit({0, 0, 1}, 360.0 * f / std::max(frames, 1));
-        glFinish();
-        const double t0 = nowMs();
-        renderer.render(scene, target.target(), options);
-        glFinish();
-        if (f >= 2)
-            ms.push_back(nowMs() - t0);
-    }
-    return median(ms);
-}
-
-// Each case measured once per round, rounds interleaved, so that a burst of load on the shared
-// machine hits every case alike; per case the median over rounds.
-std::vector<double> interleaved(int rounds, std::size_t cases, const std::function<double(std::size_t)>& measure)
-{
-    std::vector<std::vector<double>> samples(cases);
-    for (int r = 0; r < rounds; ++r)
-        for (std::size_t c = 0; c < cases; ++c)
-            samples[c].push_back(measure(c));
-    std::vector<double> out;
-    for (const std::vector<double>& v : samples)
-        out.push_back(median(v));
-    return out;
-}
 
 std::vector<std::uint8_t> renderOnce(VolumeRenderer& renderer, const Scene& scene, OffscreenTarget& target,
                                      const RenderOptions& options = {})
@@ -594,7 +539,7 @@ Options parse(int argc, char** argv)
         } else if (a == "--quick") {
             o.quick = true;
         } else if (a == "--cpu-time") {
-            g_cpuTime = true;
+            setBenchCpuTime(true);
         } else if (a == "--only") {
             o.only = value();
             if (o.only != "thesis" && o.only != "accuracy" && o.only != "scaling" && o.only != "scene" &&

@@ -2,10 +2,10 @@
 add_library(ves_headless STATIC EglContext.cpp OffscreenTarget.cpp)
 target_link_libraries(ves_headless PUBLIC ves_render PkgConfig::EPOXY PRIVATE ves_warnings PkgConfig::PNG)
 
-add_executable(vesalius-render RenderMain.cpp CutOptions.cpp)
+add_executable(vesalius-render RenderMain.cpp CutOptions.cpp RenderOutputs.cpp)
 target_link_libraries(vesalius-render PRIVATE ves_headless ves_io ves_warnings)
 
-add_executable(vesalius-bench BenchMain.cpp CutBench.cpp LoadBench.cpp SliceBench.cpp)
+add_executable(vesalius-bench BenchMain.cpp BenchTiming.cpp CutBench.cpp LoadBench.cpp SliceBench.cpp)
 # --interaction drives the real window (src/app), the rest is headless.
 target_link_libraries(vesalius-bench PRIVATE ves_headless ves_app ves_io ves_warnings)
 

@@ -9,40 +9,12 @@
 #include <locale>
 
 #include "render/VolumeRenderer.hpp"
+#include "tools/BenchTiming.hpp"
 #include "tools/OffscreenTarget.hpp"
 
 namespace ves {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double medianOf(std::vector<double> v)
-{
-    if (v.empty())
-        return 0.0;
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-}
-
-// Milliseconds per frame, median over `frames` frames orbiting 360 degrees about world z (two
-// warm-up frames excluded, glFinish around each), as the other sections measure.
-double frameTimeMs(VolumeRenderer& renderer, Scene scene, OffscreenTarget& target, int frames)
-{
-    const Camera start = scene.camera;
-    std::vector<double> ms;
-    for (int f = 0; f < frames + 2; ++f) {
-        scene.camera = start;
-        scene.camera.orbit({0, 0, 1}, 360.0 * f / std::max(frames, 1));
-        glFinish();
-        const auto t0 = Clock::now();
-        renderer.render(scene, target.target());
-        glFinish();
-        if (f >= 2)
-            ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-    }
-    return medianOf(ms);
-}
 
 std::string fixed(double v, int digits)
 {
@@ -104,9 +76,9 @@ void cutBench(const std::vector<CutBenchData>& data, int frames, int rounds, int
         for (int round = 0; round < rounds; ++round)
             for (std::size_t i = 0; i < rows.size(); ++i)
                 samples[i].push_back(frameTimeMs(renderer, scenes[i], target, frames));
-        const double uncut = medianOf(samples[0]);
+        const double uncut = median(samples[0]);
         for (std::size_t i = 0; i < rows.size(); ++i) {
-            const double ms = medianOf(samples[i]);
+            const double ms = median(samples[i]);
             const double ratio = uncut > 0.0 ? ms / uncut : 0.0;
             csv << d.name << ",\"" << rows[i].name << "\"," << fixed(ms, 3) << "," << fixed(ratio, 3) << "\n";
             md << "| " << d.name << " | " << rows[i].name << " | " << fixed(ms, 1) << " | " << fixed(ratio, 2)

@@ -35,6 +35,7 @@
 #include "tools/CutOptions.hpp"
 #include "tools/EglContext.hpp"
 #include "tools/OffscreenTarget.hpp"
+#include "tools/RenderOutputs.hpp"
 
 namespace {
 
@@ -421,51 +422,6 @@ void applySelection(const Options& o, const ves::Dataset& data, ves::Scene& scen
     scene.selectedSegment = static_cast<int>(matches.front());
 }
 
-std::string jsonString(const std::string& text)
-{
-    std::string out = "\"";
-    for (const char c : text) {
-        if (c == '"' || c == '\\')
-            out += '\\';
-        if (static_cast<unsigned char>(c) < 0x20) {
-            char buffer[8];
-            std::snprintf(buffer, sizeof buffer, "\\u%04x", static_cast<unsigned>(c));
-            out += buffer;
-            continue;
-        }
-        out += c;
-    }
-    return out + "\"";
-}
-
-// The placement in image pixels (row 0 = top), for other tools to check.
-void writeLayout(const std::string& path, const ves::LabelLayout& layout, const ves::Scene& scene, int width,
-                 int height)
-{
-    std::ofstream out(path);
-    if (!out)
-        throw std::runtime_error(path + ": cannot write the label layout");
-    out.imbue(std::locale::classic());
-    out << "{\n  \"width\": " << width << ", \"height\": " << height << ",\n  \"hull\": [";
-    for (std::size_t i = 0; i < layout.hullPx.size(); ++i)
-        out << (i ? ", " : "") << "[" << layout.hullPx[i].x << ", " << layout.hullPx[i].y << "]";
-    out << "],\n  \"labels\": [";
-    for (std::size_t i = 0; i < layout.labels.size(); ++i) {
-        const ves::PlacedLabel& l = layout.labels[i];
-        out << (i ? "," : "") << "\n    {\"segment\": " << l.segment
-            << ", \"label\": " << scene.segments[l.segment].labelValue << ", \"caption\": " << jsonString(l.caption)
-            << ", \"anchor\": [" << l.anchorPx.x << ", " << l.anchorPx.y << "], \"box\": [" << l.boxPx.min.x << ", "
-            << l.boxPx.min.y << ", " << l.boxPx.max.x << ", " << l.boxPx.max.y << "], \"leader\": [[" << l.anchorPx.x
-            << ", " << l.anchorPx.y << "], [" << l.leaderEndPx.x << ", " << l.leaderEndPx.y << "]], \"side\": \""
-            << ves::toString(l.side) << "\", \"selected\": " << (l.selected ? "true" : "false") << "}";
-    }
-    out << "\n  ],\n  \"dropped\": [";
-    for (std::size_t i = 0; i < layout.dropped.size(); ++i)
-        out << (i ? ", " : "") << "{\"segment\": " << layout.dropped[i].segment << ", \"reason\": \""
-            << ves::toString(layout.dropped[i].reason) << "\"}";
-    out << "]\n}\n";
-}
-
 // L3: orbits in 1-degree steps and reports the mean displacement of label boxes between
 // consecutive frames, per degree, with the previous layout passed in and without.
 void measureLabelCoherence(const Options& o, const ves::Dataset& data, ves::Scene scene, ves::VolumeRenderer& renderer,
@@ -517,26 +473,6 @@ void measureLabelCoherence(const Options& o, const ves::Dataset& data, ves::Scen
     };
     std::printf("median_label_displacement_px_per_degree_coherent: %.3f\n", median(coherentAll));
     std::printf("median_label_displacement_px_per_degree_independent: %.3f\n", median(independentAll));
-}
-
-void writeIdMap(const std::string& path, const ves::IdMap& map, const ves::Scene& scene)
-{
-    std::ofstream out(path);
-    if (!out)
-        throw std::runtime_error(path + ": cannot write the ID map");
-    out.imbue(std::locale::classic());
-    // Rows top first, like the PNG; label values of the data set (0 = background).
-    out << "{\"width\": " << map.width << ", \"height\": " << map.height << ", \"label\": [";
-    for (int y = 0, n = 0; y < map.height; ++y)
-        for (int x = 0; x < map.width; ++x, ++n) {
-            const std::uint32_t seg = map.segment[static_cast<std::size_t>(y) * map.width + x];
-            out << (n ? "," : "") << (seg < scene.segments.size() ? scene.segments[seg].labelValue : 0);
-        }
-    out << "], \"depth_mm\": [";
-    for (int y = 0, n = 0; y < map.height; ++y)
-        for (int x = 0; x < map.width; ++x, ++n)
-            out << (n ? "," : "") << map.depthMm[static_cast<std::size_t>(y) * map.width + x];
-    out << "]}\n";
 }
 
 // The cross-section of --slice: rendered on the CPU, written as PNG (and the ID map as JSON).
@@ -691,7 +627,7 @@ int main(int argc, char** argv)
         renderOptions.path = options.path;
         renderer.render(scene, target.target(), renderOptions);
         if (!options.idMapOut.empty())
-            writeIdMap(options.idMapOut, renderer.readIdMap(), scene);
+            ves::writeIdMap(options.idMapOut, renderer.readIdMap(), scene);
         if (outline)
             ves::SelectionOutline().draw(renderer.readIdMap(), scene.selectedSegment, target.target());
         if (labels) {
@@ -701,7 +637,7 @@ int main(int argc, char** argv)
             if (options.labelsOverlay)
                 overlay.draw(target.target());
             if (!options.layoutOut.empty())
-                writeLayout(options.layoutOut, layout, scene, options.width, options.height);
+                ves::writeLayout(options.layoutOut, layout, scene, options.width, options.height);
             std::cout << "labels: " << layout.labels.size() << " placed, " << layout.dropped.size() << " dropped\n";
         }
         ves::writePng(options.out, options.width, options.height, target.readPixels());
