@@ -221,6 +221,11 @@ ves_cli_test(NAME cli.desktop_files_validate
 ves_cli_test(NAME cli.metainfo_follows_the_changelog
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/metainfo-sources.sh ${CMAKE_BINARY_DIR}/packaging/${VES_APP_ID}.metainfo.xml
                      ${CMAKE_SOURCE_DIR}/CHANGELOG.md ${CMAKE_SOURCE_DIR} ${VES_HOMEPAGE} ${PROJECT_VERSION})
+# scripts/run-tests.sh runs a test again only when LeakSanitizer's tracer crashed at its exit:
+# the script that decides so, shown ctest logs with that crash and with real failures.
+ves_cli_test(NAME cli.lsan_tracer_crashes_are_told_apart
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lsan-tracer-crashes.sh ${CMAKE_SOURCE_DIR}/scripts/lsan-tracer-crashes.py
+                     ${_out}/lsan-tracer-crashes)
 # The Debian package, packed by CPack from this build (make package packs a Release build the same
 # way), holds the runtime files and the dependencies dpkg-shlibdeps finds (scripts/check-package.sh).
 set(_deb ${_out}/package/vesalius_${PROJECT_VERSION}_amd64.deb)

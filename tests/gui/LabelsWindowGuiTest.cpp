@@ -213,12 +213,24 @@ private slots:
         QVERIFY(before.labels.size() >= 10);
         // Select labelled structures one after the other, same camera: every other label keeps
         // its box within a pixel or two.
+        // Which labels a frame places depends on the frames before it (labels keep their sides), and
+        // the drag's reduced frames depend on the machine's speed: so the five come from what this
+        // frame placed, the named ones first.
+        std::vector<std::string> captions;
+        for (const char* named : {"Liver", "Left lung", "Stomach", "Right kidney", "Heart"})
+            for (const PlacedLabel& l : before.labels)
+                if (l.caption == named)
+                    captions.push_back(l.caption);
+        for (const PlacedLabel& l : before.labels)
+            if (captions.size() < 5 && std::find(captions.begin(), captions.end(), l.caption) == captions.end())
+                captions.push_back(l.caption);
         LabelLayout last = before;
         int compared = 0;
-        for (const char* caption : {"Liver", "Left lung", "Stomach", "Right kidney", "Heart"}) {
+        for (const std::string& name : captions) {
+            const char* caption = name.c_str();
             const PlacedLabel* target = nullptr;
             for (const PlacedLabel& l : last.labels)
-                if (l.caption == caption)
+                if (l.caption == name)
                     target = &l;
             QVERIFY2(target, caption);
             const std::uint32_t previousSelected = selectedOf(last);
