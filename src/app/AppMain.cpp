@@ -104,6 +104,9 @@ int main(int argc, char** argv)
     // A sample that is unknown or not installed is named before Qt starts, without a display.
     // parse() needs no application object; Qt's own options (-platform, ...) are unknown to it and
     // left to process() below.
+    // The session is read here too: QGuiApplication takes "-session" (and "--session") for X
+    // session management and removes it from the arguments before process() sees them.
+    QString session;
     {
         QStringList arguments;
         for (int i = 0; i < argc; ++i)
@@ -113,6 +116,8 @@ int main(int argc, char** argv)
         (void)early.parse(arguments);
         if (early.isSet("sample"))
             (void)datasetFromCommandLine(early); // exits with the message when it cannot be opened
+        if (early.isSet("session"))
+            session = early.value("session");
     }
     ves::reexecWithHugePageMalloc(argv);
     ves::useOpenGl45CoreByDefault();
@@ -152,8 +157,16 @@ int main(int argc, char** argv)
             text += QString::fromStdString(w) + "\n";
         QMessageBox::warning(&window, QObject::tr("Warnings while loading"), text);
     }
-    if (parser.isSet("session"))
-        window.openSession(parser.value("session")); // errors and warnings in a dialog; the scene kept on error
+    const bool screenshot = parser.isSet("screenshot") || parser.isSet("guide-screenshots");
+    if (!session.isEmpty()) {
+        // Errors and warnings in a dialog, the scene kept on error; when taking screenshots
+        // unattended, on standard error instead.
+        window.setDialogsEnabled(!screenshot);
+        const bool opened = window.openSession(session);
+        if (screenshot && (!opened || !window.lastMessage().isEmpty()))
+            std::fprintf(stderr, "vesalius: %s\n", window.lastMessage().toLocal8Bit().constData());
+        window.setDialogsEnabled(true);
+    }
     window.show();
     if (parser.isSet("guide-screenshots")) {
         window.setDialogsEnabled(false);
@@ -163,7 +176,8 @@ int main(int argc, char** argv)
         // For documentation: wait until the canvas has painted, then grab the whole window.
         auto* poll = new QTimer(&window);
         QObject::connect(poll, &QTimer::timeout, &window, [&window, &parser, poll] {
-            if (window.canvas()->frameCount() < 2) {
+            // (A layout of one slice hides the 3D view: the slice paints at once.)
+            if (window.canvas()->isVisible() && window.canvas()->frameCount() < 2) {
                 window.canvas()->update();
                 return;
             }

@@ -202,6 +202,14 @@ ves_cli_test(NAME cli.app_sample_unknown_is_refused ENVIRONMENT "DISPLAY=" "QT_Q
              COMMAND ${_expect_failure} "vesalius: unknown sample 'knee': the samples are abdomen-ct, phantom"
                      $<TARGET_FILE:vesalius> --sample knee)
 
+# Not in the sanitizer build: the window runs outside a test harness there (see the installed
+# package's test below).
+if(NOT VES_SANITIZE)
+  ves_cli_test(NAME cli.app_session_reaches_the_window LABELS gpu SKIP_RETURN_CODE 77 TIMEOUT 600
+               COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/app-session.sh $<TARGET_FILE:vesalius> ${_out}/app-session
+               PASS_REGULAR_EXPRESSION "app-session: ok")
+endif()
+
 # The man pages (cmake/ManPages.cmake) render with groff and man without a warning, and say what
 # --help says.
 ves_cli_test(NAME cli.man_pages_render SKIP_RETURN_CODE 77
