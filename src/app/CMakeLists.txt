@@ -19,6 +19,7 @@ add_library(ves_app STATIC
   SceneCanvas.cpp
   SceneCanvasFraming.cpp
   SceneCanvasInput.cpp
+  SceneCanvasCutHandles.cpp
   SceneCanvasSlicePlanes.cpp
   SliceView.cpp
   SliceViewInput.cpp

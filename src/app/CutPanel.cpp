@@ -27,20 +27,6 @@ constexpr SliceOrientation kOrientations[] = {SliceOrientation::Axial, SliceOrie
 constexpr CutSide kSides[] = {CutSide::FacingCamera, CutSide::Positive, CutSide::Negative};
 constexpr CtWindow kWindows[] = {kSoftTissueWindow, kLungWindow, kBoneWindow};
 
-// The world box of the volume's voxels (their outer corners).
-void worldBox(const VolumeGrid& grid, glm::dvec3& low, glm::dvec3& high)
-{
-    low = glm::dvec3(1e300);
-    high = glm::dvec3(-1e300);
-    for (int c = 0; c < 8; ++c) {
-        const glm::dvec3 voxel(c & 1 ? grid.dims.x - 0.5 : -0.5, c & 2 ? grid.dims.y - 0.5 : -0.5,
-                               c & 4 ? grid.dims.z - 0.5 : -0.5);
-        const glm::dvec3 world(grid.voxelToWorld * glm::dvec4(voxel, 1.0));
-        low = glm::min(low, world);
-        high = glm::max(high, world);
-    }
-}
-
 QString mm(double value)
 {
     return QString::number(value, 'f', 1) + QStringLiteral(" mm");
@@ -152,7 +138,7 @@ void CutPanel::setVolume(const VolumeGrid* grid)
     const QSignalBlocker blockCrop(m_crop);
     glm::dvec3 low(0.0), high(0.0);
     if (m_grid)
-        worldBox(*m_grid, low, high);
+        voxelBoxMm(*m_grid, low, high);
     for (int i = 0; i < 6; ++i) {
         QSlider* s = m_cropSliders[static_cast<std::size_t>(i)];
         const QSignalBlocker block(s);

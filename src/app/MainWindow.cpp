@@ -137,6 +137,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
         m_settingsPanel->refresh(); // the importance controls act while the lens is on
     });
 
+    // A cut dragged by its handle in the 3D view: the panel shows the new position.
+    connect(m_canvas, &SceneCanvas::cutsChanged, m_cutPanel, &CutPanel::refresh);
+
     QSettings settings;
     m_language = settings.value("language").toString().toStdString();
     m_labelsAction->setChecked(settings.value("labelsVisible", true).toBool());

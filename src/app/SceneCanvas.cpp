@@ -162,6 +162,8 @@ void SceneCanvas::paintGL()
                 m_outline->draw(*m_idMap, m_scene.selectedSegment, target, static_cast<float>(2.0 * dpr));
         }
         drawSlicePlanes(target);
+        if (!m_fullFrameNow)
+            drawCutHandles(target); // not in pictures of the view (renderImage)
         // The lens ring goes beneath the labels, so that it never runs across their text.
         if (m_scene.lens.enabled)
             drawLens(target);

@@ -109,6 +109,20 @@ public:
     // The camera frameSegment would move to (the current one when it would not move).
     Camera framingCamera(int segment) const;
 
+    // A handle that drags a cut: an axis-aligned cut plane (`plane`, its index in Scene::cuts) or
+    // a face of the crop box (`plane` -1, `upperFace` its max side), along world axis `axis`.
+    // Where the window shows it: its dot at `centreLogical` (widget px) and the screen motion of
+    // one mm along its outward `normal`, `pxPerMm`.
+    struct CutHandle {
+        int plane = -1;
+        int axis = 0;
+        bool upperFace = false;
+        glm::dvec3 pointMm{0.0}, normal{0.0};
+        glm::dvec2 centreLogical{0.0}, pxPerMm{0.0};
+    };
+    // The handles the view shows now (none without cuts or data; none for a face seen edge-on).
+    std::vector<CutHandle> cutHandles() const;
+
     // Shows a highlighted structure (the quiz's) so that it covers at least revealPixelTarget()
     // pixels: when it is smaller on screen it is framed (animated), and the structures that cover
     // it in that view are ghosted while it is revealed (in what the view renders only: the scene's
@@ -128,6 +142,8 @@ signals:
     void segmentClicked(int segment);
     // The lens was moved, resized or switched.
     void lensChanged();
+    // A cut plane or a crop face was dragged by its handle (Scene::cuts changed).
+    void cutsChanged();
 
 protected:
     void initializeGL() override;
@@ -153,11 +169,16 @@ private:
     QPoint m_pressMouse;
     bool m_dragged = false;
     void updateHover(QPointF positionLogical);
-    enum class Drag { None, Rotate, Pan, MoveLens, ResizeLens };
+    enum class Drag { None, Rotate, Pan, MoveLens, ResizeLens, MoveCut };
     Drag m_drag = Drag::None;
     Drag lensDragAt(QPointF positionLogical) const;
     void drawLens(const RenderTarget& target);
-    // The slice planes' outlines over the view (SceneCanvasSlicePlanes.cpp).
+    // The cuts' handles (SceneCanvasCutHandles.cpp): drawn over the view, dragged by the mouse.
+    void drawCutHandles(const RenderTarget& target);
+    int cutHandleAt(QPointF positionLogical) const; // index into cutHandles(), or -1
+    void dragCutHandle(const CutHandle& handle, QPointF deltaLogical);
+    std::optional<CutHandle> m_draggedCut; // the handle being dragged
+                                           // The slice planes' outlines over the view (SceneCanvasSlicePlanes.cpp).
     void drawSlicePlanes(const RenderTarget& target);
     const SliceViewState* m_slicePlanes = nullptr;
     std::vector<std::array<glm::vec2, 4>> m_slicePlaneOutlinesPx;

@@ -98,6 +98,12 @@ void SceneCanvas::mousePressEvent(QMouseEvent* event)
     m_animation->stop();
     const Drag onLens = event->button() == Qt::LeftButton ? lensDragAt(event->position()) : Drag::None;
     m_drag = onLens != Drag::None ? onLens : event->button() == Qt::LeftButton ? Drag::Rotate : Drag::Pan;
+    const int handle = event->button() == Qt::LeftButton && onLens == Drag::None ? cutHandleAt(event->position()) : -1;
+    m_draggedCut.reset();
+    if (handle >= 0) {
+        m_draggedCut = cutHandles()[static_cast<std::size_t>(handle)];
+        m_drag = Drag::MoveCut;
+    }
 }
 
 SceneCanvas::Drag SceneCanvas::lensDragAt(QPointF p) const
@@ -152,9 +158,10 @@ void SceneCanvas::mouseMoveEvent(QMouseEvent* event)
     const QPoint p = event->position().toPoint();
     if (event->buttons() == Qt::NoButton) {
         const Drag onLens = lensDragAt(event->position());
-        setCursor(onLens == Drag::ResizeLens ? Qt::SizeFDiagCursor
-                  : onLens == Drag::MoveLens ? Qt::SizeAllCursor
-                                             : Qt::ArrowCursor);
+        setCursor(onLens == Drag::ResizeLens            ? Qt::SizeFDiagCursor
+                  : onLens == Drag::MoveLens            ? Qt::SizeAllCursor
+                  : cutHandleAt(event->position()) >= 0 ? Qt::OpenHandCursor
+                                                        : Qt::ArrowCursor);
         updateHover(event->position());
         return;
     }
@@ -165,6 +172,16 @@ void SceneCanvas::mouseMoveEvent(QMouseEvent* event)
     const QPoint delta = p - m_lastMouse;
     m_lastMouse = p;
     Camera& camera = m_scene.camera;
+    if (m_drag == Drag::MoveCut) {
+        // The same plane or face, where the view shows it now (the camera stays while dragging).
+        for (const CutHandle& h : cutHandles())
+            if (m_draggedCut && m_data && h.plane == m_draggedCut->plane && h.axis == m_draggedCut->axis &&
+                h.upperFace == m_draggedCut->upperFace)
+                dragCutHandle(h, QPointF(delta));
+        beginInteraction();
+        update();
+        return;
+    }
     if (m_drag == Drag::MoveLens || m_drag == Drag::ResizeLens) {
         FocusLens& lens = m_scene.lens;
         if (m_drag == Drag::MoveLens) {

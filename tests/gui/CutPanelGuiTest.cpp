@@ -8,11 +8,13 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QMouseEvent>
 #include <QSlider>
 #include <QTemporaryDir>
 
 #include "WindowTestSupport.hpp"
 #include "app/CutPanel.hpp"
+#include "core/slice/SliceGeometry.hpp"
 #include "core/slice/SliceImage.hpp"
 
 using namespace ves;
@@ -123,6 +125,81 @@ private slots:
         xMax->setValue(xMax->minimum());
         QVERIFY(invalidReason(m_window->scene().cuts).empty());
         QVERIFY(m_window->canvas()->lastError().isEmpty());
+    }
+
+    // Drags with the left button from `from` by `by` (logical px) in ten steps.
+    void dragOnCanvas(QPointF from, QPointF by)
+    {
+        SceneCanvas* canvas = m_window->canvas();
+        const QPoint start = from.toPoint();
+        QTest::mousePress(canvas, Qt::LeftButton, Qt::NoModifier, start);
+        QPoint at = start;
+        for (int s = 1; s <= 10; ++s) {
+            at = start + (by * s / 10.0).toPoint();
+            QMouseEvent move(QEvent::MouseMove, at, canvas->mapToGlobal(at), Qt::NoButton, Qt::LeftButton,
+                             Qt::NoModifier);
+            QApplication::sendEvent(canvas, &move);
+        }
+        QTest::mouseRelease(canvas, Qt::LeftButton, Qt::NoModifier, at);
+    }
+    static const SceneCanvas::CutHandle* handleOf(const std::vector<SceneCanvas::CutHandle>& handles, int plane,
+                                                  int axis, bool upper)
+    {
+        for (const SceneCanvas::CutHandle& h : handles)
+            if (h.plane == plane && h.axis == axis && (plane >= 0 || h.upperFace == upper))
+                return &h;
+        return nullptr;
+    }
+
+    void handlesDragTheCutPlaneAndTheCropFaces()
+    {
+        // An axial cut seen from the front: its handle's bar runs up the screen (superior is up).
+        panel()->orientationCombo()->setCurrentIndex(0);
+        click(panel()->cutCheck());
+        QCOMPARE(m_window->scene().cuts.planes.at(0).worldAxis(), 2);
+        const QImage before = render();
+        const std::vector<SceneCanvas::CutHandle> handles = m_window->canvas()->cutHandles();
+        const SceneCanvas::CutHandle* axial = handleOf(handles, 0, 2, false);
+        QVERIFY2(axial, "the axial cut has a handle");
+        QVERIFY(axial->pxPerMm.y < 0.0 && std::abs(axial->pxPerMm.x) < 0.1 * std::abs(axial->pxPerMm.y));
+        // The coronal crop faces, seen face on, have none; there is no crop box yet anyway.
+        QCOMPARE(handles.size(), std::size_t(1));
+        // Dragging it 40 px up moves the plane up by 40 px worth of mm (as the screen shows a mm
+        // there; perspective changes that a little along the way).
+        const double startMm = m_window->scene().cuts.planes.at(0).positionMm();
+        const double expectedMm = 40.0 / std::abs(axial->pxPerMm.y);
+        dragOnCanvas(QPointF(axial->centreLogical.x, axial->centreLogical.y), QPointF(0.0, -40.0));
+        const double movedMm = m_window->scene().cuts.planes.at(0).positionMm() - startMm;
+        QVERIFY2(std::abs(movedMm - expectedMm) <= 0.15 * expectedMm,
+                 qPrintable(QString("moved %1 mm, expected %2").arg(movedMm).arg(expectedMm)));
+        QVERIFY(differingPixels(before, render()) > 1000);
+        // The panel follows: its slider shows the plane's slice.
+        const SliceGeometry g = SliceGeometry::atCentre(m_window->dataset()->ct.grid, SliceOrientation::Axial);
+        QCOMPARE(panel()->positionSlider()->value(),
+                 g.atPositionMm(m_window->scene().cuts.planes.at(0).positionMm()).sliceIndex());
+        click(panel()->cutCheck());
+
+        // The crop box: the patient's right face (+x) shows on the screen's left in a front view;
+        // dragged 30 px to the right it moves in, to the left it stops at the volume's edge.
+        click(panel()->cropCheck());
+        const SceneCanvas::CutHandle* right = handleOf(m_window->canvas()->cutHandles(), -1, 0, true);
+        QVERIFY2(right, "the crop box's +x face has a handle");
+        QVERIFY(right->pxPerMm.x < 0.0);
+        const double maxBefore = m_window->scene().cuts.crop.maxMm.x;
+        const double inMm = 30.0 / std::abs(right->pxPerMm.x);
+        dragOnCanvas(QPointF(right->centreLogical.x, right->centreLogical.y), QPointF(30.0, 0.0));
+        const double movedIn = maxBefore - m_window->scene().cuts.crop.maxMm.x;
+        QVERIFY2(std::abs(movedIn - inMm) <= 0.15 * inMm,
+                 qPrintable(QString("the face moved %1 mm in, expected %2").arg(movedIn).arg(inMm)));
+        const SceneCanvas::CutHandle* again = handleOf(m_window->canvas()->cutHandles(), -1, 0, true);
+        QVERIFY(again);
+        dragOnCanvas(QPointF(again->centreLogical.x, again->centreLogical.y), QPointF(-300.0, 0.0));
+        QCOMPARE(m_window->scene().cuts.crop.maxMm.x, maxBefore);
+        QVERIFY(invalidReason(m_window->scene().cuts).empty());
+        // No handle under the cursor: a drag still turns the body.
+        const glm::dquat orientation = m_window->scene().camera.orientation;
+        dragOnCanvas(QPointF(10.0, 10.0), QPointF(40.0, 0.0));
+        QVERIFY(m_window->scene().camera.orientation != orientation);
     }
 
     void aSessionRestoresTheCuts()

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -72,6 +73,19 @@ double VolumeGrid::minSpacingMm() const
 glm::dvec3 VolumeGrid::worldOf(const glm::dvec3& voxel) const
 {
     return glm::dvec3(voxelToWorld * glm::dvec4(voxel, 1.0));
+}
+
+void voxelBoxMm(const VolumeGrid& grid, glm::dvec3& lowMm, glm::dvec3& highMm)
+{
+    lowMm = glm::dvec3(std::numeric_limits<double>::max());
+    highMm = glm::dvec3(std::numeric_limits<double>::lowest());
+    for (int c = 0; c < 8; ++c) {
+        const glm::dvec3 voxel(c & 1 ? grid.dims.x - 0.5 : -0.5, c & 2 ? grid.dims.y - 0.5 : -0.5,
+                               c & 4 ? grid.dims.z - 0.5 : -0.5);
+        const glm::dvec3 world = grid.worldOf(voxel);
+        lowMm = glm::min(lowMm, world);
+        highMm = glm::max(highMm, world);
+    }
 }
 
 double halfLongestDiagonalMm(const glm::dmat3& axes)

@@ -39,6 +39,10 @@ struct VolumeGrid {
     std::string describe() const;
 };
 
+// The axis-aligned world box (mm) around the outer corners of the grid's voxels (their centres
+// half a voxel out), whatever the grid's orientation.
+void voxelBoxMm(const VolumeGrid& grid, glm::dvec3& lowMm, glm::dvec3& highMm);
+
 // Half the longest of the four diagonals of the parallelepiped spanned by `axes` (world mm): the
 // radius of a sphere about its centre that holds it, also when the axes are sheared.
 double halfLongestDiagonalMm(const glm::dmat3& axes);

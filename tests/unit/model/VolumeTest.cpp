@@ -259,3 +259,23 @@ TEST(Volume, LabelMapOffTheLatticeIsRefused)
     EXPECT_FALSE(turned.onLattice);
     EXPECT_NE(turned.difference.find("voxel axes turned by up to 10 degrees"), std::string::npos) << turned.difference;
 }
+
+TEST(Volume, VoxelBoxReachesHalfAVoxelPastTheCentresOnAnyGrid)
+{
+    // 2 x 3 x 4 voxels of 1 x 2 x 3 mm, x flipped, at (10, 20, 30): centres x 10, 9; y 20..24;
+    // z 30..39. By hand, the box: x 8.5..10.5, y 19..25, z 28.5..40.5.
+    VolumeGrid grid;
+    grid.dims = {2, 3, 4};
+    grid.voxelToWorld =
+        glm::dmat4(glm::dvec4(-1, 0, 0, 0), glm::dvec4(0, 2, 0, 0), glm::dvec4(0, 0, 3, 0), glm::dvec4(10, 20, 30, 1));
+    glm::dvec3 lo, hi;
+    voxelBoxMm(grid, lo, hi);
+    EXPECT_EQ(lo, glm::dvec3(8.5, 19.0, 28.5));
+    EXPECT_EQ(hi, glm::dvec3(10.5, 25.0, 40.5));
+    // Axes swapped (voxel i along world y, j along world x): the box swaps with them.
+    grid.voxelToWorld =
+        glm::dmat4(glm::dvec4(0, 1, 0, 0), glm::dvec4(1, 0, 0, 0), glm::dvec4(0, 0, 1, 0), glm::dvec4(0, 0, 0, 1));
+    voxelBoxMm(grid, lo, hi);
+    EXPECT_EQ(lo, glm::dvec3(-0.5, -0.5, -0.5));
+    EXPECT_EQ(hi, glm::dvec3(2.5, 1.5, 3.5));
+}
