@@ -69,6 +69,7 @@ add_executable(ves_unit_tests
   unit/raycast/TfTableTest.cpp
   unit/slice/SliceGeometryTest.cpp
   unit/slice/SliceImageTest.cpp
+  unit/slice/SliceSectionsTest.cpp
   unit/slice/SliceViewStateTest.cpp
   unit/text/FontLocatorTest.cpp
   unit/text/GlyphAtlasTest.cpp

@@ -122,11 +122,33 @@ void runGuideTour(MainWindow& window, const QString& directory)
              quiz->findChild<QSpinBox*>("quizQuestionCount")->setValue(5);
              QComboBox* mode = quiz->findChild<QComboBox*>("quizMode");
              mode->setCurrentIndex(mode->findData(static_cast<int>(QuizMode::Names)));
+             QComboBox* where = quiz->findChild<QComboBox*>("quizWhere");
+             where->setCurrentIndex(where->findData(static_cast<int>(QuizPanel::Where::View3d)));
              quiz->findChild<QPushButton*>("quizStart")->click();
+         }},
+        {"guide-quiz-slice.png",
+         [w] {
+             // The same quiz asked on slices: the slice through the structure, it outlined.
+             QuizPanel* quiz = w->quizPanel();
+             quiz->findChild<QPushButton*>("quizStop")->click();
+             QComboBox* where = quiz->findChild<QComboBox*>("quizWhere");
+             where->setCurrentIndex(where->findData(static_cast<int>(QuizPanel::Where::Slices)));
+             quiz->findChild<QPushButton*>("quizStart")->click();
+         }},
+        {"guide-slice-labels.png",
+         [w] {
+             w->quizPanel()->findChild<QPushButton*>("quizStop")->click();
+             dock(*w, "quizDock")->hide();
+             select(*w, "Liver");
+             w->showMe();
+             w->showLargeSlice(SliceOrientation::Axial);
+             for (QAction* a : w->findChildren<QAction*>("sliceLeaderLabelsAction"))
+                 a->setChecked(true);
          }},
         {"guide-cross-sections.png",
          [w] {
-             w->quizPanel()->findChild<QPushButton*>("quizStop")->click();
+             for (QAction* a : w->findChildren<QAction*>("sliceLeaderLabelsAction"))
+                 a->setChecked(false);
              dock(*w, "quizDock")->hide();
              select(*w, "Liver");
              w->showMe(); // the camera frames it and the slices go through it
@@ -143,7 +165,9 @@ void runGuideTour(MainWindow& window, const QString& directory)
         SceneCanvas* canvas = w->canvas();
         // A picture once a new full-quality frame has been painted after the step's action.
         ++*waited;
-        if ((canvas->frameCount() < *framesAtStep + 2 || canvas->interacting() || canvas->animating()) &&
+        // (A layout of one slice hides the 3D view; the slice paints at once.)
+        if (canvas->isVisible() &&
+            (canvas->frameCount() < *framesAtStep + 2 || canvas->interacting() || canvas->animating()) &&
             *waited < 100) {
             canvas->update();
             return;

@@ -86,12 +86,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
         m_scene.selectedSegment = segment;
         m_scene.highlightedSegments.clear();
         m_scene.touch();
-        m_canvas->revealSegment(segment); // framed and uncovered until it shows large enough
+        if (!m_quizOnSlice)
+            m_canvas->revealSegment(segment); // framed and uncovered until it shows large enough
         updateViews();
     });
     // After the quiz a mistake in the review is a structure to read about: selected in the tree.
     connect(m_quizPanel, &QuizPanel::reviewSelected, this, &MainWindow::selectSegment);
     connect(m_quizPanel, &QuizPanel::quizActiveChanged, this, &MainWindow::onQuizActive);
+    connectQuizToSlices();
     m_cutPanel = new CutPanel(m_scene);
     m_cutPanel->setObjectName("cutPanel");
     auto* cutDock = new QDockWidget(tr("Cuts"), this);
@@ -154,6 +156,7 @@ MainWindow::~MainWindow() = default; // the loader waits for a load still runnin
 
 void MainWindow::showDataset(Dataset dataset)
 {
+    m_quizPanel->stop(); // while the data its questions were drawn from is still shown
     m_data = std::make_unique<Dataset>(std::move(dataset));
     m_scene = makeInitialScene(*m_data);
     restoreRenderSettings(); // the student's look on every data set; a session may override it

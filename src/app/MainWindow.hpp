@@ -6,6 +6,7 @@
 // RenderSettings{}, saved whenever the Rendering panel changes them, applied to every data set
 // shown; a session opened afterwards overrides them).
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <QMainWindow>
@@ -167,6 +168,7 @@ private:
     QList<QAction*> m_windowActions;     // soft tissue, lung, bone
     QList<QAction*> m_sliceLabelActions; // fill, outline, off
     QAction* m_planesAction = nullptr;
+    QAction* m_sliceLeaderLabelsAction = nullptr; // all three views at once
     std::unique_ptr<Dataset> m_data;
     std::string m_language;
     SceneCanvas* m_canvas = nullptr;
@@ -191,7 +193,13 @@ private:
     QDockWidget* m_anatomyDock = nullptr;
     Anatomy m_noAnatomy; // what the quiz panel sees before the first data set
     bool m_labelsBeforeQuiz = true;
+    // The slice views as they were when the quiz began (questions on slices change them); restored
+    // when it ends, the window excepted (the student's own).
+    std::optional<SliceViewState> m_slicesBeforeQuiz;
+    bool m_quizOnSlice = false; // the question shown is asked on a slice
     void onQuizActive(bool active);
+    // Questions on slices: the sections for the quiz, and the slice layout per question (MainWindowSlices.cpp).
+    void connectQuizToSlices();
     void onCanvasClick(int segment);
     QProgressBar* m_progress = nullptr;
     DatasetLoader* m_loader = nullptr;

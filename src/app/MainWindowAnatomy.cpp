@@ -41,6 +41,7 @@
 #include "app/RenderSettingsPanel.hpp"
 #include "app/SceneCanvas.hpp"
 #include "app/SliceView.hpp"
+#include "app/ViewArea.hpp"
 #include "core/io/DatasetCompanions.hpp"
 #include "core/io/SessionFile.hpp"
 
@@ -403,6 +404,10 @@ void MainWindow::onQuizActive(bool active)
     // During a quiz nothing on screen may name the structures: labels, hover captions, the tree
     // and its info text are off, and come back afterwards.
     if (active) {
+        m_slicesBeforeQuiz = m_slices;
+        m_slices.leaderLabels = {false, false, false}; // names would give the answers away
+        syncSliceActions();
+        m_viewArea->updateSlices();
         m_labelsBeforeQuiz = m_labelsAction->isChecked();
         m_labelsAction->setChecked(false);
         m_tree->setCurrentIndex({});
@@ -414,8 +419,19 @@ void MainWindow::onQuizActive(bool active)
         m_scene.touch();
         updateViews();
         m_info->setHtml(tr("<p><i>Select a structure to read about it.</i></p>"));
+        m_quizOnSlice = false;
+        if (m_slicesBeforeQuiz) {
+            const CtWindow window = m_slices.window;
+            m_slices = *m_slicesBeforeQuiz;
+            m_slices.window = window;
+            m_slicesBeforeQuiz.reset();
+            syncSliceActions();
+            m_viewArea->applyLayout();
+            m_viewArea->updateSlices();
+        }
     }
     m_labelsAction->setEnabled(!active);
+    m_sliceLeaderLabelsAction->setEnabled(!active);
     m_canvas->setHoverCaptionsEnabled(!active);
     for (const SliceOrientation o : kSliceOrientations)
         sliceView(o)->setHoverCaptionsEnabled(!active);

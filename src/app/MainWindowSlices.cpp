@@ -2,6 +2,8 @@
 // Slices toolbar, and keeping the views, the 3D planes and the actions in step with SliceViewState.
 #include "app/MainWindow.hpp"
 
+#include <algorithm>
+
 #include <QActionGroup>
 #include <QMenu>
 #include <QMenuBar>
@@ -9,9 +11,11 @@
 #include <QToolBar>
 #include <QToolButton>
 
+#include "app/QuizPanel.hpp"
 #include "app/SceneCanvas.hpp"
 #include "app/SliceView.hpp"
 #include "app/ViewArea.hpp"
+#include "core/slice/SliceSections.hpp"
 
 namespace ves {
 
@@ -119,6 +123,16 @@ void MainWindow::buildSliceActions()
         connect(a, &QAction::triggered, this, [this, mode = m.mode] { setSliceLabelMode(mode); });
         m_sliceLabelActions << a;
     }
+    m_sliceLeaderLabelsAction = slicesMenu->addAction(tr("&Labels with leader lines"));
+    m_sliceLeaderLabelsAction->setObjectName("sliceLeaderLabelsAction");
+    m_sliceLeaderLabelsAction->setCheckable(true);
+    m_sliceLeaderLabelsAction->setToolTip(
+        tr("Name the structures of every slice with labels around the body (one view: its right-click menu)"));
+    connect(m_sliceLeaderLabelsAction, &QAction::toggled, this, [this](bool on) {
+        m_slices.leaderLabels = {on, on, on};
+        syncSliceActions();
+        m_viewArea->updateSlices();
+    });
     m_planesAction = slicesMenu->addAction(tr("Slice &planes in 3D"));
     m_planesAction->setObjectName("slicePlanesAction");
     m_planesAction->setCheckable(true);
@@ -151,6 +165,7 @@ void MainWindow::buildSliceActions()
             m_viewArea->updateSlices();
             m_canvas->update(); // the planes
         });
+        connect(v, &SliceView::leaderLabelsToggled, this, &MainWindow::syncSliceActions);
         connect(v, &SliceView::windowChanged, this, [this] {
             syncSliceActions();
             m_viewArea->updateSlices();
@@ -185,6 +200,10 @@ void MainWindow::syncSliceActions()
     }
     const QSignalBlocker block(m_planesAction);
     m_planesAction->setChecked(m_slices.planesIn3d);
+    // Checked when every view shows its labels; the views' menus turn them on one at a time.
+    const QSignalBlocker blockLabels(m_sliceLeaderLabelsAction);
+    m_sliceLeaderLabelsAction->setChecked(
+        std::all_of(m_slices.leaderLabels.begin(), m_slices.leaderLabels.end(), [](bool on) { return on; }));
 }
 
 SliceView* MainWindow::sliceView(SliceOrientation orientation) const
@@ -217,6 +236,35 @@ void MainWindow::setSliceLabelMode(SliceLabelMode mode)
     m_slices.labels = mode;
     syncSliceActions();
     m_viewArea->updateSlices();
+}
+
+void MainWindow::connectQuizToSlices()
+{
+    m_quizPanel->setSectionsProvider(
+        [this](const std::vector<int>& segments) -> std::optional<std::map<int, std::array<SliceSection, 3>>> {
+            if (!m_data || !m_data->labels)
+                return std::nullopt;
+            return largestSections(*m_data->labels, segments);
+        });
+    connect(m_quizPanel, &QuizPanel::questionOnSlice, this, [this](const QuizSlice& slice) {
+        // The slice large, through the structure's largest section; its highlight is an outline,
+        // so the structures are drawn at least as outlines.
+        m_quizOnSlice = true;
+        m_slices.crosshairMm = slice.pointMm;
+        if (m_slices.labels == SliceLabelMode::None)
+            m_slices.labels = SliceLabelMode::Outline;
+        showLargeSlice(slice.orientation);
+        m_viewArea->updateSlices();
+        m_canvas->update(); // the planes
+    });
+    connect(m_quizPanel, &QuizPanel::questionIn3d, this, [this] {
+        // The 3D view must show: the layout of before the quiz, unless that was one slice.
+        m_quizOnSlice = false;
+        if (m_slices.layout != ViewLayout::OneSlice)
+            return;
+        const ViewLayout before = m_slicesBeforeQuiz ? m_slicesBeforeQuiz->layout : ViewLayout::Only3d;
+        setViewLayout(before == ViewLayout::OneSlice ? ViewLayout::Only3d : before);
+    });
 }
 
 void MainWindow::setSlicePlanesIn3d(bool shown)

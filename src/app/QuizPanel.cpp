@@ -1,5 +1,7 @@
 #include "app/QuizPanel.hpp"
 
+#include <algorithm>
+#include <climits>
 #include <iterator>
 #include <random>
 
@@ -58,9 +60,18 @@ QuizPanel::QuizPanel(const Scene& scene, const Anatomy& anatomy, std::string lan
     m_mode->setCurrentIndex(2);
     m_mode->setToolTip(tr("Names: a structure is highlighted, pick its name. Clicks: a structure is named, click "
                           "it in the view. Mixed: both."));
+    m_where = new QComboBox;
+    m_where->setObjectName("quizWhere");
+    m_where->addItem(tr("3D view"), static_cast<int>(Where::View3d));
+    m_where->addItem(tr("Slices"), static_cast<int>(Where::Slices));
+    m_where->addItem(tr("3D view and slices"), static_cast<int>(Where::Both));
+    m_where->setCurrentIndex(2);
+    m_where->setToolTip(tr("Where the questions are asked: in the 3D view, on CT slices through the structure "
+                           "(the slice is shown large), or half of each."));
     auto* form = new QFormLayout;
     form->addRow(tr("&Questions:"), m_count);
     form->addRow(tr("&Ask for:"), m_mode);
+    form->addRow(tr("&Where:"), m_where);
 
     m_start = new QPushButton(tr("&Start quiz"));
     m_start->setObjectName("quizStart");
@@ -122,8 +133,8 @@ QuizPanel::QuizPanel(const Scene& scene, const Anatomy& anatomy, std::string lan
     layout->addStretch(0);
 
     // Keyboard order follows the reading order of a question.
-    QWidget* order[] = {m_count,      m_mode,       m_start, m_stop, m_choices[0], m_choices[1],
-                        m_choices[2], m_choices[3], m_skip,  m_next, m_review};
+    QWidget* order[] = {m_count,      m_mode,       m_where,      m_start, m_stop, m_choices[0],
+                        m_choices[1], m_choices[2], m_choices[3], m_skip,  m_next, m_review};
     for (std::size_t i = 1; i < std::size(order); ++i)
         setTabOrder(order[i - 1], order[i]);
 
@@ -133,6 +144,10 @@ QuizPanel::QuizPanel(const Scene& scene, const Anatomy& anatomy, std::string lan
     connect(m_next, &QPushButton::clicked, this, &QuizPanel::next);
     connect(m_review, &QListWidget::currentItemChanged, this, [this](QListWidgetItem* item) {
         if (item && !active()) {
+            // A mistake made on a slice is shown on that slice again.
+            const int question = item->data(Qt::UserRole + 1).toInt();
+            if (m_quiz && question >= 0 && question < m_quiz->questionCount())
+                showPlaceOf(m_quiz->questions()[static_cast<std::size_t>(question)]);
             emit highlightSegment(item->data(Qt::UserRole).toInt());
             emit reviewSelected(item->data(Qt::UserRole).toInt());
         }
@@ -171,11 +186,31 @@ void QuizPanel::start()
     options.choiceCount = kChoiceButtons;
     options.language = m_language;
     options.seed = m_seed ? *m_seed : std::random_device{}();
+    const auto where = static_cast<Where>(m_where->currentData().toInt());
     if (m_visiblePixels) {
         std::map<int, int> pixels = m_visiblePixels();
         if (!pixels.empty())
             options.visiblePixels = std::move(pixels);
         options.minVisiblePixels = m_minPixels;
+    }
+    if (where != Where::View3d && m_sections) {
+        // Sections of every structure shown; for questions on slices only, the structures with a
+        // large section are the candidates, whether the 3D view shows them or not.
+        QuizOptions shown = options;
+        shown.visiblePixels.reset();
+        options.sections = m_sections(quizCandidates(m_scene, *m_anatomy, shown));
+        if (options.sections) {
+            options.sliceShare = where == Where::Slices ? 1.0 : 0.5;
+            if (where == Where::Slices) {
+                std::map<int, int> largest;
+                for (const auto& [segment, sections] : *options.sections)
+                    for (const SliceSection& section : sections)
+                        largest[segment] = std::max(largest[segment],
+                                                    static_cast<int>(std::min<std::size_t>(section.voxels, INT_MAX)));
+                options.visiblePixels = std::move(largest);
+                options.minVisiblePixels = static_cast<int>(options.minSectionVoxels);
+            }
+        }
     }
     m_quiz = std::make_unique<Quiz>(m_scene, *m_anatomy, options);
     m_review->clear();
@@ -184,7 +219,11 @@ void QuizPanel::start()
     m_progress->clear();
     if (m_quiz->empty()) {
         m_question->setText(
-            tr("There is no labelled structure in the view to ask about. Show some structures and start again."));
+            where == Where::Slices
+                ? tr("There is no labelled structure large enough on a slice to ask about. Show some structures "
+                     "and start again.")
+                : tr("There is no labelled structure in the view to ask about. Show some structures and start "
+                     "again."));
         setState(State::Idle);
         return;
     }
@@ -226,8 +265,14 @@ void QuizPanel::showQuestion()
     const QuizQuestion* q = m_quiz->current();
     m_progress->setText(tr("Question %1 of %2").arg(m_quiz->currentIndex() + 1).arg(m_quiz->questionCount()));
     m_feedback->clear();
+    showPlaceOf(*q);
+    const QString slice = !q->slice                                            ? QString()
+                          : q->slice->orientation == SliceOrientation::Axial   ? tr("axial")
+                          : q->slice->orientation == SliceOrientation::Coronal ? tr("coronal")
+                                                                               : tr("sagittal");
     if (q->kind == QuestionKind::NameTheHighlighted) {
-        m_question->setText(tr("What is the highlighted structure?"));
+        m_question->setText(q->slice ? tr("What is the structure outlined in this %1 slice?").arg(slice)
+                                     : tr("What is the highlighted structure?"));
         for (int i = 0; i < kChoiceButtons; ++i) {
             QPushButton* button = m_choices[static_cast<std::size_t>(i)];
             if (i < static_cast<int>(q->choices.size())) {
@@ -238,12 +283,21 @@ void QuizPanel::showQuestion()
         }
         emit highlightSegment(q->segment);
     } else {
-        m_question->setText(tr("Find: %1").arg(qs(q->caption)));
+        m_question->setText(q->slice ? tr("Find in this %1 slice: %2").arg(slice, qs(q->caption))
+                                     : tr("Find: %1").arg(qs(q->caption)));
         emit highlightSegment(-1);
     }
     setState(State::Asking);
     if (q->kind == QuestionKind::NameTheHighlighted)
         m_choices.front()->setFocus(Qt::OtherFocusReason);
+}
+
+void QuizPanel::showPlaceOf(const QuizQuestion& q)
+{
+    if (q.slice)
+        emit questionOnSlice(*q.slice);
+    else
+        emit questionIn3d();
 }
 
 void QuizPanel::showAnswer(bool correct)
@@ -330,6 +384,7 @@ void QuizPanel::fillReview()
                                  : tr("%1. Find: %2. You clicked: %3.").arg(m.question + 1).arg(right, given);
         auto* item = new QListWidgetItem(text, m_review);
         item->setData(Qt::UserRole, m.correctSegment);
+        item->setData(Qt::UserRole + 1, m.question);
     }
 }
 
@@ -345,6 +400,7 @@ void QuizPanel::setState(State state)
 
     m_count->setEnabled(!running);
     m_mode->setEnabled(!running);
+    m_where->setEnabled(!running);
     m_start->setEnabled(!running);
     m_stop->setEnabled(running);
     for (std::size_t i = 0; i < m_choices.size(); ++i) {

@@ -4,6 +4,9 @@
 //   highlightSegment(s)     -> highlight segment s in the view without revealing its name (no tree
 //                              selection, no info text); -1 clears the highlight.
 //   quizActiveChanged(on)   -> hide labels and hover captions while on, restore them when off.
+//   questionOnSlice(slice)  -> emitted before a question asked on a slice (and before its
+//                              highlight): show that slice large, through slice.pointMm.
+//   questionIn3d()          -> emitted before a question asked in the 3D view.
 //   canvas segmentClicked   -> segmentClicked(s), used while a click question waits for an answer.
 //   reviewSelected(s)       -> after the quiz, a mistake chosen in the review: select segment s in
 //                              the tree and show its description (the names may be shown again).
@@ -17,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include <QMetaType>
 #include <QWidget>
 
 #include "core/quiz/Quiz.hpp"
@@ -34,6 +38,12 @@ class QuizPanel : public QWidget {
 public:
     // Pixels per segment of the current view (countVisiblePixels of the canvas's last ID map).
     using VisiblePixelsProvider = std::function<std::map<int, int>()>;
+    // The largest sections of the given structures in the loaded data (largestSections), or
+    // nullopt when there are no slices to ask on (no label map).
+    using SectionsProvider =
+        std::function<std::optional<std::map<int, std::array<SliceSection, 3>>>(const std::vector<int>& segments)>;
+    // Where questions are asked (the "Where" box): the 3D view, slices, or both (half of each).
+    enum class Where { View3d, Slices, Both };
     static constexpr int kChoiceButtons = 4; // K, and the 1..4 keyboard shortcuts
 
     // Keeps references to scene and anatomy: they must outlive the panel, or be replaced through
@@ -48,6 +58,9 @@ public:
     // Asked at every start(); only segments with at least minPixels pixels are asked about. An empty
     // map means the view has no frame yet and filters nothing. Without a provider nothing is filtered.
     void setVisiblePixelsProvider(VisiblePixelsProvider provider, int minPixels = 50);
+    // Without a provider (or when it gives nullopt) every question is asked in 3D. With "Slices",
+    // the structures asked about are those with a large enough section, seen in 3D or not.
+    void setSectionsProvider(SectionsProvider provider) { m_sections = std::move(provider); }
     // A fixed seed for every following quiz (tests); std::nullopt (the default) draws a fresh one each time.
     void setSeed(std::optional<std::uint32_t> seed) { m_seed = seed; }
 
@@ -66,6 +79,8 @@ public slots:
 
 signals:
     void highlightSegment(int segment);
+    void questionOnSlice(const ves::QuizSlice& slice);
+    void questionIn3d();
     // A mistake was chosen in the review of a finished quiz; `segment` is the right structure.
     void reviewSelected(int segment);
     void quizActiveChanged(bool active);
@@ -76,6 +91,8 @@ private:
     enum class State { Idle, Asking, Answered, Finished };
 
     void showQuestion();
+    // Tells the window where question `q` is asked (questionOnSlice or questionIn3d).
+    void showPlaceOf(const QuizQuestion& q);
     void showAnswer(bool correct);
     void next();
     void finish(bool completed);
@@ -89,6 +106,7 @@ private:
     const Anatomy* m_anatomy;
     std::string m_language;
     VisiblePixelsProvider m_visiblePixels;
+    SectionsProvider m_sections;
     int m_minPixels = 50;
     std::optional<std::uint32_t> m_seed;
     std::unique_ptr<Quiz> m_quiz;
@@ -96,6 +114,7 @@ private:
 
     QSpinBox* m_count = nullptr;
     QComboBox* m_mode = nullptr;
+    QComboBox* m_where = nullptr;
     QPushButton* m_start = nullptr;
     QPushButton* m_stop = nullptr;
     QLabel* m_progress = nullptr;
@@ -111,3 +130,5 @@ private:
 };
 
 } // namespace ves
+
+Q_DECLARE_METATYPE(ves::QuizSlice)

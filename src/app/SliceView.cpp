@@ -6,10 +6,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <iterator>
+#include <vector>
 
 #include <QFontMetricsF>
 #include <QPainter>
 #include <QPainterPath>
+
+#include "render/LabelOverlay.hpp"
 
 namespace ves {
 
@@ -99,8 +103,10 @@ void SliceView::zoomBy(double factor, QPointF anchorLogical)
 
 SliceGeometry SliceView::geometryAt(QSize sizePx) const
 {
+    // With labels the slice is fitted smaller, so that they find room beside the body.
+    const double fit = leaderLabelsShown(m_state, m_orientation) ? kLabelledFit : 1.0;
     return sliceThroughCrosshair(m_state, m_data->ct.grid, m_orientation)
-        .viewed(std::max(1, sizePx.width()), std::max(1, sizePx.height()), m_zoom, m_panMm);
+        .viewed(std::max(1, sizePx.width()), std::max(1, sizePx.height()), m_zoom * fit, m_panMm);
 }
 
 std::optional<SliceGeometry> SliceView::viewGeometry() const
@@ -141,11 +147,23 @@ int SliceView::segmentAt(QPointF p) const
     const glm::dvec2 px(std::floor(p.x() * dpr) + 0.5, std::floor(p.y() * dpr) + 0.5);
     if (px.x < 0 || px.y < 0 || px.x >= g->widthPx() || px.y >= g->heightPx())
         return -1;
+    if (const int labelled = labelSegmentAt(p); labelled >= 0)
+        return labelled;
     const int s = sampleSegment(*m_data->labels, g->pixelToWorldMm(px));
     if (s <= 0 || static_cast<std::size_t>(s) >= m_scene.segments.size() ||
         m_scene.segments[static_cast<std::size_t>(s)].visibility == SegmentVisibility::Hidden)
         return -1;
     return s;
+}
+
+int SliceView::labelSegmentAt(QPointF p) const
+{
+    const std::optional<SliceGeometry> g = viewGeometry();
+    if (!g || m_labels.labels.empty() || !(keyFor(*g) == m_imageKey))
+        return -1; // no labels, or not those of the image shown
+    const double dpr = devicePixelRatioF();
+    const PlacedLabel* label = m_labels.labelAt(glm::dvec2(p.x() * dpr, p.y() * dpr));
+    return label ? static_cast<int>(label->segment) : -1;
 }
 
 QString SliceView::segmentName(int segment) const
@@ -170,6 +188,7 @@ std::uint64_t SliceView::segmentsHash() const
         const int visibility = static_cast<int>(s.visibility);
         mix(&visibility, sizeof visibility);
         mix(&s.color, sizeof s.color);
+        mix(&s.importance, sizeof s.importance); // the labels' priorities
     }
     mix(&m_scene.selectedSegment, sizeof m_scene.selectedSegment);
     for (const int s : m_scene.highlightedSegments)
@@ -188,15 +207,19 @@ SliceView::ImageKey SliceView::keyFor(const SliceGeometry& g) const
             m_state.window.widthHu,
             m_state.window.levelHu,
             m_state.labels,
+            leaderLabelsShown(m_state, m_orientation) && m_data && m_data->labels,
+            m_language,
             segmentsHash(),
             m_data};
 }
 
-QImage SliceView::sliceImage(const SliceGeometry& geometry, bool cacheImage)
+QImage SliceView::sliceImage(const SliceGeometry& geometry, bool cacheImage, double dpr, LabelLayout& labels)
 {
     const ImageKey key = keyFor(geometry);
-    if (cacheImage && !m_image.isNull() && key == m_imageKey)
+    if (cacheImage && !m_image.isNull() && key == m_imageKey) {
+        labels = m_labels;
         return m_image;
+    }
     SliceStyle style;
     style.window = m_state.window;
     style.labels = m_state.labels;
@@ -207,9 +230,12 @@ QImage SliceView::sliceImage(const SliceGeometry& geometry, bool cacheImage)
         std::memcpy(image.scanLine(row), slice.rgba.data() + 4 * static_cast<std::size_t>(row) * slice.width,
                     4 * static_cast<std::size_t>(slice.width));
     ++m_renders;
+    // An export (not cached) keeps to the labels on screen where it can: same sides and order.
+    labels = key.leaderLabels ? layoutLabels(slice, dpr, &m_labels) : LabelLayout{};
     if (cacheImage) {
         m_image = image;
         m_imageKey = key;
+        m_labels = labels;
     }
     return image;
 }
@@ -250,9 +276,11 @@ void SliceView::paintView(QPainter& painter, QSize sizePx, double dpr, bool cach
         return;
     }
     const SliceGeometry geometry = geometryAt(sizePx);
-    const QImage image = sliceImage(geometry, cacheImage);
+    LabelLayout labels;
+    const QImage image = sliceImage(geometry, cacheImage, dpr, labels);
     painter.drawImage(QRectF(QPointF(0, 0), logical), image);
     paintOverlays(painter, geometry, dpr, logical);
+    paintLabels(painter, labels, dpr);
 }
 
 void SliceView::paintOverlays(QPainter& painter, const SliceGeometry& g, double dpr, QSizeF size) const
@@ -348,6 +376,84 @@ void SliceView::paintOverlays(QPainter& painter, const SliceGeometry& g, double 
     painter.setBrush(Qt::NoBrush);
     painter.setPen(QPen(frame, 2.0));
     painter.drawRect(QRectF(1.0, 1.0, size.width() - 2.0, size.height() - 2.0));
+}
+
+LabelLayout SliceView::layoutLabels(const SliceImage& slice, double dpr, const LabelLayout* previous) const
+{
+    std::vector<LabelRequest> requests = labelRequests(m_scene, m_data->anatomy, m_language);
+    const QFontMetricsF metrics(labelFont(dpr));
+    for (LabelRequest& r : requests)
+        r.textSizePx = {static_cast<float>(metrics.horizontalAdvance(QString::fromStdString(r.caption))),
+                        static_cast<float>(metrics.height())};
+    // A previous layout of another size (the view was resized) still gives the sides.
+    LabelLayoutSettings settings = screenLabelSettings(dpr);
+    settings.viewportPaddingPx = 20.0 * dpr; // clear of the orientation letters at the edges
+    LabelLayout layout = ves::layoutLabels(sliceIdImage(slice, m_scene), requests, settings, previous);
+    // Labels over the view's texts (name and position top left, window bottom left, scale bar
+    // bottom right) are dropped: fewer labels keep every guarantee of the layout.
+    const double w = slice.width / dpr, h = slice.height / dpr;
+    QFont small;
+    small.setPointSizeF(9.5);
+    const double line = QFontMetricsF(small).height() * 1.0;
+    const QRectF texts[] = {
+        QRectF(0.0, 0.0, 230.0, 6.0 + 2.0 * line + 4.0), QRectF(0.0, h - 6.0 - line - 4.0, 130.0, line + 10.0),
+        QRectF(w - 0.2 * w - 3.0 * 6.0 - 30.0, h - 6.0 - 2.0 * line - 10.0, 0.2 * w + 48.0, 2.0 * line + 10.0)};
+    std::vector<PlacedLabel> kept;
+    for (PlacedLabel& l : layout.labels) {
+        const QRectF box(l.boxPx.min.x / dpr, l.boxPx.min.y / dpr, l.boxPx.width() / dpr, l.boxPx.height() / dpr);
+        if (std::none_of(std::begin(texts), std::end(texts), [&](const QRectF& t) { return t.intersects(box); }))
+            kept.push_back(std::move(l));
+        else
+            layout.dropped.push_back({l.segment, DropReason::NoRoom});
+    }
+    layout.labels = std::move(kept);
+    return layout;
+}
+
+QFont SliceView::labelFont(double dpr)
+{
+    QFont font;
+    font.setPixelSize(std::max(1, static_cast<int>(std::lround(13.0 * dpr)))); // as the 3D view's captions
+    return font;
+}
+
+void SliceView::paintLabels(QPainter& painter, const LabelLayout& layout, double dpr)
+{
+    // The 3D view's style (LabelStyle): light text, a dark halo, the selected one in the selection
+    // colour; the layout is in device px, the painter in logical px.
+    if (layout.labels.empty())
+        return;
+    const LabelStyle style;
+    const auto colour = [](const glm::vec4& c) { return QColor::fromRgbF(c.r, c.g, c.b, c.a); };
+    const double scale = 1.0 / dpr;
+    const QColor halo = colour(style.halo);
+    painter.save();
+    for (const PlacedLabel& l : layout.labels) {
+        const QColor ink = colour(l.selected ? style.selected : style.text);
+        const QPointF anchor(l.anchorPx.x * scale, l.anchorPx.y * scale);
+        const QPointF end(l.leaderEndPx.x * scale, l.leaderEndPx.y * scale);
+        painter.setBrush(Qt::NoBrush);
+        painter.setPen(QPen(halo, style.lineWidthPx + 2.0 * style.haloWidthPx, Qt::SolidLine, Qt::RoundCap));
+        painter.drawLine(anchor, end);
+        painter.setPen(QPen(ink, style.lineWidthPx, Qt::SolidLine, Qt::RoundCap));
+        painter.drawLine(anchor, end);
+        painter.setPen(Qt::NoPen);
+        painter.setBrush(halo);
+        painter.drawEllipse(anchor, style.dotRadiusPx + style.haloWidthPx, style.dotRadiusPx + style.haloWidthPx);
+        painter.setBrush(ink);
+        painter.drawEllipse(anchor, style.dotRadiusPx, style.dotRadiusPx);
+    }
+    QFont font = labelFont(1.0);
+    painter.setFont(font);
+    const QFontMetricsF metrics(font);
+    for (const PlacedLabel& l : layout.labels) {
+        // The text fills the box less its padding; the box was measured at this font size times dpr.
+        const double padding = screenLabelSettings(1.0).boxPaddingPx;
+        const QPointF baseline(l.boxPx.min.x * scale + padding, l.boxPx.min.y * scale + padding + metrics.ascent());
+        outlinedText(painter, baseline, QString::fromStdString(l.caption),
+                     colour(l.selected ? style.selected : style.text));
+    }
+    painter.restore();
 }
 
 } // namespace ves

@@ -2,7 +2,9 @@
 // One cross-section view of the window (axial, coronal or sagittal): the CT's grey values under
 // the shared window with the label map in the scene's colours and states (core/slice renderSlice),
 // through the shared crosshair point (SliceViewState), with orientation letters, the slice
-// position, the window, a scale bar and the crosshair lines of the other two slices drawn over it.
+// position, the window, a scale bar and the crosshair lines of the other two slices drawn over it,
+// and, when SliceViewState::leaderLabels says so for this view, labels with leader lines around the
+// body, laid out by the same code as the 3D view's (core/labels, kept coherent from slice to slice).
 // Input: left click selects the structure and moves the crosshair there (left drag keeps moving
 // it), wheel / PageUp / PageDown / arrow keys step one voxel (Shift: ten), Ctrl + wheel zooms
 // about the cursor, middle or Shift + left drag pans, right drag sets window and level, a right
@@ -13,11 +15,13 @@
 
 #include <glm/glm.hpp>
 
+#include <QFont>
 #include <QImage>
 #include <QList>
 #include <QWidget>
 
 #include "core/io/Dataset.hpp"
+#include "core/labels/LabelLayout.hpp"
 #include "core/model/Scene.hpp"
 #include "core/slice/SliceViewState.hpp"
 
@@ -47,10 +51,20 @@ public:
     // Widget (logical) coordinates of a world point projected onto the slice.
     std::optional<QPointF> widgetPointOf(const glm::dvec3& worldMm) const;
     // The structure drawn under a widget point (dense segment index): -1 for none, unlabelled
-    // tissue, outside the volume, or a hidden structure (not drawn, so not picked).
+    // tissue, outside the volume, or a hidden structure (not drawn, so not picked). A label's box
+    // names its structure.
     int segmentAt(QPointF positionLogical) const;
+    // Labels with leader lines in this view on or off (what its menu does); emits leaderLabelsToggled.
+    void setLeaderLabels(bool shown);
+    // The structure whose label's box holds a widget point, or -1.
+    int labelSegmentAt(QPointF positionLogical) const;
+    // The labels of the image shown (device px of the widget); empty when they are off.
+    const LabelLayout& labelLayout() const { return m_labels; }
     // The name of a segment in the caption language ("Label N" when the description lacks it).
     QString segmentName(int segment) const;
+
+    // The share of the view a fitted slice fills while the view shows labels with leader lines.
+    static constexpr double kLabelledFit = 0.7;
 
     double zoom() const { return m_zoom; }
     glm::dvec2 panMm() const { return m_panMm; }
@@ -73,6 +87,8 @@ signals:
     void crosshairMoved();
     // A right-button drag changed the shared window.
     void windowChanged();
+    // The view's menu turned its labels with leader lines on or off (SliceViewState::leaderLabels).
+    void leaderLabelsToggled();
     // What lies under the cursor: structure, world position and CT value ("" when leaving).
     void hoverTextChanged(const QString& text);
 
@@ -97,6 +113,8 @@ private:
         double zoom = 0.0, panX = 0.0, panY = 0.0, positionMm = 0.0;
         double widthHu = 0.0, levelHu = 0.0;
         SliceLabelMode labels = SliceLabelMode::Fill;
+        bool leaderLabels = false;
+        std::string language;
         std::uint64_t segmentsHash = 0;
         const Dataset* data = nullptr;
         bool operator==(const ImageKey&) const = default;
@@ -106,8 +124,15 @@ private:
     // The view painted into `painter` over a `sizePx` device-pixel image with ratio `dpr`.
     void paintView(QPainter& painter, QSize sizePx, double dpr, bool cacheImage);
     void paintOverlays(QPainter& painter, const SliceGeometry& geometry, double dpr, QSizeF sizeLogical) const;
-    // Renders the slice of `geometry` (into the cache when `cacheImage`).
-    QImage sliceImage(const SliceGeometry& geometry, bool cacheImage);
+    // Labels with leader lines, laid out on `slice` (device px, `dpr` per logical px); `previous`
+    // for coherence with the last layout.
+    LabelLayout layoutLabels(const SliceImage& slice, double dpr, const LabelLayout* previous) const;
+    static void paintLabels(QPainter& painter, const LabelLayout& layout, double dpr);
+    // The captions' font at `dpr` device px per logical px.
+    static QFont labelFont(double dpr);
+    // Renders the slice of `geometry` (into the cache when `cacheImage`), and its labels into
+    // `labels` when they are on (kept as m_labels with the cache).
+    QImage sliceImage(const SliceGeometry& geometry, bool cacheImage, double dpr, LabelLayout& labels);
     SliceGeometry geometryAt(QSize sizePx) const;
     void moveCrosshairTo(QPointF positionLogical);
     void step(int slices);
@@ -126,6 +151,7 @@ private:
     // The last slice image and what it was rendered from.
     QImage m_image;
     ImageKey m_imageKey;
+    LabelLayout m_labels; // of m_image
     int m_renders = 0;
     // Mouse: what the pressed button does, where it went down and was last.
     enum class Drag { None, Crosshair, Pan, Window };

@@ -99,8 +99,11 @@ void SliceView::mouseReleaseEvent(QMouseEvent* event)
     if (m_dragged)
         return;
     if (event->button() == Qt::LeftButton && drag == Drag::Crosshair) {
-        const int segment = segmentAt(event->position());
-        moveCrosshairTo(event->position());
+        // A label names its structure; the crosshair stays, since the label lies beside the body.
+        const int labelled = labelSegmentAt(event->position());
+        const int segment = labelled >= 0 ? labelled : segmentAt(event->position());
+        if (labelled < 0)
+            moveCrosshairTo(event->position());
         emit segmentClicked(segment);
     } else if (event->button() == Qt::RightButton) {
         showMenu(event->globalPosition().toPoint());
@@ -190,10 +193,23 @@ void SliceView::updateHover(QPointF p)
     emit hoverTextChanged(text);
 }
 
+void SliceView::setLeaderLabels(bool shown)
+{
+    m_state.leaderLabels[static_cast<std::size_t>(m_orientation)] = shown;
+    update();
+    emit leaderLabelsToggled();
+}
+
 void SliceView::showMenu(QPoint globalPosition)
 {
     QMenu menu(this);
     menu.addAction(tr("Reset zoom (double-click)"), this, &SliceView::resetZoom);
+    QAction* labels = menu.addAction(tr("&Labels with leader lines here"));
+    labels->setObjectName("viewLeaderLabelsAction");
+    labels->setCheckable(true);
+    labels->setChecked(leaderLabelsShown(m_state, m_orientation));
+    labels->setEnabled(m_hoverCaptions); // off during a quiz, where names would give it away
+    connect(labels, &QAction::toggled, this, &SliceView::setLeaderLabels);
     if (!m_menuActions.isEmpty())
         menu.addSeparator();
     for (QAction* a : m_menuActions)

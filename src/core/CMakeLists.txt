@@ -51,6 +51,7 @@ add_library(ves_core STATIC
   quiz/Quiz.cpp
   slice/SliceGeometry.cpp
   slice/SliceImage.cpp
+  slice/SliceSections.cpp
   slice/SliceViewState.cpp
   util/HugePageMalloc.cpp
   util/ParallelFor.cpp

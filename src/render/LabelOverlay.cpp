@@ -40,15 +40,9 @@ std::vector<LabelRequest> labelRequests(const Scene& scene, const Anatomy& anato
 }
 
 LabelOverlay::LabelOverlay(double fontPx, double devicePixelRatio)
-    : m_renderer(findFontFile(), fontPx * std::max(devicePixelRatio, 0.25))
+    : settings(screenLabelSettings(devicePixelRatio)),
+      m_renderer(findFontFile(), fontPx * std::max(devicePixelRatio, 0.25))
 {
-    const double dpr = std::max(devicePixelRatio, 0.25);
-    settings.minVisibleAreaPx = static_cast<std::int64_t>(120 * dpr * dpr);
-    settings.boxMarginPx *= dpr;
-    settings.hullGapPx *= dpr;
-    settings.boxPaddingPx *= dpr;
-    settings.viewportPaddingPx *= dpr;
-    settings.anchorClearancePx *= dpr;
 }
 
 const LabelLayout& LabelOverlay::update(const IdMap& map, const Scene& scene, const Anatomy& anatomy,

@@ -34,6 +34,21 @@ std::vector<std::uint8_t> OffscreenTarget::readPixels() const
     return topDown;
 }
 
+void OffscreenTarget::upload(const std::vector<std::uint8_t>& rgba)
+{
+    const std::size_t row = static_cast<std::size_t>(m_width) * 4;
+    if (rgba.size() != row * static_cast<std::size_t>(m_height))
+        throw std::invalid_argument("OffscreenTarget::upload: " + std::to_string(rgba.size()) + " bytes for a " +
+                                    std::to_string(m_width) + "x" + std::to_string(m_height) + " image");
+    std::vector<std::uint8_t> bottomUp(rgba.size());
+    for (int y = 0; y < m_height; ++y)
+        std::memcpy(&bottomUp[static_cast<std::size_t>(y) * row],
+                    &rgba[static_cast<std::size_t>(m_height - 1 - y) * row], row);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTextureSubImage2D(m_color.id(), 0, 0, 0, m_width, m_height, GL_RGBA, GL_UNSIGNED_BYTE, bottomUp.data());
+    gl::checkGlError("uploading an image to the offscreen framebuffer");
+}
+
 void writePng(const std::filesystem::path& path, int width, int height, const std::vector<std::uint8_t>& rgba)
 {
     png_image image;

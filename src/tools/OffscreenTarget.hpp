@@ -15,6 +15,9 @@ public:
     RenderTarget target() const { return {m_framebuffer.id(), m_width, m_height}; }
     // RGBA, 4 bytes per pixel, first row = top of the image.
     std::vector<std::uint8_t> readPixels() const;
+    // Replaces the image with `rgba` (as readPixels gives it; width * height * 4 bytes, else
+    // std::invalid_argument).
+    void upload(const std::vector<std::uint8_t>& rgba);
 
 private:
     int m_width, m_height;

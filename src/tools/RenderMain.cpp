@@ -82,7 +82,8 @@ cross-sections (instead of the 3D view; radiological convention: patient's right
   --slice ORIENTATION[:MM]  axial, coronal or sagittal, at MM along the world axis (RAS z, y or x;
                             default the volume's centre); the image is --size or, without it,
                             the slice at the volume's in-plane voxel size; --select, --hide,
-                            --ghost, --show and --idmap-out apply to it
+                            --ghost, --show, --idmap-out, --labels-overlay and --layout-out
+                            apply to it (labels go around the body: leave room with --size)
   --window NAME|W,L         CT window: soft-tissue (W400/L40, default), lung (W1500/L-600),
                             bone (W1800/L400) or width,level in HU
   --slice-labels MODE       segments over the slice: fill (default), outline or none
@@ -371,10 +372,9 @@ Options parse(int argc, char** argv)
         usageError("--cut-face applies to cut faces; add --cut axial|coronal|sagittal or --crop");
     if (o.slice && o.cuts.any())
         usageError("--cut, --crop and --cut-face cut the 3D view; --slice renders a cross-section");
-    if (o.slice && (o.frames > 0 || o.labelsOverlay || !o.layoutOut.empty() || o.labelCoherenceDegrees > 0 || o.view ||
-                    !o.lens.empty()))
-        usageError("--slice renders a cross-section; --frames, --labels-overlay, --layout-out, --label-coherence, "
-                   "--view and --lens apply to the 3D view only");
+    if (o.slice && (o.frames > 0 || o.labelCoherenceDegrees > 0 || o.view || !o.lens.empty()))
+        usageError("--slice renders a cross-section; --frames, --label-coherence, --view and --lens apply to the 3D "
+                   "view only");
     return o;
 }
 
@@ -475,6 +475,21 @@ void measureLabelCoherence(const Options& o, const ves::Dataset& data, ves::Scen
     std::printf("median_label_displacement_px_per_degree_independent: %.3f\n", median(independentAll));
 }
 
+// A slice as the label overlay reads an ID map: its segments (hidden ones as unlabelled body), the
+// body at depth 0 and the air around it at -1.
+ves::IdMap sliceIdMap(const ves::SliceImage& image, const ves::Scene& scene)
+{
+    const ves::IdImage id = ves::sliceIdImage(image, scene);
+    ves::IdMap map;
+    map.width = id.width;
+    map.height = id.height;
+    map.segment = id.segmentIds;
+    map.depthMm.resize(id.foreground.size());
+    for (std::size_t p = 0; p < id.foreground.size(); ++p)
+        map.depthMm[p] = id.foreground[p] ? 0.0f : -1.0f;
+    return map;
+}
+
 // The cross-section of --slice: rendered on the CPU, written as PNG (and the ID map as JSON).
 int renderSliceImage(const Options& o, const ves::Dataset& data, const ves::Scene& scene)
 {
@@ -497,9 +512,10 @@ int renderSliceImage(const Options& o, const ves::Dataset& data, const ves::Scen
     }
     if (o.sizeGiven)
         geometry = geometry.fittedTo(o.width, o.height);
-    if (!o.idMapOut.empty() && !data.labels)
-        throw std::runtime_error("--idmap-out needs a label map (--labels)");
-    const ves::SliceImage image =
+    const bool labels = o.labelsOverlay || !o.layoutOut.empty();
+    if ((!o.idMapOut.empty() || labels) && !data.labels)
+        throw std::runtime_error("--idmap-out, --labels-overlay and --layout-out need a label map (--labels)");
+    ves::SliceImage image =
         ves::renderSlice(geometry, data.ct, data.labels ? &*data.labels : nullptr, scene, o.sliceStyle);
     if (!o.idMapOut.empty()) {
         std::ofstream out(o.idMapOut);
@@ -516,6 +532,22 @@ int renderSliceImage(const Options& o, const ves::Dataset& data, const ves::Scen
         out << "]}\n";
         if (!out)
             throw std::runtime_error(o.idMapOut + ": cannot write the ID map");
+    }
+    if (labels) {
+        // The 3D view's labels (LabelOverlay: layout and FreeType captions) drawn over the slice on
+        // the GPU: the slice's body as the foreground, its segments as the ID map.
+        const ves::EglContext context;
+        ves::OffscreenTarget target(image.width, image.height);
+        target.upload(image.rgba);
+        ves::LabelOverlay overlay(o.fontPx);
+        const ves::LabelLayout& layout = overlay.update(sliceIdMap(image, scene), scene, data.anatomy, o.language);
+        if (o.labelsOverlay) {
+            overlay.draw(target.target());
+            image.rgba = target.readPixels();
+        }
+        if (!o.layoutOut.empty())
+            ves::writeLayout(o.layoutOut, layout, scene, image.width, image.height);
+        std::cout << "labels: " << layout.labels.size() << " placed, " << layout.dropped.size() << " dropped\n";
     }
     ves::writePng(o.out, image.width, image.height, image.rgba);
     const ves::SliceEdgeLetters letters = geometry.edgeLetters();

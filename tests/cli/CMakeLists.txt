@@ -112,6 +112,10 @@ $<TARGET_FILE:vesalius-render> --phantom --phantom-voxel-mm 4 --slice sagittal:0
 grep -q 'sagittal slice [0-9]* of [0-9]* at 0.00 mm, 4.000 mm per pixel, edges left A right P top S bottom I' ${_s}-sagittal.txt && \
 grep -q '\"orientation\": \"sagittal\", \"position_mm\": 0, \"pixel_mm\": 4, \"label\": \\[0' ${_s}-idmap.json && \
 grep -q ',[1-9][0-9]*,' ${_s}-idmap.json")
+# Labels with leader lines on a slice (GPU: the captions are drawn by the 3D view's label renderer).
+ves_cli_test(NAME cli.slice_labels_around_the_body LABELS gpu
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/slice-labels.sh $<TARGET_FILE:vesalius-render> ${_s}-labels
+             PASS_REGULAR_EXPRESSION "slice-labels: ok")
 ves_cli_test(NAME cli.slice_bad_values_are_refused
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/slice-errors.sh $<TARGET_FILE:vesalius-render> ${_s}-errors)
 

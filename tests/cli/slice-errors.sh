@@ -34,7 +34,7 @@ check 2 "--slice-labels needs fill, outline or none, got 'dotted'" --slice axial
 check 2 "--window applies to cross-sections and cut faces; add --slice, --cut or --crop" --window lung
 check 2 "--slice-labels applies to cross-sections; add --slice" --slice-labels fill
 check 2 "--cut, --crop and --cut-face cut the 3D view; --slice renders a cross-section" --slice axial --cut coronal
-check 2 "--frames, --labels-overlay, --layout-out, --label-coherence, --view and --lens apply to the 3D view only" --slice axial --frames 3
+check 2 "--frames, --label-coherence, --view and --lens apply to the 3D view only" --slice axial --frames 3
 check 2 "apply to the 3D view only" --slice sagittal --view left
 check 1 "--slice axial:99999: the position is outside the volume; its axial slices run from" --slice axial:99999
 check 1 "give a position in that range, or none for the centre" --slice sagittal:-5000

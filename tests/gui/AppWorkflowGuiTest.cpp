@@ -293,6 +293,8 @@ private slots:
         quiz->findChild<QSpinBox*>("quizQuestionCount")->setValue(2);
         QComboBox* mode = quiz->findChild<QComboBox*>("quizMode");
         mode->setCurrentIndex(mode->findData(static_cast<int>(QuizMode::Clicks)));
+        QComboBox* where = quiz->findChild<QComboBox*>("quizWhere"); // the 3D view's questions
+        where->setCurrentIndex(where->findData(static_cast<int>(QuizPanel::Where::View3d)));
         render();
         QVERIFY(m_window->canvas()->labelLayout() != nullptr);
         quiz->findChild<QPushButton*>("quizStart")->click();

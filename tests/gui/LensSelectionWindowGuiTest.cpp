@@ -239,6 +239,8 @@ private slots:
         quiz->findChild<QSpinBox*>("quizQuestionCount")->setValue(5);
         QComboBox* mode = quiz->findChild<QComboBox*>("quizMode");
         mode->setCurrentIndex(mode->findData(static_cast<int>(QuizMode::Names)));
+        QComboBox* where = quiz->findChild<QComboBox*>("quizWhere"); // the 3D view's questions
+        where->setCurrentIndex(where->findData(static_cast<int>(QuizPanel::Where::View3d)));
         quiz->findChild<QPushButton*>("quizStart")->click();
         QVERIFY(quiz->active());
         int asked = 0;

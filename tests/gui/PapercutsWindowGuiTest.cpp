@@ -217,6 +217,8 @@ private slots:
         quiz->findChild<QSpinBox*>("quizQuestionCount")->setValue(3);
         QComboBox* mode = quiz->findChild<QComboBox*>("quizMode");
         mode->setCurrentIndex(mode->findData(static_cast<int>(QuizMode::Names)));
+        QComboBox* where = quiz->findChild<QComboBox*>("quizWhere"); // the 3D view's questions
+        where->setCurrentIndex(where->findData(static_cast<int>(QuizPanel::Where::View3d)));
         render();
         quiz->findChild<QPushButton*>("quizStart")->click();
         QVERIFY(quiz->active());

@@ -2,18 +2,24 @@
 // the structure under it in the tree (the point found from the label map's voxels, not through
 // the view's picking) and moves the other slices through it; the wheel and PageUp / PageDown step
 // one voxel (Shift: ten); a right drag sets window and level; the 3D view outlines the planes;
-// sessions restore the slice state; export composes the views; on the real CT the liver lies on
-// the axial image's left (the patient's right).
+// sessions restore the slice state; export composes the views; quiz questions asked on slices show
+// their slice large and take clicks in it; on the real CT the liver lies on the axial image's left
+// (the patient's right).
 #include <cmath>
 #include <filesystem>
 
 #include <QAction>
+#include <QComboBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QSpinBox>
 #include <QTemporaryDir>
 #include <QTreeView>
 #include <QWheelEvent>
 
 #include "WindowTestSupport.hpp"
 #include "app/AnatomyTree.hpp"
+#include "app/QuizPanel.hpp"
 #include "app/SliceView.hpp"
 #include "app/ViewArea.hpp"
 
@@ -21,10 +27,10 @@ using namespace ves;
 
 namespace {
 
-// A voxel of `segment` on the slice of `view` whose in-plane neighbours within two voxels all
+// A voxel of `segment` on the slice of `view` whose in-plane neighbours within `radius` voxels all
 // belong to it (so that a click a pixel off still lands on it), as a world point on the slice;
 // nullopt when the slice holds none. Read from the label map's voxels directly.
-std::optional<glm::dvec3> interiorPoint(const LabelMap& labels, const SliceView& view, int segment)
+std::optional<glm::dvec3> interiorPoint(const LabelMap& labels, const SliceView& view, int segment, int radius = 2)
 {
     const std::optional<SliceGeometry> g = view.viewGeometry();
     if (!g)
@@ -35,11 +41,11 @@ std::optional<glm::dvec3> interiorPoint(const LabelMap& labels, const SliceView&
     const int axis = normalWorldAxis(view.orientation()); // axis-aligned phantom: voxel axis = world axis
     const int slice = static_cast<int>(std::lround((toVoxel * glm::dvec4(onPlane, 1.0))[axis]));
     const int a = (axis + 1) % 3, b = (axis + 2) % 3;
-    for (int u = 2; u < dims[a] - 2; ++u)
-        for (int v = 2; v < dims[b] - 2; ++v) {
+    for (int u = radius; u < dims[a] - radius; ++u)
+        for (int v = radius; v < dims[b] - radius; ++v) {
             bool inside = true;
-            for (int du = -2; du <= 2 && inside; ++du)
-                for (int dv = -2; dv <= 2 && inside; ++dv) {
+            for (int du = -radius; du <= radius && inside; ++du)
+                for (int dv = -radius; dv <= radius && inside; ++dv) {
                     glm::ivec3 i(0);
                     i[axis] = slice;
                     i[a] = u + du;
@@ -366,6 +372,154 @@ private slots:
         QCOMPARE(part.pixel(own.width() / 3, own.height() / 4), own.pixel(own.width() / 3, own.height() / 4));
         action("layout3dAction")->trigger();
         QCOMPARE(m_window->exportImage(QSize(320, 200)).size(), QSize(320, 200));
+    }
+
+    // Starts a quiz of `count` questions asked `where` ("quizWhere" index: 0 3D, 1 slices, 2 both)
+    // of the kind `mode` ("quizMode" index: 0 names, 1 clicks, 2 mixed), with a fixed seed.
+    QuizPanel* startQuiz(int count, int where, int mode)
+    {
+        auto* panel = m_window->findChild<QuizPanel*>("quizPanel");
+        panel->setSeed(7);
+        panel->findChild<QSpinBox*>("quizQuestionCount")->setValue(count);
+        panel->findChild<QComboBox*>("quizWhere")->setCurrentIndex(where);
+        panel->findChild<QComboBox*>("quizMode")->setCurrentIndex(mode);
+        panel->findChild<QPushButton*>("quizStart")->click();
+        return panel;
+    }
+
+    void quizOnSlicesShowsTheSliceAndTakesClicksInIt()
+    {
+        action("layout3dAction")->trigger();
+        action("sliceLabelsOffAction")->trigger();
+        const SliceViewState before = m_window->sliceState();
+        QuizPanel* panel = startQuiz(3, 1, 1);
+        QVERIFY(panel->active());
+        const LabelMap& labels = *m_window->dataset()->labels;
+        for (int asked = 0; asked < 3; ++asked) {
+            const QuizQuestion* q = panel->quiz()->current();
+            QVERIFY(q && q->slice);
+            QCOMPARE(q->kind, QuestionKind::FindTheNamed);
+            // The slice of the question fills the view, through the question's point, with the
+            // structures outlined (they were off), and the question names the orientation.
+            const SliceViewState& shown = m_window->sliceState();
+            QVERIFY(shown.layout == ViewLayout::OneSlice);
+            QVERIFY(shown.largeSlice == q->slice->orientation);
+            QVERIFY(shown.labels == SliceLabelMode::Outline);
+            SliceView* v = view(q->slice->orientation);
+            QTRY_VERIFY_WITH_TIMEOUT(v->isVisible() && v->size() == m_window->viewArea()->size(), 5000);
+            QVERIFY(std::abs(positionOf(q->slice->orientation) -
+                             q->slice->pointMm[normalWorldAxis(q->slice->orientation)]) <=
+                    0.5 * stepOf(q->slice->orientation) + 1e-6);
+            QVERIFY(panel->findChild<QLabel*>("quizQuestion")
+                        ->text()
+                        .contains(QString::fromStdString(toString(q->slice->orientation))));
+            // A click on the structure in that slice (found from the label map) is the right answer.
+            // The most interior voxel there is: a thin structure may have no 5 x 5 patch.
+            std::optional<glm::dvec3> point;
+            for (int radius = 2; radius >= 0 && !point; --radius)
+                point = interiorPoint(labels, *v, q->segment, radius);
+            QVERIFY2(point, qPrintable(QString("the slice of question %1 cuts %2")
+                                           .arg(asked + 1)
+                                           .arg(QString::fromStdString(q->caption))));
+            const int selectedBefore = m_window->scene().selectedSegment;
+            clickWorld(q->slice->orientation, *point);
+            QCOMPARE(panel->quiz()->correctCount(), asked + 1);
+            // The structure is outlined now, as the answer (after the last one the quiz is over).
+            if (asked < 2)
+                QCOMPARE(m_window->scene().selectedSegment, q->segment);
+            QCOMPARE(selectedBefore, -1); // a question to find a structure highlights none
+            if (asked < 2)
+                panel->findChild<QPushButton*>("quizNext")->click();
+        }
+        // The quiz is over: the layout, the crosshair and the label display are as before.
+        QVERIFY(!panel->active());
+        QVERIFY(m_window->sliceState().layout == before.layout);
+        QVERIFY(m_window->sliceState().labels == SliceLabelMode::None);
+        QVERIFY(m_window->sliceState().crosshairMm == before.crosshairMm);
+        QTRY_VERIFY_WITH_TIMEOUT(m_window->canvas()->isVisible(), 5000);
+        action("sliceLabelsFillAction")->trigger();
+    }
+
+    void quizOnBothAsksHalfOnSlicesAndShowsThe3dViewForTheRest()
+    {
+        fourUp();
+        QuizPanel* panel = startQuiz(6, 2, 0);
+        int onSlices = 0;
+        for (int asked = 0; asked < 6; ++asked) {
+            const QuizQuestion* q = panel->quiz()->current();
+            QVERIFY(q);
+            if (q->slice) {
+                ++onSlices;
+                QVERIFY(m_window->sliceState().layout == ViewLayout::OneSlice);
+                QVERIFY(m_window->sliceState().largeSlice == q->slice->orientation);
+                QVERIFY(panel->findChild<QLabel*>("quizQuestion")->text().contains("outlined"));
+            } else {
+                // Back to the layout of before the quiz, which shows the 3D view.
+                QVERIFY(m_window->sliceState().layout == ViewLayout::FourUp);
+                QVERIFY(panel->findChild<QLabel*>("quizQuestion")->text().contains("highlighted"));
+            }
+            QCOMPARE(m_window->scene().selectedSegment, q->segment); // highlighted or outlined
+            panel->findChild<QPushButton*>("quizSkip")->click();
+            if (asked < 5)
+                panel->findChild<QPushButton*>("quizNext")->click();
+        }
+        QCOMPARE(onSlices, 3);
+        QVERIFY(!panel->active());
+        QVERIFY(m_window->sliceState().layout == ViewLayout::FourUp);
+    }
+
+    void leaderLabelsNameTheSliceStructuresAndSelectOnClick()
+    {
+        m_window->selectSegment(segmentOf("Liver"));
+        m_window->showMe(); // the slices through the liver
+        m_window->selectSegment(segmentOf("Stomach"));
+        action("layoutAxialAction")->trigger();
+        SliceView* axial = view(SliceOrientation::Axial);
+        QTRY_VERIFY_WITH_TIMEOUT(axial->isVisible() && axial->size() == m_window->viewArea()->size(), 5000);
+        QVERIFY(axial->labelLayout().labels.empty()); // off by default
+        action("sliceLeaderLabelsAction")->trigger();
+        QVERIFY(m_window->sliceState().leaderLabels == (std::array<bool, 3>{true, true, true}));
+        QTRY_VERIFY_WITH_TIMEOUT(axial->labelLayout().labels.size() >= 4, 5000);
+        // Every dot lies on its structure (read from the label map, not the view), every box beside
+        // the body, on the side of the image the structure is on.
+        const LabelMap& labels = *m_window->dataset()->labels;
+        const SliceGeometry g = *axial->viewGeometry();
+        const double dpr = axial->devicePixelRatioF();
+        const PlacedLabel* liver = nullptr;
+        for (const PlacedLabel& l : axial->labelLayout().labels) {
+            QCOMPARE(static_cast<int>(sampleSegment(labels, g.pixelToWorldMm(l.anchorPx))),
+                     static_cast<int>(l.segment));
+            QCOMPARE(sampleSegment(labels, g.pixelToWorldMm(l.boxPx.centre())), std::uint16_t(0));
+            if (l.caption == "Liver")
+                liver = &l;
+        }
+        QVERIFY(liver);
+        QVERIFY(liver->boxPx.centre().x < 0.5 * g.widthPx()); // the patient's right: the image's left
+        // A click on the liver's label selects the liver and leaves the crosshair where it was.
+        const std::optional<glm::dvec3> crosshair = m_window->sliceState().crosshairMm;
+        const int liverSegment = static_cast<int>(liver->segment);
+        const QPoint at(static_cast<int>(liver->boxPx.centre().x / dpr),
+                        static_cast<int>(liver->boxPx.centre().y / dpr));
+        QTest::mouseClick(axial, Qt::LeftButton, Qt::NoModifier, at);
+        QCOMPARE(m_window->scene().selectedSegment, liverSegment);
+        QVERIFY(m_window->sliceState().crosshairMm == crosshair);
+        // The selected structure's label stays; one view's menu turns its own labels off, and the
+        // menu's all-views action shows that not all of them are on now.
+        QTRY_VERIFY_WITH_TIMEOUT(!axial->labelLayout().labels.empty(), 5000);
+        axial->setLeaderLabels(false);
+        QVERIFY(!action("sliceLeaderLabelsAction")->isChecked());
+        QTRY_VERIFY_WITH_TIMEOUT(axial->labelLayout().labels.empty(), 5000);
+        action("sliceLeaderLabelsAction")->trigger();
+        QVERIFY(action("sliceLeaderLabelsAction")->isChecked());
+        // A quiz turns them off (they would name the answers) and brings them back afterwards.
+        QuizPanel* panel = startQuiz(2, 0, 0);
+        QVERIFY(panel->active());
+        QVERIFY(m_window->sliceState().leaderLabels == (std::array<bool, 3>{false, false, false}));
+        QVERIFY(!action("sliceLeaderLabelsAction")->isEnabled());
+        panel->findChild<QPushButton*>("quizStop")->click();
+        QVERIFY(m_window->sliceState().leaderLabels == (std::array<bool, 3>{true, true, true}));
+        action("sliceLeaderLabelsAction")->trigger(); // off again for the tests that follow
+        action("layout3dAction")->trigger();
     }
 
     void realCtLiverIsOnTheAxialImagesLeft()

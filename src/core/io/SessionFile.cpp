@@ -283,15 +283,17 @@ json slicesJson(const SliceViewState& s)
             {"window_width_hu", s.window.widthHu},
             {"window_level_hu", s.window.levelHu},
             {"labels", toString(s.labels)},
-            {"planes_in_3d", s.planesIn3d}};
+            {"planes_in_3d", s.planesIn3d},
+            {"leader_labels",
+             {{"axial", s.leaderLabels[0]}, {"coronal", s.leaderLabels[1]}, {"sagittal", s.leaderLabels[2]}}}};
 }
 
 // Reads "slices" into `out` (the fields it holds), failing on a bad value.
 void readSlices(const Reader& r, const json& j, SliceViewState& out)
 {
-    r.checkKeys(
-        j, "slices",
-        {"layout", "large_slice", "crosshair_mm", "window_width_hu", "window_level_hu", "labels", "planes_in_3d"});
+    r.checkKeys(j, "slices",
+                {"layout", "large_slice", "crosshair_mm", "window_width_hu", "window_level_hu", "labels",
+                 "planes_in_3d", "leader_labels"});
     const std::string layout = r.string(j, "layout", "slices.", toString(out.layout));
     const std::optional<ViewLayout> l = viewLayoutFromString(layout);
     if (!l)
@@ -319,6 +321,14 @@ void readSlices(const Reader& r, const json& j, SliceViewState& out)
         r.fail("slices.labels", "is \"" + labels + "\"; expected fill, outline or none");
     out.labels = *m;
     out.planesIn3d = r.boolean(j, "planes_in_3d", "slices.", out.planesIn3d);
+    if (j.contains("leader_labels")) {
+        const json& leader = j["leader_labels"];
+        r.checkKeys(leader, "slices.leader_labels", {"axial", "coronal", "sagittal"});
+        for (const SliceOrientation view : kSliceOrientations) {
+            const auto i = static_cast<std::size_t>(view);
+            out.leaderLabels[i] = r.boolean(leader, toString(view), "slices.leader_labels.", out.leaderLabels[i]);
+        }
+    }
 }
 
 } // namespace
@@ -381,8 +391,9 @@ void applySessionJson(Scene& scene, std::string_view text, const std::string& so
     }
     Diagnostics local;
     const Reader r(sourceName, local);
-    r.checkKeys(j, "",
-                {"version", "camera", "settings", "lens", "cuts", "selected_label", "selected_name", "segments", "slices"});
+    r.checkKeys(
+        j, "",
+        {"version", "camera", "settings", "lens", "cuts", "selected_label", "selected_name", "segments", "slices"});
     if (!j.contains("version") || !j["version"].is_number_integer())
         r.fail("version", "is missing or not an integer; not a Vesalius session file");
     if (j["version"].get<long long>() > kVersion)

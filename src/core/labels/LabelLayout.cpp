@@ -268,6 +268,19 @@ const PlacedLabel* LabelLayout::labelAt(glm::dvec2 pointPx) const
     return nullptr;
 }
 
+LabelLayoutSettings screenLabelSettings(double devicePixelRatio)
+{
+    const double dpr = std::max(devicePixelRatio, 0.25);
+    LabelLayoutSettings settings;
+    settings.minVisibleAreaPx = static_cast<std::int64_t>(120 * dpr * dpr);
+    settings.boxMarginPx *= dpr;
+    settings.hullGapPx *= dpr;
+    settings.boxPaddingPx *= dpr;
+    settings.viewportPaddingPx *= dpr;
+    settings.anchorClearancePx *= dpr;
+    return settings;
+}
+
 std::string toString(LabelSide side)
 {
     static const char* const names[] = {"left", "right", "top", "bottom"};

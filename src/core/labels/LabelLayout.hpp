@@ -96,6 +96,11 @@ struct LabelLayout {
 LabelLayout layoutLabels(const IdImage& image, const std::vector<LabelRequest>& requests,
                          const LabelLayoutSettings& settings = {}, const LabelLayout* previous = nullptr);
 
+// The settings of labels on a screen with `devicePixelRatio` device pixels per logical pixel (the
+// window's 3D view and slice views, and the CLI at 1): a segment needs 120 logical px to get a
+// label, and every distance is in logical px.
+LabelLayoutSettings screenLabelSettings(double devicePixelRatio);
+
 std::string toString(LabelSide side);
 std::string toString(DropReason reason);
 

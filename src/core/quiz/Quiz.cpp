@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <climits>
+#include <cmath>
 #include <random>
 #include <stdexcept>
 #include <utility>
@@ -137,6 +138,8 @@ Quiz::Quiz(const Scene& scene, const Anatomy& anatomy, const QuizOptions& option
     if (options.choiceCount < 2)
         throw std::invalid_argument("Quiz: " + std::to_string(options.choiceCount) +
                                     " choices per question; at least 2 are needed");
+    if (!(options.sliceShare >= 0.0 && options.sliceShare <= 1.0))
+        throw std::invalid_argument("Quiz: slice share " + std::to_string(options.sliceShare) + " outside 0..1");
 
     const auto places = labelPlaces(anatomy);
     const std::vector<ShownSegment> shown = shownSegments(scene, places, options.language);
@@ -220,6 +223,37 @@ Quiz::Quiz(const Scene& scene, const Anatomy& anatomy, const QuizOptions& option
                 if (captionKey(s.caption) == key)
                     question.acceptedSegments.push_back(s.segment);
         m_questions.push_back(std::move(question));
+    }
+    placeOnSlices(options);
+}
+
+void Quiz::placeOnSlices(const QuizOptions& options)
+{
+    if (!options.sections || options.sliceShare <= 0.0)
+        return;
+    const auto large = [&](const SliceSection& s) { return s.voxels > 0 && s.voxels >= options.minSectionVoxels; };
+    // Questions whose structure has a section large enough in some orientation.
+    std::vector<std::size_t> eligible;
+    for (std::size_t q = 0; q < m_questions.size(); ++q) {
+        const auto it = options.sections->find(m_questions[q].segment);
+        if (it != options.sections->end() && std::any_of(it->second.begin(), it->second.end(), large))
+            eligible.push_back(q);
+    }
+    const auto wanted = static_cast<std::size_t>(std::lround(options.sliceShare * double(m_questions.size())));
+    std::mt19937 rng(options.seed ^ 0x51ce5u);
+    shuffleInPlace(eligible, rng);
+    eligible.resize(std::min(eligible.size(), wanted));
+    std::sort(eligible.begin(), eligible.end());
+    std::size_t turn = 0;
+    for (const std::size_t q : eligible) {
+        const std::array<SliceSection, 3>& sections = options.sections->at(m_questions[q].segment);
+        // This question's turn of orientation, else the next one that shows the structure large.
+        const SliceSection* chosen = nullptr;
+        for (std::size_t k = 0; k < 3 && !chosen; ++k)
+            if (large(sections[(turn + k) % 3]))
+                chosen = &sections[(turn + k) % 3];
+        m_questions[q].slice = QuizSlice{chosen->orientation, chosen->pointMm};
+        turn = (turn + 1) % 3;
     }
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // Quiz mode (feature I9): the app highlights a structure and asks for its name among a few
 // captions of the tree (NameTheHighlighted), or names one and asks for a click on it, checked with
-// the ID map (FindTheNamed); a running score and a review of the mistakes.
+// the ID map (FindTheNamed); a running score and a review of the mistakes. A question is asked in
+// the 3D view or, given the structures' sections, on a slice through the structure (issue 16).
 //
 // A Quiz is a snapshot: it copies the captions it needs when it is made, so the scene and the
 // anatomy may change (or die) while it runs. All questions are drawn up front from the seed; the
@@ -20,6 +21,7 @@
 #include "core/labels/IdImage.hpp"
 #include "core/model/Anatomy.hpp"
 #include "core/model/Scene.hpp"
+#include "core/slice/SliceSections.hpp"
 
 namespace ves {
 
@@ -41,6 +43,22 @@ struct QuizOptions {
     // sees; absent means every segment that is not hidden counts.
     std::optional<std::map<int, int>> visiblePixels;
     int minVisiblePixels = 1;
+    // Questions on slices: given the candidates' largest sections (largestSections), about
+    // sliceShare of the questions (rounded to the nearest count, in [0, 1]) are asked on a slice
+    // instead of the 3D view, at shuffled places, each on a section of at least minSectionVoxels
+    // label voxels (questions about smaller structures stay in 3D). The orientations take turns
+    // (axial, coronal, sagittal) where the structure's section in that orientation is large enough.
+    // Slice questions are drawn after everything else, from a generator of their own: the 3D
+    // questions of a seed are the same with or without them.
+    std::optional<std::map<int, std::array<SliceSection, 3>>> sections;
+    double sliceShare = 0.0;
+    std::size_t minSectionVoxels = 40;
+};
+
+// A question asked on a slice: the slice of `orientation` through `pointMm` (the crosshair point).
+struct QuizSlice {
+    SliceOrientation orientation = SliceOrientation::Axial;
+    glm::dvec3 pointMm{0.0};
 };
 
 // Foreground pixels per segment id of an ID image (unlabelled tissue included, under its id;
@@ -67,6 +85,9 @@ struct QuizQuestion {
     // every other shown segment (not hidden, present, described) with the same caption, candidate
     // or not: the name alone cannot tell them apart.
     std::vector<int> acceptedSegments;
+    // Where it is asked: on this slice (a highlight is an outline there, a click is in it), or in
+    // the 3D view when empty.
+    std::optional<QuizSlice> slice;
 };
 
 struct QuizAnswer {
@@ -96,7 +117,8 @@ public:
     // only after every candidate was asked once (a new shuffled round, never the same segment twice
     // in a row when there are two or more), so a quiz always has options.questionCount questions.
     // With no candidate at all the quiz is empty: no questions, finished() from the start.
-    // Throws std::invalid_argument for questionCount outside 1..kMaxQuizQuestions or choiceCount < 2.
+    // Throws std::invalid_argument for questionCount outside 1..kMaxQuizQuestions, choiceCount < 2,
+    // or a sliceShare outside [0, 1] (NaN included).
     Quiz(const Scene& scene, const Anatomy& anatomy, const QuizOptions& options);
 
     bool empty() const { return m_questions.empty(); }
@@ -135,6 +157,7 @@ public:
 
 private:
     void record(QuizAnswer answer);
+    void placeOnSlices(const QuizOptions& options);
 
     std::vector<int> m_candidates;
     std::map<int, std::string> m_captions; // candidates only

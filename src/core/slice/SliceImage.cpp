@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "core/util/ParallelFor.hpp"
 
@@ -171,6 +172,24 @@ std::vector<bool> segmentOutlinePixels(int width, int height, const std::vector<
     return outline;
 }
 
+IdImage sliceIdImage(const SliceImage& image, const Scene& scene)
+{
+    IdImage out;
+    out.width = image.width;
+    out.height = image.height;
+    const std::size_t pixels = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
+    if (image.segments.size() != pixels || image.body.size() != pixels)
+        throw std::invalid_argument("sliceIdImage: the slice image's segments or body do not match its size");
+    out.segmentIds.resize(pixels);
+    out.foreground = image.body;
+    for (std::size_t p = 0; p < pixels; ++p) {
+        const std::uint16_t s = image.segments[p];
+        const bool shown = s < scene.segments.size() && scene.segments[s].visibility != SegmentVisibility::Hidden;
+        out.segmentIds[p] = shown ? s : 0;
+    }
+    return out;
+}
+
 SliceImage renderSlice(const SliceGeometry& geometry, const Volume& ct, const LabelMap* labels, const Scene& scene,
                        const SliceStyle& style)
 {
@@ -179,6 +198,7 @@ SliceImage renderSlice(const SliceGeometry& geometry, const Volume& ct, const La
     image.height = geometry.heightPx();
     const std::size_t pixels = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
     image.rgba.assign(4 * pixels, 255);
+    image.body.assign(pixels, 0);
     if (labels) {
         image.segments = sampleSliceSegments(geometry, *labels);
         image.labelValues = labels->labelValues;
@@ -204,10 +224,12 @@ SliceImage renderSlice(const SliceGeometry& geometry, const Volume& ct, const La
             for (int column = 0; column < image.width; ++column) {
                 const std::size_t p = static_cast<std::size_t>(row) * image.width + column;
                 const glm::dvec3 voxel = voxels.at(column);
-                const std::uint8_t grey =
-                    locator.inside(voxel) ? windowedGrey(trilinearAtVoxel(ct, locator.dims, voxel), style.window) : 0;
+                const bool inside = locator.inside(voxel);
+                const double hu = inside ? trilinearAtVoxel(ct, locator.dims, voxel) : -1000.0;
+                const std::uint8_t grey = inside ? windowedGrey(hu, style.window) : 0;
                 std::uint8_t* out = image.rgba.data() + 4 * p;
                 const std::uint16_t s = image.segments[p];
+                image.body[p] = (inside && hu >= kBodyMinHu) || s != 0 ? 1 : 0;
                 if (!drawLabels || s == 0 || s >= scene.segments.size() ||
                     scene.segments[s].visibility == SegmentVisibility::Hidden) {
                     out[0] = out[1] = out[2] = grey; // most pixels: the grey value alone

@@ -9,6 +9,7 @@
 
 #include <glm/glm.hpp>
 
+#include "core/labels/IdImage.hpp"
 #include "core/model/CtWindow.hpp"
 #include "core/model/Scene.hpp"
 #include "core/model/Volume.hpp"
@@ -38,11 +39,19 @@ std::optional<double> sampleCtHu(const Volume& ct, const glm::dvec3& worldMm);
 // The dense segment index at a world point (nearest voxel), 0 outside the label map.
 std::uint16_t sampleSegment(const LabelMap& labels, const glm::dvec3& worldMm);
 
+// The least CT value of a slice pixel that counts as body rather than the air around it, HU (air
+// is about -1000, lung about -850; fat -100).
+inline constexpr double kBodyMinHu = -500.0;
+
 struct SliceImage {
     int width = 0, height = 0;
     std::vector<std::uint8_t> rgba;        // 4 bytes a pixel, top row first; alpha always 255
     std::vector<std::uint16_t> segments;   // dense segment index a pixel (0: unlabelled or outside)
     std::vector<std::int64_t> labelValues; // segment -> label value in the file (copied from the map)
+    // Non-zero where the pixel shows the body: inside the CT with a value of at least kBodyMinHu,
+    // or on a segment of the label map (what labels are placed around, like the rendered
+    // foreground of a 3D view).
+    std::vector<std::uint8_t> body;
 
     // Dense segment index under pixel (column, row) whatever its state (hidden ones too, so that
     // callers decide what is pickable); -1 outside the image.
@@ -62,5 +71,10 @@ std::vector<bool> segmentOutlinePixels(int width, int height, const std::vector<
 // ones faint, the selected one outlined in the selection colour.
 SliceImage renderSlice(const SliceGeometry& geometry, const Volume& ct, const LabelMap* labels, const Scene& scene,
                        const SliceStyle& style = {});
+
+// The slice as the label layout reads it (the same layout as the 3D view's labels): the body as
+// foreground, each pixel's segment unless the scene hides it (its pixels are then unlabelled
+// body). `image.segments` must be indices into scene.segments (others count as unlabelled).
+IdImage sliceIdImage(const SliceImage& image, const Scene& scene);
 
 } // namespace ves

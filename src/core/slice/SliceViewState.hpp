@@ -36,7 +36,16 @@ struct SliceViewState {
     CtWindow window = kSoftTissueWindow;
     SliceLabelMode labels = SliceLabelMode::Fill;
     bool planesIn3d = true; // the 3D view outlines the three slice planes (in layouts with slices)
+    // Per view (kSliceOrientations order): labels with leader lines around the body, laid out as
+    // in the 3D view (core/labels); off by default, since the slices show the label map already.
+    std::array<bool, 3> leaderLabels{false, false, false};
 };
+
+// Whether the view of `orientation` shows labels with leader lines.
+inline bool leaderLabelsShown(const SliceViewState& state, SliceOrientation orientation)
+{
+    return state.leaderLabels[static_cast<std::size_t>(orientation)];
+}
 
 // The point the slices of `grid` pass through: each coordinate of the crosshair moved to the
 // nearest slice position of the orientation whose normal is that axis (so it lies on a voxel

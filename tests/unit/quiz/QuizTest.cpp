@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cctype>
 #include <climits>
+#include <cmath>
+#include <map>
 #include <optional>
 #include <set>
 
@@ -10,6 +12,7 @@
 
 #include "core/phantom/Phantom.hpp"
 #include "core/quiz/Quiz.hpp"
+#include "core/slice/SliceViewState.hpp"
 
 using namespace ves;
 
@@ -503,4 +506,103 @@ TEST(Quiz, RunsOnThePhantom)
         else
             quiz.answerSegment(quiz.current()->segment);
     EXPECT_EQ(quiz.correctCount(), 20);
+}
+
+namespace {
+
+// Sections by hand: every orientation of every segment `voxels` large, each at its own point.
+std::map<int, std::array<SliceSection, 3>> sectionsOf(const std::vector<int>& segments, std::size_t voxels)
+{
+    std::map<int, std::array<SliceSection, 3>> out;
+    for (const int s : segments)
+        for (std::size_t o = 0; o < 3; ++o)
+            out[s][o] = {kSliceOrientations[o], voxels, glm::dvec3(s, 10.0 * double(o), -1.0)};
+    return out;
+}
+
+int sliceQuestions(const Quiz& quiz)
+{
+    return static_cast<int>(std::count_if(quiz.questions().begin(), quiz.questions().end(),
+                                          [](const QuizQuestion& q) { return q.slice.has_value(); }));
+}
+
+} // namespace
+
+TEST(Quiz, SliceShareAsksThatManyOnSlicesAndLeavesThe3dQuestionsAsTheyWere)
+{
+    const Anatomy anatomy = testAnatomy();
+    const Scene scene = sceneFor(kValues);
+    const std::vector<int> all = {1, 2, 3, 4, 5, 6, 7, 8, 9};
+    const Quiz plain(scene, anatomy, options(QuizMode::Mixed, 10, 5));
+    EXPECT_EQ(sliceQuestions(plain), 0);
+    for (const double share : {0.0, 0.26, 0.5, 1.0}) {
+        QuizOptions o = options(QuizMode::Mixed, 10, 5);
+        o.sections = sectionsOf(all, 100);
+        o.sliceShare = share;
+        const Quiz quiz(scene, anatomy, o);
+        EXPECT_EQ(sliceQuestions(quiz), static_cast<int>(std::lround(share * 10))) << share;
+        // Same segments, kinds and choices as without slices: only where they are asked differs.
+        for (std::size_t q = 0; q < 10; ++q) {
+            const QuizQuestion &a = quiz.questions()[q], &b = plain.questions()[q];
+            EXPECT_EQ(a.segment, b.segment);
+            EXPECT_EQ(a.kind, b.kind);
+            EXPECT_EQ(a.choices, b.choices);
+            if (a.slice) { // on the section of its own structure
+                EXPECT_EQ(a.slice->pointMm.x, double(a.segment));
+            }
+        }
+    }
+}
+
+TEST(Quiz, SliceOrientationsTakeTurnsWhereTheSectionIsLargeEnough)
+{
+    const Anatomy anatomy = testAnatomy();
+    Scene scene = sceneFor(kValues);
+    showOnly(scene, {kLiver, kStomach, kKidney});
+    QuizOptions o = options(QuizMode::Clicks, 9, 3);
+    o.sections = sectionsOf({kLiver, kStomach, kKidney}, 100);
+    o.sliceShare = 1.0;
+    const Quiz turns(scene, anatomy, o);
+    ASSERT_EQ(sliceQuestions(turns), 9);
+    for (std::size_t q = 0; q < 9; ++q) {
+        EXPECT_EQ(turns.questions()[q].slice->orientation, kSliceOrientations[q % 3]) << q;
+        EXPECT_EQ(turns.questions()[q].slice->pointMm.y, 10.0 * double(q % 3));
+    }
+    // The kidney shows large only in coronal slices, the stomach in none (below minSectionVoxels):
+    // kidney questions are coronal, stomach questions stay in 3D.
+    for (SliceSection& s : o.sections->at(kKidney))
+        s.voxels = s.orientation == SliceOrientation::Coronal ? 40 : 39;
+    for (SliceSection& s : o.sections->at(kStomach))
+        s.voxels = 39;
+    const Quiz limited(scene, anatomy, o);
+    for (const QuizQuestion& q : limited.questions()) {
+        if (q.segment == kStomach) {
+            EXPECT_FALSE(q.slice);
+        } else if (q.segment == kKidney) {
+            ASSERT_TRUE(q.slice);
+            EXPECT_EQ(q.slice->orientation, SliceOrientation::Coronal);
+        } else {
+            EXPECT_TRUE(q.slice);
+        }
+    }
+    // A structure missing from the sections, or with empty ones (0 voxels, even with the minimum
+    // at 0), is asked in 3D.
+    o.sections->erase(kLiver);
+    o.minSectionVoxels = 0;
+    for (SliceSection& s : o.sections->at(kStomach))
+        s.voxels = 0;
+    const Quiz missing(scene, anatomy, o);
+    for (const QuizQuestion& q : missing.questions())
+        EXPECT_EQ(q.slice.has_value(), q.segment == kKidney) << q.segment;
+}
+
+TEST(Quiz, SliceShareOutsideZeroToOneThrows)
+{
+    const Anatomy anatomy = testAnatomy();
+    const Scene scene = sceneFor(kValues);
+    for (const double share : {-0.01, 1.01, std::nan("")}) {
+        QuizOptions o = options(QuizMode::Mixed, 4);
+        o.sliceShare = share;
+        EXPECT_THROW(Quiz(scene, anatomy, o), std::invalid_argument) << share;
+    }
 }

@@ -328,6 +328,39 @@ TEST(SliceImage, HiddenGhostedAndSelectedSegments)
     EXPECT_EQ(plain.segmentAt({19 - 11, 9 - 4}), 3);
 }
 
+TEST(SliceImage, BodyAndIdImageForTheLabelLayout)
+{
+    // CT values step along x from -1000 HU by 100 HU a voxel (voxel 5 at exactly -500: body), and
+    // three labelled boxes in the air at x < 5: visible (1), ghosted (2), hidden (3).
+    const VolumeGrid grid = unitGrid({12, 6, 3});
+    const Volume ct = worldVolume(grid, [](const glm::dvec3& p) { return -1000.0 + 100.0 * p.x; });
+    const LabelMap labels = labelMap(grid, 3, [](int i, int j, int) { return i == 1 && j >= 1 && j <= 3 ? j : 0; });
+    Scene scene = sceneWith(3);
+    scene.segments[2].visibility = SegmentVisibility::Ghosted;
+    scene.segments[3].visibility = SegmentVisibility::Hidden;
+    const SliceImage image = renderSlice(SliceGeometry::atCentre(grid, SliceOrientation::Axial), ct, &labels, scene);
+    const IdImage id = sliceIdImage(image, scene);
+    ASSERT_EQ(id.width, 12);
+    ASSERT_EQ(id.height, 6);
+    // Column of voxel i is 11 - i, row of voxel j is 5 - j (the slice's pixels are its voxels).
+    const auto at = [&](const auto& v, int i, int j) { return v[static_cast<std::size_t>((5 - j) * 12 + (11 - i))]; };
+    for (int i = 0; i < 12; ++i) {
+        EXPECT_EQ(at(id.foreground, i, 0), i >= 5 ? 1 : 0) << i; // -500 HU and above
+        EXPECT_EQ(at(id.segmentIds, i, 0), 0u);
+    }
+    // Labelled voxels are body whatever their CT value; a hidden one is unlabelled body.
+    EXPECT_EQ(at(id.foreground, 1, 1), 1);
+    EXPECT_EQ(at(id.segmentIds, 1, 1), 1u);
+    EXPECT_EQ(at(id.segmentIds, 1, 2), 2u);
+    EXPECT_EQ(at(id.foreground, 1, 3), 1);
+    EXPECT_EQ(at(id.segmentIds, 1, 3), 0u);
+    EXPECT_EQ(at(id.foreground, 1, 4), 0);
+    // A slice image whose parts do not match its size is refused.
+    SliceImage broken = image;
+    broken.body.pop_back();
+    EXPECT_THROW(sliceIdImage(broken, scene), std::invalid_argument);
+}
+
 TEST(SliceImage, LabelValueMapHoldsTheFileValues)
 {
     const VolumeGrid grid = unitGrid({6, 5, 2});

@@ -113,6 +113,7 @@ TEST(SliceViewState, SessionsRoundTripTheSliceState)
     saved.window = {1234.0, -321.0};
     saved.labels = SliceLabelMode::Outline;
     saved.planesIn3d = false;
+    saved.leaderLabels = {true, false, true};
     const Scene scene;
     const std::string json = writeSessionJson(scene, nullptr, &saved);
     Scene other;
@@ -128,6 +129,22 @@ TEST(SliceViewState, SessionsRoundTripTheSliceState)
     EXPECT_DOUBLE_EQ(restored.window.levelHu, -321.0);
     EXPECT_EQ(restored.labels, SliceLabelMode::Outline);
     EXPECT_FALSE(restored.planesIn3d);
+    EXPECT_EQ(restored.leaderLabels, (std::array<bool, 3>{true, false, true}));
+    // Labels that are not true or false, or not an object, are refused with the key's path.
+    for (const char* bad : {R"({"axial": 1})", R"(["axial"])"}) {
+        std::string broken = writeSessionJson(scene, nullptr, &saved);
+        const std::size_t at = broken.find("\"leader_labels\"");
+        ASSERT_NE(at, std::string::npos);
+        const std::size_t open = broken.find('{', at), close = broken.find('}', open);
+        broken.replace(open, close + 1 - open, bad);
+        SliceViewState untouched;
+        try {
+            applySessionJson(other, broken, "session.json", d, nullptr, &untouched);
+            ADD_FAILURE() << "accepted " << bad;
+        } catch (const LoadError& e) {
+            EXPECT_NE(std::string(e.what()).find("slices.leader_labels"), std::string::npos) << e.what();
+        }
+    }
     // Without a crosshair the session says null, and that restores "none".
     saved.crosshairMm.reset();
     restored.crosshairMm = glm::dvec3(1.0);
