@@ -52,9 +52,11 @@ add_executable(ves_unit_tests
   unit/model/CameraTest.cpp
   unit/model/CutsTest.cpp
   unit/model/LensDefaultsTest.cpp
+  unit/model/PeelingTest.cpp
   unit/model/RenderSettingsSchemaTest.cpp
   unit/model/SegmentFramingTest.cpp
   unit/model/TransferFunctionTest.cpp
+  unit/model/VisibilityHistoryTest.cpp
   unit/model/VolumeTest.cpp
   unit/phantom/PhantomAnatomyTest.cpp
   unit/phantom/PhantomTest.cpp

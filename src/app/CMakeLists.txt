@@ -11,6 +11,7 @@ add_library(ves_app STATIC
   MainWindow.cpp
   MainWindowAnatomy.cpp
   MainWindowHelp.cpp
+  MainWindowHistory.cpp
   MainWindowMenus.cpp
   MainWindowSlices.cpp
   OpenDatasetDialog.cpp

@@ -12,6 +12,7 @@
 #include <QDockWidget>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QSlider>
 #include <QSpinBox>
 #include <QStandardItem>
 #include <QTimer>
@@ -81,8 +82,14 @@ void runGuideTour(MainWindow& window, const QString& directory)
              select(*w, "Digestive system");
              w->hideOthers();
          }},
+        {"guide-peel.png",
+         [w] {
+             w->showAll();
+             w->findChild<QSlider*>("peelSlider")->setValue(6); // skin, fat and muscles gone
+         }},
         {"guide-selected.png",
          [w] {
+             w->findChild<QSlider*>("peelSlider")->setValue(0);
              w->showAll();
              w->selectSegment(segmentOf(*w, "Stomach"));
          }},

@@ -103,6 +103,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     cutDock->hide(); // opened from the View menu
     connect(m_cutPanel, &CutPanel::cutsChanged, m_canvas, qOverload<>(&QWidget::update));
     buildMenus();
+    buildEditMenu();
     buildSliceActions();
     QAction* cutAction = cutDock->toggleViewAction();
     cutAction->setText(tr("C&uts"));
@@ -131,6 +132,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     connect(m_loader, &DatasetLoader::finished, this, &MainWindow::onLoadFinished);
 
     connect(m_canvas, &SceneCanvas::segmentClicked, this, &MainWindow::onCanvasClick);
+    connect(m_canvas, &SceneCanvas::segmentAltClicked, this, &MainWindow::hideClicked);
     connect(m_canvas, &SceneCanvas::renderFailed, this,
             [this](const QString& message) { report(tr("Rendering failed"), message); });
     connect(m_canvas, &SceneCanvas::lensChanged, this, [this] {
@@ -159,6 +161,8 @@ void MainWindow::showDataset(Dataset dataset)
     m_quizPanel->stop(); // while the data its questions were drawn from is still shown
     m_data = std::make_unique<Dataset>(std::move(dataset));
     m_scene = makeInitialScene(*m_data);
+    m_history.reset(visibilityOf(m_scene)); // nothing of the old data to undo
+    resetPeeling();
     restoreRenderSettings(); // the student's look on every data set; a session may override it
     const std::vector<std::string> languages = m_data->anatomy.languages();
     if (std::find(languages.begin(), languages.end(), m_language) == languages.end())
@@ -329,6 +333,8 @@ void MainWindow::updateViews()
 {
     m_canvas->update();
     m_viewArea->updateSlices();
+    if (m_historyTimer)
+        m_historyTimer->start(); // the visibility after this event, for Undo
 }
 
 void MainWindow::closeEvent(QCloseEvent* event)

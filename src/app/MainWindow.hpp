@@ -14,15 +14,19 @@
 
 #include "app/DatasetLoader.hpp"
 #include "core/io/Dataset.hpp"
+#include "core/model/Peeling.hpp"
 #include "core/model/Scene.hpp"
+#include "core/model/VisibilityHistory.hpp"
 #include "core/slice/SliceViewState.hpp"
 
 class QAction;
+class QTimer;
 class QDockWidget;
 class QLabel;
 class QLineEdit;
 class QMenu;
 class QProgressBar;
+class QSlider;
 class QSortFilterProxyModel;
 class QStandardItem;
 class QTextBrowser;
@@ -201,6 +205,28 @@ private:
     // Questions on slices: the sections for the quiz, and the slice layout per question (MainWindowSlices.cpp).
     void connectQuizToSlices();
     void onCanvasClick(int segment);
+    // Alt + click in the 3D view or a slice: hides the structure there (not during a quiz).
+    void hideClicked(int segment);
+    // Undo / Redo of visibility changes (MainWindowHistory.cpp): the states after every change are
+    // recorded once the event that made them is done, so one click is one step.
+    void buildEditMenu();
+    void recordVisibility();
+    void undoVisibility();
+    void redoVisibility();
+    void syncUndoActions();
+    // Peeling (MainWindowHistory.cpp): the slider's position over the states it started from.
+    void resetPeeling();
+    void peelTo(int position);
+    void followPeelingOf(const VisibilityStates& now); // the slider after a change made elsewhere
+    void showPeelPosition();
+    QSlider* m_peelSlider = nullptr;
+    QLabel* m_peelLabel = nullptr;
+    std::optional<VisibilityStates> m_peelBase;
+    std::vector<PeelLayer> m_peelLayers, m_peelPresent;
+    VisibilityHistory m_history;
+    QTimer* m_historyTimer = nullptr;
+    QAction* m_undoAction = nullptr;
+    QAction* m_redoAction = nullptr;
     QProgressBar* m_progress = nullptr;
     DatasetLoader* m_loader = nullptr;
     QString m_lastMessage;

@@ -27,6 +27,7 @@
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QSettings>
+#include <QSlider>
 #include <QSortFilterProxyModel>
 #include <QSplitter>
 #include <QStatusBar>
@@ -97,6 +98,24 @@ void MainWindow::buildAnatomyDock()
     buttons->setContentsMargins(0, 0, 0, 0);
     for (QPushButton* b : {show, hide, others, all})
         buttons->addWidget(b);
+    // Peeling: the body taken away from the outside in (MainWindowHistory.cpp).
+    m_peelSlider = new QSlider(Qt::Horizontal);
+    m_peelSlider->setObjectName("peelSlider");
+    m_peelSlider->setPageStep(1);
+    m_peelSlider->setTickPosition(QSlider::TicksBelow);
+    m_peelSlider->setToolTip(tr("Peel the body from the outside in: skin, fat, muscles, skeleton, then the organs, "
+                                "each layer ghosted before it goes"));
+    m_peelLabel = new QLabel;
+    m_peelLabel->setObjectName("peelLabel");
+    m_peelLabel->setMinimumWidth(m_peelLabel->fontMetrics().horizontalAdvance(tr("Skeleton removed")) + 8);
+    connect(m_peelSlider, &QSlider::valueChanged, this, &MainWindow::peelTo);
+    auto* peel = new QHBoxLayout;
+    peel->setContentsMargins(0, 0, 0, 0);
+    auto* peelCaption = new QLabel(tr("&Peel:"));
+    peelCaption->setBuddy(m_peelSlider);
+    peel->addWidget(peelCaption);
+    peel->addWidget(m_peelSlider, 1);
+    peel->addWidget(m_peelLabel);
 
     m_info = new QTextBrowser;
     m_info->setObjectName("infoView");
@@ -107,6 +126,7 @@ void MainWindow::buildAnatomyDock()
     topLayout->addWidget(m_search);
     topLayout->addWidget(m_tree);
     topLayout->addLayout(buttons);
+    topLayout->addLayout(peel);
     auto* splitter = new QSplitter(Qt::Vertical);
     splitter->addWidget(top);
     splitter->addWidget(m_info);

@@ -161,6 +161,7 @@ void MainWindow::buildSliceActions()
         SliceView* v = sliceView(o);
         v->setMenuActions(viewActions);
         connect(v, &SliceView::segmentClicked, this, &MainWindow::onCanvasClick);
+        connect(v, &SliceView::segmentAltClicked, this, &MainWindow::hideClicked);
         connect(v, &SliceView::crosshairMoved, this, [this] {
             m_viewArea->updateSlices();
             m_canvas->update(); // the planes

@@ -300,6 +300,14 @@ void QuizPanel::showPlaceOf(const QuizQuestion& q)
         emit questionIn3d();
 }
 
+std::string QuizPanel::describedInfo(int segment) const
+{
+    if (segment <= 0 || static_cast<std::size_t>(segment) >= m_scene.segments.size())
+        return {};
+    const AnatomyLabel* label = m_anatomy->findLabel(m_scene.segments[static_cast<std::size_t>(segment)].labelValue);
+    return label ? localized(label->info, m_language) : std::string();
+}
+
 void QuizPanel::showAnswer(bool correct)
 {
     const QuizAnswer& a = *m_quiz->lastAnswer();
@@ -316,6 +324,10 @@ void QuizPanel::showAnswer(bool correct)
         text = tr("Not quite: the click hit no structure. %1 is highlighted now.").arg(right);
     else
         text = tr("Not quite: you clicked %1. %2 is highlighted now.").arg(qs(a.givenCaption), right);
+    // What the right structure is: its description, to learn from every answer.
+    const std::string info = describedInfo(q.segment);
+    if (!info.empty())
+        text += "\n\n" + qs(info);
     m_feedback->setText(text);
     // A click question shows where the structure was; a names question keeps its highlight.
     if (q.kind == QuestionKind::FindTheNamed)

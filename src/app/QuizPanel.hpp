@@ -93,6 +93,8 @@ private:
     void showQuestion();
     // Tells the window where question `q` is asked (questionOnSlice or questionIn3d).
     void showPlaceOf(const QuizQuestion& q);
+    // The description of a structure in the quiz language ("" without one).
+    std::string describedInfo(int segment) const;
     void showAnswer(bool correct);
     void next();
     void finish(bool completed);

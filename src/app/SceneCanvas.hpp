@@ -140,6 +140,8 @@ signals:
     // A click (press and release without a drag): the segment of the label or organ under it, or
     // -1 for nothing (background, unlabelled tissue).
     void segmentClicked(int segment);
+    // The same with Alt held: the structure to hide.
+    void segmentAltClicked(int segment);
     // The lens was moved, resized or switched.
     void lensChanged();
     // A cut plane or a crop face was dragged by its handle (Scene::cuts changed).

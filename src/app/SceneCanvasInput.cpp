@@ -33,8 +33,12 @@ void SceneCanvas::mouseReleaseEvent(QMouseEvent* event)
     m_drag = Drag::None;
     if (m_interacting)
         m_idleTimer.start();
-    if (event->button() == Qt::LeftButton && !m_dragged)
-        emit segmentClicked(segmentAt(event->position()));
+    if (event->button() == Qt::LeftButton && !m_dragged) {
+        if (event->modifiers() & Qt::AltModifier)
+            emit segmentAltClicked(segmentAt(event->position()));
+        else
+            emit segmentClicked(segmentAt(event->position()));
+    }
 }
 
 int SceneCanvas::segmentAt(QPointF positionLogical) const

@@ -83,6 +83,8 @@ public:
 signals:
     // A click (press and release without a drag): the structure under it, or -1.
     void segmentClicked(int segment);
+    // The same with Alt held (the crosshair stays): the structure to hide.
+    void segmentAltClicked(int segment);
     // The view moved the crosshair (click, drag) or stepped its own slice.
     void crosshairMoved();
     // A right-button drag changed the shared window.

@@ -102,6 +102,10 @@ void SliceView::mouseReleaseEvent(QMouseEvent* event)
         // A label names its structure; the crosshair stays, since the label lies beside the body.
         const int labelled = labelSegmentAt(event->position());
         const int segment = labelled >= 0 ? labelled : segmentAt(event->position());
+        if (event->modifiers() & Qt::AltModifier) {
+            emit segmentAltClicked(segment);
+            return;
+        }
         if (labelled < 0)
             moveCrosshairTo(event->position());
         emit segmentClicked(segment);

@@ -19,10 +19,12 @@ add_library(ves_core STATIC
   model/Camera.cpp
   model/CtWindow.cpp
   model/Cuts.cpp
+  model/Peeling.cpp
   model/RenderSettingsSchema.cpp
   model/Scene.cpp
   model/SegmentFraming.cpp
   model/TransferFunction.cpp
+  model/VisibilityHistory.cpp
   model/Volume.cpp
   raycast/CutClipping.cpp
   raycast/ImageMetrics.cpp

@@ -6,11 +6,13 @@
 #include <QAction>
 #include <QComboBox>
 #include <QImage>
+#include <QLabel>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QSlider>
 #include <QSpinBox>
 #include <QStandardPaths>
 #include <QSurfaceFormat>
@@ -26,6 +28,7 @@
 #include "app/SceneCanvas.hpp"
 #include "core/io/SessionFile.hpp"
 #include "core/io/VolumeIO.hpp"
+#include "core/model/VisibilityHistory.hpp"
 
 using namespace ves;
 
@@ -83,6 +86,113 @@ private slots:
         QVERIFY(scene.segments[static_cast<std::size_t>(segmentOf("Sternum"))].visibility ==
                 SegmentVisibility::Visible);
         QCOMPARE(findItem("Skeletal system")->checkState(), Qt::Checked);
+    }
+
+    void undoAndRedoEveryVisibilityChangeAltClickHides()
+    {
+        QAction* undo = m_window->findChild<QAction*>("undoAction");
+        QAction* redo = m_window->findChild<QAction*>("redoAction");
+        QVERIFY(undo && redo);
+        QCoreApplication::processEvents(); // what came before is recorded
+        while (undo->isEnabled())
+            undo->trigger(); // a clean start: back to the states the data opened with
+        const VisibilityStates opened = visibilityOf(m_window->scene());
+        const int liver = segmentOf("Liver"), heart = segmentOf("Heart");
+        // 1: a body system hidden (each of its structures in turn): one step.
+        selectCaption("Digestive system");
+        m_window->hideCurrent();
+        QCoreApplication::processEvents();
+        const VisibilityStates noDigestive = visibilityOf(m_window->scene());
+        QVERIFY(noDigestive[static_cast<std::size_t>(liver)] == SegmentVisibility::Hidden);
+        QVERIFY(undo->isEnabled() && !redo->isEnabled());
+        // 2: Alt + click hides the structure under the cursor (the heart, found in the ID map).
+        render();
+        const QPoint onHeart = pointOnSegment(heart);
+        QVERIFY2(onHeart.x() >= 0, "the heart is not on screen");
+        QTest::mouseClick(m_window->canvas(), Qt::LeftButton, Qt::AltModifier, onHeart);
+        QVERIFY(m_window->scene().segments[static_cast<std::size_t>(heart)].visibility == SegmentVisibility::Hidden);
+        QCOMPARE(findItem("Heart")->checkState(), Qt::Unchecked);
+        QCoreApplication::processEvents();
+        // Undo twice (the second by its key) walks back exactly; Redo forward again.
+        undo->trigger();
+        QCOMPARE(visibilityOf(m_window->scene()), noDigestive);
+        QCOMPARE(findItem("Heart")->checkState(), Qt::Checked);
+        m_window->activateWindow(); // shortcuts reach the active window
+        QVERIFY(QTest::qWaitForWindowActive(m_window.get()));
+        QTest::keyClick(m_window->canvas(), Qt::Key_Z, Qt::ControlModifier);
+        QCOMPARE(visibilityOf(m_window->scene()), opened);
+        QCOMPARE(findItem("Liver")->checkState(), Qt::Checked);
+        QVERIFY(!undo->isEnabled() && redo->isEnabled());
+        QTest::keyClick(m_window->canvas(), Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+        QCOMPARE(visibilityOf(m_window->scene()), noDigestive);
+        redo->trigger();
+        QVERIFY(m_window->scene().segments[static_cast<std::size_t>(heart)].visibility == SegmentVisibility::Hidden);
+        QVERIFY(!redo->isEnabled());
+        // A new change after undo drops what was undone; Show all is a step like any other.
+        undo->trigger();
+        m_window->findChild<QPushButton*>("showAllButton")->click();
+        QCoreApplication::processEvents();
+        QVERIFY(!redo->isEnabled());
+        undo->trigger();
+        QCOMPARE(visibilityOf(m_window->scene()), noDigestive);
+        m_window->findChild<QPushButton*>("showAllButton")->click();
+        QCoreApplication::processEvents();
+    }
+
+    void peelingTakesTheBodyAwayFromTheOutsideIn()
+    {
+        auto* slider = m_window->findChild<QSlider*>("peelSlider");
+        auto* label = m_window->findChild<QLabel*>("peelLabel");
+        QVERIFY(slider && label);
+        QCOMPARE(slider->value(), 0);
+        QCOMPARE(slider->maximum(), 10); // the phantom has all five layers: two steps each
+        const VisibilityStates whole = visibilityOf(m_window->scene());
+        const auto state = [&](const char* caption) {
+            return m_window->scene().segments[static_cast<std::size_t>(segmentOf(caption))].visibility;
+        };
+        const QImage before = render();
+        slider->setValue(2);               // the skin (and the unlabelled body wall) removed
+        QCoreApplication::processEvents(); // one step a move, as a student moves it
+        QCOMPARE(label->text(), QString("Skin removed"));
+        QVERIFY(state("Skin") == SegmentVisibility::Hidden);
+        QVERIFY(m_window->scene().segments[0].visibility == SegmentVisibility::Hidden);
+        QVERIFY(state("Back muscles") == SegmentVisibility::Visible);
+        QCOMPARE(findItem("Skin")->checkState(), Qt::Unchecked);
+        slider->setValue(5);               // muscles ghosted
+        QCoreApplication::processEvents(); // one step a move, as a student moves it
+        QCOMPARE(label->text(), QString("Muscles ghosted"));
+        QVERIFY(state("Back muscles") == SegmentVisibility::Ghosted);
+        QVERIFY(state("Sternum") == SegmentVisibility::Visible);
+        slider->setValue(8);               // the skeleton removed: the organs are what is left
+        QCoreApplication::processEvents(); // one step a move, as a student moves it
+        QVERIFY(state("Sternum") == SegmentVisibility::Hidden);
+        QVERIFY(state("Back muscles") == SegmentVisibility::Hidden);
+        QVERIFY(state("Liver") == SegmentVisibility::Visible);
+        QVERIFY(test::changedPixels(before, render()) > 2000);
+        QCoreApplication::processEvents();
+        // Undo steps back through the peel, and the slider follows.
+        m_window->findChild<QAction*>("undoAction")->trigger();
+        QCoreApplication::processEvents();
+        QCOMPARE(slider->value(), 5);
+        QVERIFY(state("Back muscles") == SegmentVisibility::Ghosted);
+        // Back to 0: the body as it was.
+        slider->setValue(0);
+        QCoreApplication::processEvents();
+        QCOMPARE(visibilityOf(m_window->scene()), whole);
+        QCOMPARE(label->text(), QString("Whole body"));
+        // A change made elsewhere while peeled ends the peel: the slider goes back to 0 and
+        // keeps what is shown.
+        slider->setValue(2);
+        QCoreApplication::processEvents();
+        m_window->findChild<QPushButton*>("showAllButton")->click();
+        QCoreApplication::processEvents();
+        QCOMPARE(slider->value(), 0);
+        QVERIFY(state("Skin") != SegmentVisibility::Hidden);    // shown again (ghosted, as it opened)
+        m_window->findChild<QAction*>("undoAction")->trigger(); // Show all undone: skin removed again
+        QCoreApplication::processEvents();
+        m_window->findChild<QAction*>("undoAction")->trigger(); // and the peel undone
+        QCoreApplication::processEvents();
+        QCOMPARE(visibilityOf(m_window->scene()), whole);
     }
 
     void theUnlabelledTissueIsATreeItemToo()

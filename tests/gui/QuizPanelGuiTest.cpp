@@ -32,8 +32,8 @@ private slots:
         m_panel->activateWindow();
         QVERIFY(QTest::qWaitForWindowActive(m_panel.get()));
         for (const char* name :
-             {"quizQuestionCount", "quizMode", "quizStart", "quizStop", "quizQuestion", "quizChoice0", "quizChoice3",
-              "quizClickPrompt", "quizSkip", "quizNext", "quizFeedback", "quizScore", "quizReview"}) {
+             {"quizQuestionCount", "quizMode", "quizWhere", "quizStart", "quizStop", "quizQuestion", "quizChoice0",
+              "quizChoice3", "quizClickPrompt", "quizSkip", "quizNext", "quizFeedback", "quizScore", "quizReview"}) {
             QWidget* w = m_panel->findChild<QWidget*>(name);
             QVERIFY2(w, name);
             if (qobject_cast<QPushButton*>(w) || qobject_cast<QSpinBox*>(w) || qobject_cast<QComboBox*>(w))
@@ -83,6 +83,12 @@ private slots:
         QTest::mouseClick(button(QString("quizChoice%1").arg(wrong)), Qt::LeftButton);
         QVERIFY(label("quizFeedback")->text().startsWith("Not quite"));
         QVERIFY(label("quizFeedback")->text().contains(QString::fromStdString(second.caption)));
+        // The answer comes with the right structure's description, to learn from the mistake.
+        const AnatomyLabel* described =
+            m_phantom->anatomy.findLabel(m_scene.segments[static_cast<std::size_t>(second.segment)].labelValue);
+        QVERIFY(described && !localized(described->info, "").empty());
+        QVERIFY2(label("quizFeedback")->text().contains(QString::fromStdString(localized(described->info, ""))),
+                 qPrintable(label("quizFeedback")->text()));
         QCOMPARE(label("quizScore")->text(), QString("Score: 1 of 2 right"));
         // Next from the keyboard; a button's shortcut clicks it after a short animation.
         QTest::keyClick(m_panel.get(), Qt::Key_Return);
