@@ -3,8 +3,9 @@
 #
 # One exception to "a failure fails the run": LeakSanitizer's own stop-the-world tracer sometimes
 # crashes at process exit ("Tracer caught signal 11", google/sanitizers#1353), after the test has
-# passed and before any leak is looked for. A test that failed only that way is run once more;
-# any other failure, or the same crash twice, fails the run.
+# passed and before any leak is looked for (under load it hit 2 of ~90 GL programs in one run).
+# A test that failed only that way is run again, up to twice; any other failure, or the crash on
+# every try, fails the run.
 set -euo pipefail
 preset=${1:-strict}
 export LC_NUMERIC=${LC_NUMERIC:-}
@@ -16,6 +17,11 @@ run_ctest() {
 if run_ctest; then
     exit 0
 fi
-tracer_crashes=$(python3 "$(dirname "$0")/lsan-tracer-crashes.py" "$build_dir/Testing/Temporary") || exit 1
-echo "run-tests: LeakSanitizer's tracer crashed at exit in: ${tracer_crashes//|/, }; running those once more"
-run_ctest -R "^(${tracer_crashes})\$"
+for attempt in 1 2; do
+    tracer_crashes=$(python3 "$(dirname "$0")/lsan-tracer-crashes.py" "$build_dir/Testing/Temporary") || exit 1
+    echo "run-tests: LeakSanitizer's tracer crashed at exit in: ${tracer_crashes//|/, }; running those again ($attempt of 2)"
+    if run_ctest -R "^(${tracer_crashes})\$"; then
+        exit 0
+    fi
+done
+exit 1

@@ -182,7 +182,8 @@ private slots:
         // The crop box: the patient's right face (+x) shows on the screen's left in a front view;
         // dragged 30 px to the right it moves in, to the left it stops at the volume's edge.
         click(panel()->cropCheck());
-        const SceneCanvas::CutHandle* right = handleOf(m_window->canvas()->cutHandles(), -1, 0, true);
+        const std::vector<SceneCanvas::CutHandle> cropHandles = m_window->canvas()->cutHandles();
+        const SceneCanvas::CutHandle* right = handleOf(cropHandles, -1, 0, true);
         QVERIFY2(right, "the crop box's +x face has a handle");
         QVERIFY(right->pxPerMm.x < 0.0);
         const double maxBefore = m_window->scene().cuts.crop.maxMm.x;
@@ -191,7 +192,8 @@ private slots:
         const double movedIn = maxBefore - m_window->scene().cuts.crop.maxMm.x;
         QVERIFY2(std::abs(movedIn - inMm) <= 0.15 * inMm,
                  qPrintable(QString("the face moved %1 mm in, expected %2").arg(movedIn).arg(inMm)));
-        const SceneCanvas::CutHandle* again = handleOf(m_window->canvas()->cutHandles(), -1, 0, true);
+        const std::vector<SceneCanvas::CutHandle> movedHandles = m_window->canvas()->cutHandles();
+        const SceneCanvas::CutHandle* again = handleOf(movedHandles, -1, 0, true);
         QVERIFY(again);
         dragOnCanvas(QPointF(again->centreLogical.x, again->centreLogical.y), QPointF(-300.0, 0.0));
         QCOMPARE(m_window->scene().cuts.crop.maxMm.x, maxBefore);

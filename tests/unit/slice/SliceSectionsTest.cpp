@@ -86,7 +86,8 @@ TEST(SliceSections, PermutedVoxelAxesFollowTheWorldNormals)
     // sections are planes of i (15), coronal planes of k (16), sagittal planes of j (24).
     LabelMap labels = labelMap(true);
     addShape(labels);
-    const std::array<SliceSection, 3>& shape = largestSections(labels, {1}).at(1);
+    const auto sections = largestSections(labels, {1});
+    const std::array<SliceSection, 3>& shape = sections.at(1);
     EXPECT_EQ(shape[0].voxels, 15u);
     EXPECT_EQ(shape[1].voxels, 16u);
     EXPECT_EQ(shape[2].voxels, 24u);
