@@ -186,6 +186,7 @@ void QuizPanel::start()
     options.choiceCount = kChoiceButtons;
     options.language = m_language;
     options.seed = m_seed ? *m_seed : std::random_device{}();
+    options.repeatMistakesAfter = kRepeatMistakesAfter;
     const auto where = static_cast<Where>(m_where->currentData().toInt());
     if (m_visiblePixels) {
         std::map<int, int> pixels = m_visiblePixels();

@@ -45,6 +45,8 @@ public:
     // Where questions are asked (the "Where" box): the 3D view, slices, or both (half of each).
     enum class Where { View3d, Slices, Both };
     static constexpr int kChoiceButtons = 4; // K, and the 1..4 keyboard shortcuts
+    // A structure answered wrongly comes back this many questions later (QuizOptions).
+    static constexpr int kRepeatMistakesAfter = 3;
 
     // Keeps references to scene and anatomy: they must outlive the panel, or be replaced through
     // setAnatomy before they die (the window's Scene is a member and stays the same object).

@@ -459,7 +459,8 @@ private slots:
                 QVERIFY(panel->findChild<QLabel*>("quizQuestion")->text().contains("highlighted"));
             }
             QCOMPARE(m_window->scene().selectedSegment, q->segment); // highlighted or outlined
-            panel->findChild<QPushButton*>("quizSkip")->click();
+            // Answered right, so that no mistake comes back in place of a planned question.
+            panel->findChild<QPushButton*>(QString("quizChoice%1").arg(q->correctChoice))->click();
             if (asked < 5)
                 panel->findChild<QPushButton*>("quizNext")->click();
         }

@@ -140,6 +140,11 @@ Quiz::Quiz(const Scene& scene, const Anatomy& anatomy, const QuizOptions& option
                                     " choices per question; at least 2 are needed");
     if (!(options.sliceShare >= 0.0 && options.sliceShare <= 1.0))
         throw std::invalid_argument("Quiz: slice share " + std::to_string(options.sliceShare) + " outside 0..1");
+    if (options.repeatMistakesAfter < 0)
+        throw std::invalid_argument("Quiz: a mistake cannot come back " + std::to_string(options.repeatMistakesAfter) +
+                                    " questions later; give 0 (never) or more");
+    m_repeatAfter = options.repeatMistakesAfter;
+    m_repeatRng.seed(options.seed ^ 0xa9a1du);
 
     const auto places = labelPlaces(anatomy);
     const std::vector<ShownSegment> shown = shownSegments(scene, places, options.language);
@@ -307,7 +312,36 @@ void Quiz::record(QuizAnswer answer)
 {
     answer.question = currentIndex();
     m_correct += answer.correct ? 1 : 0;
+    const bool missed = !answer.correct;
     m_answers.push_back(std::move(answer));
+    if (missed)
+        scheduleRepeat(static_cast<std::size_t>(m_answers.back().question));
+}
+
+void Quiz::scheduleRepeat(std::size_t missed)
+{
+    if (m_repeatAfter <= 0)
+        return;
+    const std::size_t at = missed + static_cast<std::size_t>(m_repeatAfter);
+    if (at >= m_questions.size())
+        return;
+    QuizQuestion again = m_questions[missed];
+    if (again.kind == QuestionKind::NameTheHighlighted) {
+        // The same choices in another order, so that the answer is not where it was.
+        std::vector<std::size_t> order(again.choices.size());
+        for (std::size_t i = 0; i < order.size(); ++i)
+            order[i] = i;
+        shuffleInPlace(order, m_repeatRng);
+        QuizQuestion shuffled = again;
+        for (std::size_t i = 0; i < order.size(); ++i) {
+            shuffled.choices[i] = again.choices[order[i]];
+            shuffled.choiceSegments[i] = again.choiceSegments[order[i]];
+            if (static_cast<int>(order[i]) == again.correctChoice)
+                shuffled.correctChoice = static_cast<int>(i);
+        }
+        again = std::move(shuffled);
+    }
+    m_questions[at] = std::move(again);
 }
 
 double Quiz::score() const

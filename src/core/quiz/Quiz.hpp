@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,10 @@ struct QuizOptions {
     std::optional<std::map<int, std::array<SliceSection, 3>>> sections;
     double sliceShare = 0.0;
     std::size_t minSectionVoxels = 40;
+    // Spaced repetition within a quiz: a question answered wrongly (or skipped) comes back this
+    // many questions later, in place of the one planned there (the same structure, kind and
+    // place, the choices in another order); not when the quiz ends before. 0: never (the default).
+    int repeatMistakesAfter = 0;
 };
 
 // A question asked on a slice: the slice of `orientation` through `pointMm` (the crosshair point).
@@ -118,7 +123,7 @@ public:
     // in a row when there are two or more), so a quiz always has options.questionCount questions.
     // With no candidate at all the quiz is empty: no questions, finished() from the start.
     // Throws std::invalid_argument for questionCount outside 1..kMaxQuizQuestions, choiceCount < 2,
-    // or a sliceShare outside [0, 1] (NaN included).
+    // a sliceShare outside [0, 1] (NaN included), or a negative repeatMistakesAfter.
     Quiz(const Scene& scene, const Anatomy& anatomy, const QuizOptions& options);
 
     bool empty() const { return m_questions.empty(); }
@@ -158,12 +163,16 @@ public:
 private:
     void record(QuizAnswer answer);
     void placeOnSlices(const QuizOptions& options);
+    // The question `missed` asked again later (repeatMistakesAfter).
+    void scheduleRepeat(std::size_t missed);
 
     std::vector<int> m_candidates;
     std::map<int, std::string> m_captions; // candidates only
     std::vector<QuizQuestion> m_questions;
     std::vector<QuizAnswer> m_answers;
     int m_correct = 0;
+    int m_repeatAfter = 0;
+    std::mt19937 m_repeatRng; // the repeats' choice order
 };
 
 } // namespace ves

@@ -606,3 +606,54 @@ TEST(Quiz, SliceShareOutsideZeroToOneThrows)
         EXPECT_THROW(Quiz(scene, anatomy, o), std::invalid_argument) << share;
     }
 }
+
+TEST(Quiz, AMistakeComesBackLaterInPlaceOfThePlannedQuestion)
+{
+    const Anatomy anatomy = testAnatomy();
+    const Scene scene = sceneFor(kValues);
+    QuizOptions o = options(QuizMode::Names, 8, 9);
+    const Quiz plan(scene, anatomy, o); // the questions as planned, no repetition
+    o.repeatMistakesAfter = 3;
+    Quiz quiz(scene, anatomy, o);
+    for (std::size_t q = 0; q < 8; ++q)
+        ASSERT_EQ(quiz.questions()[q].segment, plan.questions()[q].segment); // the same plan to start
+    // 0 wrong: question 3 becomes question 0 again, its choices in another order.
+    const QuizQuestion missed = quiz.questions()[0];
+    ASSERT_TRUE(quiz.answerChoice((missed.correctChoice + 1) % static_cast<int>(missed.choices.size())) == false);
+    const QuizQuestion& again = quiz.questions()[3];
+    EXPECT_EQ(again.segment, missed.segment);
+    EXPECT_EQ(again.kind, missed.kind);
+    ASSERT_EQ(again.choices.size(), missed.choices.size());
+    EXPECT_EQ(again.choices[static_cast<std::size_t>(again.correctChoice)], missed.caption);
+    std::multiset<std::string> before(missed.choices.begin(), missed.choices.end()),
+        after(again.choices.begin(), again.choices.end());
+    EXPECT_EQ(before, after);
+    for (std::size_t c = 0; c < again.choices.size(); ++c)
+        EXPECT_EQ(quiz.captionOf(again.choiceSegments[c]), again.choices[c]);
+    // 1 right: nothing changes.
+    EXPECT_TRUE(quiz.answerChoice(quiz.current()->correctChoice));
+    EXPECT_EQ(quiz.questions()[4].segment, plan.questions()[4].segment);
+    // 2 skipped: a mistake too, back at 5.
+    const int skipped = quiz.current()->segment;
+    quiz.skip();
+    EXPECT_EQ(quiz.questions()[5].segment, skipped);
+    // The repeat itself (3), answered right this time.
+    ASSERT_EQ(quiz.currentIndex(), 3);
+    EXPECT_TRUE(quiz.answerChoice(quiz.current()->correctChoice));
+    // Near the end there is no room: a mistake at 5 (5 + 3 >= 8) changes no question.
+    quiz.answerChoice(quiz.current()->correctChoice); // 4
+    const std::vector<QuizQuestion> late = quiz.questions();
+    quiz.skip(); // 5
+    EXPECT_EQ(quiz.questions()[7].segment, late[7].segment);
+    EXPECT_EQ(quiz.questionCount(), 8);
+    // Clicks: a wrong click brings the structure back with the same accepted segments.
+    QuizOptions clicks = options(QuizMode::Clicks, 5, 2);
+    clicks.repeatMistakesAfter = 1; // the very next question
+    Quiz find(scene, anatomy, clicks);
+    const QuizQuestion first = find.questions()[0];
+    EXPECT_FALSE(find.answerSegment(-1));
+    EXPECT_EQ(find.current()->segment, first.segment);
+    EXPECT_EQ(find.current()->acceptedSegments, first.acceptedSegments);
+    o.repeatMistakesAfter = -1;
+    EXPECT_THROW(Quiz(scene, anatomy, o), std::invalid_argument);
+}
