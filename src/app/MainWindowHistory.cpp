@@ -16,6 +16,7 @@
 
 #include "app/AnatomyTree.hpp"
 #include "app/QuizPanel.hpp"
+#include "app/SegmentCaption.hpp"
 
 namespace ves {
 
@@ -149,11 +150,8 @@ void MainWindow::hideClicked(int segment)
     m_scene.touch();
     m_treeModel->refreshStates();
     updateViews();
-    const AnatomyLabel* label =
-        m_data->anatomy.findLabel(m_scene.segments[static_cast<std::size_t>(segment)].labelValue);
-    const QString name = label ? QString::fromStdString(localized(label->caption, m_language))
-                               : tr("Label %1").arg(m_scene.segments[static_cast<std::size_t>(segment)].labelValue);
-    statusBar()->showMessage(tr("Hid %1 (Ctrl+Z brings it back)").arg(name), 4000);
+    statusBar()->showMessage(
+        tr("Hid %1 (Ctrl+Z brings it back)").arg(segmentCaption(m_data.get(), m_scene, segment, m_language)), 4000);
 }
 
 } // namespace ves

@@ -177,10 +177,12 @@ private:
     void drawLens(const RenderTarget& target);
     // The cuts' handles (SceneCanvasCutHandles.cpp): drawn over the view, dragged by the mouse.
     void drawCutHandles(const RenderTarget& target);
-    int cutHandleAt(QPointF positionLogical) const; // index into cutHandles(), or -1
+    // The handle whose dot is nearest to a widget point, within grabbing distance.
+    std::optional<CutHandle> cutHandleAt(QPointF positionLogical) const;
     void dragCutHandle(const CutHandle& handle, QPointF deltaLogical);
     std::optional<CutHandle> m_draggedCut; // the handle being dragged
-                                           // The slice planes' outlines over the view (SceneCanvasSlicePlanes.cpp).
+
+    // The slice planes' outlines over the view (SceneCanvasSlicePlanes.cpp).
     void drawSlicePlanes(const RenderTarget& target);
     const SliceViewState* m_slicePlanes = nullptr;
     std::vector<std::array<glm::vec2, 4>> m_slicePlaneOutlinesPx;

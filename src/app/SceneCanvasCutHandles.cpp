@@ -36,8 +36,8 @@ void volumeBox(const VolumeGrid& grid, glm::dvec3& lo, glm::dvec3& hi)
 std::vector<SceneCanvas::CutHandle> SceneCanvas::cutHandles() const
 {
     std::vector<CutHandle> handles;
-    if (!m_data || width() <= 0 || height() <= 0)
-        return handles;
+    if (!m_data || width() <= 0 || height() <= 0 || !m_scene.cuts.active())
+        return handles; // (asked on every mouse move: nothing to compute without cuts)
     glm::dvec3 lo, hi;
     volumeBox(m_data->ct.grid, lo, hi);
     glm::dvec3 centre;
@@ -95,16 +95,15 @@ std::vector<SceneCanvas::CutHandle> SceneCanvas::cutHandles() const
     return handles;
 }
 
-int SceneCanvas::cutHandleAt(QPointF positionLogical) const
+std::optional<SceneCanvas::CutHandle> SceneCanvas::cutHandleAt(QPointF positionLogical) const
 {
-    const std::vector<CutHandle> handles = cutHandles();
-    int best = -1;
+    std::optional<CutHandle> best;
     double bestDistance = kHandleGrabPx;
-    for (std::size_t i = 0; i < handles.size(); ++i) {
-        const double d = glm::length(glm::dvec2(positionLogical.x(), positionLogical.y()) - handles[i].centreLogical);
+    for (const CutHandle& h : cutHandles()) {
+        const double d = glm::length(glm::dvec2(positionLogical.x(), positionLogical.y()) - h.centreLogical);
         if (d <= bestDistance) {
             bestDistance = d;
-            best = static_cast<int>(i);
+            best = h;
         }
     }
     return best;

@@ -7,6 +7,7 @@
 #include "render/VolumeRenderer.hpp"
 
 #include "app/SceneCanvas.hpp"
+#include "app/SegmentCaption.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -87,11 +88,8 @@ void SceneCanvas::updateHover(QPointF positionLogical)
         QToolTip::hideText();
         return;
     }
-    const AnatomyLabel* label =
-        m_data->anatomy.findLabel(m_scene.segments[static_cast<std::size_t>(segment)].labelValue);
-    const QString caption = label ? QString::fromStdString(localized(label->caption, m_language))
-                                  : tr("Label %1").arg(m_scene.segments[static_cast<std::size_t>(segment)].labelValue);
-    QToolTip::showText(mapToGlobal(positionLogical.toPoint()), caption, this);
+    QToolTip::showText(mapToGlobal(positionLogical.toPoint()), segmentCaption(m_data, m_scene, segment, m_language),
+                       this);
 }
 
 void SceneCanvas::mousePressEvent(QMouseEvent* event)
@@ -102,12 +100,11 @@ void SceneCanvas::mousePressEvent(QMouseEvent* event)
     m_animation->stop();
     const Drag onLens = event->button() == Qt::LeftButton ? lensDragAt(event->position()) : Drag::None;
     m_drag = onLens != Drag::None ? onLens : event->button() == Qt::LeftButton ? Drag::Rotate : Drag::Pan;
-    const int handle = event->button() == Qt::LeftButton && onLens == Drag::None ? cutHandleAt(event->position()) : -1;
     m_draggedCut.reset();
-    if (handle >= 0) {
-        m_draggedCut = cutHandles()[static_cast<std::size_t>(handle)];
+    if (event->button() == Qt::LeftButton && onLens == Drag::None)
+        m_draggedCut = cutHandleAt(event->position());
+    if (m_draggedCut)
         m_drag = Drag::MoveCut;
-    }
 }
 
 SceneCanvas::Drag SceneCanvas::lensDragAt(QPointF p) const
@@ -162,10 +159,10 @@ void SceneCanvas::mouseMoveEvent(QMouseEvent* event)
     const QPoint p = event->position().toPoint();
     if (event->buttons() == Qt::NoButton) {
         const Drag onLens = lensDragAt(event->position());
-        setCursor(onLens == Drag::ResizeLens            ? Qt::SizeFDiagCursor
-                  : onLens == Drag::MoveLens            ? Qt::SizeAllCursor
-                  : cutHandleAt(event->position()) >= 0 ? Qt::OpenHandCursor
-                                                        : Qt::ArrowCursor);
+        setCursor(onLens == Drag::ResizeLens       ? Qt::SizeFDiagCursor
+                  : onLens == Drag::MoveLens       ? Qt::SizeAllCursor
+                  : cutHandleAt(event->position()) ? Qt::OpenHandCursor
+                                                   : Qt::ArrowCursor);
         updateHover(event->position());
         return;
     }

@@ -13,6 +13,7 @@
 #include <QPainter>
 #include <QPainterPath>
 
+#include "app/SegmentCaption.hpp"
 #include "render/LabelOverlay.hpp"
 
 namespace ves {
@@ -168,11 +169,7 @@ int SliceView::labelSegmentAt(QPointF p) const
 
 QString SliceView::segmentName(int segment) const
 {
-    if (!m_data || segment <= 0 || static_cast<std::size_t>(segment) >= m_scene.segments.size())
-        return {};
-    const std::int64_t value = m_scene.segments[static_cast<std::size_t>(segment)].labelValue;
-    const AnatomyLabel* label = m_data->anatomy.findLabel(value);
-    return label ? QString::fromStdString(localized(label->caption, m_language)) : tr("Label %1").arg(value);
+    return segmentCaption(m_data, m_scene, segment, m_language);
 }
 
 std::uint64_t SliceView::segmentsHash() const
