@@ -12,6 +12,7 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
+#include <QSizePolicy>
 #include <QSpinBox>
 #include <QVBoxLayout>
 
@@ -112,6 +113,9 @@ QuizPanel::QuizPanel(const Scene& scene, const Anatomy& anatomy, std::string lan
     skipNext->addWidget(m_next);
 
     m_feedback = plainLabel("quizFeedback");
+    // The answer's description wraps in the width the dock has, never widening the dock (and so
+    // narrowing the view) to fit it on fewer lines.
+    m_feedback->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
     m_score = plainLabel("quizScore");
     m_reviewTitle = plainLabel("quizReviewTitle");
     m_review = new QListWidget;
