@@ -47,6 +47,9 @@ add_executable(ves_unit_tests
   unit/labels/LabelLayoutTest.cpp
   unit/labels/LayoutGeometryTest.cpp
   unit/labels/SegmentAnchorsTest.cpp
+  unit/lesson/BuiltInLessonsTest.cpp
+  unit/lesson/LessonPlaybackTest.cpp
+  unit/lesson/LessonTest.cpp
   unit/model/AnatomyExportTest.cpp
   unit/model/AnatomyTest.cpp
   unit/model/CameraTest.cpp

@@ -1,13 +1,15 @@
 # src/core: no GL, no Qt GUI. Three libraries, so that the heavy third-party links are visible:
 #   ves_core  the scene model, ray-casting math and its CPU twin, label layout, slices, phantom, quiz, utils
-#   ves_io    volume, DICOM, anatomy-table and session files (VTK, GDCM, zlib, nlohmann_json)
+#   ves_io    volume, DICOM, anatomy-table, session and lesson files (VTK, GDCM, zlib, nlohmann_json)
 #   ves_text  glyphs and label text (FreeType, fontconfig)
 # ves_io depends on ves_core; ves_core and ves_text depend on nothing of ours.
 # core/Version.hpp: the project version, generated from project() so it is written in one place.
 configure_file(Version.hpp.in ${CMAKE_BINARY_DIR}/generated/core/Version.hpp @ONLY)
 
 ves_embed_files(ves_anatomy_data anatomyResource ${CMAKE_SOURCE_DIR}/anatomy
-  phantom.xml totalsegmentator_classes.tsv totalsegmentator_text.tsv)
+  phantom.xml totalsegmentator_classes.tsv totalsegmentator_text.tsv
+  lessons/upper-abdomen.json lessons/digestive-tract.json lessons/urinary-system.json lessons/great-vessels.json
+  lessons/chest.json)
 # The samples' attribution texts: shown by the About box, installed beside the sample data.
 ves_embed_files(ves_sample_notes sampleNoteResource ${CMAKE_SOURCE_DIR}/packaging/samples
   abdomen-ct/ATTRIBUTION)
@@ -74,6 +76,8 @@ add_library(ves_io STATIC
   io/HeaderValidation.cpp
   io/IoLibraries.cpp
   io/MetaImageHeader.cpp
+  lesson/Lesson.cpp
+  lesson/LessonPlayback.cpp
   io/NiftiHeader.cpp
   io/NrrdHeader.cpp
   io/SessionCuts.cpp

@@ -25,10 +25,12 @@
 #include "core/io/Samples.hpp"
 #include "core/io/SessionFile.hpp"
 #include "core/labels/LabelCoherence.hpp"
+#include "core/lesson/LessonPlayback.hpp"
 #include "core/model/AnatomyExport.hpp"
 #include "core/model/RenderSettingsSchema.hpp"
 #include "core/slice/SliceImage.hpp"
 #include "core/util/HugePageMalloc.hpp"
+#include "core/util/Strings.hpp"
 #include "render/LabelOverlay.hpp"
 #include "render/SelectionOutline.hpp"
 #include "render/VolumeRenderer.hpp"
@@ -52,6 +54,11 @@ const char* kUsage = R"(data (one of):
 
 options:
   --session FILE            apply a saved session (camera, states, settings)
+  --lesson ID|FILE.json     show a step of a lesson (a built-in one by id, or a lesson file): its
+                            camera, structure states, selection, lens and cuts; prints the step's
+                            title and text; the options below apply on top of it
+  --step K                  the step of --lesson to show, from 1 (default 1)
+  --list-lessons            print the built-in lessons, one per line (id, a tab, the title)
   --size WxH                image size in pixels (default 512x512)
   --view NAME               anterior|posterior|left|right|superior|inferior (default anterior)
   --lens X,Y,R              focus lens: centre in 0..1 viewport coordinates (0,0 = bottom left),
@@ -111,6 +118,9 @@ void printUsage(std::ostream& out)
 struct Options {
     ves::DatasetSpec data;
     std::string session;
+    std::string lesson; // --lesson: a built-in id or a file
+    int lessonStep = 1; // --step, from 1
+    bool stepGiven = false;
     int width = 512, height = 512;
     std::optional<ves::StandardView> view;
     std::string out = "vesalius.png";
@@ -225,6 +235,16 @@ Options parse(int argc, char** argv)
         } else if (arg == "--version") {
             std::cout << ves::kVersionLine << '\n';
             std::exit(0);
+        } else if (arg == "--list-lessons") {
+            for (const ves::Lesson& lesson : ves::builtInLessons())
+                std::cout << lesson.id << '\t' << lesson.title << '\n';
+            std::exit(0);
+        } else if (arg == "--lesson") {
+            o.lesson = value();
+        } else if (arg == "--step") {
+            o.lessonStep = static_cast<int>(
+                parseNumber(arg, value(), ves::NumericRange{1.0, static_cast<double>(ves::kMaxLessonSteps), ""}));
+            o.stepGiven = true;
         } else if (arg == "--phantom") {
             explicitPhantom = true;
         } else if (arg == "--sample") {
@@ -345,6 +365,16 @@ Options parse(int argc, char** argv)
     }
     if (explicitPhantom && !o.data.ct.empty())
         usageError("give either --phantom or --ct, not both");
+    if (o.stepGiven && o.lesson.empty())
+        usageError("--step chooses a step of a lesson; add --lesson ID (see --list-lessons)");
+    if (!o.lesson.empty() && !ves::endsWithNoCase(o.lesson, ".json") &&
+        !ves::findLesson(ves::builtInLessons(), o.lesson)) {
+        std::string ids;
+        for (const ves::Lesson& lesson : ves::builtInLessons())
+            ids += (ids.empty() ? "" : ", ") + lesson.id;
+        usageError("unknown lesson '" + o.lesson + "': the built-in lessons are " + ids +
+                   " (or give a lesson file ending in .json)");
+    }
     if (!sample.empty()) {
         if (explicitPhantom || !o.data.ct.empty())
             usageError("give one of --sample, --phantom and --ct");
@@ -475,6 +505,40 @@ void measureLabelCoherence(const Options& o, const ves::Dataset& data, ves::Scen
     std::printf("median_label_displacement_px_per_degree_independent: %.3f\n", median(independentAll));
 }
 
+// --lesson and --step: the step applied to `scene` (the data's initial scene and the session), its
+// title and text printed. Problems with the data (names it lacks) are warnings.
+void applyLessonOption(const Options& o, const ves::Dataset& data, ves::Scene& scene)
+{
+    ves::Diagnostics diagnostics;
+    const bool file = ves::endsWithNoCase(o.lesson, ".json");
+    const ves::Lesson lesson =
+        file ? ves::loadLessonFile(o.lesson, diagnostics) : *ves::findLesson(ves::builtInLessons(), o.lesson);
+    const int steps = static_cast<int>(lesson.steps.size());
+    if (o.lessonStep > steps)
+        throw std::runtime_error("--step " + std::to_string(o.lessonStep) + ": lesson '" + lesson.id + "' has " +
+                                 std::to_string(steps) + (steps == 1 ? " step" : " steps") + "; give --step 1 to " +
+                                 std::to_string(steps));
+    const ves::LessonStep& step = lesson.steps[static_cast<std::size_t>(o.lessonStep - 1)];
+    const std::vector<ves::WorldBox> bounds =
+        data.labels ? ves::segmentWorldBounds(*data.labels) : std::vector<ves::WorldBox>{};
+    ves::LessonData where;
+    where.anatomy = &data.anatomy;
+    where.segmentBounds = &bounds;
+    ves::boundingSphere(data.ct.grid, where.centreMm, where.radiusMm);
+    where.aspect = static_cast<double>(o.width) / o.height;
+    const ves::Scene base = scene;
+    ves::applyLessonStep(step, where, base, ves::SliceViewState{}, scene, nullptr,
+                         "lesson '" + lesson.id + "' step " + std::to_string(o.lessonStep), diagnostics);
+    for (const std::string& w : diagnostics.warnings)
+        std::cerr << "warning: " << w << "\n";
+    std::cout << "lesson: " << lesson.id << ", step " << o.lessonStep << " of " << steps;
+    if (!step.title.empty())
+        std::cout << ": " << step.title;
+    std::cout << "\n" << ves::plainLessonText(step.text) << "\n";
+    if (step.question)
+        std::cout << "question: " << step.question->ask << "\n";
+}
+
 // A slice as the label overlay reads an ID map: its segments (hidden ones as unlabelled body), the
 // body at depth 0 and the air around it at -1.
 ves::IdMap sliceIdMap(const ves::SliceImage& image, const ves::Scene& scene)
@@ -584,6 +648,8 @@ int main(int argc, char** argv)
             ves::loadSessionFile(scene, options.session, diagnostics, &data.anatomy); // by name
         for (const std::string& w : diagnostics.warnings)
             std::cerr << "warning: " << w << "\n";
+        if (!options.lesson.empty())
+            applyLessonOption(options, data, scene);
         applyOptions(options, data, scene);
         applySelection(options, data, scene);
         if (!options.anatomyOut.empty()) {

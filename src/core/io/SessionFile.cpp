@@ -333,7 +333,8 @@ void readSlices(const Reader& r, const json& j, SliceViewState& out)
 
 } // namespace
 
-std::string writeSessionJson(const Scene& scene, const Anatomy* anatomy, const SliceViewState* slices)
+std::string writeSessionJson(const Scene& scene, const Anatomy* anatomy, const SliceViewState* slices,
+                             const std::vector<Lesson>* lessons)
 {
     json j;
     j["version"] = kVersion;
@@ -350,6 +351,11 @@ std::string writeSessionJson(const Scene& scene, const Anatomy* anatomy, const S
                  {"soft_width", scene.lens.softWidth}};
     if (slices)
         j["slices"] = slicesJson(*slices);
+    if (lessons && !lessons->empty()) {
+        j["lessons"] = json::array();
+        for (const Lesson& lesson : *lessons)
+            j["lessons"].push_back(json::parse(writeLessonJson(lesson)));
+    }
     // The structure's default caption, by which another data set finds it; none for the unlabelled
     // tissue (label 0, the same in every label map) and for values the description does not name.
     const auto described = anatomy ? anatomy->labelIndex() : std::unordered_map<std::int64_t, const AnatomyLabel*>{};
@@ -381,7 +387,7 @@ std::string writeSessionJson(const Scene& scene, const Anatomy* anatomy, const S
 }
 
 void applySessionJson(Scene& scene, std::string_view text, const std::string& sourceName, Diagnostics& diagnostics,
-                      const Anatomy* anatomy, SliceViewState* slices)
+                      const Anatomy* anatomy, SliceViewState* slices, std::vector<Lesson>* lessons)
 {
     json j;
     try {
@@ -391,9 +397,9 @@ void applySessionJson(Scene& scene, std::string_view text, const std::string& so
     }
     Diagnostics local;
     const Reader r(sourceName, local);
-    r.checkKeys(
-        j, "",
-        {"version", "camera", "settings", "lens", "cuts", "selected_label", "selected_name", "segments", "slices"});
+    r.checkKeys(j, "",
+                {"version", "camera", "settings", "lens", "cuts", "selected_label", "selected_name", "segments",
+                 "slices", "lessons"});
     if (!j.contains("version") || !j["version"].is_number_integer())
         r.fail("version", "is missing or not an integer; not a Vesalius session file");
     if (j["version"].get<long long>() > kVersion)
@@ -426,6 +432,15 @@ void applySessionJson(Scene& scene, std::string_view text, const std::string& so
     SliceViewState nextSlices = slices ? *slices : SliceViewState{};
     if (j.contains("slices") && slices)
         readSlices(r, j["slices"], nextSlices);
+    std::optional<std::vector<Lesson>> nextLessons;
+    if (j.contains("lessons") && lessons) {
+        if (!j["lessons"].is_array())
+            r.fail("lessons", "must be a list of lessons");
+        nextLessons.emplace();
+        for (std::size_t i = 0; i < j["lessons"].size(); ++i)
+            nextLessons->push_back(
+                readLessonJson(j["lessons"][i].dump(), sourceName + " lessons[" + std::to_string(i) + "]", local));
+    }
     if (j.contains("cuts"))
         next.cuts = readCutsJson(j["cuts"], next.cuts, sourceName, local);
     if (j.contains("lens")) {
@@ -508,21 +523,23 @@ void applySessionJson(Scene& scene, std::string_view text, const std::string& so
     scene = std::move(next);
     if (slices)
         *slices = nextSlices;
+    if (nextLessons)
+        *lessons = std::move(*nextLessons);
     for (std::string& w : local.warnings)
         diagnostics.warn(std::move(w));
 }
 
 void saveSessionFile(const Scene& scene, const std::filesystem::path& path, const Anatomy* anatomy,
-                     const SliceViewState* slices)
+                     const SliceViewState* slices, const std::vector<Lesson>* lessons)
 {
-    writeFileAtomically(path, writeSessionJson(scene, anatomy, slices));
+    writeFileAtomically(path, writeSessionJson(scene, anatomy, slices, lessons));
 }
 
 void loadSessionFile(Scene& scene, const std::filesystem::path& path, Diagnostics& diagnostics, const Anatomy* anatomy,
-                     SliceViewState* slices)
+                     SliceViewState* slices, std::vector<Lesson>* lessons)
 {
     applySessionJson(scene, readTextFile(path, "session file", kMaxSessionFileBytes), path.string(), diagnostics,
-                     anatomy, slices);
+                     anatomy, slices, lessons);
 }
 
 std::string writeRenderSettingsJson(const RenderSettings& settings)

@@ -11,6 +11,7 @@
 #include "core/Error.hpp"
 #include "core/io/AtomicFile.hpp"
 #include "core/io/SessionFile.hpp"
+#include "core/lesson/LessonPlayback.hpp"
 #include "core/model/Camera.hpp"
 
 using namespace ves;
@@ -129,4 +130,46 @@ TEST(Session, RememberedSettingsHoldOnlyChangedFieldsAndReadBackOntoTheDefaults)
     expectThrowsWith([&] { readRenderSettingsJson(R"({"ert_threshold": 7})", "remembered settings", d); },
                      {"remembered settings", "settings.ert_threshold"});
     expectThrowsWith([&] { readRenderSettingsJson("{", "remembered settings", d); }, {"malformed JSON"});
+}
+
+TEST(Session, LessonsTravelWithTheSession)
+{
+    Scene a = threeSegmentScene();
+    Lesson lesson;
+    lesson.id = "mine";
+    lesson.title = "My lesson";
+    lesson.steps.push_back(recordLessonStep(a, nullptr, nullptr, "One", "The first step."));
+    lesson.steps[0].question = LessonQuestion{"Click it.", "4", ""};
+    const std::vector<Lesson> lessons{lesson};
+    const std::string json = writeSessionJson(a, nullptr, nullptr, &lessons);
+
+    Scene b = threeSegmentScene();
+    std::vector<Lesson> read;
+    Diagnostics d;
+    applySessionJson(b, json, "s.json", d, nullptr, nullptr, &read);
+    EXPECT_TRUE(d.warnings.empty());
+    EXPECT_EQ(read, lessons);
+    // Read without asking for lessons: ignored, no warning; a session without lessons keeps the list.
+    applySessionJson(b, json, "s.json", d);
+    EXPECT_TRUE(d.warnings.empty());
+    applySessionJson(b, writeSessionJson(a), "plain.json", d, nullptr, nullptr, &read);
+    EXPECT_EQ(read, lessons);
+    // A bad lesson rejects the whole session: neither the scene nor the lessons change.
+    std::string bad = json;
+    const std::size_t at = bad.find("\"The first step.\"");
+    ASSERT_NE(at, std::string::npos);
+    bad.replace(at, std::string("\"The first step.\"").size(), "42");
+    Scene c = threeSegmentScene();
+    c.segments[1].visibility = SegmentVisibility::Hidden;
+    std::vector<Lesson> untouched;
+    try {
+        applySessionJson(c, bad, "bad.json", d, nullptr, nullptr, &untouched);
+        FAIL() << "a session with a bad lesson was applied";
+    } catch (const LoadError& e) {
+        EXPECT_NE(std::string(e.what()).find("bad.json lessons[0]: \"steps[0].text\" must be a string"),
+                  std::string::npos)
+            << e.what();
+    }
+    EXPECT_TRUE(untouched.empty());
+    EXPECT_EQ(c.segments[1].visibility, SegmentVisibility::Hidden);
 }
