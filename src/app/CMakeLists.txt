@@ -7,11 +7,13 @@ add_library(ves_app STATIC
   CutPanel.cpp
   DatasetLoader.cpp
   GuideTour.cpp
+  LessonPanel.cpp
   InteractionBench.cpp
   MainWindow.cpp
   MainWindowAnatomy.cpp
   MainWindowHelp.cpp
   MainWindowHistory.cpp
+  MainWindowLessons.cpp
   MainWindowMenus.cpp
   MainWindowSlices.cpp
   OpenDatasetDialog.cpp

@@ -38,6 +38,7 @@
 
 #include "app/AnatomyTree.hpp"
 #include "app/CutPanel.hpp"
+#include "app/LessonPanel.hpp"
 #include "app/OpenDatasetDialog.hpp"
 #include "app/QuizPanel.hpp"
 #include "app/RenderSettingsPanel.hpp"
@@ -116,6 +117,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     m_settingsDockAction->setShortcut(QKeySequence(tr("Ctrl+R")));
     m_settingsDockAction->setToolTip(tr("Shading, composition, importance weights and quality (Ctrl+R)"));
     m_viewMenu->addAction(m_settingsDockAction);
+    buildLessonDock(); // MainWindowLessons.cpp
     QAction* quizAction = quizDock->toggleViewAction();
     quizAction->setText(tr("&Quiz"));
     quizAction->setObjectName("quizAction");
@@ -159,6 +161,7 @@ MainWindow::~MainWindow() = default; // the loader waits for a load still runnin
 void MainWindow::showDataset(Dataset dataset)
 {
     m_quizPanel->stop(); // while the data its questions were drawn from is still shown
+    m_lessonPanel->stop();
     m_data = std::make_unique<Dataset>(std::move(dataset));
     m_scene = makeInitialScene(*m_data);
     m_history.reset(visibilityOf(m_scene)); // nothing of the old data to undo
@@ -192,6 +195,7 @@ void MainWindow::showDataset(Dataset dataset)
     m_cutPanel->setVolume(&m_data->ct.grid);
     m_quizPanel->setAnatomy(m_data->anatomy);
     m_quizPanel->setLanguage(m_language);
+    m_lessonPanel->setDataAvailable(true);
     setWindowTitle(tr("Vesalius - %1").arg(QString::fromStdString(m_data->name)));
     emit datasetShown();
 }
@@ -281,7 +285,8 @@ void MainWindow::dropEvent(QDropEvent* event)
 bool MainWindow::saveSession(const QString& path)
 {
     try {
-        saveSessionFile(m_scene, path.toStdString(), m_data ? &m_data->anatomy : nullptr, &m_slices);
+        saveSessionFile(m_scene, path.toStdString(), m_data ? &m_data->anatomy : nullptr, &m_slices,
+                        &m_lessonPanel->ownLessons()); // the student's lessons travel with it
         statusBar()->showMessage(tr("Saved session %1").arg(path), 5000);
         return true;
     } catch (const std::exception& e) {
@@ -295,7 +300,10 @@ bool MainWindow::openSession(const QString& path)
     try {
         Diagnostics diagnostics;
         // All or nothing; structures matched by name, so a session saved on other data applies.
-        loadSessionFile(m_scene, path.toStdString(), diagnostics, m_data ? &m_data->anatomy : nullptr, &m_slices);
+        std::vector<Lesson> lessons = m_lessonPanel->ownLessons();
+        loadSessionFile(m_scene, path.toStdString(), diagnostics, m_data ? &m_data->anatomy : nullptr, &m_slices,
+                        &lessons);
+        m_lessonPanel->setOwnLessons(std::move(lessons));
         m_treeModel->refreshStates();
         m_settingsPanel->refresh();
         m_cutPanel->refresh();

@@ -36,6 +36,7 @@ namespace ves {
 
 class AnatomyTreeModel;
 class CutPanel;
+class LessonPanel;
 class QuizPanel;
 class RenderSettingsPanel;
 class SceneCanvas;
@@ -99,8 +100,12 @@ public:
     RenderSettingsPanel* settingsPanel() const { return m_settingsPanel; }
     QuizPanel* quizPanel() const { return m_quizPanel; }
     CutPanel* cutPanel() const { return m_cutPanel; }
+    LessonPanel* lessonPanel() const { return m_lessonPanel; }
     // Selects a segment (dense index) in the tree, scrolled into view, and highlights it.
     void selectSegment(int segment);
+    // Selects the structure a lesson names (caption, synonym or label id), or highlights the members
+    // of the body system it names; a name the data lacks is said in the status bar.
+    void selectByName(const QString& name);
     // Tree actions on the current item (I1): show, hide, hide all others, show everything.
     void showCurrent();
     void hideCurrent();
@@ -227,6 +232,11 @@ private:
     QTimer* m_historyTimer = nullptr;
     QAction* m_undoAction = nullptr;
     QAction* m_redoAction = nullptr;
+    // Lessons (MainWindowLessons.cpp): the dock, and showing its current step in the view.
+    void buildLessonDock();
+    void playLessonStep();
+    LessonPanel* m_lessonPanel = nullptr;
+    bool m_labelsBeforeLessonQuestion = true;
     QProgressBar* m_progress = nullptr;
     DatasetLoader* m_loader = nullptr;
     QString m_lastMessage;

@@ -37,6 +37,7 @@
 #include <QVBoxLayout>
 
 #include "app/AnatomyTree.hpp"
+#include "app/LessonPanel.hpp"
 #include "app/OpenDatasetDialog.hpp"
 #include "app/QuizPanel.hpp"
 #include "app/RenderSettingsPanel.hpp"
@@ -415,6 +416,8 @@ void MainWindow::onCanvasClick(int segment)
 {
     if (m_quizPanel->active())
         m_quizPanel->segmentClicked(segment); // an answer, not a selection
+    else if (m_lessonPanel->questionWaiting())
+        m_lessonPanel->segmentClicked(segment); // a lesson's question, likewise
     else
         selectSegment(segment);
 }

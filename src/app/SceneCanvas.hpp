@@ -108,6 +108,9 @@ public:
     bool frameSegment(int segment);
     // The camera frameSegment would move to (the current one when it would not move).
     Camera framingCamera(int segment) const;
+    // The world box of every segment of the data shown (segmentWorldBounds, computed once per data
+    // set); empty without a label map.
+    const std::vector<WorldBox>& segmentBounds() const;
 
     // A handle that drags a cut: an axis-aligned cut plane (`plane`, its index in Scene::cuts) or
     // a face of the crop box (`plane` -1, `upperFace` its max side), along world axis `axis`.

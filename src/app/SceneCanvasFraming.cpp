@@ -41,12 +41,18 @@ Camera SceneCanvas::framingCamera(int segment) const
 {
     if (!m_data || !m_data->labels || segment < 1 || static_cast<std::size_t>(segment) >= m_scene.segments.size())
         return m_scene.camera;
-    if (m_segmentBounds.empty())
-        m_segmentBounds = segmentWorldBounds(*m_data->labels);
-    if (static_cast<std::size_t>(segment) >= m_segmentBounds.size())
+    const std::vector<WorldBox>& bounds = segmentBounds();
+    if (static_cast<std::size_t>(segment) >= bounds.size())
         return m_scene.camera;
     const double aspect = static_cast<double>(std::max(1, width())) / std::max(1, height());
-    return frameBox(m_scene.camera, m_segmentBounds[static_cast<std::size_t>(segment)], aspect, 0.6);
+    return frameBox(m_scene.camera, bounds[static_cast<std::size_t>(segment)], aspect, 0.6);
+}
+
+const std::vector<WorldBox>& SceneCanvas::segmentBounds() const
+{
+    if (m_segmentBounds.empty() && m_data && m_data->labels)
+        m_segmentBounds = segmentWorldBounds(*m_data->labels);
+    return m_segmentBounds;
 }
 
 bool SceneCanvas::frameSegment(int segment)

@@ -101,3 +101,7 @@ ves_gui_test(NAME gui.slice_views COMMAND ves_gui_slice_views_tests -platform xc
 ves_gui_test_program(ves_gui_about_samples_tests AboutAndSamplesGuiTest.cpp)
 target_compile_definitions(ves_gui_about_samples_tests PRIVATE VES_BUILD_HAS_SAMPLE=$<BOOL:${VES_HAVE_SAMPLE_DATA}>)
 ves_gui_test(NAME gui.about_and_samples COMMAND ves_gui_about_samples_tests -platform xcb TIMEOUT 300)
+# Lessons: a built-in lesson played step by step with its question, links, and a lesson written in
+# the window, saved, opened and kept in a session.
+ves_gui_test_program(ves_gui_lessons_tests LessonsWindowGuiTest.cpp)
+ves_gui_test(NAME gui.lessons COMMAND ves_gui_lessons_tests -platform xcb TIMEOUT 600)
