@@ -1,7 +1,7 @@
 // vesalius: the anatomy application. Opens the embedded phantom, or the data named on the
 // command line: vesalius [CT] [--labels PATH] [--anatomy FILE] [--classes FILE] [--tf FILE]
-// [--sample NAME] [--session FILE]. A session given here overrides the render settings the window
-// remembers. --version and --help answer without a display (package scripts, help2man, ssh).
+// [--sample NAME] [--session FILE] [--lesson ID|FILE [--step K]]. A session given here overrides the render settings
+// the window remembers. --version and --help answer without a display (package scripts, help2man, ssh).
 #include <clocale>
 #include <cstdio>
 #include <string_view>
@@ -9,11 +9,13 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QCoreApplication>
+#include <QDockWidget>
 #include <QMessageBox>
 #include <QTimer>
 
 #include "app/DatasetLoader.hpp"
 #include "app/GuideTour.hpp"
+#include "app/LessonPanel.hpp"
 #include "app/MainWindow.hpp"
 #include "app/SceneCanvas.hpp"
 #include "core/Version.hpp"
@@ -42,6 +44,11 @@ void describeCommandLine(QCommandLineParser& parser)
         {"session",
          "Session to apply once the data is shown (camera, structures, settings; structures matched by name).",
          "file.json"},
+        {"lesson",
+         "Open the Lessons dock at a lesson: a built-in one by id (vesalius-render --list-lessons lists them) or a "
+         "lesson file.",
+         "id|file.json"},
+        {"step", "The step of --lesson to start at, from 1 (default 1).", "K"},
         {"screenshot", "Save a screenshot of the window once it has drawn, then quit.", "file.png"},
         {"guide-screenshots", "Take the user guide's screenshots into a folder, then quit.", "folder"},
     });
@@ -79,6 +86,45 @@ ves::DatasetSpec datasetFromCommandLine(const QCommandLineParser& parser)
     spec.classes = parser.value("classes").toStdString();
     spec.tf = parser.value("tf").toStdString();
     return spec;
+}
+
+// --lesson and --step: the Lessons dock shown at that step. A lesson that cannot be opened is said
+// on standard error (false: the program ends with status 2, as for a bad argument).
+bool openLessonFromCommandLine(ves::MainWindow& window, const QCommandLineParser& parser)
+{
+    const QString lesson = parser.value("lesson");
+    bool numeric = true;
+    const int step = parser.isSet("step") ? parser.value("step").toInt(&numeric) : 1;
+    if (!numeric || step < 1) {
+        std::fprintf(stderr, "vesalius: --step needs a step number from 1, got '%s'\n",
+                     parser.value("step").toLocal8Bit().constData());
+        return false;
+    }
+    ves::LessonPanel* panel = window.lessonPanel();
+    QString error;
+    if (lesson.endsWith(".json", Qt::CaseInsensitive)) {
+        if (!panel->openLessonFile(lesson, &error)) {
+            std::fprintf(stderr, "vesalius: %s\n", error.toLocal8Bit().constData());
+            return false;
+        }
+    }
+    const std::string id = panel->currentLesson() && lesson.endsWith(".json", Qt::CaseInsensitive)
+                               ? panel->currentLesson()->id
+                               : lesson.toStdString();
+    if (!panel->showLesson(id, step - 1)) {
+        std::string ids;
+        for (const ves::Lesson& l : ves::builtInLessons())
+            ids += (ids.empty() ? "" : ", ") + l.id;
+        std::fprintf(stderr, "vesalius: unknown lesson '%s': the built-in lessons are %s (or give a lesson file)\n",
+                     id.c_str(), ids.c_str());
+        return false;
+    }
+    if (const ves::Lesson* shown = panel->currentLesson(); step > static_cast<int>(shown->steps.size()))
+        std::fprintf(stderr, "vesalius: lesson '%s' has %zu steps; showing the last\n", id.c_str(),
+                     shown->steps.size());
+    if (auto* dock = window.findChild<QDockWidget*>("lessonDock"))
+        dock->show();
+    return true;
 }
 
 } // namespace
@@ -168,6 +214,8 @@ int main(int argc, char** argv)
         window.setDialogsEnabled(true);
     }
     window.show();
+    if (parser.isSet("lesson") && !openLessonFromCommandLine(window, parser)) // framed for the shown view
+        return 2;
     if (parser.isSet("guide-screenshots")) {
         window.setDialogsEnabled(false);
         window.resize(1280, 800);

@@ -19,6 +19,7 @@
 #include <QTreeView>
 
 #include "app/AnatomyTree.hpp"
+#include "app/LessonPanel.hpp"
 #include "app/MainWindow.hpp"
 #include "app/QuizPanel.hpp"
 #include "app/SceneCanvas.hpp"
@@ -160,6 +161,12 @@ void runGuideTour(MainWindow& window, const QString& directory)
              select(*w, "Liver");
              w->showMe(); // the camera frames it and the slices go through it
              w->setViewLayout(ViewLayout::FourUp);
+         }},
+        {"guide-lessons.png",
+         [w] {
+             // A built-in lesson at its third step (the stomach), the dock beside the view.
+             dock(*w, "lessonDock")->show();
+             w->lessonPanel()->showLesson("upper-abdomen", 2);
          }},
     });
     auto index = std::make_shared<std::size_t>(0);

@@ -91,6 +91,11 @@ cmp -s ${_b}-default.png ${_b}-smooth.png && ! cmp -s ${_b}-default.png ${_b}-vo
 ves_cli_test(NAME cli.lens_changes_inside_keeps_outside LABELS gpu TIMEOUT 300
              COMMAND ves_cli_lens_check $<TARGET_FILE:vesalius-render> ${_out}/lens 0.5,0.55,0.3)
 
+# Lessons: --list-lessons, a built-in step and a lesson file rendered, wrong uses refused.
+ves_cli_test(NAME cli.lessons_list_and_render LABELS gpu TIMEOUT 300
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lessons.sh $<TARGET_FILE:vesalius-render> ${_out}/lessons
+             PASS_REGULAR_EXPRESSION "lessons: ok")
+
 # Every numeric option refuses a value outside its declared range, with the range.
 ves_cli_test(NAME cli.options_outside_their_range_are_refused
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/out-of-range.sh $<TARGET_FILE:vesalius-render>)
