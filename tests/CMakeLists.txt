@@ -46,6 +46,7 @@ add_executable(ves_unit_tests
   unit/labels/LabelLayoutCheckTest.cpp
   unit/labels/LabelLayoutTest.cpp
   unit/labels/LayoutGeometryTest.cpp
+  unit/labels/PinLabelsTest.cpp
   unit/labels/SegmentAnchorsTest.cpp
   unit/lesson/BuiltInLessonsTest.cpp
   unit/lesson/LessonPlaybackTest.cpp
@@ -56,6 +57,7 @@ add_executable(ves_unit_tests
   unit/model/CutsTest.cpp
   unit/model/LensDefaultsTest.cpp
   unit/model/PeelingTest.cpp
+  unit/model/PinsTest.cpp
   unit/model/RenderSettingsSchemaTest.cpp
   unit/model/SegmentFramingTest.cpp
   unit/model/TransferFunctionTest.cpp

@@ -17,6 +17,7 @@ add_library(ves_app STATIC
   MainWindowMenus.cpp
   MainWindowSlices.cpp
   OpenDatasetDialog.cpp
+  PinPanel.cpp
   QuizPanel.cpp
   RenderSettingsPanel.cpp
   SceneCanvas.cpp

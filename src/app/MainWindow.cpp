@@ -39,6 +39,7 @@
 #include "app/AnatomyTree.hpp"
 #include "app/CutPanel.hpp"
 #include "app/LessonPanel.hpp"
+#include "app/PinPanel.hpp"
 #include "app/OpenDatasetDialog.hpp"
 #include "app/QuizPanel.hpp"
 #include "app/RenderSettingsPanel.hpp"
@@ -118,6 +119,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     m_settingsDockAction->setToolTip(tr("Shading, composition, importance weights and quality (Ctrl+R)"));
     m_viewMenu->addAction(m_settingsDockAction);
     buildLessonDock(); // MainWindowLessons.cpp
+    buildPinDock();
     QAction* quizAction = quizDock->toggleViewAction();
     quizAction->setText(tr("&Quiz"));
     quizAction->setObjectName("quizAction");
@@ -196,6 +198,7 @@ void MainWindow::showDataset(Dataset dataset)
     m_quizPanel->setAnatomy(m_data->anatomy);
     m_quizPanel->setLanguage(m_language);
     m_lessonPanel->setDataAvailable(true);
+    m_pinPanel->refresh(); // a new data set starts without pins
     setWindowTitle(tr("Vesalius - %1").arg(QString::fromStdString(m_data->name)));
     emit datasetShown();
 }
@@ -307,6 +310,7 @@ bool MainWindow::openSession(const QString& path)
         m_treeModel->refreshStates();
         m_settingsPanel->refresh();
         m_cutPanel->refresh();
+        m_pinPanel->refresh();
         {
             const QSignalBlocker block(m_lensAction);
             m_lensAction->setChecked(m_scene.lens.enabled);

@@ -37,6 +37,7 @@ namespace ves {
 class AnatomyTreeModel;
 class CutPanel;
 class LessonPanel;
+class PinPanel;
 class QuizPanel;
 class RenderSettingsPanel;
 class SceneCanvas;
@@ -101,6 +102,11 @@ public:
     QuizPanel* quizPanel() const { return m_quizPanel; }
     CutPanel* cutPanel() const { return m_cutPanel; }
     LessonPanel* lessonPanel() const { return m_lessonPanel; }
+    PinPanel* pinPanel() const { return m_pinPanel; }
+    // Places a pin where the view shows a surface at `positionLogical` (canvas coordinates), as
+    // Shift + click does, and opens its note for typing; false (and a status message) where there
+    // is no surface or the pins are full.
+    bool placePinAt(QPointF positionLogical);
     // Selects a segment (dense index) in the tree, scrolled into view, and highlights it.
     void selectSegment(int segment);
     // Selects the structure a lesson names (caption, synonym or label id), or highlights the members
@@ -236,6 +242,9 @@ private:
     void buildLessonDock();
     void playLessonStep();
     LessonPanel* m_lessonPanel = nullptr;
+    // Pins (MainWindowLessons.cpp, beside the lessons: both are the student's own notes).
+    void buildPinDock();
+    PinPanel* m_pinPanel = nullptr;
     bool m_labelsBeforeLessonQuestion = true;
     QProgressBar* m_progress = nullptr;
     DatasetLoader* m_loader = nullptr;

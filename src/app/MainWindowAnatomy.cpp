@@ -39,6 +39,7 @@
 #include "app/AnatomyTree.hpp"
 #include "app/LessonPanel.hpp"
 #include "app/OpenDatasetDialog.hpp"
+#include "app/PinPanel.hpp"
 #include "app/QuizPanel.hpp"
 #include "app/RenderSettingsPanel.hpp"
 #include "app/SceneCanvas.hpp"
@@ -46,6 +47,7 @@
 #include "app/ViewArea.hpp"
 #include "core/io/DatasetCompanions.hpp"
 #include "core/io/SessionFile.hpp"
+#include "core/labels/PinLabels.hpp"
 
 namespace ves {
 
@@ -414,6 +416,12 @@ void MainWindow::editOpacity()
 
 void MainWindow::onCanvasClick(int segment)
 {
+    if (segment > 0 && isPinLabelId(static_cast<std::uint32_t>(segment)) && !m_quizPanel->active()) {
+        // A pin's label: that pin in the Pins dock.
+        findChild<QDockWidget*>("pinDock")->show();
+        m_pinPanel->selectPin(static_cast<int>(static_cast<std::uint32_t>(segment) - kPinLabelIdBase));
+        return;
+    }
     if (m_quizPanel->active())
         m_quizPanel->segmentClicked(segment); // an answer, not a selection
     else if (m_lessonPanel->questionWaiting())

@@ -1,7 +1,7 @@
-// MainWindow: the Lessons dock (issue 17, item 3). A step is shown as the data set's initial scene
-// with the student's render settings, changed by the step (core/lesson/LessonPlayback.hpp); the
-// camera animates there from where the view is. While a step's question waits for a click, the
-// labels are off (they would give the answer away) and clicks answer instead of selecting.
+// MainWindow: the Lessons dock (issue 17, item 3) and the Pins dock (item 4). A step is shown as the data set's initial
+// scene with the student's render settings, changed by the step (core/lesson/LessonPlayback.hpp); the camera animates
+// there from where the view is. While a step's question waits for a click, the labels are off (they would give the
+// answer away) and clicks answer instead of selecting.
 #include <QAction>
 #include <QDockWidget>
 #include <QItemSelectionModel>
@@ -15,6 +15,7 @@
 #include "app/CutPanel.hpp"
 #include "app/LessonPanel.hpp"
 #include "app/MainWindow.hpp"
+#include "app/PinPanel.hpp"
 #include "app/QuizPanel.hpp"
 #include "app/RenderSettingsPanel.hpp"
 #include "app/SceneCanvas.hpp"
@@ -74,6 +75,7 @@ void MainWindow::playLessonStep()
     where.aspect = static_cast<double>(std::max(1, m_canvas->width())) / std::max(1, m_canvas->height());
     Scene base = makeInitialScene(*m_data);
     base.settings = m_scene.settings; // the student's look
+    base.pins = m_scene.pins;         // and their pins
     SliceViewState baseSlices;
     baseSlices.window = m_slices.window; // and their CT window
     Scene next;
@@ -114,6 +116,61 @@ void MainWindow::playLessonStep()
     updateViews();
     if (!diagnostics.warnings.empty())
         statusBar()->showMessage(QString::fromStdString(diagnostics.warnings.front()), 10000);
+}
+
+void MainWindow::buildPinDock()
+{
+    m_pinPanel = new PinPanel(m_scene);
+    auto* dock = new QDockWidget(tr("Pins"), this);
+    dock->setObjectName("pinDock");
+    dock->setWidget(m_pinPanel);
+    addDockWidget(Qt::RightDockWidgetArea, dock);
+    dock->hide(); // opened from the View menu, or by the first pin
+    m_pinPanel->setStructureName([this](std::int64_t labelValue) {
+        return segmentCaption(m_data.get(), m_scene, m_scene.segmentOfLabel(labelValue), m_language);
+    });
+    connect(m_pinPanel, &PinPanel::pinsChanged, this, &MainWindow::updateViews);
+    connect(m_canvas, &SceneCanvas::pinRequested, this, &MainWindow::placePinAt);
+    QAction* action = dock->toggleViewAction();
+    action->setText(tr("&Pins"));
+    action->setObjectName("pinsAction");
+    action->setShortcut(QKeySequence(tr("Ctrl+Shift+P")));
+    action->setToolTip(tr("Your numbered pins with their notes; Shift + click places one (Ctrl+Shift+P)"));
+    m_viewMenu->addAction(action);
+}
+
+bool MainWindow::placePinAt(QPointF positionLogical)
+{
+    if (!m_data || m_quizPanel->active())
+        return false;
+    if (m_scene.pins.size() >= kMaxPins) {
+        statusBar()->showMessage(tr("%1 pins is the most; remove one in the Pins dock first.").arg(kMaxPins), 5000);
+        return false;
+    }
+    int segment = 0;
+    const std::optional<glm::dvec3> point = m_canvas->surfacePointAt(positionLogical, &segment);
+    if (!point) {
+        statusBar()->showMessage(tr("No surface there: Shift + click on the body to place a pin."), 5000);
+        return false;
+    }
+    Pin pin;
+    pin.positionMm = *point;
+    pin.labelValue = segment > 0 && static_cast<std::size_t>(segment) < m_scene.segments.size()
+                         ? m_scene.segments[static_cast<std::size_t>(segment)].labelValue
+                         : 0;
+    m_scene.pins.push_back(pin);
+    m_scene.touch();
+    const int index = static_cast<int>(m_scene.pins.size()) - 1;
+    m_pinPanel->refresh();
+    findChild<QDockWidget*>("pinDock")->show();
+    m_pinPanel->selectPin(index, true); // type its note now
+    const QString on = segmentCaption(m_data.get(), m_scene, segment, m_language);
+    statusBar()->showMessage(
+        on.isEmpty() ? tr("Pin %1 placed: type its note in the Pins dock.").arg(index + 1)
+                     : tr("Pin %1 placed on the %2: type its note in the Pins dock.").arg(index + 1).arg(on),
+        8000);
+    updateViews();
+    return true;
 }
 
 void MainWindow::selectByName(const QString& name)

@@ -187,7 +187,7 @@ void SceneCanvas::paintGL()
                     // layout's memory of the last frame, leave them off their place); placing labels
                     // again on the same map would only cost time while a frame is refined.
                     if (newIdMap == NewIdMap::Complete || m_labelsDirty)
-                        m_labels->update(*m_idMap, m_scene, m_data->anatomy, m_language, m_frameSizePx);
+                        m_labels->update(*m_idMap, m_scene, m_data->anatomy, m_language, m_frameSizePx, &m_data->ct.grid);
                     m_labelsDirty = false;
                     m_labels->draw(target);
                 }
@@ -398,7 +398,7 @@ QImage SceneCanvas::renderImage(QSize sizePx)
             drawLens(target); // beneath the labels, as on screen
         if (segmented && m_labelsVisible) {
             LabelOverlay overlay(13.0, scale);
-            overlay.update(m_renderer->readIdMap(), m_scene, m_data->anatomy, m_language);
+            overlay.update(m_renderer->readIdMap(), m_scene, m_data->anatomy, m_language, &m_data->ct.grid);
             overlay.draw(target);
         }
         image = fbo.toImage();

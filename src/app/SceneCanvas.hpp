@@ -66,6 +66,10 @@ public:
     // organ through the ID map; -1 for nothing or unlabelled tissue. Works at any device pixel
     // ratio and after resizes (the map and layout are those of the last frame).
     int segmentAt(QPointF positionLogical) const;
+    // The surface point under a point in widget coordinates (world mm), from the last frame's ID
+    // map depth (pointAtDepth), and the segment there (0 for unlabelled tissue); nullopt where the
+    // ray hits nothing. Where pins go.
+    std::optional<glm::dvec3> surfacePointAt(QPointF positionLogical, int* segment = nullptr) const;
     // The centre of a placed label's box in widget (logical) coordinates, if it is placed.
     std::optional<QPointF> labelCentre(int segment) const;
 
@@ -145,6 +149,8 @@ signals:
     void segmentClicked(int segment);
     // The same with Alt held: the structure to hide.
     void segmentAltClicked(int segment);
+    // A click with Shift held: place a pin at that point (widget coordinates).
+    void pinRequested(QPointF positionLogical);
     // The lens was moved, resized or switched.
     void lensChanged();
     // A cut plane or a crop face was dragged by its handle (Scene::cuts changed).

@@ -37,6 +37,8 @@ void SceneCanvas::mouseReleaseEvent(QMouseEvent* event)
     if (event->button() == Qt::LeftButton && !m_dragged) {
         if (event->modifiers() & Qt::AltModifier)
             emit segmentAltClicked(segmentAt(event->position()));
+        else if (event->modifiers() & Qt::ShiftModifier)
+            emit pinRequested(event->position());
         else
             emit segmentClicked(segmentAt(event->position()));
     }
@@ -66,6 +68,27 @@ int SceneCanvas::segmentAt(QPointF positionLogical) const
     if (map.depthMm[i] < 0.0f || map.segment[i] == 0)
         return -1;
     return static_cast<int>(map.segment[i]);
+}
+
+std::optional<glm::dvec3> SceneCanvas::surfacePointAt(QPointF positionLogical, int* segment) const
+{
+    if (!m_data || !m_idMap || m_idMap->width <= 0 || m_idMap->height <= 0 || width() <= 0 || height() <= 0)
+        return std::nullopt;
+    const IdMap& map = *m_idMap;
+    // The map may be a reduced-resolution frame's, top row first like the widget.
+    const double u = positionLogical.x() / width(), v = positionLogical.y() / height();
+    const int x = static_cast<int>(u * map.width), yDown = static_cast<int>(v * map.height);
+    if (x < 0 || yDown < 0 || x >= map.width || yDown >= map.height)
+        return std::nullopt;
+    const std::size_t i =
+        static_cast<std::size_t>(yDown) * static_cast<std::size_t>(map.width) + static_cast<std::size_t>(x);
+    const double aspect = static_cast<double>(m_frameSizePx.x) / std::max(1, m_frameSizePx.y);
+    // The pixel's centre, as the renderer cast its ray.
+    const glm::dvec2 ndc(2.0 * (x + 0.5) / map.width - 1.0, 1.0 - 2.0 * (yDown + 0.5) / map.height);
+    const std::optional<glm::dvec3> point = pointAtDepth(m_scene.camera, aspect, m_data->ct.grid, ndc, map.depthMm[i]);
+    if (point && segment)
+        *segment = static_cast<int>(map.segment[i]);
+    return point;
 }
 
 std::optional<QPointF> SceneCanvas::labelCentre(int segment) const

@@ -22,6 +22,7 @@ add_library(ves_core STATIC
   model/CtWindow.cpp
   model/Cuts.cpp
   model/Peeling.cpp
+  model/Pins.cpp
   model/RenderSettingsSchema.cpp
   model/Scene.cpp
   model/SegmentFraming.cpp
@@ -46,6 +47,7 @@ add_library(ves_core STATIC
   labels/LabelPlacer.cpp
   labels/LayoutGeometry.cpp
   labels/LeaderRouting.cpp
+  labels/PinLabels.cpp
   labels/SegmentAnchors.cpp
   phantom/Phantom.cpp
   phantom/PhantomGeometry.cpp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/labels/PinLabels.hpp"
 #include "core/text/FontLocator.hpp"
 
 namespace ves {
@@ -46,11 +47,16 @@ LabelOverlay::LabelOverlay(double fontPx, double devicePixelRatio)
 }
 
 const LabelLayout& LabelOverlay::update(const IdMap& map, const Scene& scene, const Anatomy& anatomy,
-                                        const std::string& language, glm::ivec2 targetSizePx)
+                                        const std::string& language, glm::ivec2 targetSizePx, const VolumeGrid* grid)
 {
     // Map pixels per target pixel (1 for a full-resolution frame).
     const double scale = map.width > 0 && targetSizePx.x > 0 ? static_cast<double>(map.width) / targetSizePx.x : 1.0;
-    std::vector<LabelRequest> requests = labelRequests(scene, anatomy, language);
+    IdImage image = toIdImage(map);
+    std::vector<LabelRequest> requests;
+    if (grid && !scene.pins.empty())
+        requests = addPinLabels(image, map.depthMm, scene, *grid, pinRadiusPx * scale, pinDepthToleranceMm(*grid));
+    for (LabelRequest& r : labelRequests(scene, anatomy, language))
+        requests.push_back(std::move(r));
     for (LabelRequest& r : requests)
         r.textSizePx = m_renderer.captionSizePx(r.caption) * static_cast<float>(scale);
     LabelLayoutSettings scaled = settings;
@@ -71,7 +77,7 @@ const LabelLayout& LabelOverlay::update(const IdMap& map, const Scene& scene, co
         }
     };
     toMap(previous, scale);
-    m_layout = layoutLabels(toIdImage(map), requests, scaled, previous.labels.empty() ? nullptr : &previous);
+    m_layout = layoutLabels(image, requests, scaled, previous.labels.empty() ? nullptr : &previous);
     if (scale != 1.0) {
         toMap(m_layout, 1.0 / scale);
         for (glm::ivec2& v : m_layout.hullPx)
@@ -94,6 +100,7 @@ void LabelOverlay::draw(const RenderTarget& target, const LabelStyle& style)
         item.leaderEndPx = glm::vec2(label.leaderEndPx);
         item.textOriginPx = glm::vec2(label.boxPx.min) + glm::vec2(padding, padding + baseline);
         item.selected = label.selected;
+        item.pin = isPinLabelId(label.segment);
         items.push_back(std::move(item));
     }
     m_renderer.draw(items, target, style);

@@ -32,12 +32,14 @@ public:
     // Lays the labels out for a target of `targetSizePx` device pixels from the frame's ID map,
     // which may be smaller (a reduced-resolution frame while interacting): then the layout runs
     // on the map with scaled text sizes and its coordinates are scaled back to the target.
+    // With `grid` (the CT's, which the frame shows), the scene's pins seen in the view are labelled
+    // too, before the structures (core/labels/PinLabels.hpp); their labels have pin label ids.
     const LabelLayout& update(const IdMap& map, const Scene& scene, const Anatomy& anatomy, const std::string& language,
-                              glm::ivec2 targetSizePx);
+                              glm::ivec2 targetSizePx, const VolumeGrid* grid = nullptr);
     const LabelLayout& update(const IdMap& map, const Scene& scene, const Anatomy& anatomy,
-                              const std::string& language = "")
+                              const std::string& language = "", const VolumeGrid* grid = nullptr)
     {
-        return update(map, scene, anatomy, language, {map.width, map.height});
+        return update(map, scene, anatomy, language, {map.width, map.height}, grid);
     }
     const LabelLayout& layout() const { return m_layout; }
     void draw(const RenderTarget& target, const LabelStyle& style = {});
@@ -45,6 +47,7 @@ public:
     void reset() { m_layout = {}; }
 
     LabelLayoutSettings settings;
+    double pinRadiusPx = 3.0; // target px: the disc a pin's label anchors on
 
 private:
     LabelRenderer m_renderer;

@@ -73,13 +73,14 @@ void LabelRenderer::draw(const std::vector<LabelDrawItem>& items, const RenderTa
     std::vector<Capsule> shapes;
     for (const LabelDrawItem& item : items) {
         shapes.push_back({item.anchorPx, item.leaderEndPx, 0.5f * style.lineWidthPx + style.haloWidthPx, style.halo});
-        shapes.push_back({item.anchorPx, item.anchorPx, style.dotRadiusPx + style.haloWidthPx, style.halo});
+        const float dot = item.pin ? style.pinDotRadiusPx : style.dotRadiusPx;
+        shapes.push_back({item.anchorPx, item.anchorPx, dot + style.haloWidthPx, style.halo});
     }
     const std::size_t haloShapes = shapes.size();
     for (const LabelDrawItem& item : items) {
-        const glm::vec4& color = item.selected ? style.selected : style.text;
+        const glm::vec4& color = item.selected ? style.selected : item.pin ? style.pin : style.text;
         shapes.push_back({item.anchorPx, item.leaderEndPx, 0.5f * style.lineWidthPx, color});
-        shapes.push_back({item.anchorPx, item.anchorPx, style.dotRadiusPx, color});
+        shapes.push_back({item.anchorPx, item.anchorPx, item.pin ? style.pinDotRadiusPx : style.dotRadiusPx, color});
     }
     m_shapes.upload(shapes);
 
@@ -93,7 +94,10 @@ void LabelRenderer::draw(const std::vector<LabelDrawItem>& items, const RenderTa
             const Caption& c = caption(item.caption, style.haloWidthPx);
             if (!c.texture)
                 continue;
-            const glm::vec4& color = channel == 1 ? style.halo : item.selected ? style.selected : style.text;
+            const glm::vec4& color = channel == 1    ? style.halo
+                                     : item.selected ? style.selected
+                                     : item.pin      ? style.pin
+                                                     : style.text;
             glProgramUniform4f(text, glGetUniformLocation(text, "u_color"), color.r, color.g, color.b, color.a);
             // Whole pixels: texels map 1:1 to pixels.
             const float x0 = std::round(item.textOriginPx.x) - static_cast<float>(c.originX);

@@ -25,14 +25,17 @@ struct LabelDrawItem {
     glm::vec2 leaderEndPx{0.0f};  // where the leader line meets the label box
     glm::vec2 textOriginPx{0.0f}; // pen origin of the caption's first baseline
     bool selected = false;
+    bool pin = false; // a pin's label: its colour and a larger dot, the pin's mark
 };
 
 struct LabelStyle {
     glm::vec4 text{0.96f, 0.96f, 0.94f, 1.0f};
     glm::vec4 halo{0.04f, 0.05f, 0.07f, 0.85f};
     glm::vec4 selected{kSelectionColor, 1.0f};
-    float lineWidthPx = 1.25f; // device px
+    glm::vec4 pin{0.45f, 0.85f, 1.0f, 1.0f}; // light blue: a student's own marks, unlike any label
+    float lineWidthPx = 1.25f;               // device px
     float dotRadiusPx = 2.5f;
+    float pinDotRadiusPx = 4.5f;
     float haloWidthPx = 2.0f; // added around lines, dots and glyphs
 };
 

@@ -64,6 +64,10 @@ options:
   --lens X,Y,R              focus lens: centre in 0..1 viewport coordinates (0,0 = bottom left),
                             radius relative to min(width, height); inside it the composition is
                             importance-aware (whatever --composition says), outside it plain
+  --pin X,Y[:NOTE]          a numbered pin on the surface shown at X,Y (0..1 viewport coordinates,
+                            0,0 = bottom left, like --lens) with its note, labelled "N: NOTE" like
+                            the structures (needs --labels-overlay or --layout-out; repeatable,
+                            after the pins of --session)
   --hide NAME|ID            hide a structure or group (repeatable)
   --ghost NAME|ID           ghost a structure or group (repeatable)
   --show NAME|ID            show a structure or group (repeatable)
@@ -128,6 +132,7 @@ struct Options {
     std::string anatomyOut;
     int frames = 0;
     std::vector<double> lens;
+    std::vector<std::pair<glm::dvec2, std::string>> pins; // --pin: viewport point, note
     // Render settings given on the command line, in order: applied over the session's.
     std::vector<std::function<void(ves::RenderSettings&)>> settingEdits;
     std::vector<std::pair<std::string, std::string>> segmentEdits; // (action, query)
@@ -283,6 +288,15 @@ Options parse(int argc, char** argv)
             o.lens = parseList(
                 arg, value(),
                 {{"X", ves::ranges::kLensCentre}, {"Y", ves::ranges::kLensCentre}, {"R", ves::ranges::kLensRadius}});
+        } else if (arg == "--pin") {
+            const std::string v = value();
+            const std::size_t colon = v.find(':');
+            const std::vector<double> xy =
+                parseList(arg, v.substr(0, colon), {{"X", ves::ranges::kLensCentre}, {"Y", ves::ranges::kLensCentre}});
+            const std::string note = colon == std::string::npos ? std::string() : v.substr(colon + 1);
+            if (note.size() > ves::kMaxPinNoteBytes)
+                usageError("--pin: a note has at most " + std::to_string(ves::kMaxPinNoteBytes) + " bytes");
+            o.pins.emplace_back(glm::dvec2(xy[0], xy[1]), note);
         } else if (arg == "--hide" || arg == "--ghost" || arg == "--show") {
             o.segmentEdits.emplace_back(arg.substr(2), value());
         } else if (arg == "--importance") {
@@ -402,6 +416,10 @@ Options parse(int argc, char** argv)
         usageError("--cut-face applies to cut faces; add --cut axial|coronal|sagittal or --crop");
     if (o.slice && o.cuts.any())
         usageError("--cut, --crop and --cut-face cut the 3D view; --slice renders a cross-section");
+    if (!o.pins.empty() && !o.labelsOverlay && o.layoutOut.empty())
+        usageError("--pin is drawn as a label; add --labels-overlay (or --layout-out)");
+    if (o.slice && !o.pins.empty())
+        usageError("--pin marks a surface of the 3D view; --slice renders a cross-section");
     if (o.slice && (o.frames > 0 || o.labelCoherenceDegrees > 0 || o.view || !o.lens.empty()))
         usageError("--slice renders a cross-section; --frames, --label-coherence, --view and --lens apply to the 3D "
                    "view only");
@@ -537,6 +555,34 @@ void applyLessonOption(const Options& o, const ves::Dataset& data, ves::Scene& s
     std::cout << "\n" << ves::plainLessonText(step.text) << "\n";
     if (step.question)
         std::cout << "question: " << step.question->ask << "\n";
+}
+
+// --pin: each point's surface from the frame's ID map (as a Shift + click in the window), after
+// the session's pins. A point where the view shows nothing is an error naming it.
+void addPinOptions(const Options& o, const ves::Dataset& data, const ves::IdMap& map, ves::Scene& scene)
+{
+    for (const auto& [xy, note] : o.pins) {
+        if (scene.pins.size() >= ves::kMaxPins)
+            throw std::runtime_error("--pin: at most " + std::to_string(ves::kMaxPins) + " pins");
+        const int x = std::clamp(static_cast<int>(xy.x * map.width), 0, map.width - 1);
+        const int yDown = std::clamp(static_cast<int>((1.0 - xy.y) * map.height), 0, map.height - 1);
+        const std::size_t i =
+            static_cast<std::size_t>(yDown) * static_cast<std::size_t>(map.width) + static_cast<std::size_t>(x);
+        const glm::dvec2 ndc(2.0 * (x + 0.5) / map.width - 1.0, 1.0 - 2.0 * (yDown + 0.5) / map.height);
+        const std::optional<glm::dvec3> point = ves::pointAtDepth(
+            scene.camera, static_cast<double>(map.width) / map.height, data.ct.grid, ndc, map.depthMm[i]);
+        if (!point) {
+            std::ostringstream message;
+            message.imbue(std::locale::classic());
+            message << "--pin " << xy.x << "," << xy.y
+                    << ": the view shows no surface there; give a point on the body (0..1, 0,0 = bottom left)";
+            throw std::runtime_error(message.str());
+        }
+        const std::uint32_t segment = map.segment[i];
+        ves::Pin pin{*point, note,
+                     segment > 0 && segment < scene.segments.size() ? scene.segments[segment].labelValue : 0};
+        scene.pins.push_back(std::move(pin));
+    }
 }
 
 // A slice as the label overlay reads an ID map: its segments (hidden ones as unlabelled body), the
@@ -724,6 +770,8 @@ int main(int argc, char** argv)
         renderOptions.idMap = idMap;
         renderOptions.path = options.path;
         renderer.render(scene, target.target(), renderOptions);
+        if (!options.pins.empty())
+            addPinOptions(options, data, renderer.readIdMap(), scene);
         if (!options.idMapOut.empty())
             ves::writeIdMap(options.idMapOut, renderer.readIdMap(), scene);
         if (outline)
@@ -731,7 +779,7 @@ int main(int argc, char** argv)
         if (labels) {
             ves::LabelOverlay overlay(options.fontPx);
             const ves::LabelLayout& layout =
-                overlay.update(renderer.readIdMap(), scene, data.anatomy, options.language);
+                overlay.update(renderer.readIdMap(), scene, data.anatomy, options.language, &data.ct.grid);
             if (options.labelsOverlay)
                 overlay.draw(target.target());
             if (!options.layoutOut.empty())

@@ -5,6 +5,8 @@
 #include <locale>
 #include <stdexcept>
 
+#include "core/labels/PinLabels.hpp"
+
 namespace ves {
 
 namespace {
@@ -41,12 +43,18 @@ void writeLayout(const std::string& path, const LabelLayout& layout, const Scene
     out << "],\n  \"labels\": [";
     for (std::size_t i = 0; i < layout.labels.size(); ++i) {
         const PlacedLabel& l = layout.labels[i];
-        out << (i ? "," : "") << "\n    {\"segment\": " << l.segment
-            << ", \"label\": " << scene.segments[l.segment].labelValue << ", \"caption\": " << jsonString(l.caption)
-            << ", \"anchor\": [" << l.anchorPx.x << ", " << l.anchorPx.y << "], \"box\": [" << l.boxPx.min.x << ", "
-            << l.boxPx.min.y << ", " << l.boxPx.max.x << ", " << l.boxPx.max.y << "], \"leader\": [[" << l.anchorPx.x
-            << ", " << l.anchorPx.y << "], [" << l.leaderEndPx.x << ", " << l.leaderEndPx.y << "]], \"side\": \""
-            << toString(l.side) << "\", \"selected\": " << (l.selected ? "true" : "false") << "}";
+        // A pin's label (core/labels/PinLabels.hpp) names its pin, from 1, and no label value.
+        const bool pin = isPinLabelId(l.segment);
+        out << (i ? "," : "") << "\n    {\"segment\": " << l.segment;
+        if (pin)
+            out << ", \"pin\": " << (l.segment - kPinLabelIdBase + 1) << ", \"label\": 0";
+        else
+            out << ", \"label\": " << scene.segments[l.segment].labelValue;
+        out << ", \"caption\": " << jsonString(l.caption) << ", \"anchor\": [" << l.anchorPx.x << ", " << l.anchorPx.y
+            << "], \"box\": [" << l.boxPx.min.x << ", " << l.boxPx.min.y << ", " << l.boxPx.max.x << ", "
+            << l.boxPx.max.y << "], \"leader\": [[" << l.anchorPx.x << ", " << l.anchorPx.y << "], [" << l.leaderEndPx.x
+            << ", " << l.leaderEndPx.y << "]], \"side\": \"" << toString(l.side)
+            << "\", \"selected\": " << (l.selected ? "true" : "false") << "}";
     }
     out << "\n  ],\n  \"dropped\": [";
     for (std::size_t i = 0; i < layout.dropped.size(); ++i)

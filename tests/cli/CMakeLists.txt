@@ -96,6 +96,11 @@ ves_cli_test(NAME cli.lessons_list_and_render LABELS gpu TIMEOUT 300
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/lessons.sh $<TARGET_FILE:vesalius-render> ${_out}/lessons
              PASS_REGULAR_EXPRESSION "lessons: ok")
 
+# Pins: --pin labelled like the structures at the points given; wrong uses refused.
+ves_cli_test(NAME cli.pins_are_labelled LABELS gpu TIMEOUT 300
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/pins.sh $<TARGET_FILE:vesalius-render> ${_out}/pins
+             PASS_REGULAR_EXPRESSION "pins: ok")
+
 # Every numeric option refuses a value outside its declared range, with the range.
 ves_cli_test(NAME cli.options_outside_their_range_are_refused
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/out-of-range.sh $<TARGET_FILE:vesalius-render>)

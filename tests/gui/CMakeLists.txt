@@ -105,3 +105,7 @@ ves_gui_test(NAME gui.about_and_samples COMMAND ves_gui_about_samples_tests -pla
 # the window, saved, opened and kept in a session.
 ves_gui_test_program(ves_gui_lessons_tests LessonsWindowGuiTest.cpp)
 ves_gui_test(NAME gui.lessons COMMAND ves_gui_lessons_tests -platform xcb TIMEOUT 600)
+# Pins: placed with Shift + click, noted, labelled in the layout, hidden from behind, in sessions
+# and exported images, removed.
+ves_gui_test_program(ves_gui_pins_tests PinsWindowGuiTest.cpp)
+ves_gui_test(NAME gui.pins COMMAND ves_gui_pins_tests -platform xcb TIMEOUT 600)

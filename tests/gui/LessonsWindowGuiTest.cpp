@@ -94,7 +94,7 @@ private slots:
         QVERIFY(glm::dot(m_window->scene().camera.forward(), glm::dvec3(0, 1, 0)) > 0.999); // from behind
         panel->revealAnswer();
         auto* text = panel->findChild<QTextBrowser*>("lessonText");
-        QVERIFY(text->toPlainText().contains("Right kidney"));
+        QVERIFY(text->toPlainText().contains("the right kidney and the left kidney"));
         emit text->anchorClicked(QUrl("link:0")); // [[Right kidney]], the first link
         QCOMPARE(m_window->treeView()->currentIndex().data().toString(), QString("Right kidney"));
         // A new data set ends the lesson.

@@ -372,6 +372,17 @@ std::string writeSessionJson(const Scene& scene, const Anatomy* anatomy, const S
     if (selected)
         if (const std::string* name = nameOf(scene.segments[static_cast<std::size_t>(scene.selectedSegment)]))
             j["selected_name"] = *name;
+    if (!scene.pins.empty()) {
+        j["pins"] = json::array();
+        for (const Pin& pin : scene.pins) {
+            json entry = {{"position_mm", vec(pin.positionMm)}, {"note", pin.note}, {"label", pin.labelValue}};
+            const int s = pin.labelValue != 0 ? scene.segmentOfLabel(pin.labelValue) : -1;
+            if (s > 0)
+                if (const std::string* name = nameOf(scene.segments[static_cast<std::size_t>(s)]))
+                    entry["name"] = *name;
+            j["pins"].push_back(std::move(entry));
+        }
+    }
     j["segments"] = json::array();
     for (const SegmentState& seg : scene.segments) {
         json entry = {{"label", seg.labelValue},
@@ -399,7 +410,7 @@ void applySessionJson(Scene& scene, std::string_view text, const std::string& so
     const Reader r(sourceName, local);
     r.checkKeys(j, "",
                 {"version", "camera", "settings", "lens", "cuts", "selected_label", "selected_name", "segments",
-                 "slices", "lessons"});
+                 "slices", "lessons", "pins"});
     if (!j.contains("version") || !j["version"].is_number_integer())
         r.fail("version", "is missing or not an integer; not a Vesalius session file");
     if (j["version"].get<long long>() > kVersion)
@@ -506,6 +517,37 @@ void applySessionJson(Scene& scene, std::string_view text, const std::string& so
         if (!absentLabels.empty())
             local.warn(sourceName + ": " + summarize(absentLabels, absentLabels.size() == 1 ? "label " : "labels ") +
                        (absentLabels.size() == 1 ? " is" : " are") + " not in the loaded data; ignored");
+    }
+    if (j.contains("pins")) {
+        const json& pins = j["pins"];
+        if (!pins.is_array())
+            r.fail("pins", "must be a list of pins");
+        if (pins.size() > kMaxPins)
+            r.fail("pins", "holds " + std::to_string(pins.size()) + " pins; at most " + std::to_string(kMaxPins));
+        next.pins.clear();
+        for (std::size_t i = 0; i < pins.size(); ++i) {
+            const std::string path = "pins[" + std::to_string(i) + "]";
+            const json& p = pins[i];
+            r.checkKeys(p, path, {"position_mm", "note", "label", "name"});
+            if (!p.contains("position_mm"))
+                r.fail(path + ".position_mm", "is missing");
+            Pin pin;
+            pin.positionMm = r.vector3(p, "position_mm", path + ".", glm::dvec3(0.0),
+                                       {ranges::kCameraTargetMm, ranges::kCameraTargetMm, ranges::kCameraTargetMm});
+            pin.note = r.string(p, "note", path + ".", "");
+            if (pin.note.size() > kMaxPinNoteBytes)
+                r.fail(path + ".note", "is " + std::to_string(pin.note.size()) + " bytes long; a note has at most " +
+                                           std::to_string(kMaxPinNoteBytes));
+            if (p.contains("label") && !p["label"].is_number_integer())
+                r.fail(path + ".label", "must be an integer label value");
+            // The structure it sits on, by name on other data (as the segments are), else by value.
+            const std::string name = r.string(p, "name", path + ".", "");
+            const int segment = !name.empty() && names.available()
+                                    ? names.segmentNamed(name)
+                                    : (p.contains("label") ? next.segmentOfLabel(p["label"].get<std::int64_t>()) : -1);
+            pin.labelValue = segment > 0 ? next.segments[static_cast<std::size_t>(segment)].labelValue : 0;
+            next.pins.push_back(std::move(pin));
+        }
     }
     if (j.contains("selected_label") || j.contains("selected_name")) {
         const std::string name = r.string(j, "selected_name", "", "");

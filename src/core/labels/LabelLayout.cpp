@@ -92,7 +92,7 @@ LabelLayout placeLabels(const IdImage& image, const std::vector<LabelRequest>& r
         const bool shownBefore = before.count(requests[r].segment) != 0;
         const double minArea =
             static_cast<double>(settings.minVisibleAreaPx) * (shownBefore ? settings.areaHysteresis : 1.0);
-        if (static_cast<double>(a.areaPx) < minArea && !requests[r].selected) {
+        if (static_cast<double>(a.areaPx) < minArea && !requests[r].selected && !requests[r].alwaysShown) {
             drop(r, DropReason::TooSmall);
             continue;
         }

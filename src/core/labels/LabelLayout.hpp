@@ -29,6 +29,7 @@ struct LabelRequest {
     glm::vec2 textSizePx{0.0f}; // measured caption size, px; the box adds boxPaddingPx around it
     double priority = 0.0;      // higher = more important (kept longer when there is no room)
     bool selected = false;      // at most one request should be selected
+    bool alwaysShown = false;   // labelled whatever its area, like the selected one (pins)
 };
 
 struct LabelLayoutSettings {

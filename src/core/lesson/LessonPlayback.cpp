@@ -41,6 +41,7 @@ void applyLessonStep(const LessonStep& step, const LessonData& data, const Scene
         json view = json::parse(step.viewJson); // validated when the lesson was read
         view["version"] = 1;
         applySessionJson(next, view.dump(), sourceName, local, data.anatomy, slices ? &nextSlices : nullptr);
+        next.pins = base.pins; // the student's own marks, whatever a view holds
     }
     std::vector<std::string> missing;
     const auto resolve = [&](const std::string& name) {
@@ -108,6 +109,7 @@ LessonStep recordLessonStep(const Scene& scene, const Anatomy* anatomy, const Sl
     json view = json::parse(writeSessionJson(scene, anatomy, slices));
     view.erase("version");
     view.erase("settings"); // the student's look, not part of the lesson
+    view.erase("pins");     // the student's own marks, kept from step to step
     LessonStep step;
     step.title = std::move(title);
     step.text = std::move(text);

@@ -38,7 +38,7 @@ bool answersLessonQuestion(const LessonQuestion& question, const Anatomy& anatom
 
 // A step showing the current view: `text`, `title` and the scene's camera, structure states,
 // selection, lens and cuts, and the slice views when given, as a recorded view. The render
-// settings are left out: they are the student's own.
+// settings and the pins are left out: they are the student's own (a step keeps the base's pins).
 LessonStep recordLessonStep(const Scene& scene, const Anatomy* anatomy, const SliceViewState* slices, std::string title,
                             std::string text);
 

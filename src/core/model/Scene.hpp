@@ -12,6 +12,7 @@
 #include "core/model/Anatomy.hpp"
 #include "core/model/Camera.hpp"
 #include "core/model/Cuts.hpp"
+#include "core/model/Pins.hpp"
 #include "core/model/TransferFunction.hpp"
 #include "core/model/Volume.hpp"
 
@@ -111,7 +112,8 @@ struct Scene {
     std::vector<int> highlightedSegments;
     RenderSettings settings;
     FocusLens lens;
-    Cuts cuts; // cut planes, crop box and what their faces show (core/model/Cuts.hpp)
+    Cuts cuts;             // cut planes, crop box and what their faces show (core/model/Cuts.hpp)
+    std::vector<Pin> pins; // numbered marks with notes, at most kMaxPins (core/model/Pins.hpp)
     Camera camera;
     // Counters observers compare to decide what to recompute.
     std::uint64_t revision = 0;

@@ -173,3 +173,52 @@ TEST(Session, LessonsTravelWithTheSession)
     EXPECT_TRUE(untouched.empty());
     EXPECT_EQ(c.segments[1].visibility, SegmentVisibility::Hidden);
 }
+
+TEST(Session, PinsRoundTripAndBadOnesAreRefused)
+{
+    Scene a = threeSegmentScene();
+    a.pins = {{{1.5, -2.0, 30.25}, "Hepatic flexure", 4}, {{0, 0, 0}, "", 0}};
+    Scene b = threeSegmentScene();
+    Diagnostics d;
+    applySessionJson(b, writeSessionJson(a), "pins.json", d);
+    EXPECT_TRUE(d.warnings.empty()) << d.warnings.front();
+    EXPECT_EQ(b.pins, a.pins);
+    // A session without pins leaves none from before: the pins are the session's.
+    applySessionJson(b, R"({"version": 1, "pins": []})", "none.json", d);
+    EXPECT_TRUE(b.pins.empty());
+    // A pin on a label the data lacks stays, on no structure.
+    applySessionJson(b, R"({"version": 1, "pins": [{"position_mm": [1, 2, 3], "note": "x", "label": 77}]})",
+                     "other.json", d);
+    ASSERT_EQ(b.pins.size(), 1u);
+    EXPECT_EQ(b.pins[0].labelValue, 0);
+    const std::string manyPins = [] {
+        std::string s = R"({"version": 1, "pins": [)";
+        for (std::size_t i = 0; i <= kMaxPins; ++i)
+            s += std::string(i ? "," : "") + R"({"position_mm": [0, 0, 0]})";
+        return s + "]}";
+    }();
+    const struct {
+        std::string json, expected;
+    } bad[] = {
+        {R"({"version": 1, "pins": {}})", "\"pins\" must be a list of pins"},
+        {R"({"version": 1, "pins": [{"note": "x"}]})", "\"pins[0].position_mm\" is missing"},
+        {R"({"version": 1, "pins": [{"position_mm": [1, 2]}]})", "\"pins[0].position_mm\" must be an array of three"},
+        {R"({"version": 1, "pins": [{"position_mm": [1, 2, 3], "note": 5}]})", "\"pins[0].note\" must be a string"},
+        {R"({"version": 1, "pins": [{"position_mm": [1, 2, 3], "label": "liver"}]})",
+         "\"pins[0].label\" must be an integer"},
+        {R"({"version": 1, "pins": [{"position_mm": [1, 2, 3], "note": ")" + std::string(501, 'n') + "\"}]}",
+         "\"pins[0].note\" is 501 bytes long"},
+        {manyPins, "holds 100 pins; at most 99"},
+    };
+    for (const auto& c : bad) {
+        Scene s = threeSegmentScene();
+        s.pins = a.pins;
+        try {
+            applySessionJson(s, c.json, "bad.json", d);
+            ADD_FAILURE() << "accepted: " << c.json.substr(0, 80);
+        } catch (const LoadError& e) {
+            EXPECT_NE(std::string(e.what()).find(c.expected), std::string::npos) << e.what();
+        }
+        EXPECT_EQ(s.pins, a.pins); // untouched
+    }
+}
