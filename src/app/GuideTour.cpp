@@ -20,6 +20,7 @@
 
 #include "app/AnatomyTree.hpp"
 #include "app/LessonPanel.hpp"
+#include "app/PinPanel.hpp"
 #include "app/MainWindow.hpp"
 #include "app/QuizPanel.hpp"
 #include "app/SceneCanvas.hpp"
@@ -55,6 +56,21 @@ int segmentOf(MainWindow& w, const QString& caption)
     const QModelIndexList hits = w.treeModel()->match(w.treeModel()->index(0, 0), Qt::DisplayRole, caption, 1,
                                                       Qt::MatchExactly | Qt::MatchRecursive);
     return hits.isEmpty() ? -1 : w.scene().segmentOfLabel(hits.first().data(AnatomyTreeModel::kLabelRole).toLongLong());
+}
+
+// A pixel of the 3D view inside a patch of the segment's surface (not a label box), or (-1, -1).
+QPoint surfacePixel(MainWindow& w, int segment)
+{
+    SceneCanvas* canvas = w.canvas();
+    const auto on = [&](int x, int y) {
+        int s = -1;
+        return canvas->surfacePointAt(QPointF(x, y), &s) && s == segment;
+    };
+    for (int y = 8; y < canvas->height() - 8; y += 4)
+        for (int x = 8; x < canvas->width() - 8; x += 4)
+            if (on(x, y) && on(x - 6, y) && on(x + 6, y) && on(x, y - 6) && on(x, y + 6))
+                return {x, y};
+    return {-1, -1};
 }
 
 QDockWidget* dock(MainWindow& w, const char* name)
@@ -167,6 +183,20 @@ void runGuideTour(MainWindow& window, const QString& directory)
              // A built-in lesson at its third step (the stomach), the dock beside the view.
              dock(*w, "lessonDock")->show();
              w->lessonPanel()->showLesson("upper-abdomen", 2);
+         }},
+        {"guide-pins.png",
+         [w] {
+             // Two pins placed as Shift + click does, on the stomach and the liver of that step.
+             dock(*w, "lessonDock")->hide();
+             const char* notes[] = {"Cardia: the oesophagus enters", "Falciform ligament here"};
+             int placed = 0;
+             for (const char* name : {"Stomach", "Liver"}) {
+                 const QPoint p = surfacePixel(*w, segmentOf(*w, name));
+                 if (p.x() >= 0 && w->placePinAt(p))
+                     w->scene().pins.back().note = notes[placed++];
+             }
+             w->pinPanel()->refresh();
+             w->scene().touch();
          }},
     });
     auto index = std::make_shared<std::size_t>(0);
