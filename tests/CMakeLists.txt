@@ -65,6 +65,8 @@ add_executable(ves_unit_tests
   unit/model/VolumeTest.cpp
   unit/phantom/PhantomAnatomyTest.cpp
   unit/phantom/PhantomTest.cpp
+  unit/quiz/QuestionSetTest.cpp
+  unit/quiz/QuizProgressTest.cpp
   unit/quiz/QuizTest.cpp
   unit/raycast/BoxFilterTest.cpp
   unit/raycast/CompositionStabilityTest.cpp

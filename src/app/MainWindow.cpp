@@ -39,8 +39,8 @@
 #include "app/AnatomyTree.hpp"
 #include "app/CutPanel.hpp"
 #include "app/LessonPanel.hpp"
-#include "app/PinPanel.hpp"
 #include "app/OpenDatasetDialog.hpp"
+#include "app/PinPanel.hpp"
 #include "app/QuizPanel.hpp"
 #include "app/RenderSettingsPanel.hpp"
 #include "app/SceneCanvas.hpp"
@@ -95,6 +95,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     // After the quiz a mistake in the review is a structure to read about: selected in the tree.
     connect(m_quizPanel, &QuizPanel::reviewSelected, this, &MainWindow::selectSegment);
     connect(m_quizPanel, &QuizPanel::quizActiveChanged, this, &MainWindow::onQuizActive);
+    // Spaced repetition across runs: the quiz progress lives in the settings.
+    if (const QString saved = QSettings().value(kQuizProgressKey).toString(); !saved.isEmpty()) {
+        try {
+            m_quizPanel->setLearningProgress(readQuizProgressJson(saved.toStdString(), "remembered quiz progress"));
+        } catch (const std::exception& e) {
+            statusBar()->showMessage(tr("Remembered quiz progress ignored: %1").arg(e.what()), 10000);
+        }
+    }
+    connect(m_quizPanel, &QuizPanel::learningProgressChanged, this, [this] {
+        QSettings().setValue(kQuizProgressKey,
+                             QString::fromStdString(writeQuizProgressJson(m_quizPanel->learningProgress())));
+    });
     connectQuizToSlices();
     m_cutPanel = new CutPanel(m_scene);
     m_cutPanel->setObjectName("cutPanel");

@@ -90,6 +90,8 @@ public:
     bool showAbsentStructures() const;
     // QSettings key of the remembered render settings (JSON, see writeRenderSettingsJson).
     static constexpr const char* kRenderSettingsKey = "renderSettings";
+    // QSettings key of the quiz progress (JSON, see writeQuizProgressJson).
+    static constexpr const char* kQuizProgressKey = "quizProgress";
 
     Scene& scene() { return m_scene; }
     const Dataset* dataset() const { return m_data.get(); }

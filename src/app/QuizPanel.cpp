@@ -6,6 +6,7 @@
 #include <random>
 
 #include <QComboBox>
+#include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QKeySequence>
@@ -69,7 +70,29 @@ QuizPanel::QuizPanel(const Scene& scene, const Anatomy& anatomy, std::string lan
     m_where->setCurrentIndex(2);
     m_where->setToolTip(tr("Where the questions are asked: in the 3D view, on CT slices through the structure "
                            "(the slice is shown large), or half of each."));
+    m_setLabel = plainLabel("quizSetLabel");
+    m_setLabel->setText(tr("All structures in view"));
+    m_openSet = new QPushButton(tr("&Open..."));
+    m_openSet->setObjectName("quizOpenSet");
+    m_openSet->setToolTip(tr("Open a question set a teacher wrote: the structures to ask about, and how"));
+    m_clearSet = new QPushButton(tr("C&lear"));
+    m_clearSet->setObjectName("quizClearSet");
+    m_clearSet->setToolTip(tr("Ask about every structure in view again"));
+    m_clearSet->setEnabled(false);
+    auto* setRow = new QHBoxLayout;
+    setRow->addWidget(m_setLabel, 1);
+    setRow->addWidget(m_openSet);
+    setRow->addWidget(m_clearSet);
+    connect(m_openSet, &QPushButton::clicked, this, [this] {
+        const QString path =
+            QFileDialog::getOpenFileName(this, tr("Open question set"), {}, tr("Question sets (*.json)"));
+        QString error;
+        if (!path.isEmpty() && !openQuestionSet(path, &error))
+            m_question->setText(error);
+    });
+    connect(m_clearSet, &QPushButton::clicked, this, [this] { setQuestionSet(std::nullopt); });
     auto* form = new QFormLayout;
+    form->addRow(tr("Question set:"), setRow); // (a row of widgets has no buddy for a mnemonic)
     form->addRow(tr("&Questions:"), m_count);
     form->addRow(tr("&Ask for:"), m_mode);
     form->addRow(tr("&Where:"), m_where);
@@ -117,6 +140,11 @@ QuizPanel::QuizPanel(const Scene& scene, const Anatomy& anatomy, std::string lan
     // narrowing the view) to fit it on fewer lines.
     m_feedback->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
     m_score = plainLabel("quizScore");
+    m_learningLabel = plainLabel("quizLearning");
+    m_forget = new QPushButton(tr("&Forget my progress"));
+    m_forget->setObjectName("quizForget");
+    m_forget->setToolTip(tr("Start afresh: forget which structures you knew and which you missed"));
+    connect(m_forget, &QPushButton::clicked, this, [this] { setLearningProgress({}); });
     m_reviewTitle = plainLabel("quizReviewTitle");
     m_review = new QListWidget;
     m_review->setObjectName("quizReview");
@@ -125,6 +153,8 @@ QuizPanel::QuizPanel(const Scene& scene, const Anatomy& anatomy, std::string lan
     auto* layout = new QVBoxLayout(this);
     layout->addLayout(form);
     layout->addLayout(startStop);
+    layout->addWidget(m_learningLabel);
+    layout->addWidget(m_forget, 0, Qt::AlignLeft);
     layout->addWidget(m_progress);
     layout->addWidget(m_question);
     layout->addLayout(choices);
@@ -158,7 +188,75 @@ QuizPanel::QuizPanel(const Scene& scene, const Anatomy& anatomy, std::string lan
     });
 
     m_question->setText(tr("Test yourself on the structures in the view."));
+    showLearning();
     setState(State::Idle);
+}
+
+void QuizPanel::setLearningProgress(QuizProgress progress)
+{
+    m_learning = std::move(progress);
+    showLearning();
+    emit learningProgressChanged();
+}
+
+void QuizPanel::showLearning()
+{
+    if (m_learning.empty()) {
+        m_learningLabel->setText(tr("Structures you miss come back sooner, in this quiz and the next ones."));
+        m_forget->setVisible(false);
+        return;
+    }
+    const int practised = static_cast<int>(m_learning.structures().size()), due = m_learning.dueCount();
+    const QString first =
+        practised == 1 ? tr("You have practised 1 structure") : tr("You have practised %1 structures").arg(practised);
+    const QString second = due == 0   ? tr("none is due for review.")
+                           : due == 1 ? tr("1 is due for review and asked first.")
+                                      : tr("%1 are due for review and asked first.").arg(due);
+    m_learningLabel->setText(first + "; " + second);
+    m_forget->setVisible(true);
+}
+
+void QuizPanel::setQuestionSet(std::optional<QuestionSet> set)
+{
+    stop();
+    m_set = std::move(set);
+    m_clearSet->setEnabled(m_set.has_value());
+    if (!m_set) {
+        m_setLabel->setText(tr("All structures in view"));
+        m_setLabel->setToolTip({});
+        return;
+    }
+    m_setLabel->setText(qs(m_set->title));
+    QStringList names;
+    for (const std::string& n : m_set->structures)
+        names << qs(n);
+    m_setLabel->setToolTip(names.join(", "));
+    if (m_set->mode)
+        m_mode->setCurrentIndex(m_mode->findData(static_cast<int>(*m_set->mode)));
+    if (m_set->where) {
+        const Where w = *m_set->where == QuizPlace::View3d   ? Where::View3d
+                        : *m_set->where == QuizPlace::Slices ? Where::Slices
+                                                             : Where::Both;
+        m_where->setCurrentIndex(m_where->findData(static_cast<int>(w)));
+    }
+    if (m_set->questionCount)
+        m_count->setValue(std::min(*m_set->questionCount, m_count->maximum()));
+}
+
+bool QuizPanel::openQuestionSet(const QString& path, QString* error)
+{
+    try {
+        Diagnostics diagnostics;
+        QuestionSet set = loadQuestionSetFile(path.toStdString(), diagnostics);
+        setQuestionSet(std::move(set));
+        if (!diagnostics.warnings.empty())
+            m_question->setText(qs(diagnostics.warnings.front()));
+        return true;
+    } catch (const std::exception& e) {
+        if (error)
+            *error = tr("Could not open the question set: %1").arg(qs(e.what()));
+        return false;
+    }
 }
 
 QuizPanel::~QuizPanel() = default;
@@ -192,6 +290,16 @@ void QuizPanel::start()
     options.seed = m_seed ? *m_seed : std::random_device{}();
     options.repeatMistakesAfter = kRepeatMistakesAfter;
     const auto where = static_cast<Where>(m_where->currentData().toInt());
+    options.urgency = quizUrgency(m_learning, m_scene, *m_anatomy);
+    std::vector<std::string> missing;
+    if (m_set) {
+        options.onlySegments = questionSetSegments(*m_set, *m_anatomy, m_scene, missing);
+        if (options.onlySegments->empty()) {
+            m_question->setText(tr("None of the structures of \"%1\" is in this data set.").arg(qs(m_set->title)));
+            setState(State::Idle);
+            return;
+        }
+    }
     if (m_visiblePixels) {
         std::map<int, int> pixels = m_visiblePixels();
         if (!pixels.empty())
@@ -232,8 +340,16 @@ void QuizPanel::start()
         setState(State::Idle);
         return;
     }
+    m_learning.beginQuiz();
+    emit learningProgressChanged();
     emit quizActiveChanged(true); // labels off before anything is highlighted
     showQuestion();
+    if (!missing.empty()) {
+        QStringList names;
+        for (const std::string& n : missing)
+            names << qs(n);
+        m_feedback->setText(tr("Not in this data set, so not asked: %1.").arg(names.join(", ")));
+    }
 }
 
 void QuizPanel::stop()
@@ -317,6 +433,9 @@ void QuizPanel::showAnswer(bool correct)
 {
     const QuizAnswer& a = *m_quiz->lastAnswer();
     const QuizQuestion& q = m_quiz->questions()[static_cast<std::size_t>(a.question)];
+    m_learning.record(progressKey(m_scene, *m_anatomy, q.segment), correct);
+    showLearning();
+    emit learningProgressChanged();
     const QString right = qs(q.caption);
     QString text;
     if (correct)

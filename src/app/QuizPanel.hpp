@@ -23,7 +23,9 @@
 #include <QMetaType>
 #include <QWidget>
 
+#include "core/quiz/QuestionSet.hpp"
 #include "core/quiz/Quiz.hpp"
+#include "core/quiz/QuizProgress.hpp"
 
 class QComboBox;
 class QLabel;
@@ -67,6 +69,17 @@ public:
     void setSeed(std::optional<std::uint32_t> seed) { m_seed = seed; }
 
     bool active() const { return m_state == State::Asking || m_state == State::Answered; }
+
+    // Spaced repetition across quizzes: the structures missed before are asked first, and every
+    // answer is recorded (learningProgressChanged: the window saves it in its settings).
+    void setLearningProgress(QuizProgress progress);
+    const QuizProgress& learningProgress() const { return m_learning; }
+    // A teacher's question set: the next quizzes ask only about its structures, with its kind,
+    // place and count set in the controls; nullopt returns to every structure in view.
+    void setQuestionSet(std::optional<QuestionSet> set);
+    const std::optional<QuestionSet>& questionSet() const { return m_set; }
+    // Opens a question set file as "Open..." does; false and `error` with the message on failure.
+    bool openQuestionSet(const QString& path, QString* error = nullptr);
     // The running or last quiz; nullptr before the first start.
     const Quiz* quiz() const { return m_quiz.get(); }
 
@@ -88,6 +101,7 @@ signals:
     void quizActiveChanged(bool active);
     // Every question was answered; the review is shown.
     void quizFinished();
+    void learningProgressChanged();
 
 private:
     enum class State { Idle, Asking, Answered, Finished };
@@ -105,6 +119,7 @@ private:
     void fillReview();
     void answerChoice(int choice);
     void skip();
+    void showLearning(); // the progress line under the controls
 
     const Scene& m_scene;
     const Anatomy* m_anatomy;
@@ -116,6 +131,13 @@ private:
     std::unique_ptr<Quiz> m_quiz;
     State m_state = State::Idle;
 
+    QuizProgress m_learning;
+    std::optional<QuestionSet> m_set;
+    QLabel* m_setLabel = nullptr;
+    QPushButton* m_openSet = nullptr;
+    QPushButton* m_clearSet = nullptr;
+    QLabel* m_learningLabel = nullptr;
+    QPushButton* m_forget = nullptr;
     QSpinBox* m_count = nullptr;
     QComboBox* m_mode = nullptr;
     QComboBox* m_where = nullptr;

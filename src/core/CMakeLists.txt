@@ -54,7 +54,9 @@ add_library(ves_core STATIC
   phantom/PhantomModel.cpp
   phantom/PhantomSkeleton.cpp
   phantom/PhantomSoftTissue.cpp
+  quiz/QuestionSet.cpp
   quiz/Quiz.cpp
+  quiz/QuizProgress.cpp
   slice/SliceGeometry.cpp
   slice/SliceImage.cpp
   slice/SliceSections.cpp

@@ -2,8 +2,11 @@
 // number keys, a clicks round answered through the segmentClicked slot, the review, the signals the
 // window relies on, and the empty state.
 #include <clocale>
+#include <set>
 
 #include <QComboBox>
+#include <QDir>
+#include <QFile>
 #include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
@@ -13,6 +16,7 @@
 
 #include "app/QuizPanel.hpp"
 #include "core/phantom/Phantom.hpp"
+#include "core/quiz/QuizProgress.hpp"
 
 using namespace ves;
 
@@ -182,6 +186,71 @@ private slots:
         QCOMPARE(m_panel->findChild<QListWidget*>("quizReview")->count(), 1);
         QVERIFY(m_panel->findChild<QListWidget*>("quizReview")->item(0)->text().contains("no answer"));
         m_panel->setVisiblePixelsProvider({});
+    }
+
+    void aQuestionSetAndEarlierMistakesChooseTheQuestions()
+    {
+        const QString path = QDir::temp().filePath("vesalius-gui-question-set.json");
+        {
+            QFile file(path);
+            QVERIFY(file.open(QIODevice::WriteOnly));
+            file.write(R"({"format": "vesalius-question-set", "version": 1, "title": "Upper abdomen",
+                "structures": ["Liver", "Stomach", "Spleen", "Urinary system", "Heart of gold"],
+                "ask": "clicks", "where": "3d", "questions": 6})");
+        }
+        QString error;
+        QVERIFY2(m_panel->openQuestionSet(path, &error), qPrintable(error));
+        QCOMPARE(label("quizSetLabel")->text(), QString("Upper abdomen"));
+        QCOMPARE(m_panel->findChild<QSpinBox*>("quizQuestionCount")->value(), 6);
+        QCOMPARE(m_panel->findChild<QComboBox*>("quizMode")->currentData().toInt(), int(QuizMode::Clicks));
+        QVERIFY(button("quizClearSet")->isEnabled());
+        std::set<int> inSet;
+        for (const char* name : {"Liver", "Stomach", "Spleen", "Urinary system"})
+            for (const std::size_t s : segmentsMatching(m_phantom->anatomy, m_scene, name))
+                inSet.insert(static_cast<int>(s));
+
+        QSignalSpy progressChanged(m_panel.get(), &QuizPanel::learningProgressChanged);
+        m_panel->setLearningProgress({});
+        QTest::mouseClick(button("quizStart"), Qt::LeftButton);
+        QVERIFY(m_panel->active());
+        QCOMPARE(m_panel->quiz()->questionCount(), 6);
+        for (const QuizQuestion& q : m_panel->quiz()->questions())
+            QVERIFY2(inSet.count(q.segment), q.caption.c_str());
+        QVERIFY(label("quizFeedback")->text().contains("Not in this data set, so not asked: Heart of gold"));
+        // A mistake on the first question is remembered, under the structure's name.
+        const QuizQuestion missed = *m_panel->quiz()->current();
+        m_panel->segmentClicked(-1);
+        QTest::mouseClick(button("quizStop"), Qt::LeftButton);
+        QVERIFY(progressChanged.count() >= 2); // the quiz began, an answer was given
+        const std::string key = progressKey(m_scene, m_phantom->anatomy, missed.segment);
+        QVERIFY(m_panel->learningProgress().find(key));
+        QCOMPARE(m_panel->learningProgress().find(key)->box, 1);
+        QVERIFY(label("quizLearning")->text().contains("1 is due for review"));
+
+        // The next quizzes ask it first, whatever the seed.
+        for (const std::uint32_t seed : {7u, 8u, 9u}) {
+            m_panel->setSeed(seed);
+            QTest::mouseClick(button("quizStart"), Qt::LeftButton);
+            QCOMPARE(m_panel->quiz()->questions().front().segment, missed.segment);
+            QTest::mouseClick(button("quizStop"), Qt::LeftButton);
+        }
+        m_panel->setSeed(7);
+        // Forgetting the progress and clearing the set return to the start.
+        QTest::mouseClick(button("quizForget"), Qt::LeftButton);
+        QVERIFY(m_panel->learningProgress().empty());
+        QTest::mouseClick(button("quizClearSet"), Qt::LeftButton);
+        QVERIFY(!m_panel->questionSet());
+        QCOMPARE(label("quizSetLabel")->text(), QString("All structures in view"));
+        // A broken file is refused with its reason; the set stays as it was.
+        {
+            QFile file(path);
+            QVERIFY(file.open(QIODevice::WriteOnly));
+            file.write(R"({"format": "vesalius-question-set", "version": 1, "title": "T", "structures": []})");
+        }
+        QVERIFY(!m_panel->openQuestionSet(path, &error));
+        QVERIFY2(error.contains("\"structures\" must be a non-empty list"), qPrintable(error));
+        QVERIFY(!m_panel->questionSet());
+        QFile::remove(path);
     }
 
     void nothingToAskAboutDoesNotStart()

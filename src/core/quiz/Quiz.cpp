@@ -92,6 +92,9 @@ std::vector<ShownSegment> shownSegments(const Scene& scene, const std::map<std::
 
 bool onScreen(int segment, const QuizOptions& options)
 {
+    if (options.onlySegments &&
+        std::find(options.onlySegments->begin(), options.onlySegments->end(), segment) == options.onlySegments->end())
+        return false; // not in the teacher's set
     if (!options.visiblePixels)
         return true;
     const auto it = options.visiblePixels->find(segment);
@@ -167,6 +170,14 @@ Quiz::Quiz(const Scene& scene, const Anatomy& anatomy, const QuizOptions& option
     while (order.size() < count) {
         std::vector<int> round = m_candidates;
         shuffleInPlace(round, rng);
+        if (order.empty() && !options.urgency.empty()) {
+            // The first round: the structures most due (missed in earlier quizzes) first.
+            const auto urgencyOf = [&](int segment) {
+                const auto it = options.urgency.find(segment);
+                return it == options.urgency.end() ? 0 : it->second;
+            };
+            std::stable_sort(round.begin(), round.end(), [&](int a, int b) { return urgencyOf(a) > urgencyOf(b); });
+        }
         if (!order.empty() && round.size() > 1 && round.front() == order.back())
             std::swap(round.front(), round[1 + uniformBelow(rng, round.size() - 1)]);
         order.insert(order.end(), round.begin(), round.end());

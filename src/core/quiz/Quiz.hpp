@@ -58,6 +58,14 @@ struct QuizOptions {
     // many questions later, in place of the one planned there (the same structure, kind and
     // place, the choices in another order); not when the quiz ends before. 0: never (the default).
     int repeatMistakesAfter = 0;
+    // A teacher's question set (core/quiz/QuestionSet.hpp): only these segments are asked about
+    // (still only when shown and, with visiblePixels, on screen). Absent: every segment.
+    std::optional<std::vector<int>> onlySegments;
+    // Spaced repetition across quizzes (core/quiz/QuizProgress.hpp): how urgently each segment is
+    // due, higher first. The first round of questions takes the candidates in shuffled order,
+    // then stably by this (segments not in the map count 0), so structures missed before come
+    // first; later rounds are shuffled as usual.
+    std::map<int, int> urgency;
 };
 
 // A question asked on a slice: the slice of `orientation` through `pointMm` (the crosshair point).
@@ -73,7 +81,8 @@ std::map<int, int> countVisiblePixels(const IdImage& image);
 
 // Segments a quiz may ask about, in increasing order: not segment 0 (unlabelled tissue), described
 // by the anatomy with a non-empty caption and not `empty` (absent from the label map), not hidden
-// (ghosted counts as shown), and, when options.visiblePixels is given, visible on screen.
+// (ghosted counts as shown), when options.visiblePixels is given visible on screen, and when
+// options.onlySegments is given one of them.
 std::vector<int> quizCandidates(const Scene& scene, const Anatomy& anatomy, const QuizOptions& options);
 
 struct QuizQuestion {

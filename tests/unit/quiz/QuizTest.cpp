@@ -657,3 +657,47 @@ TEST(Quiz, AMistakeComesBackLaterInPlaceOfThePlannedQuestion)
     o.repeatMistakesAfter = -1;
     EXPECT_THROW(Quiz(scene, anatomy, o), std::invalid_argument);
 }
+
+TEST(Quiz, AQuestionSetRestrictsTheCandidates)
+{
+    const Anatomy anatomy = testAnatomy();
+    const Scene scene = sceneFor(kValues);
+    QuizOptions o = options(QuizMode::Clicks, 12);
+    o.onlySegments = std::vector<int>{kLiver, kKidney, kFemur};
+    const Quiz quiz(scene, anatomy, o);
+    EXPECT_EQ(quiz.candidates(), (std::vector<int>{kLiver, kFemur, kKidney}));
+    for (const QuizQuestion& q : quiz.questions())
+        EXPECT_TRUE(q.segment == kLiver || q.segment == kFemur || q.segment == kKidney) << q.segment;
+    // A set member that is hidden is not asked; an empty set asks nothing.
+    Scene hidden = scene;
+    hidden.segments[kKidney].visibility = SegmentVisibility::Hidden;
+    EXPECT_EQ(Quiz(hidden, anatomy, o).candidates(), (std::vector<int>{kLiver, kFemur}));
+    o.onlySegments = std::vector<int>{};
+    EXPECT_TRUE(Quiz(scene, anatomy, o).empty());
+}
+
+TEST(Quiz, StructuresMostDueComeFirstAndEverythingElseStaysAsDrawn)
+{
+    const Anatomy anatomy = testAnatomy();
+    const Scene scene = sceneFor(kValues);
+    const QuizOptions plain = options(QuizMode::Clicks, 9, 17);
+    QuizOptions urgent = plain;
+    urgent.urgency = {{kBladder, 5}, {kPancreas, 3}, {kLiver, -4}};
+    const Quiz a(scene, anatomy, plain), b(scene, anatomy, urgent);
+    ASSERT_EQ(b.questionCount(), 9);
+    EXPECT_EQ(b.questions()[0].segment, kBladder);
+    EXPECT_EQ(b.questions()[1].segment, kPancreas);
+    EXPECT_EQ(b.questions()[8].segment, kLiver); // the best known last in the first round
+    // The first round holds the same structures, the rest (0 urgency) in the plain quiz's order.
+    std::vector<int> rest, restPlain;
+    for (const QuizQuestion& q : b.questions())
+        if (q.segment != kBladder && q.segment != kPancreas && q.segment != kLiver)
+            rest.push_back(q.segment);
+    for (const QuizQuestion& q : a.questions())
+        if (q.segment != kBladder && q.segment != kPancreas && q.segment != kLiver)
+            restPlain.push_back(q.segment);
+    EXPECT_EQ(rest, restPlain);
+    // Kinds are drawn after the order: the same in both.
+    for (int q = 0; q < 9; ++q)
+        EXPECT_EQ(a.questions()[static_cast<std::size_t>(q)].kind, b.questions()[static_cast<std::size_t>(q)].kind);
+}
