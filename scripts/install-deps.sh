@@ -6,6 +6,7 @@ set -euo pipefail
 PACKAGES=(
   cmake ninja-build g++ pkg-config make
   qt6-base-dev libqt6opengl6-dev
+  qt6-tools-dev qt6-l10n-tools qt6-translations-l10n # lrelease for the interface's .ts files; Qt's own translations
   libglm-dev libfreetype-dev libfontconfig-dev fonts-dejavu-core libpugixml-dev nlohmann-json3-dev
   libvtk9-dev libgdcm-dev
   libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgl-dev

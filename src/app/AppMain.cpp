@@ -11,6 +11,7 @@
 #include <QCoreApplication>
 #include <QDockWidget>
 #include <QMessageBox>
+#include <QSettings>
 #include <QTimer>
 
 #include "app/DatasetLoader.hpp"
@@ -18,6 +19,7 @@
 #include "app/LessonPanel.hpp"
 #include "app/MainWindow.hpp"
 #include "app/SceneCanvas.hpp"
+#include "app/Translations.hpp"
 #include "core/Version.hpp"
 #include "core/io/Samples.hpp"
 #include "core/util/HugePageMalloc.hpp"
@@ -173,6 +175,10 @@ int main(int argc, char** argv)
     QApplication::setApplicationName("Vesalius");
     QApplication::setOrganizationName("Vesalius");
     QApplication::setApplicationVersion(QString::fromUtf8(ves::kVersion.data(), ves::kVersion.size()));
+
+    // The interface language the student chose (View > Interface language), else the system's.
+    ves::applyInterfaceLanguage(
+        ves::resolveInterfaceLanguage(QSettings().value(ves::kInterfaceLanguageKey).toString()));
 
     QCommandLineParser parser;
     describeCommandLine(parser);

@@ -286,7 +286,7 @@ void LessonPanel::onChooserChanged(int index)
     showLesson(id, 0);
 }
 
-bool LessonPanel::showLesson(const std::string& id, int step)
+bool LessonPanel::showLesson(const std::string& id, int step, bool play)
 {
     const std::string previous = m_currentId;
     m_currentId = id;
@@ -304,7 +304,7 @@ bool LessonPanel::showLesson(const std::string& id, int step)
         m_lessonTitleEdit->clear(); // recording starts a new lesson of the student's own
     else
         m_lessonTitleEdit->setText(qs(lesson->title));
-    showStep();
+    showStep(play);
     return true;
 }
 
@@ -328,7 +328,7 @@ void LessonPanel::stop()
     syncButtons();
 }
 
-void LessonPanel::showStep()
+void LessonPanel::showStep(bool play)
 {
     const Lesson* lesson = currentLesson();
     if (!lesson)
@@ -350,7 +350,8 @@ void LessonPanel::showStep()
     }
     m_question->setVisible(step.question.has_value());
     fillFields(step);
-    emit stepChanged(); // the view first, then the question takes the clicks
+    if (play)
+        emit stepChanged(); // the view first, then the question takes the clicks
     setWaiting(step.question.has_value() && m_dataAvailable);
     syncButtons();
 }

@@ -61,8 +61,9 @@ public:
     // The lesson shown and its step (from 0), or nullptr when none is.
     const Lesson* currentLesson() const;
     int currentStep() const { return m_step; }
-    // Shows step `step` of the lesson with `id` (built-in or own); false when there is none.
-    bool showLesson(const std::string& id, int step = 0);
+    // Shows step `step` of the lesson with `id` (built-in or own); false when there is none. With
+    // `play` false only the panel shows it (stepChanged is not emitted): the view already shows it.
+    bool showLesson(const std::string& id, int step = 0, bool play = true);
     // Ends the lesson shown (a new data set); the view stays as it is.
     void stop();
     bool questionWaiting() const { return m_waiting; }
@@ -98,7 +99,7 @@ private:
     Lesson* ownLesson(const std::string& id);
     void rebuildChooser(const std::string& selectId);
     void onChooserChanged(int index);
-    void showStep(); // the panel's texts for m_step, then stepChanged()
+    void showStep(bool play = true); // the panel's texts for m_step, then (play) stepChanged()
     void setWaiting(bool waiting);
     void syncButtons();
     // The step the writing fields describe over `step` (its view): title, text and question.

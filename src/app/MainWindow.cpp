@@ -45,6 +45,7 @@
 #include "app/RenderSettingsPanel.hpp"
 #include "app/SceneCanvas.hpp"
 #include "app/SliceView.hpp"
+#include "app/Translations.hpp"
 #include "app/ViewArea.hpp"
 #include "core/io/DatasetCompanions.hpp"
 #include "core/io/SessionFile.hpp"
@@ -162,6 +163,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
 
     QSettings settings;
     m_language = settings.value("language").toString().toStdString();
+    if (!settings.value("languageChosen").toBool()) {
+        // Never chosen on its own: the captions follow the interface language.
+        const QString ui = currentInterfaceLanguage();
+        m_language = ui == "en" ? std::string() : ui.toStdString();
+    }
     m_labelsAction->setChecked(settings.value("labelsVisible", true).toBool());
     m_canvas->setLabelsVisible(m_labelsAction->isChecked());
     m_canvas->setCaptionLanguage(m_language);

@@ -82,8 +82,16 @@ public:
     // when what it shows changed).
     void updateViews();
 
-    // Caption language for the tree, the labels and the info text ("" = English default).
+    // Caption language for the tree, the labels and the info text ("" = English default). Chosen
+    // here, it no longer follows the interface language.
     void setLanguage(const std::string& language);
+    // The interface language (app/Translations.hpp: "en", "sv", "de"; "" = the system's): installs
+    // its translation and opens a new window in it that takes over this one's data set, scene,
+    // slice views, lessons, question set, layout and docks; this window is hidden and deleted
+    // later (when it was made with new; the caller owns a window on the stack). Returns the new
+    // window (deleted when closed), or nullptr when nothing changed (the same language, a data
+    // set still loading, no such translation).
+    MainWindow* setInterfaceLanguage(const QString& code);
     const std::string& language() const { return m_language; }
     // Lists the structures absent from the label map in the tree (greyed out); off by default.
     void setShowAbsentStructures(bool show);
@@ -161,6 +169,9 @@ private:
     void addRecent(const DatasetSpec& spec);
     void rebuildRecentMenu();
     void rebuildLanguageMenu();
+    void buildInterfaceLanguageMenu(QMenu* view);
+    // Moves `old`'s data set and state into this new window (setInterfaceLanguage).
+    void takeOver(MainWindow& old);
     void onLoadFinished(const LoadResult& result);
     void openDatasetDialog();
     // Rebuilds the tree (language, absent structures) keeping the current item, the expanded

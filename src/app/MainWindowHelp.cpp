@@ -7,7 +7,9 @@
 
 #include "app/AboutDialog.hpp"
 #include "app/MainWindow.hpp"
+
 #include "core/io/Samples.hpp"
+#include <QCoreApplication>
 
 namespace ves {
 
@@ -19,7 +21,7 @@ void MainWindow::buildSampleMenu(QMenu* file)
     for (const SampleInfo& sample : sampleCatalogue()) {
         const std::string name(sample.name);
         QAction* action =
-            m_sampleMenu->addAction(QString::fromUtf8(sample.title.data(), static_cast<qsizetype>(sample.title.size())),
+            m_sampleMenu->addAction(QCoreApplication::translate("ves::Samples", std::string(sample.title).c_str()),
                                     this, [this, name] { openSample(name); });
         action->setObjectName(QString::fromStdString("sample-" + name));
         action->setData(QString::fromStdString(name));

@@ -138,6 +138,7 @@ void MainWindow::buildMenus()
     m_labelsAction->setToolTip(tr("Show names with leader lines (Ctrl+T)"));
     connect(m_labelsAction, &QAction::toggled, m_canvas, &SceneCanvas::setLabelsVisible);
     toolbar->addAction(m_labelsAction);
+    buildInterfaceLanguageMenu(view);
     m_languageMenu = view->addMenu(tr("Caption &language"));
     m_showAbsentAction = view->addAction(tr("Show &absent structures"));
     m_showAbsentAction->setObjectName("showAbsentAction");
@@ -225,6 +226,7 @@ void MainWindow::setLanguage(const std::string& language)
 {
     m_language = language;
     QSettings().setValue("language", QString::fromStdString(language));
+    QSettings().setValue("languageChosen", true); // no longer follows the interface language
     rebuildTree();
     m_canvas->setCaptionLanguage(m_language);
     for (const SliceOrientation o : kSliceOrientations)

@@ -101,6 +101,11 @@ ves_cli_test(NAME cli.pins_are_labelled LABELS gpu TIMEOUT 300
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/pins.sh $<TARGET_FILE:vesalius-render> ${_out}/pins
              PASS_REGULAR_EXPRESSION "pins: ok")
 
+# The interface translations: complete, current with the sources, placeholders and mnemonics kept.
+ves_cli_test(NAME cli.translations_are_complete
+             COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/translations-complete.sh ${CMAKE_SOURCE_DIR} ${_out}/translations
+             PASS_REGULAR_EXPRESSION "translations: ok")
+
 # Every numeric option refuses a value outside its declared range, with the range.
 ves_cli_test(NAME cli.options_outside_their_range_are_refused
              COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/out-of-range.sh $<TARGET_FILE:vesalius-render>)

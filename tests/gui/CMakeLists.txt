@@ -109,3 +109,7 @@ ves_gui_test(NAME gui.lessons COMMAND ves_gui_lessons_tests -platform xcb TIMEOU
 # and exported images, removed.
 ves_gui_test_program(ves_gui_pins_tests PinsWindowGuiTest.cpp)
 ves_gui_test(NAME gui.pins COMMAND ves_gui_pins_tests -platform xcb TIMEOUT 600)
+# The interface in Swedish and German: every text translatable, nothing cut off, the language
+# switched without losing the scene.
+ves_gui_test_program(ves_gui_translations_tests TranslationsWindowGuiTest.cpp)
+ves_gui_test(NAME gui.translations COMMAND ves_gui_translations_tests -platform xcb TIMEOUT 600)

@@ -5,6 +5,12 @@
 
 #include "core/Resources.hpp"
 
+// Marks the menu titles for Qt's lupdate without making core depend on Qt; the window translates
+// them with QCoreApplication::translate("ves::Samples", title).
+#ifndef QT_TRANSLATE_NOOP
+#define QT_TRANSLATE_NOOP(context, text) text
+#endif
+
 namespace fs = std::filesystem;
 
 namespace ves {
@@ -38,8 +44,8 @@ bool isFile(const fs::path& path)
 const std::vector<SampleInfo>& sampleCatalogue()
 {
     static const std::vector<SampleInfo> catalogue = {
-        {kAbdomenCt, "Abdominal CT (TotalSegmentator)", kAbdomenCt},
-        {kPhantom, "Torso phantom", ""},
+        {kAbdomenCt, QT_TRANSLATE_NOOP("ves::Samples", "Abdominal CT (TotalSegmentator)"), kAbdomenCt},
+        {kPhantom, QT_TRANSLATE_NOOP("ves::Samples", "Torso phantom"), ""},
     };
     return catalogue;
 }
