@@ -325,18 +325,9 @@ bool MainWindow::openSession(const QString& path)
         loadSessionFile(m_scene, path.toStdString(), diagnostics, m_data ? &m_data->anatomy : nullptr, &m_slices,
                         &lessons);
         m_lessonPanel->setOwnLessons(std::move(lessons));
-        m_treeModel->refreshStates();
-        m_settingsPanel->refresh();
-        m_cutPanel->refresh();
-        m_pinPanel->refresh();
-        {
-            const QSignalBlocker block(m_lensAction);
-            m_lensAction->setChecked(m_scene.lens.enabled);
-        }
+        showReplacedScene();
         if (m_scene.selectedSegment > 0)
             selectSegment(m_scene.selectedSegment);
-        syncSliceActions();
-        m_viewArea->applyLayout();
         updateViews();
         statusBar()->showMessage(tr("Opened session %1").arg(path), 5000);
         if (!diagnostics.warnings.empty()) {
@@ -350,6 +341,20 @@ bool MainWindow::openSession(const QString& path)
         report(tr("Could not open the session"), QString::fromStdString(e.what()) + tr("\n\nNothing was changed."));
         return false;
     }
+}
+
+void MainWindow::showReplacedScene()
+{
+    m_treeModel->refreshStates();
+    m_settingsPanel->refresh();
+    m_cutPanel->refresh();
+    m_pinPanel->refresh();
+    {
+        const QSignalBlocker block(m_lensAction);
+        m_lensAction->setChecked(m_scene.lens.enabled);
+    }
+    syncSliceActions();
+    m_viewArea->applyLayout();
 }
 
 QImage MainWindow::exportImage(QSize sizePx)

@@ -172,6 +172,10 @@ private:
     void buildInterfaceLanguageMenu(QMenu* view);
     // Moves `old`'s data set and state into this new window (setInterfaceLanguage).
     void takeOver(MainWindow& old);
+    // After m_scene and m_slices were replaced as a whole (a session, a lesson step, a language
+    // switch): the tree's states, the panels, the lens action, the slice actions and the layout
+    // show them. The selection and the repaint are the caller's.
+    void showReplacedScene();
     void onLoadFinished(const LoadResult& result);
     void openDatasetDialog();
     // Rebuilds the tree (language, absent structures) keeping the current item, the expanded

@@ -92,19 +92,10 @@ void MainWindow::takeOver(MainWindow& old)
         m_scene = scene;
         m_scene.revision = revision + 1;
         m_slices = slices;
-        m_treeModel->refreshStates();
+        showReplacedScene();
         expandKeys(expanded);
-        m_settingsPanel->refresh();
-        m_cutPanel->refresh();
-        m_pinPanel->refresh();
-        {
-            const QSignalBlocker block(m_lensAction);
-            m_lensAction->setChecked(m_scene.lens.enabled);
-        }
         if (m_scene.selectedSegment > 0)
             selectSegment(m_scene.selectedSegment);
-        syncSliceActions();
-        m_viewArea->applyLayout();
         updateViews();
     }
     m_lessonPanel->setOwnLessons(old.m_lessonPanel->ownLessons());

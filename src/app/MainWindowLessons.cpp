@@ -93,13 +93,7 @@ void MainWindow::playLessonStep()
     next.revision = m_scene.revision + 1;
     m_scene = std::move(next);
     m_slices = nextSlices;
-    m_treeModel->refreshStates();
-    m_settingsPanel->refresh();
-    m_cutPanel->refresh();
-    {
-        const QSignalBlocker block(m_lensAction);
-        m_lensAction->setChecked(m_scene.lens.enabled);
-    }
+    showReplacedScene();
     resetPeeling(); // the slider peels from the step's states
     if (m_scene.selectedSegment > 0) {
         selectSegment(m_scene.selectedSegment); // in the tree, with its description
@@ -110,8 +104,6 @@ void MainWindow::playLessonStep()
         m_tree->setCurrentIndex({});
         m_info->setHtml(tr("<p><i>Select a structure to read about it.</i></p>"));
     }
-    syncSliceActions();
-    m_viewArea->applyLayout();
     m_canvas->animateTo(target, 600);
     updateViews();
     if (!diagnostics.warnings.empty())

@@ -13,6 +13,7 @@
 
 #include "core/SettingRanges.hpp"
 #include "core/io/AtomicFile.hpp"
+#include "core/io/JsonReader.hpp"
 #include "core/io/SessionCuts.hpp"
 #include "core/model/RenderSettingsSchema.hpp"
 #include "core/util/Strings.hpp"
@@ -23,6 +24,9 @@ namespace ves {
 using nlohmann::json;
 
 namespace {
+
+using JsonReader = json_reader::Reader;
+using json_reader::summarize;
 
 const std::array<NumericRange, 3> kColor{ranges::kColorComponent, ranges::kColorComponent, ranges::kColorComponent};
 
@@ -36,104 +40,6 @@ json vec(const glm::vec3& v)
 {
     return {v.x, v.y, v.z};
 }
-
-// "PREFIXa, b, c" for up to `shown` items (five by default), "PREFIXa, b, c, d, e and N more" beyond.
-std::string summarize(const std::vector<std::string>& items, const std::string& prefix, std::size_t shown = 5)
-{
-    std::string out = prefix;
-    for (std::size_t i = 0; i < items.size() && i < shown; ++i)
-        out += (i ? ", " : "") + items[i];
-    if (items.size() > shown)
-        out += " and " + std::to_string(items.size() - shown) + " more";
-    return out;
-}
-
-// Reads values out of one JSON object, reporting "SOURCE: key PATH: problem".
-class Reader {
-public:
-    Reader(const std::string& source, Diagnostics& diagnostics) : m_source(source), m_diagnostics(diagnostics) {}
-
-    [[noreturn]] void fail(const std::string& path, const std::string& problem) const
-    {
-        throw LoadError(m_source + ": \"" + path + "\" " + problem);
-    }
-
-    // One warning per object, however many unknown keys a hostile file holds.
-    void checkKeys(const json& object, const std::string& path, const std::set<std::string>& known) const
-    {
-        if (!object.is_object())
-            fail(path, "must be an object");
-        std::vector<std::string> unknown;
-        for (const auto& [key, value] : object.items())
-            if (!known.count(key))
-                unknown.push_back("\"" + (path.empty() ? key : path + "." + key) + "\"");
-        if (!unknown.empty())
-            m_diagnostics.warn(m_source + ": unknown " + summarize(unknown, unknown.size() == 1 ? "key " : "keys ") +
-                               " ignored");
-    }
-
-    double number(const json& object, const std::string& key, const std::string& path, const NumericRange& range,
-                  double fallback) const
-    {
-        if (!object.contains(key))
-            return fallback;
-        const json& v = object[key];
-        if (!v.is_number())
-            fail(path + key, "must be a number, got " + std::string(v.type_name()));
-        const double d = v.get<double>();
-        if (!range.contains(d))
-            fail(path + key, outsideRangeMessage(v.dump(), range));
-        return d;
-    }
-
-    bool boolean(const json& object, const std::string& key, const std::string& path, bool fallback) const
-    {
-        if (!object.contains(key))
-            return fallback;
-        if (!object[key].is_boolean())
-            fail(path + key, "must be true or false");
-        return object[key].get<bool>();
-    }
-
-    std::string string(const json& object, const std::string& key, const std::string& path,
-                       const std::string& fallback) const
-    {
-        if (!object.contains(key))
-            return fallback;
-        if (!object[key].is_string())
-            fail(path + key, "must be a string");
-        return object[key].get<std::string>();
-    }
-
-    // Three numbers, each in its own range.
-    glm::dvec3 vector3(const json& object, const std::string& key, const std::string& path, const glm::dvec3& fallback,
-                       const std::array<NumericRange, 3>& ranges) const
-    {
-        if (!object.contains(key))
-            return fallback;
-        const json& v = object[key];
-        if (!v.is_array() || v.size() != 3)
-            fail(path + key, "must be an array of three numbers");
-        glm::dvec3 out;
-        for (int i = 0; i < 3; ++i) {
-            if (!v[static_cast<std::size_t>(i)].is_number())
-                fail(path + key, "must be an array of three numbers");
-            out[i] = v[static_cast<std::size_t>(i)].get<double>();
-            if (!ranges[static_cast<std::size_t>(i)].contains(out[i]))
-                fail(path + key, "holds " + v.dump() + "; element " + std::to_string(i + 1) + " " +
-                                     outsideRangeMessage(v[static_cast<std::size_t>(i)].dump(),
-                                                         ranges[static_cast<std::size_t>(i)]));
-        }
-        return out;
-    }
-
-    Diagnostics& diagnostics() const { return m_diagnostics; }
-    const std::string& source() const { return m_source; }
-
-private:
-    std::string m_source;
-    Diagnostics& m_diagnostics;
-};
 
 // One setting's JSON value: a number, true/false, the choice's word or [r, g, b].
 json settingJson(const SettingField& f, const RenderSettings& s)
@@ -170,7 +76,7 @@ json settingsJson(const RenderSettings& s)
 }
 
 // Reads one setting of object `s` onto `o`; `path` is the key's prefix in messages ("settings.").
-void readSetting(const Reader& r, const json& s, const std::string& path, const SettingField& f, RenderSettings& o)
+void readSetting(const JsonReader& r, const json& s, const std::string& path, const SettingField& f, RenderSettings& o)
 {
     const std::string key(f.key);
     switch (f.kind) {
@@ -196,7 +102,7 @@ void readSetting(const Reader& r, const json& s, const std::string& path, const 
 
 // Reads the "settings" object `s` onto `o`; throws (through `r`) before returning on a bad value, so
 // callers apply `o` only when this returns.
-void readSettings(const Reader& r, const json& s, RenderSettings& o)
+void readSettings(const JsonReader& r, const json& s, RenderSettings& o)
 {
     std::set<std::string> known;
     for (const SettingField& f : renderSettingFields())
@@ -289,7 +195,7 @@ json slicesJson(const SliceViewState& s)
 }
 
 // Reads "slices" into `out` (the fields it holds), failing on a bad value.
-void readSlices(const Reader& r, const json& j, SliceViewState& out)
+void readSlices(const JsonReader& r, const json& j, SliceViewState& out)
 {
     r.checkKeys(j, "slices",
                 {"layout", "large_slice", "crosshair_mm", "window_width_hu", "window_level_hu", "labels",
@@ -407,7 +313,7 @@ void applySessionJson(Scene& scene, std::string_view text, const std::string& so
         throw LoadError(sourceName + ": not a valid session file (malformed JSON: " + std::string(e.what()) + ")");
     }
     Diagnostics local;
-    const Reader r(sourceName, local);
+    const JsonReader r(sourceName, local);
     r.checkKeys(j, "",
                 {"version", "camera", "settings", "lens", "cuts", "selected_label", "selected_name", "segments",
                  "slices", "lessons", "pins"});
@@ -604,7 +510,7 @@ RenderSettings readRenderSettingsJson(std::string_view text, const std::string& 
         throw LoadError(sourceName + ": not valid render settings (malformed JSON: " + std::string(e.what()) + ")");
     }
     Diagnostics local;
-    const Reader r(sourceName, local);
+    const JsonReader r(sourceName, local);
     RenderSettings settings; // what the JSON leaves out stays at the defaults
     readSettings(r, j, settings);
     for (std::string& w : local.warnings)

@@ -7,6 +7,7 @@
 
 #include "core/Resources.hpp"
 #include "core/io/AtomicFile.hpp"
+#include "core/io/JsonReader.hpp"
 #include "core/io/SessionFile.hpp"
 #include "core/util/Strings.hpp"
 #include "core/util/TextFile.hpp"
@@ -50,30 +51,11 @@ std::string wordOf(StandardView view)
     return toString(view);
 }
 
-// Reads values of one object, failing with "SOURCE: PATH problem".
-class Reader {
+// The shared reader (core/io/JsonReader.hpp) with the two kinds of value lessons add: texts that
+// may be required and have a length limit, and lists of structure names.
+class Reader : public json_reader::Reader {
 public:
-    Reader(const std::string& source, Diagnostics& diagnostics) : m_source(source), m_diagnostics(diagnostics) {}
-
-    [[noreturn]] void fail(const std::string& path, const std::string& problem) const
-    {
-        throw LoadError(m_source + ": \"" + path + "\" " + problem);
-    }
-
-    void checkKeys(const json& object, const std::string& path, const std::set<std::string>& known) const
-    {
-        if (!object.is_object())
-            fail(path, "must be an object");
-        std::string unknown;
-        int count = 0;
-        for (const auto& [key, value] : object.items())
-            if (!known.count(key) && ++count <= 5)
-                unknown +=
-                    std::string(unknown.empty() ? "" : ", ") + "\"" + (path.empty() ? "" : path + ".") + key + "\"";
-        if (count > 0)
-            m_diagnostics.warn(m_source + ": unknown key" + (count > 1 ? "s " : " ") + unknown +
-                               (count > 5 ? " and " + std::to_string(count - 5) + " more" : "") + " ignored");
-    }
+    using json_reader::Reader::Reader;
 
     std::string text(const json& object, const std::string& key, const std::string& path, bool required,
                      std::size_t maxBytes = 1000) const
@@ -112,12 +94,6 @@ public:
         }
         return out;
     }
-
-    Diagnostics& diagnostics() const { return m_diagnostics; }
-
-private:
-    std::string m_source;
-    Diagnostics& m_diagnostics;
 };
 
 LessonStep readStep(const Reader& r, const json& s, const std::string& path, const std::string& sourceName)
