@@ -29,6 +29,7 @@
 #include "core/io/SessionFile.hpp"
 #include "core/io/VolumeIO.hpp"
 #include "core/model/VisibilityHistory.hpp"
+#include "core/quiz/QuizProgress.hpp"
 
 using namespace ves;
 
@@ -427,6 +428,18 @@ private slots:
         QVERIFY(quiz->findChild<QListWidget*>("quizReview")->count() == 1);
         QVERIFY(!quiz->active());
         QVERIFY2(m_window->canvas()->labelLayout() != nullptr, "labels come back after the quiz");
+        // The next run remembers: a new window reads the progress from the settings, the
+        // structure missed in box 1, the one known in box 2.
+        const std::string missed = progressKey(m_window->scene(), m_window->dataset()->anatomy,
+                                               quiz->quiz()->mistakes().front().correctSegment);
+        const std::string known =
+            progressKey(m_window->scene(), m_window->dataset()->anatomy, quiz->quiz()->questions().front().segment);
+        MainWindow nextRun;
+        const QuizProgress& remembered = nextRun.quizPanel()->learningProgress();
+        QVERIFY(remembered.find(missed) && remembered.find(known));
+        QCOMPARE(remembered.find(missed)->box, 1);
+        QCOMPARE(remembered.find(known)->box, 2);
+        QCOMPARE(remembered.quizzes(), quiz->learningProgress().quizzes());
     }
 
     void aReaderCrashIsReportedAndTheSceneSurvives()
