@@ -36,6 +36,7 @@ ves_add_fuzzer(transfer_function FuzzTransferFunction.cpp 400000)
 ves_add_fuzzer(label_layout FuzzLabelLayout.cpp 35000)
 set(VES_FUZZ_LIBS nlohmann_json::nlohmann_json)
 ves_add_fuzzer(session FuzzSession.cpp 70000)
+ves_add_fuzzer(lesson FuzzLesson.cpp 200000)
 # 2^16 voxels at 8 bytes are 512 KiB; the NIfTI extension scan may read 64 MiB; nothing needs more.
 set(VES_FUZZ_LIBS VTK::CommonCore ZLIB::ZLIB)
 ves_add_fuzzer(volume FuzzVolume.cpp 70000 -malloc_limit_mb=256)

@@ -125,7 +125,8 @@ LessonStep readStep(const Reader& r, const json& s, const std::string& path, con
                     scratch.segments.push_back(state);
                 }
         Diagnostics ignored;
-        applySessionJson(scratch, probe.dump(), sourceName + " " + prefix + "view", ignored);
+        SliceViewState scratchSlices; // so that the slice views' values are checked too
+        applySessionJson(scratch, probe.dump(), sourceName + " " + prefix + "view", ignored, nullptr, &scratchSlices);
         step.viewJson = view.dump();
     }
     if (s.contains("others")) {

@@ -198,3 +198,10 @@ TEST(Lesson, FilesAreSavedAtomicallyAndLimitedInSize)
     // A save into a folder that does not exist fails and writes nothing.
     EXPECT_THROW(saveLessonFile(lesson, dir / "no" / "l.json"), LoadError);
 }
+
+TEST(Lesson, ARecordedViewsSliceValuesAreCheckedWhenTheLessonIsRead)
+{
+    // Found by fuzz.lesson: the slice views' values were checked only when the step was shown.
+    const std::string message = readError(oneStep(R"("text": "x", "view": {"slices": {"layout": "fou'-up"}})"));
+    EXPECT_NE(message.find("\"slices.layout\" is \"fou'-up\""), std::string::npos) << message;
+}
