@@ -208,6 +208,7 @@ private:
     {
         QTRY_VERIFY_WITH_TIMEOUT(!m_window->canvas()->animating(), 10000);
         const auto frames = m_window->canvas()->frameCount();
+        m_window->canvas()->update(); // a frame comes even when the last one already showed the view
         QTRY_VERIFY_WITH_TIMEOUT(m_window->canvas()->frameCount() > frames, 20000);
         QTRY_VERIFY_WITH_TIMEOUT(!m_window->canvas()->interacting(), 20000);
     }

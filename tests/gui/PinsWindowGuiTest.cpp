@@ -116,6 +116,7 @@ private:
     void waitForFrame()
     {
         const auto frames = m_window->canvas()->frameCount();
+        m_window->canvas()->update(); // a frame comes even when the last one already showed the view
         QTRY_VERIFY_WITH_TIMEOUT(m_window->canvas()->frameCount() > frames, 20000);
         QTRY_VERIFY_WITH_TIMEOUT(!m_window->canvas()->interacting(), 20000);
     }
