@@ -1182,6 +1182,10 @@ Es wurde nichts geändert.</translation>
         <source>Interface language: %1</source>
         <translation>Sprache der Oberfläche: %1</translation>
     </message>
+    <message>
+        <source>System language</source>
+        <translation>Systemsprache</translation>
+    </message>
 </context>
 <context>
     <name>ves::OpenDatasetDialog</name>

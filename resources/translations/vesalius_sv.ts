@@ -1182,6 +1182,10 @@ Ingenting ändrades.</translation>
         <source>Interface language: %1</source>
         <translation>Gränssnittets språk: %1</translation>
     </message>
+    <message>
+        <source>System language</source>
+        <translation>Systemets språk</translation>
+    </message>
 </context>
 <context>
     <name>ves::OpenDatasetDialog</name>

@@ -39,7 +39,9 @@ void MainWindow::buildInterfaceLanguageMenu(QMenu* view)
         connect(
             a, &QAction::triggered, this, [this, code] { setInterfaceLanguage(code); }, Qt::QueuedConnection);
     };
-    add(tr("System language (%1)").arg(QLocale::system().nativeLanguageName()), QString());
+    // The system's language by name where the locale has one (not the C locale of a bare system).
+    const QString system = QLocale::system().nativeLanguageName();
+    add(system.isEmpty() ? tr("System language") : tr("System language (%1)").arg(system), QString());
     for (const InterfaceLanguage& l : interfaceLanguages())
         add(l.nativeName, l.code); // in its own language, so that its speakers find it
 }
