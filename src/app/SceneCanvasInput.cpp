@@ -82,10 +82,8 @@ std::optional<glm::dvec3> SceneCanvas::surfacePointAt(QPointF positionLogical, i
         return std::nullopt;
     const std::size_t i =
         static_cast<std::size_t>(yDown) * static_cast<std::size_t>(map.width) + static_cast<std::size_t>(x);
-    const double aspect = static_cast<double>(m_frameSizePx.x) / std::max(1, m_frameSizePx.y);
-    // The pixel's centre, as the renderer cast its ray.
-    const glm::dvec2 ndc(2.0 * (x + 0.5) / map.width - 1.0, 1.0 - 2.0 * (yDown + 0.5) / map.height);
-    const std::optional<glm::dvec3> point = pointAtDepth(m_scene.camera, aspect, m_data->ct.grid, ndc, map.depthMm[i]);
+    const std::optional<glm::dvec3> point =
+        pointAtPixel(m_scene.camera, m_data->ct.grid, map.width, map.height, x, yDown, map.depthMm[i]);
     if (point && segment)
         *segment = static_cast<int>(map.segment[i]);
     return point;

@@ -24,6 +24,7 @@ add_library(ves_core STATIC
   model/Peeling.cpp
   model/Pins.cpp
   model/RenderSettingsSchema.cpp
+  model/RenderSettingsText.cpp
   model/Scene.cpp
   model/SegmentFraming.cpp
   model/TransferFunction.cpp

@@ -2,7 +2,7 @@
 add_library(ves_headless STATIC EglContext.cpp OffscreenTarget.cpp)
 target_link_libraries(ves_headless PUBLIC ves_render PkgConfig::EPOXY PRIVATE ves_warnings PkgConfig::PNG)
 
-add_executable(vesalius-render RenderMain.cpp CutOptions.cpp RenderOutputs.cpp)
+add_executable(vesalius-render RenderMain.cpp CutOptions.cpp LessonPinOptions.cpp RenderOutputs.cpp RenderUsage.cpp)
 target_link_libraries(vesalius-render PRIVATE ves_headless ves_io ves_warnings)
 
 add_executable(vesalius-bench BenchMain.cpp BenchTiming.cpp CutBench.cpp LoadBench.cpp SliceBench.cpp)

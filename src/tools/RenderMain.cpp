@@ -36,88 +36,12 @@
 #include "render/VolumeRenderer.hpp"
 #include "tools/CutOptions.hpp"
 #include "tools/EglContext.hpp"
+#include "tools/LessonPinOptions.hpp"
 #include "tools/OffscreenTarget.hpp"
 #include "tools/RenderOutputs.hpp"
+#include "tools/RenderUsage.hpp"
 
 namespace {
-
-const char* kUsage = R"(data (one of):
-  --phantom                 the embedded torso phantom (default when no --ct is given)
-  --phantom-voxel-mm X      phantom voxel size in mm (default 2)
-  --sample NAME             a sample data set: abdomen-ct (TotalSegmentator's abdominal CT with its
-                            labels; installed with the package) or phantom
-  --ct PATH                 CT file (.nii, .nii.gz, .mha, .mhd, .nrrd, .nhdr, .vti) or DICOM folder
-  --labels PATH             label map file or folder of one-structure masks
-  --anatomy PATH            anatomy description XML
-  --classes PATH            TotalSegmentator class list (id and name per line)
-  --tf FILE                 transfer function JSON for an unsegmented CT
-
-options:
-  --session FILE            apply a saved session (camera, states, settings)
-  --lesson ID|FILE.json     show a step of a lesson (a built-in one by id, or a lesson file): its
-                            camera, structure states, selection, lens and cuts; prints the step's
-                            title and text; the options below apply on top of it
-  --step K                  the step of --lesson to show, from 1 (default 1)
-  --list-lessons            print the built-in lessons, one per line (id, a tab, the title)
-  --size WxH                image size in pixels (default 512x512)
-  --view NAME               anterior|posterior|left|right|superior|inferior (default anterior)
-  --lens X,Y,R              focus lens: centre in 0..1 viewport coordinates (0,0 = bottom left),
-                            radius relative to min(width, height); inside it the composition is
-                            importance-aware (whatever --composition says), outside it plain
-  --pin X,Y[:NOTE]          a numbered pin on the surface shown at X,Y (0..1 viewport coordinates,
-                            0,0 = bottom left, like --lens) with its note, labelled "N: NOTE" like
-                            the structures (needs --labels-overlay or --layout-out; repeatable,
-                            after the pins of --session)
-  --hide NAME|ID            hide a structure or group (repeatable)
-  --ghost NAME|ID           ghost a structure or group (repeatable)
-  --show NAME|ID            show a structure or group (repeatable)
-  --importance NAME|ID=X    segment importance (repeatable)
-  --no-jitter               the same as --jitter off
-  --path PATH               ray-march path: auto (per device), fragment or compute
-  --idmap-out FILE.json     write the ID map: per pixel the label of the largest contribution and its depth
-  --labels-overlay          draw labels with leader lines (layout from the ID map)
-  --layout-out FILE.json    write the label placement (segment, caption, anchor, box, leader line)
-  --select NAME|ID          the selected structure: outlined in the selection colour, brightened,
-                            the most important one for the lens, always labelled when visible
-  --language LANG           caption language of the description (e.g. la, sv, de; default English)
-  --anatomy-out FILE.xml    write the effective anatomy description of the data (captions and
-                            synonyms per language, info, colours, states, groups; the format of
-                            --anatomy); renders nothing unless --out or another output is given
-  --font-px N               caption size in pixels (default 13)
-  --label-coherence DEG     orbit DEG degrees in 1-degree steps with labels; prints the mean label
-                            displacement per degree with and without the previous layout (L3)
-  --out FILE.png            output image (default vesalius.png)
-  --frames N                render N frames orbiting the camera; prints ms_per_frame_median
-
-cross-sections (instead of the 3D view; radiological convention: patient's right on the left):
-  --slice ORIENTATION[:MM]  axial, coronal or sagittal, at MM along the world axis (RAS z, y or x;
-                            default the volume's centre); the image is --size or, without it,
-                            the slice at the volume's in-plane voxel size; --select, --hide,
-                            --ghost, --show, --idmap-out, --labels-overlay and --layout-out
-                            apply to it (labels go around the body: leave room with --size)
-  --window NAME|W,L         CT window: soft-tissue (W400/L40, default), lung (W1500/L-600),
-                            bone (W1800/L400) or width,level in HU
-  --slice-labels MODE       segments over the slice: fill (default), outline or none
-cuts of the 3D view (the cut faces capped with the CT under --window):
-  --cut ORIENTATION[:MM]    cut through the axial, coronal or sagittal plane at MM along world
-                            z, y or x (RAS; default the volume's centre), removing the side that
-                            faces the camera (repeatable, up to 3 planes)
-  --cut-face ct|labels      what the cut faces show: the CT's grey (default) or the structures' colours
-  --crop X0,X1,Y0,Y1,Z0,Z1  keep only this box (world RAS mm); its faces are capped like cuts
-  --help                    this text
-  --version                 print the version (Vesalius X.Y.Z) and exit
-
-render settings (override the session's; saved in sessions under the same names):
-)";
-
-void printUsage(std::ostream& out)
-{
-    // "Usage:" first, then a blank line before each section: the layout help2man turns into the
-    // man page's SYNOPSIS, DESCRIPTION and sections (cmake/ManPages.cmake).
-    out << "Usage: vesalius-render [data] [options]\n\nvesalius-render, " << ves::kVersionLine
-        << ": the renderer without a window\n\n"
-        << kUsage << ves::renderSettingsUsage();
-}
 
 struct Options {
     ves::DatasetSpec data;
@@ -154,7 +78,7 @@ struct Options {
 [[noreturn]] void usageError(const std::string& message)
 {
     std::cerr << "vesalius-render: " << message << "\n\n";
-    printUsage(std::cerr);
+    ves::printRenderUsage(std::cerr);
     std::exit(2);
 }
 
@@ -235,7 +159,7 @@ Options parse(int argc, char** argv)
             return argv[++i];
         };
         if (arg == "--help" || arg == "-h") {
-            printUsage(std::cout);
+            ves::printRenderUsage(std::cout);
             std::exit(0);
         } else if (arg == "--version") {
             std::cout << ves::kVersionLine << '\n';
@@ -523,68 +447,6 @@ void measureLabelCoherence(const Options& o, const ves::Dataset& data, ves::Scen
     std::printf("median_label_displacement_px_per_degree_independent: %.3f\n", median(independentAll));
 }
 
-// --lesson and --step: the step applied to `scene` (the data's initial scene and the session), its
-// title and text printed. Problems with the data (names it lacks) are warnings.
-void applyLessonOption(const Options& o, const ves::Dataset& data, ves::Scene& scene)
-{
-    ves::Diagnostics diagnostics;
-    const bool file = ves::endsWithNoCase(o.lesson, ".json");
-    const ves::Lesson lesson =
-        file ? ves::loadLessonFile(o.lesson, diagnostics) : *ves::findLesson(ves::builtInLessons(), o.lesson);
-    const int steps = static_cast<int>(lesson.steps.size());
-    if (o.lessonStep > steps)
-        throw std::runtime_error("--step " + std::to_string(o.lessonStep) + ": lesson '" + lesson.id + "' has " +
-                                 std::to_string(steps) + (steps == 1 ? " step" : " steps") + "; give --step 1 to " +
-                                 std::to_string(steps));
-    const ves::LessonStep& step = lesson.steps[static_cast<std::size_t>(o.lessonStep - 1)];
-    const std::vector<ves::WorldBox> bounds =
-        data.labels ? ves::segmentWorldBounds(*data.labels) : std::vector<ves::WorldBox>{};
-    ves::LessonData where;
-    where.anatomy = &data.anatomy;
-    where.segmentBounds = &bounds;
-    ves::boundingSphere(data.ct.grid, where.centreMm, where.radiusMm);
-    where.aspect = static_cast<double>(o.width) / o.height;
-    const ves::Scene base = scene;
-    ves::applyLessonStep(step, where, base, ves::SliceViewState{}, scene, nullptr,
-                         "lesson '" + lesson.id + "' step " + std::to_string(o.lessonStep), diagnostics);
-    for (const std::string& w : diagnostics.warnings)
-        std::cerr << "warning: " << w << "\n";
-    std::cout << "lesson: " << lesson.id << ", step " << o.lessonStep << " of " << steps;
-    if (!step.title.empty())
-        std::cout << ": " << step.title;
-    std::cout << "\n" << ves::plainLessonText(step.text) << "\n";
-    if (step.question)
-        std::cout << "question: " << step.question->ask << "\n";
-}
-
-// --pin: each point's surface from the frame's ID map (as a Shift + click in the window), after
-// the session's pins. A point where the view shows nothing is an error naming it.
-void addPinOptions(const Options& o, const ves::Dataset& data, const ves::IdMap& map, ves::Scene& scene)
-{
-    for (const auto& [xy, note] : o.pins) {
-        if (scene.pins.size() >= ves::kMaxPins)
-            throw std::runtime_error("--pin: at most " + std::to_string(ves::kMaxPins) + " pins");
-        const int x = std::clamp(static_cast<int>(xy.x * map.width), 0, map.width - 1);
-        const int yDown = std::clamp(static_cast<int>((1.0 - xy.y) * map.height), 0, map.height - 1);
-        const std::size_t i =
-            static_cast<std::size_t>(yDown) * static_cast<std::size_t>(map.width) + static_cast<std::size_t>(x);
-        const glm::dvec2 ndc(2.0 * (x + 0.5) / map.width - 1.0, 1.0 - 2.0 * (yDown + 0.5) / map.height);
-        const std::optional<glm::dvec3> point = ves::pointAtDepth(
-            scene.camera, static_cast<double>(map.width) / map.height, data.ct.grid, ndc, map.depthMm[i]);
-        if (!point) {
-            std::ostringstream message;
-            message.imbue(std::locale::classic());
-            message << "--pin " << xy.x << "," << xy.y
-                    << ": the view shows no surface there; give a point on the body (0..1, 0,0 = bottom left)";
-            throw std::runtime_error(message.str());
-        }
-        const std::uint32_t segment = map.segment[i];
-        ves::Pin pin{*point, note,
-                     segment > 0 && segment < scene.segments.size() ? scene.segments[segment].labelValue : 0};
-        scene.pins.push_back(std::move(pin));
-    }
-}
-
 // A slice as the label overlay reads an ID map: its segments (hidden ones as unlabelled body), the
 // body at depth 0 and the air around it at -1.
 ves::IdMap sliceIdMap(const ves::SliceImage& image, const ves::Scene& scene)
@@ -695,7 +557,8 @@ int main(int argc, char** argv)
         for (const std::string& w : diagnostics.warnings)
             std::cerr << "warning: " << w << "\n";
         if (!options.lesson.empty())
-            applyLessonOption(options, data, scene);
+            ves::applyLessonOption(options.lesson, options.lessonStep,
+                                   static_cast<double>(options.width) / options.height, data, scene);
         applyOptions(options, data, scene);
         applySelection(options, data, scene);
         if (!options.anatomyOut.empty()) {
@@ -771,7 +634,7 @@ int main(int argc, char** argv)
         renderOptions.path = options.path;
         renderer.render(scene, target.target(), renderOptions);
         if (!options.pins.empty())
-            addPinOptions(options, data, renderer.readIdMap(), scene);
+            ves::addPinOptions(options.pins, data, renderer.readIdMap(), scene);
         if (!options.idMapOut.empty())
             ves::writeIdMap(options.idMapOut, renderer.readIdMap(), scene);
         if (outline)

@@ -102,6 +102,15 @@ std::optional<glm::dvec3> pointAtDepth(const Camera& camera, double aspect, cons
     return ray.origin + ray.direction * (*entry + depthMm);
 }
 
+std::optional<glm::dvec3> pointAtPixel(const Camera& camera, const VolumeGrid& grid, int width, int height, int x,
+                                       int yDown, double depthMm)
+{
+    if (width <= 0 || height <= 0)
+        return std::nullopt;
+    const glm::dvec2 ndc(2.0 * (x + 0.5) / width - 1.0, 1.0 - 2.0 * (yDown + 0.5) / height);
+    return pointAtDepth(camera, static_cast<double>(width) / height, grid, ndc, depthMm);
+}
+
 std::optional<ScreenPoint> projectToScreen(const Camera& camera, double aspect, const VolumeGrid& grid,
                                            const glm::dvec3& pointMm)
 {

@@ -39,6 +39,11 @@ std::string pinCaption(std::size_t index, const std::string& note);
 std::optional<glm::dvec3> pointAtDepth(const Camera& camera, double aspect, const VolumeGrid& grid, glm::dvec2 ndc,
                                        double depthMm);
 
+// The same for pixel (x, yDown) of an ID map of width x height pixels (row 0 at the top), through
+// the pixel's centre as the renderer cast its ray there: what Shift + click and --pin place a pin on.
+std::optional<glm::dvec3> pointAtPixel(const Camera& camera, const VolumeGrid& grid, int width, int height, int x,
+                                       int yDown, double depthMm);
+
 // Where a world point appears in the view: its ndc and its depth along that pixel's ray in mm
 // from where the ray enters the box (the ID map's depth of a surface at that point). Nullopt
 // behind the camera or outside the view.
