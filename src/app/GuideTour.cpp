@@ -20,8 +20,8 @@
 
 #include "app/AnatomyTree.hpp"
 #include "app/LessonPanel.hpp"
-#include "app/PinPanel.hpp"
 #include "app/MainWindow.hpp"
+#include "app/PinPanel.hpp"
 #include "app/QuizPanel.hpp"
 #include "app/SceneCanvas.hpp"
 

@@ -68,22 +68,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     buildAnatomyDock();
     m_settingsPanel = new RenderSettingsPanel(m_scene);
     m_settingsPanel->setObjectName("renderSettingsPanel");
-    auto* settingsDock = new QDockWidget(tr("Rendering"), this);
-    settingsDock->setObjectName("renderSettingsDock");
-    settingsDock->setWidget(m_settingsPanel);
-    addDockWidget(Qt::RightDockWidgetArea, settingsDock);
-    settingsDock->hide(); // opened from the View menu
+    QDockWidget* settingsDock = addPanelDock(m_settingsPanel, tr("Rendering"), "renderSettingsDock");
     connect(m_settingsPanel, &RenderSettingsPanel::settingsChanged, m_canvas, qOverload<>(&QWidget::update));
     // Only what the student chose in the panel is remembered, not what a session brought.
     connect(m_settingsPanel, &RenderSettingsPanel::settingsChanged, this, &MainWindow::rememberRenderSettings);
     m_quizPanel = new QuizPanel(m_scene, m_noAnatomy);
     m_quizPanel->setObjectName("quizPanel");
     m_quizPanel->setVisiblePixelsProvider([this] { return m_canvas->visiblePixelCounts(); });
-    auto* quizDock = new QDockWidget(tr("Quiz"), this);
-    quizDock->setObjectName("quizDock");
-    quizDock->setWidget(m_quizPanel);
-    addDockWidget(Qt::RightDockWidgetArea, quizDock);
-    quizDock->hide(); // opened from the View menu
+    QDockWidget* quizDock = addPanelDock(m_quizPanel, tr("Quiz"), "quizDock");
     connect(m_quizPanel, &QuizPanel::highlightSegment, this, [this](int segment) {
         // Highlight only: no tree selection and no info text, which would give the name away.
         m_scene.selectedSegment = segment;
@@ -111,34 +103,19 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     connectQuizToSlices();
     m_cutPanel = new CutPanel(m_scene);
     m_cutPanel->setObjectName("cutPanel");
-    auto* cutDock = new QDockWidget(tr("Cuts"), this);
-    cutDock->setObjectName("cutDock");
-    cutDock->setWidget(m_cutPanel);
-    addDockWidget(Qt::RightDockWidgetArea, cutDock);
-    cutDock->hide(); // opened from the View menu
+    QDockWidget* cutDock = addPanelDock(m_cutPanel, tr("Cuts"), "cutDock");
     connect(m_cutPanel, &CutPanel::cutsChanged, m_canvas, qOverload<>(&QWidget::update));
     buildMenus();
     buildEditMenu();
     buildSliceActions();
-    QAction* cutAction = cutDock->toggleViewAction();
-    cutAction->setText(tr("C&uts"));
-    cutAction->setObjectName("cutsAction");
-    cutAction->setShortcut(QKeySequence(tr("Ctrl+Shift+X")));
-    cutAction->setToolTip(tr("Cut the body open along a slice plane or crop it to a box (Ctrl+Shift+X)"));
-    m_viewMenu->addAction(cutAction);
-    m_settingsDockAction = settingsDock->toggleViewAction();
-    m_settingsDockAction->setText(tr("&Rendering settings"));
-    m_settingsDockAction->setShortcut(QKeySequence(tr("Ctrl+R")));
-    m_settingsDockAction->setToolTip(tr("Shading, composition, importance weights and quality (Ctrl+R)"));
-    m_viewMenu->addAction(m_settingsDockAction);
+    addDockToggle(cutDock, tr("C&uts"), "cutsAction", QKeySequence(tr("Ctrl+Shift+X")),
+                  tr("Cut the body open along a slice plane or crop it to a box (Ctrl+Shift+X)"));
+    m_settingsDockAction = addDockToggle(settingsDock, tr("&Rendering settings"), {}, QKeySequence(tr("Ctrl+R")),
+                                         tr("Shading, composition, importance weights and quality (Ctrl+R)"));
     buildLessonDock(); // MainWindowLessons.cpp
     buildPinDock();
-    QAction* quizAction = quizDock->toggleViewAction();
-    quizAction->setText(tr("&Quiz"));
-    quizAction->setObjectName("quizAction");
-    quizAction->setShortcut(QKeySequence(tr("Ctrl+K")));
-    quizAction->setToolTip(tr("Test yourself: name the highlighted structure, or find a named one (Ctrl+K)"));
-    m_viewMenu->addAction(quizAction);
+    addDockToggle(quizDock, tr("&Quiz"), "quizAction", QKeySequence(tr("Ctrl+K")),
+                  tr("Test yourself: name the highlighted structure, or find a named one (Ctrl+K)"));
 
     m_progress = new QProgressBar;
     m_progress->setRange(0, 0); // busy: the readers report no fraction
@@ -174,6 +151,29 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     resize(1280, 800);
     restoreGeometry(settings.value("geometry").toByteArray());
     restoreState(settings.value("windowState").toByteArray());
+}
+
+QDockWidget* MainWindow::addPanelDock(QWidget* panel, const QString& title, const QString& name)
+{
+    auto* dock = new QDockWidget(title, this);
+    dock->setObjectName(name);
+    dock->setWidget(panel);
+    addDockWidget(Qt::RightDockWidgetArea, dock);
+    dock->hide(); // opened from the View menu
+    return dock;
+}
+
+QAction* MainWindow::addDockToggle(QDockWidget* dock, const QString& text, const QString& name,
+                                   const QKeySequence& shortcut, const QString& toolTip)
+{
+    QAction* action = dock->toggleViewAction();
+    action->setText(text);
+    if (!name.isEmpty())
+        action->setObjectName(name);
+    action->setShortcut(shortcut);
+    action->setToolTip(toolTip);
+    m_viewMenu->addAction(action);
+    return action;
 }
 
 MainWindow::~MainWindow() = default; // the loader waits for a load still running

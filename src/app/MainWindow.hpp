@@ -22,6 +22,7 @@
 class QAction;
 class QTimer;
 class QDockWidget;
+class QKeySequence;
 class QLabel;
 class QLineEdit;
 class QMenu;
@@ -150,6 +151,12 @@ private:
     // "Torso phantom" or the CT's path, for the status bar and the recent-files menu.
     static QString describeSpec(const DatasetSpec& spec);
     void buildMenus();
+    // A dock on the right holding `panel`, hidden until its View menu action opens it.
+    QDockWidget* addPanelDock(QWidget* panel, const QString& title, const QString& name);
+    // The dock's show/hide action in the View menu, with its text, object name (unchanged when
+    // empty), shortcut and tooltip.
+    QAction* addDockToggle(QDockWidget* dock, const QString& text, const QString& name, const QKeySequence& shortcut,
+                           const QString& toolTip);
     // The Layout and Slices menus and the Slices toolbar (MainWindowSlices.cpp).
     void buildSliceActions();
     // Checks the layout, window, label and plane actions that match m_slices.

@@ -28,11 +28,7 @@ namespace ves {
 void MainWindow::buildLessonDock()
 {
     m_lessonPanel = new LessonPanel;
-    auto* dock = new QDockWidget(tr("Lessons"), this);
-    dock->setObjectName("lessonDock");
-    dock->setWidget(m_lessonPanel);
-    addDockWidget(Qt::RightDockWidgetArea, dock);
-    dock->hide(); // opened from the View menu
+    QDockWidget* dock = addPanelDock(m_lessonPanel, tr("Lessons"), "lessonDock");
     m_lessonPanel->setAnswerCheck([this](const LessonQuestion& question, int segment) {
         return m_data && answersLessonQuestion(question, m_data->anatomy, m_scene, segment);
     });
@@ -52,12 +48,8 @@ void MainWindow::buildLessonDock()
         }
     });
 
-    QAction* action = dock->toggleViewAction();
-    action->setText(tr("L&essons"));
-    action->setObjectName("lessonsAction");
-    action->setShortcut(QKeySequence(tr("Ctrl+Shift+L")));
-    action->setToolTip(tr("Follow a lesson step by step, or write your own (Ctrl+Shift+L)"));
-    m_viewMenu->addAction(action);
+    addDockToggle(dock, tr("L&essons"), "lessonsAction", QKeySequence(tr("Ctrl+Shift+L")),
+                  tr("Follow a lesson step by step, or write your own (Ctrl+Shift+L)"));
 }
 
 void MainWindow::playLessonStep()
@@ -113,22 +105,14 @@ void MainWindow::playLessonStep()
 void MainWindow::buildPinDock()
 {
     m_pinPanel = new PinPanel(m_scene);
-    auto* dock = new QDockWidget(tr("Pins"), this);
-    dock->setObjectName("pinDock");
-    dock->setWidget(m_pinPanel);
-    addDockWidget(Qt::RightDockWidgetArea, dock);
-    dock->hide(); // opened from the View menu, or by the first pin
+    QDockWidget* dock = addPanelDock(m_pinPanel, tr("Pins"), "pinDock");
     m_pinPanel->setStructureName([this](std::int64_t labelValue) {
         return segmentCaption(m_data.get(), m_scene, m_scene.segmentOfLabel(labelValue), m_language);
     });
     connect(m_pinPanel, &PinPanel::pinsChanged, this, &MainWindow::updateViews);
     connect(m_canvas, &SceneCanvas::pinRequested, this, &MainWindow::placePinAt);
-    QAction* action = dock->toggleViewAction();
-    action->setText(tr("&Pins"));
-    action->setObjectName("pinsAction");
-    action->setShortcut(QKeySequence(tr("Ctrl+Shift+P")));
-    action->setToolTip(tr("Your numbered pins with their notes; Shift + click places one (Ctrl+Shift+P)"));
-    m_viewMenu->addAction(action);
+    addDockToggle(dock, tr("&Pins"), "pinsAction", QKeySequence(tr("Ctrl+Shift+P")),
+                  tr("Your numbered pins with their notes; Shift + click places one (Ctrl+Shift+P)"));
 }
 
 bool MainWindow::placePinAt(QPointF positionLogical)

@@ -233,12 +233,8 @@ void QuizPanel::setQuestionSet(std::optional<QuestionSet> set)
     m_setLabel->setToolTip(names.join(", "));
     if (m_set->mode)
         m_mode->setCurrentIndex(m_mode->findData(static_cast<int>(*m_set->mode)));
-    if (m_set->where) {
-        const Where w = *m_set->where == QuizPlace::View3d   ? Where::View3d
-                        : *m_set->where == QuizPlace::Slices ? Where::Slices
-                                                             : Where::Both;
-        m_where->setCurrentIndex(m_where->findData(static_cast<int>(w)));
-    }
+    if (m_set->where)
+        m_where->setCurrentIndex(m_where->findData(static_cast<int>(*m_set->where)));
     if (m_set->questionCount)
         m_count->setValue(std::min(*m_set->questionCount, m_count->maximum()));
 }

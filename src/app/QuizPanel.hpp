@@ -45,7 +45,7 @@ public:
     using SectionsProvider =
         std::function<std::optional<std::map<int, std::array<SliceSection, 3>>>(const std::vector<int>& segments)>;
     // Where questions are asked (the "Where" box): the 3D view, slices, or both (half of each).
-    enum class Where { View3d, Slices, Both };
+    using Where = QuizPlace;                 // the question sets' word for it (core/quiz/QuestionSet.hpp)
     static constexpr int kChoiceButtons = 4; // K, and the 1..4 keyboard shortcuts
     // A structure answered wrongly comes back this many questions later (QuizOptions).
     static constexpr int kRepeatMistakesAfter = 3;

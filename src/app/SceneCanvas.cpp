@@ -187,7 +187,8 @@ void SceneCanvas::paintGL()
                     // layout's memory of the last frame, leave them off their place); placing labels
                     // again on the same map would only cost time while a frame is refined.
                     if (newIdMap == NewIdMap::Complete || m_labelsDirty)
-                        m_labels->update(*m_idMap, m_scene, m_data->anatomy, m_language, m_frameSizePx, &m_data->ct.grid);
+                        m_labels->update(*m_idMap, m_scene, m_data->anatomy, m_language, m_frameSizePx,
+                                         &m_data->ct.grid);
                     m_labelsDirty = false;
                     m_labels->draw(target);
                 }

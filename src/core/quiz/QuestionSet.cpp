@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/io/JsonReader.hpp"
 #include "core/util/Strings.hpp"
 #include "core/util/TextFile.hpp"
 
@@ -39,19 +40,12 @@ QuestionSet readQuestionSetJson(std::string_view text, const std::string& source
     } catch (const json::exception& e) {
         throw LoadError(sourceName + ": not a valid question set (malformed JSON: " + std::string(e.what()) + ")");
     }
-    const auto fail = [&](const std::string& key, const std::string& problem) {
-        throw LoadError(sourceName + ": \"" + key + "\" " + problem);
-    };
+    const json_reader::Reader r(sourceName, diagnostics);
+    const auto fail = [&](const std::string& key, const std::string& problem) { r.fail(key, problem); };
     if (!j.is_object())
         throw LoadError(sourceName + ": not a question set (expected a JSON object with \"format\": \"" +
                         std::string(kFormatName) + "\")");
-    const std::set<std::string> known{"format", "version", "title", "structures", "ask", "where", "questions"};
-    std::string unknown;
-    for (const auto& [key, value] : j.items())
-        if (!known.count(key))
-            unknown += (unknown.empty() ? "\"" : ", \"") + key + "\"";
-    if (!unknown.empty())
-        diagnostics.warn(sourceName + ": unknown keys " + unknown + " ignored");
+    r.checkKeys(j, "", {"format", "version", "title", "structures", "ask", "where", "questions"});
     if (!j.contains("format") || j["format"] != kFormatName)
         fail("format", std::string("must be \"") + kFormatName + "\"; not a Vesalius question set");
     if (!j.contains("version") || !j["version"].is_number_integer())
