@@ -3,6 +3,7 @@
 # the section's first paragraph. Sets
 #   VES_METAINFO_RELEASES  the <release> elements, newest first (as CHANGELOG.md orders them)
 #   VES_RELEASE_DATE       the date of the release project() names
+#   VES_RELEASES           VERSION=DATE of each release, newest first (the Debian changelog)
 # and stops the configure when CHANGELOG.md has no section for project()'s version.
 set(_changelog ${CMAKE_SOURCE_DIR}/CHANGELOG.md)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_changelog})
@@ -20,6 +21,7 @@ endfunction()
 
 set(VES_METAINFO_RELEASES "")
 set(VES_RELEASE_DATE "")
+set(VES_RELEASES "")
 set(_version "")
 set(_paragraph "")
 set(_state none) # none: outside a release; heading: before its first paragraph; text: in it; done
@@ -30,6 +32,7 @@ macro(_ves_close_release)
     endif()
     string(APPEND VES_METAINFO_RELEASES
       "    <release version=\"${_version}\" date=\"${_date}\">\n      <description>\n        <p>${_paragraph}</p>\n      </description>\n    </release>\n")
+    list(APPEND VES_RELEASES "${_version}=${_date}")
   endif()
   set(_version "")
   set(_paragraph "")

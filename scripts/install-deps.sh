@@ -15,7 +15,7 @@ PACKAGES=(
   xvfb xauth libxkbcommon-x11-0 libxcb-cursor0 libxcb-icccm4 libxcb-keysyms1 libxcb-render-util0 libxcb-image0 libxcb-shape0 libxcb-xkb1
   clang libclang-rt-14-dev
   locales
-  desktop-file-utils appstream shared-mime-info librsvg2-bin # validate the desktop files; render the icon PNGs
+  desktop-file-utils appstream shared-mime-info librsvg2-bin lintian # validate the desktop files and the package; render the icon PNGs
   dpkg-dev # dpkg-shlibdeps, for the package's dependencies (make package)
   help2man # the man pages, from --help (cmake/ManPages.cmake)
   python3-pydicom python3-nibabel # their DICOM and NIfTI test files are corpora of the tests (tests/corpus/)
