@@ -132,7 +132,10 @@ vec3 worldGradient(vec3 p)
 // share of its own label (0..255) in bits 16-23, and in bit 24 the interior flag (the 5x5x5
 // neighbourhood is one label). The second: the central differences of the own share along x, y, z
 // (after - before, 1/255 units), 9 bits each, stored + 255. One fetch gives all of it.
-layout(binding = VES_UNIT_LABEL_SHARE) uniform usampler3D u_labelShare;
+// A buffer texture in x-fastest voxel order, not a 3D texture: on a software rasterizer a 3D
+// texel fetch costs several times a buffer fetch at a computed index, and the 8 corners' indices
+// share their rows (docs/BENCHMARKS.md, "Smooth boundaries").
+layout(binding = VES_UNIT_LABEL_SHARE) uniform usamplerBuffer u_labelShare;
 const uint kLabelMask = 0xffffu;
 const uint kInteriorBit = 1u << 24;
 
@@ -164,23 +167,31 @@ struct LabelSample {
 LabelSample sampleLabels(vec3 p)
 {
     LabelSample s;
-    // Inside a structure (the interior bit of the nearest voxel) the 8 corners all have its label
-    // with share 1: one fetch gives what the 8 would.
-    uint nearest = texelFetch(u_labelShare, clamp(ivec3(floor(p * vec3(u_dims))), ivec3(0), u_dims - 1), 0).r;
-    if ((nearest & kInteriorBit) != 0u) {
-        s.segment = int(nearest & kLabelMask);
+    vec3 c = p * vec3(u_dims) - 0.5;
+    ivec3 base = ivec3(floor(c));
+    vec3 f = c - vec3(base);
+    // The 8 corners' buffer indices: x of the low and high corners plus the 4 rows' offsets,
+    // clamped to the volume as a 3D texture's edge would be.
+    ivec3 lo = clamp(base, ivec3(0), u_dims - 1);
+    ivec3 hi = clamp(base + 1, ivec3(0), u_dims - 1);
+    ivec2 xs = ivec2(lo.x, hi.x);
+    ivec4 rows = u_dims.x * (ivec4(lo.y, hi.y, lo.y, hi.y) + u_dims.y * ivec4(lo.z, lo.z, hi.z, hi.z));
+    uvec2 word[8];
+    word[0] = texelFetch(u_labelShare, xs.x + rows.x).rg;
+    // Inside a structure (the interior bit of the low corner: its 5x5x5 neighbourhood, which holds
+    // the 3x3x3 neighbourhood of every corner, is one label) the 8 corners all have its label with
+    // share 1 and share differences 0: one fetch gives what the 8 would.
+    if ((word[0].x & kInteriorBit) != 0u) {
+        s.segment = int(word[0].x & kLabelMask);
         s.membership = 1.0;
         s.gradient = vec3(0.0);
         return s;
     }
-    vec3 c = p * vec3(u_dims) - 0.5;
-    ivec3 base = ivec3(floor(c));
-    vec3 f = c - vec3(base);
-    uvec2 word[8];
     float weights[8];
     for (int i = 0; i < 8; ++i) {
         ivec3 o = ivec3(i & 1, (i >> 1) & 1, (i >> 2) & 1);
-        word[i] = texelFetch(u_labelShare, clamp(base + o, ivec3(0), u_dims - 1), 0).rg;
+        if (i > 0)
+            word[i] = texelFetch(u_labelShare, xs[i & 1] + rows[i >> 1]).rg;
         vec3 w = mix(1.0 - f, f, vec3(o));
         weights[i] = w.x * w.y * w.z;
     }

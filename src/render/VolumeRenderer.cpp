@@ -68,15 +68,20 @@ void VolumeRenderer::setData(const Volume& ct, const LabelMap* labels, const Lim
         throw std::runtime_error("cannot render an empty volume");
     if (labels && !labels->grid.sameGridAs(ct.grid))
         throw std::runtime_error("the label map is not on the CT's grid");
-    GLint max3d = 256;
+    GLint max3d = 256, maxBufferTexels = 65536;
     glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max3d);
+    glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxBufferTexels);
     const glm::ivec3 full = ct.grid.dims;
-    const std::uint64_t bytesPerVoxel = labels ? 4 : 2;
+    // CT 2 bytes; with labels, the label texture 2 and the smooth-boundary words 8 (labelShare).
+    const std::uint64_t bytesPerVoxel = labels ? 12 : 2;
     int f = 1;
     const auto fits = [&](int factor) {
         const glm::ivec3 d = (full + factor - 1) / factor;
-        const std::uint64_t bytes = std::uint64_t(d.x) * std::uint64_t(d.y) * std::uint64_t(d.z) * bytesPerVoxel;
-        return d.x <= max3d && d.y <= max3d && d.z <= max3d && bytes <= limits.gpuBudgetBytes;
+        const std::uint64_t voxels = std::uint64_t(d.x) * std::uint64_t(d.y) * std::uint64_t(d.z);
+        // The smooth-boundary words are one buffer texel per voxel.
+        const bool bufferFits = !labels || voxels <= std::uint64_t(maxBufferTexels);
+        return d.x <= max3d && d.y <= max3d && d.z <= max3d && bufferFits &&
+               voxels * bytesPerVoxel <= limits.gpuBudgetBytes;
     };
     while (!fits(f))
         ++f;
@@ -130,6 +135,7 @@ void VolumeRenderer::setData(const Volume& ct, const LabelMap* labels, const Lim
     m_occupancyGrid.build(intensity, labels ? &segments : nullptr, dims);
     m_segmented = labels != nullptr;
     m_labelShare.reset();
+    m_labelShareBuffer.reset();
     m_labelVoxels.clear();
     if (labels) {
         m_labels = gl::createNearestTexture3D(GL_R16UI, dims.x, dims.y, dims.z);
@@ -287,9 +293,11 @@ GLuint VolumeRenderer::labelShare()
 {
     if (!m_labelShare) {
         const std::vector<std::uint32_t> packed = packSmoothLabels(m_labelVoxels, m_dims);
-        m_labelShare = gl::createNearestTexture3D(GL_RG32UI, m_dims.x, m_dims.y, m_dims.z);
-        glTextureSubImage3D(m_labelShare.id(), 0, 0, 0, 0, m_dims.x, m_dims.y, m_dims.z, GL_RG_INTEGER, GL_UNSIGNED_INT,
-                            packed.data());
+        m_labelShareBuffer = gl::createBuffer();
+        glNamedBufferStorage(m_labelShareBuffer.id(), static_cast<GLsizeiptr>(packed.size() * sizeof(std::uint32_t)),
+                             packed.data(), 0);
+        m_labelShare = gl::createTexture(GL_TEXTURE_BUFFER);
+        glTextureBuffer(m_labelShare.id(), GL_RG32UI, m_labelShareBuffer.id());
         gl::checkGlError("uploading the smooth-boundary labels");
     }
     return m_labelShare.id();

@@ -118,7 +118,8 @@ private:
     gl::Texture m_tfSegments;                                // buffer texture over m_tfSegmentBuffer
     gl::Buffer m_tfSegmentBuffer, m_segmentImportanceBuffer; // RGBA32F entries, R32F importances
     std::size_t m_tfSegmentCount = 0, m_segmentImportanceCount = 0;
-    gl::Texture m_labelShare;                 // RG32UI per voxel: packSmoothLabels words, smooth boundaries only
+    gl::Texture m_labelShare;                 // buffer texture, RG32UI per voxel (x fastest): packSmoothLabels words,
+    gl::Buffer m_labelShareBuffer;            // smooth boundaries only; m_labelShareBuffer holds them
     std::vector<std::uint16_t> m_labelVoxels; // the uploaded dense labels
     OccupancyGrid m_occupancyGrid;
     double m_emptyBlockFraction = 0.0;

@@ -158,6 +158,22 @@ TEST(RayCast, GpuOutOfBudgetVolumesAreDownsampled)
     EXPECT_GE(renderer.downsampleFactor(), 2);
 }
 
+// The budget counts what a labelled volume takes on the GPU: the CT (2 bytes per voxel), the label
+// texture (2) and the smooth-boundary words (8); an unlabelled CT only its 2 bytes.
+TEST(RayCast, TheGpuBudgetCountsTheSmoothBoundaryWords)
+{
+    context();
+    const Synthetic box = uniformBox();
+    VolumeRenderer::Limits limits;
+    limits.gpuBudgetBytes = 20000; // 16x10x12 voxels: 23040 bytes with labels, 3840 without
+    VolumeRenderer labelled;
+    labelled.setData(box.ct, &box.labels, limits);
+    EXPECT_GE(labelled.downsampleFactor(), 2);
+    VolumeRenderer unlabelled;
+    unlabelled.setData(box.ct, nullptr, limits);
+    EXPECT_EQ(unlabelled.downsampleFactor(), 1);
+}
+
 TEST(RayCast, UnsegmentedCtUsesTheGlobalTransferFunction)
 {
     context();

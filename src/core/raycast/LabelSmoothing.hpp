@@ -6,10 +6,11 @@
 // smooth across voxel faces: the surface at membership 0.5 no longer follows the voxel staircase or its terraces. Where
 // exactly two labels meet, a voxel's share of the other label is 1 - own share.
 //
-// The GPU reads two 32-bit words per voxel (packSmoothLabels, an RG32UI texel). The first: the dense
-// label in bits 0-15, the own share in bits 16-23 and, in bit 24, an interior flag: the voxel's 5x5x5
-// neighbourhood carries one label, so every voxel of its 3x3x3 neighbourhood has share 255 and any
-// sample whose nearest voxel it is has membership exactly 1 in that label. Such samples need one
+// The GPU reads two 32-bit words per voxel (packSmoothLabels, an RG32UI texel of a buffer texture, x
+// fastest). The first: the dense label in bits 0-15, the own share in bits 16-23 and, in bit 24, an
+// interior flag: the voxel's 5x5x5 neighbourhood carries one label, so every voxel of its 3x3x3
+// neighbourhood has share 255 and any sample in a cell whose low corner it is has membership exactly 1
+// in that label (the cell's 8 corners and their neighbours lie in that 5x5x5). Such samples need one
 // fetch instead of the 8 of the trilinear blend, with the same result (on hardware that branches;
 // llvmpipe runs both sides of a branch under a mask, so there the saving is the second word's).
 // The second word: the central differences, along x, y and z, of the share of the voxel's own label
