@@ -267,6 +267,24 @@ std::size_t VolumeRenderer::tfTextureBytes() const
     return m_tf && m_tfSegments ? m_tfTable.bytes() : 0;
 }
 
+VolumeRenderer::GpuMemory VolumeRenderer::gpuMemory() const
+{
+    GpuMemory m;
+    m.voxels = std::uint64_t(m_dims.x) * std::uint64_t(m_dims.y) * std::uint64_t(m_dims.z);
+    m.ctBytes = m_intensity ? 2 * m.voxels : 0;
+    m.labelBytes = m_labels ? 2 * m.voxels : 0;
+    m.smoothBoundaryBytes = m_labelShare ? 8 * m.voxels : 0;
+    const glm::ivec3 blocks = m_occupancyGrid.blockDims();
+    const std::uint64_t blockCount = std::uint64_t(blocks.x) * std::uint64_t(blocks.y) * std::uint64_t(blocks.z);
+    m.blockBytes = (m_occupancy ? blockCount : 0) + (m_blockImportance ? 4 * blockCount : 0);
+    const auto pixels = [](int w, int h) { return std::uint64_t(std::max(w, 0)) * std::uint64_t(std::max(h, 0)); };
+    m.pixelBytes = (m_entry ? 2 * 16 * pixels(m_targetWidth, m_targetHeight) : 0) +
+                   (m_idFbo ? (4 + 8) * pixels(m_idWidth, m_idHeight) : 0) +
+                   (m_scaledColor ? 4 * pixels(m_scaledWidth, m_scaledHeight) : 0);
+    m.tfBytes = tfTextureBytes();
+    return m;
+}
+
 std::string toString(RayMarchPath path)
 {
     switch (path) {

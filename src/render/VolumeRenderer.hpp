@@ -77,6 +77,21 @@ public:
     std::size_t tfTextureBytes() const;
     // Rows and layers of that table (for tests).
     const TfTable& tfTable() const { return m_tfTable; }
+    // What the GPU holds now, in bytes, from the textures' sizes and formats: per voxel of the
+    // uploaded grid (the CT, R16; the label texture, R16UI; the smooth-boundary words, RG32UI,
+    // built on the first smooth frame), per block of the occupancy grid (visibility R8, importance
+    // bounds R32F), per pixel of the last targets (entry and exit RGBA32F, the ID map RGBA8 + RG32UI,
+    // the reduced-resolution colour RGBA8), and the TF table.
+    struct GpuMemory {
+        std::uint64_t voxels = 0; // of the uploaded (possibly downsampled) grid
+        std::uint64_t ctBytes = 0, labelBytes = 0, smoothBoundaryBytes = 0;
+        std::uint64_t blockBytes = 0, pixelBytes = 0, tfBytes = 0;
+        std::uint64_t totalBytes() const
+        {
+            return ctBytes + labelBytes + smoothBoundaryBytes + blockBytes + pixelBytes + tfBytes;
+        }
+    };
+    GpuMemory gpuMemory() const;
     // Fraction of occupancy blocks the current TFs and visibility leave empty.
     double emptyBlockFraction() const { return m_emptyBlockFraction; }
     // The variant the last frame used (for tests and benchmarks).

@@ -55,7 +55,10 @@ options:
   --label-coherence DEG     orbit DEG degrees in 1-degree steps with labels; prints the mean label
                             displacement per degree with and without the previous layout (L3)
   --out FILE.png            output image (default vesalius.png)
-  --frames N                render N frames orbiting the camera; prints ms_per_frame_median
+  --frames N                render N frames orbiting the camera; prints gpu_memory_mb (the GPU's
+                            textures: bytes per voxel of the CT, labels, smooth-boundary words and
+                            empty-space blocks, per pixel of the targets, the TF table) and then
+                            ms_per_frame_median
 
 cross-sections (instead of the 3D view; radiological convention: patient's right on the left):
   --slice ORIENTATION[:MM]  axial, coronal or sagittal, at MM along the world axis (RAS z, y or x;

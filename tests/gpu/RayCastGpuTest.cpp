@@ -174,6 +174,40 @@ TEST(RayCast, TheGpuBudgetCountsTheSmoothBoundaryWords)
     EXPECT_EQ(unlabelled.downsampleFactor(), 1);
 }
 
+// gpuMemory() against the sizes worked out by hand for a 16x10x12 box (1920 voxels, 2x2x2 blocks of
+// 8 voxels) rendered into 32x32 pixels.
+TEST(RayCast, GpuMemoryCountsEachTextureOfTheFrame)
+{
+    context();
+    const Synthetic box = uniformBox();
+    Anatomy anatomy;
+    Scene scene = Scene::forData(&box.labels, anatomy);
+    scene.camera = viewCamera(box.ct.grid, StandardView::Anterior);
+    OffscreenTarget target(32, 32);
+    VolumeRenderer renderer;
+    renderer.setData(box.ct, &box.labels);
+    scene.settings.smoothBoundaries = false;
+    renderer.render(scene, target.target());
+    VolumeRenderer::GpuMemory m = renderer.gpuMemory();
+    EXPECT_EQ(m.voxels, 1920u);
+    EXPECT_EQ(m.ctBytes, 2u * 1920);
+    EXPECT_EQ(m.labelBytes, 2u * 1920);
+    EXPECT_EQ(m.smoothBoundaryBytes, 0u);       // built on the first smooth frame only
+    EXPECT_GE(m.blockBytes, 2u * 2 * 2);        // the visibility byte per block, and importance bounds when used
+    EXPECT_EQ(m.pixelBytes, 2u * 16 * 32 * 32); // entry and exit; no ID map was asked for
+    EXPECT_EQ(m.tfBytes, renderer.tfTextureBytes());
+    scene.settings.smoothBoundaries = true;
+    renderer.render(scene, target.target());
+    m = renderer.gpuMemory();
+    EXPECT_EQ(m.smoothBoundaryBytes, 8u * 1920);
+    EXPECT_EQ(m.totalBytes(),
+              m.ctBytes + m.labelBytes + m.smoothBoundaryBytes + m.blockBytes + m.pixelBytes + m.tfBytes);
+    VolumeRenderer unlabelled;
+    unlabelled.setData(box.ct, nullptr);
+    EXPECT_EQ(unlabelled.gpuMemory().labelBytes, 0u);
+    EXPECT_EQ(unlabelled.gpuMemory().smoothBoundaryBytes, 0u);
+}
+
 TEST(RayCast, UnsegmentedCtUsesTheGlobalTransferFunction)
 {
     context();
