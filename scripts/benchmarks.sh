@@ -32,4 +32,9 @@ INTERACTION=(--seconds 10)
 [ -f "$DATA/ct.nii.gz" ] && INTERACTION+=(--ct "$DATA/ct.nii.gz" --labels "$DATA/labels.nii.gz" --classes "$DATA/classes.tsv")
 [ ${#QUICK[@]} -gt 0 ] && INTERACTION=(--seconds 2)
 xvfb-run -a -s "-screen 0 1600x1000x24" build/bin/vesalius-bench --interaction "${INTERACTION[@]}" | tee "$OUT/interaction.txt"
+# The same window on the full-size CT (section 8): its interaction frames and full frame.
+if [ ${#FULL_SIZE[@]} -gt 0 ]; then
+  xvfb-run -a -s "-screen 0 1600x1000x24" build/bin/vesalius-bench --interaction --seconds 10 \
+    --ct "$FULL/ct.nii.gz" --labels "$FULL/labels.nii.gz" --classes "$FULL/classes.tsv" | tee "$OUT/interaction-full-size.txt"
+fi
 echo "benchmarks written to $OUT"

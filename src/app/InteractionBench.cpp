@@ -95,12 +95,20 @@ InteractionFigures measureInteraction(const DatasetSpec& spec, int widthPx, int 
     QElapsedTimer clock;
     clock.start();
     ProbeReceiver probes(clock);
-    std::vector<double> frameTimesMs;
+    std::vector<double> frameTimesMs, scales;
     int lastFrames = canvas->frameCount();
+    std::atomic<qint64> releasedNs{-1}; // set by the input thread when it posts the release
+    double fullFrameMs = -1.0;
     QObject::connect(canvas, &QOpenGLWidget::frameSwapped, canvas, [&] {
-        if (canvas->frameCount() != lastFrames && canvas->interacting()) {
-            lastFrames = canvas->frameCount();
+        if (canvas->frameCount() == lastFrames)
+            return;
+        lastFrames = canvas->frameCount();
+        if (canvas->interacting()) {
             frameTimesMs.push_back(static_cast<double>(clock.nsecsElapsed()) / 1e6);
+            scales.push_back(canvas->lastResolutionScale());
+        } else if (const qint64 released = releasedNs; released >= 0 && fullFrameMs < 0.0 && !canvas->refining()) {
+            // Not dragging, nothing left to refine: the full-quality frame of the last view is shown.
+            fullFrameMs = static_cast<double>(clock.nsecsElapsed() - released) / 1e6;
         }
     });
     const QPointF centre(canvas->width() * 0.5, canvas->height() * 0.5);
@@ -125,6 +133,7 @@ InteractionFigures measureInteraction(const DatasetSpec& spec, int widthPx, int 
             const auto now = std::chrono::steady_clock::now();
             if (!released && now >= dragEnd) {
                 // The drag ends; probes go on while the full-quality frame is made.
+                releasedNs = clock.nsecsElapsed();
                 post(QEvent::MouseButtonRelease, centre, Qt::NoButton);
                 released = true;
                 nextMove = now + std::chrono::hours(1);
@@ -158,6 +167,8 @@ InteractionFigures measureInteraction(const DatasetSpec& spec, int widthPx, int 
     f.dragMsPerFrameMedian = percentile(intervals, 0.5);
     f.frames = static_cast<int>(frameTimesMs.size());
     f.probes = static_cast<int>(probes.latenciesMs.size());
+    f.dragResolutionScaleMedian = percentile(scales, 0.5);
+    f.fullFrameAfterReleaseMs = fullFrameMs;
     return f;
 }
 
@@ -208,6 +219,8 @@ int runInteractionBench(int argc, char** argv)
         const InteractionFigures f = measureInteraction(spec, width, height, seconds);
         std::cout << "window: " << width << "x" << height << ", drag of " << seconds << " s\n"
                   << "frames_during_drag: " << f.frames << "\nprobes: " << f.probes
+                  << "\ndrag_resolution_scale_median: " << f.dragResolutionScaleMedian
+                  << "\nfull_frame_after_release_ms: " << f.fullFrameAfterReleaseMs
                   << "\nevent_latency_max_ms: " << f.eventLatencyMaxMs
                   << "\nevent_latency_p99_ms: " << f.eventLatencyP99Ms
                   << "\ndrag_ms_per_frame_median: " << f.dragMsPerFrameMedian << "\n";

@@ -15,6 +15,8 @@ struct InteractionFigures {
     double dragMsPerFrameMedian = 0.0; // interval between completed frames during the drag, median
     int frames = 0;                    // frames completed during the drag
     int probes = 0;
+    double dragResolutionScaleMedian = 0.0; // of the window's resolution, the drag frames' median
+    double fullFrameAfterReleaseMs = -1.0;  // release to the full-quality frame shown; -1: not within 3 s
 };
 
 // Opens the main window on `spec` at `widthPx` x `heightPx` (logical pixels), waits for its first

@@ -59,8 +59,9 @@ const char* kUsage = R"(usage: vesalius-bench [options]
   --only SECTION  run one section: thesis, accuracy, scaling, scene, load, boundaries, slice, cut
   --interaction [--ct CT --labels L --classes C] [--seconds S]
                   the real window (needs a display: xvfb-run) at 1280x800, dragged for S seconds
-                  (default 10) with probe events; last lines event_latency_p99_ms and
-                  drag_ms_per_frame_median
+                  (default 10) with probe events; prints the drag frames' median resolution
+                  scale and the time from the release to the full-quality frame, then, as
+                  the last lines, event_latency_p99_ms and drag_ms_per_frame_median
   --cpu-time      time frames by the process's CPU time (all threads) instead of the wall clock:
                   the work per frame, steadier on a busy shared machine (ms columns then mean
                   CPU ms; ratios stay comparable)

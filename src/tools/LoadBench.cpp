@@ -12,6 +12,8 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <iterator>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -30,8 +32,9 @@ struct RunResult {
     double peakMb = 0.0; // the process's peak resident set
 };
 
-// Runs `args` to completion with stdout and stderr to /dev/null; throws unless it exits 0.
-RunResult runProgram(const std::vector<std::string>& args)
+// Runs `args` to completion with stdout to `stdoutFile` (empty: /dev/null) and stderr to
+// /dev/null; throws unless it exits 0.
+RunResult runProgram(const std::vector<std::string>& args, const fs::path& stdoutFile = {})
 {
     std::vector<char*> argv;
     for (const std::string& a : args)
@@ -39,7 +42,8 @@ RunResult runProgram(const std::vector<std::string>& args)
     argv.push_back(nullptr);
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    const std::string out = stdoutFile.empty() ? std::string("/dev/null") : stdoutFile.string();
+    posix_spawn_file_actions_addopen(&actions, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
     const auto t0 = std::chrono::steady_clock::now();
     pid_t pid = 0;
@@ -87,6 +91,46 @@ double voxelsOf(const fs::path& ct)
     in >> voxels;
     fs::remove(tmp);
     return voxels;
+}
+
+// The value after "key: " on a line of `text`, or nullopt.
+std::optional<std::string> lineValue(const std::string& text, const std::string& key)
+{
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);)
+        if (line.rfind(key + ": ", 0) == 0)
+            return line.substr(key.size() + 2);
+    return std::nullopt;
+}
+
+// The full-size CT rendered by vesalius-render at the window's default size (its --frames orbit:
+// full-quality frames, median) with the GPU memory it reports; the window's interaction frames
+// are measured by vesalius-bench --interaction on the same data (scripts/benchmarks.sh).
+void fullFrameBench(const LoadBenchOptions& o, const fs::path& ct, const fs::path& labels, std::ostream& md)
+{
+    const fs::path image = fs::temp_directory_path() / "vesalius-bench-full-frame.png";
+    const fs::path output = fs::temp_directory_path() / "vesalius-bench-full-frame.txt";
+    std::vector<double> ms;
+    std::string memory;
+    for (int round = 0; round < o.rounds; ++round) {
+        runProgram({(o.binDir / "vesalius-render").string(), "--ct", ct.string(), "--labels", labels.string(), "--size",
+                    "1280x800", "--frames", "3", "--out", image.string()},
+                   output);
+        std::ifstream in(output);
+        const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const std::optional<std::string> frame = lineValue(text, "ms_per_frame_median");
+        const std::optional<std::string> gpu = lineValue(text, "gpu_memory_mb");
+        if (!frame || !gpu)
+            throw std::runtime_error("vesalius-render --frames printed no ms_per_frame_median or gpu_memory_mb");
+        ms.push_back(std::stod(*frame));
+        memory = *gpu;
+        std::cout << "  full frame 1280 x 800: " << *frame << " ms; GPU " << *gpu << "\n";
+    }
+    fs::remove(image);
+    fs::remove(output);
+    md << "Rendered at the window's default size, 1280 x 800 (`vesalius-render --frames 3`, full-quality "
+          "frames of an orbit, median of "
+       << o.rounds << " runs): **" << fixed(median(ms), 0) << " ms per full frame**. GPU memory: " << memory << ".\n\n";
 }
 
 } // namespace
@@ -149,6 +193,7 @@ void loadBench(const LoadBenchOptions& o, std::ostream& md)
            << fixed(perVoxel, 1) << " | " << fixed(s / refSeconds, 2) << " | " << fixed(mb / refPeak, 2) << " |\n";
     }
     md << "\n";
+    fullFrameBench(o, ct, labels, md);
 }
 
 } // namespace ves

@@ -2,7 +2,8 @@
 // vesalius-bench's load section: how long opening a full-size CT takes and how much memory it
 // needs, against nibabel reading the same files (the reference the goals are stated against), each
 // program run as a process of its own so that wall time and peak resident memory are its own.
-// Rounds are interleaved; medians are reported.
+// Rounds are interleaved; medians are reported. Then the same data rendered at the window's default
+// size: the full frame's time and the GPU memory per voxel (vesalius-render --frames).
 #include <filesystem>
 #include <iosfwd>
 
