@@ -72,6 +72,7 @@ add_executable(ves_unit_tests
   unit/raycast/CompositionStabilityTest.cpp
   unit/raycast/CutCapsTest.cpp
   unit/raycast/ImageMetricsTest.cpp
+  unit/raycast/GradientFieldTest.cpp
   unit/raycast/LabelSmoothingTest.cpp
   unit/raycast/OccupancyGridTest.cpp
   unit/raycast/ShaderVariantTest.cpp

@@ -27,6 +27,8 @@
 layout(binding = VES_UNIT_ENTRY) uniform sampler2D u_entry;     // texture-space entry points (a = covered)
 layout(binding = VES_UNIT_EXIT) uniform sampler2D u_exit;      // texture-space exit points
 layout(binding = VES_UNIT_INTENSITY) uniform sampler3D u_intensity; // CT normalized to [0,1] over the TF domain
+// Per voxel, v[i+1] - v[i-1] of that CT along x, y, z (core/raycast/GradientField.hpp; RGB16_SNORM).
+layout(binding = VES_UNIT_GRADIENT) uniform sampler3D u_gradient;
 uniform mat4 u_clipToTexture;     // inverse of texture-to-clip, for entry points on the near plane
 uniform mat3 u_textureToWorldDir; // texture-space direction to world mm
 uniform ivec3 u_dims;             // voxels per axis (labels, gradients and blocks)
@@ -111,14 +113,13 @@ vec4 classify(float intensity, int segment)
     return classified;
 }
 
+// The central difference of the trilinear CT one voxel either side of p, (T(p + e) - T(p - e)) / 2h
+// per axis: the trilinear blend of the voxels' own central differences is the same sum, so one
+// filtered fetch of those gives it (six fetches of the CT did before; docs/RENDERING.md).
+// C++ twin: worldGradient in core/raycast/ReferenceRenderer.cpp.
 vec3 worldGradient(vec3 p)
 {
-    vec3 h = 1.0 / vec3(u_dims);
-    vec3 g = vec3(texture(u_intensity, p + vec3(h.x, 0, 0)).r - texture(u_intensity, p - vec3(h.x, 0, 0)).r,
-                  texture(u_intensity, p + vec3(0, h.y, 0)).r - texture(u_intensity, p - vec3(0, h.y, 0)).r,
-                  texture(u_intensity, p + vec3(0, 0, h.z)).r - texture(u_intensity, p - vec3(0, 0, h.z)).r) /
-             (2.0 * h);
-    return u_gradientToWorld * g;
+    return u_gradientToWorld * (texture(u_gradient, p).xyz * (0.5 * vec3(u_dims)));
 }
 
 // --- The label field: SMOOTH_BOUNDARIES (R9: a trilinear membership with its own gradient),

@@ -14,7 +14,8 @@
 #define VES_UNIT_BLOCK_IMPORTANCE 7 // per block: bound on a visible sample's measure
 #define VES_UNIT_LABEL_SHARE 8      // smooth boundaries: label, share and interior flag per voxel
 #define VES_UNIT_TF_SEGMENTS 9      // per segment: its TF row and uniform colour (buffer texture)
-#define VES_UNIT_COUNT 10
+#define VES_UNIT_GRADIENT 10        // the CT's central differences per voxel (core/raycast/GradientField.hpp)
+#define VES_UNIT_COUNT 11
 
 // Image units of the compute path (raycast.comp); RayCastBindings unbinds them after the frame.
 #define VES_IMAGE_COLOR 0 // the colour written per pixel (RGBA8)

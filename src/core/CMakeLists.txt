@@ -31,6 +31,7 @@ add_library(ves_core STATIC
   model/VisibilityHistory.cpp
   model/Volume.cpp
   raycast/CutClipping.cpp
+  raycast/GradientField.cpp
   raycast/ImageMetrics.cpp
   raycast/LabelSmoothing.cpp
   raycast/OccupancyGrid.cpp

@@ -93,7 +93,7 @@ void requireGl45(const std::string& who);
 // units 0..kGuardedTextureUnits-1 (2D, 3D, 2D array, buffer), viewport and scissor box, blend
 // (enable, functions, equations), colour and depth masks, depth, cull (face, winding), stencil and
 // scissor tests, and the pixel pack and unpack alignments.
-inline constexpr int kGuardedTextureUnits = 10;
+inline constexpr int kGuardedTextureUnits = 11;
 
 class StateGuard {
 public:

@@ -115,11 +115,12 @@ public:
     void classification(GLuint tf, int rowsPerLayer, GLuint tfSegments);
     // SEGMENTED without SMOOTH_BOUNDARIES: the dense segment index per voxel (R16UI, 3D).
     void nearestLabels(GLuint labels);
-    // SMOOTH_BOUNDARIES: the packSmoothLabels words per voxel (RG32UI, 3D).
+    // SMOOTH_BOUNDARIES: the packSmoothLabels words per voxel (RG32UI buffer texture).
     void smoothBoundaries(GLuint labelShare);
-    // NEEDS_GRADIENT: texture-space gradient to world gradient (inverse transpose of the direction
-    // matrix) and the settings' full-scale gradient.
-    void gradient(const glm::mat3& gradientToWorld, const RenderSettings& settings);
+    // NEEDS_GRADIENT: the CT's central differences per voxel (RGB16_SNORM, core/raycast/GradientField),
+    // texture-space gradient to world gradient (inverse transpose of the direction matrix) and the
+    // settings' full-scale gradient.
+    void gradient(GLuint centralDifferences, const glm::mat3& gradientToWorld, const RenderSettings& settings);
     // SHADING_BLINN_PHONG or SHADING_TONE: the lighting, and the tone's colours.
     void shading(const RenderSettings& settings);
     // MEASURE_SILHOUETTE or SILHOUETTE_DARKENING: s1, s2 and p.

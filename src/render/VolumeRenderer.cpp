@@ -9,6 +9,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "core/raycast/GradientField.hpp"
 #include "core/raycast/LabelSmoothing.hpp"
 #include "core/util/ParallelFor.hpp"
 #include "render/ShaderProgram.hpp"
@@ -72,8 +73,9 @@ void VolumeRenderer::setData(const Volume& ct, const LabelMap* labels, const Lim
     glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max3d);
     glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxBufferTexels);
     const glm::ivec3 full = ct.grid.dims;
-    // CT 2 bytes; with labels, the label texture 2 and the smooth-boundary words 8 (labelShare).
-    const std::uint64_t bytesPerVoxel = labels ? 12 : 2;
+    // The CT 2 bytes and its central differences 6 (the gradient); with labels, the label texture 2
+    // and the smooth-boundary words 8 (labelShare).
+    const std::uint64_t bytesPerVoxel = labels ? 18 : 8;
     int f = 1;
     const auto fits = [&](int factor) {
         const glm::ivec3 d = (full + factor - 1) / factor;
@@ -132,6 +134,20 @@ void VolumeRenderer::setData(const Volume& ct, const LabelMap* labels, const Lim
     for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
         glTextureParameteri(m_intensity.id(), wrap, GL_CLAMP_TO_EDGE);
     gl::checkGlError("uploading the CT texture");
+    {
+        const std::vector<std::int16_t> differences = packCentralDifferences(intensity, dims);
+        m_gradient = gl::createTexture(GL_TEXTURE_3D);
+        glTextureStorage3D(m_gradient.id(), 1, GL_RGB16_SNORM, dims.x, dims.y, dims.z);
+        gl::checkGlError("allocating the gradient texture");
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
+        glTextureSubImage3D(m_gradient.id(), 0, 0, 0, 0, dims.x, dims.y, dims.z, GL_RGB, GL_SHORT, differences.data());
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glTextureParameteri(m_gradient.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTextureParameteri(m_gradient.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+            glTextureParameteri(m_gradient.id(), wrap, GL_CLAMP_TO_EDGE);
+        gl::checkGlError("uploading the gradient texture");
+    }
     m_occupancyGrid.build(intensity, labels ? &segments : nullptr, dims);
     m_segmented = labels != nullptr;
     m_labelShare.reset();
@@ -272,6 +288,7 @@ VolumeRenderer::GpuMemory VolumeRenderer::gpuMemory() const
     GpuMemory m;
     m.voxels = std::uint64_t(m_dims.x) * std::uint64_t(m_dims.y) * std::uint64_t(m_dims.z);
     m.ctBytes = m_intensity ? 2 * m.voxels : 0;
+    m.gradientBytes = m_gradient ? 6 * m.voxels : 0;
     m.labelBytes = m_labels ? 2 * m.voxels : 0;
     m.smoothBoundaryBytes = m_labelShare ? 8 * m.voxels : 0;
     const glm::ivec3 blocks = m_occupancyGrid.blockDims();
@@ -495,7 +512,7 @@ void VolumeRenderer::renderDirect(const Scene& scene, const RenderTarget& target
         else if (variant.has(kSegmented))
             bind.nearestLabels(m_labels.id());
         if (variant.needsGradient())
-            bind.gradient(glm::mat3(glm::transpose(glm::inverse(texToWorldDir))), rs);
+            bind.gradient(m_gradient.id(), glm::mat3(glm::transpose(glm::inverse(texToWorldDir))), rs);
         if (variant.has(kShadingBlinnPhong) || variant.has(kShadingTone))
             bind.shading(rs);
         if (variant.has(kMeasureSilhouette) || variant.has(kSilhouetteDarkening))

@@ -53,7 +53,9 @@ struct IdMap {
 class VolumeRenderer {
 public:
     struct Limits {
-        std::uint64_t gpuBudgetBytes = std::uint64_t(1536) << 20; // volume textures together
+        // Volume textures together (the CT, its gradient, labels, smooth-boundary words): 2 GiB
+        // holds a 512 x 512 x 400 CT with its labels at full resolution (18 bytes per voxel).
+        std::uint64_t gpuBudgetBytes = std::uint64_t(2048) << 20;
     };
 
     VolumeRenderer();
@@ -78,17 +80,17 @@ public:
     // Rows and layers of that table (for tests).
     const TfTable& tfTable() const { return m_tfTable; }
     // What the GPU holds now, in bytes, from the textures' sizes and formats: per voxel of the
-    // uploaded grid (the CT, R16; the label texture, R16UI; the smooth-boundary words, RG32UI,
-    // built on the first smooth frame), per block of the occupancy grid (visibility R8, importance
-    // bounds R32F), per pixel of the last targets (entry and exit RGBA32F, the ID map RGBA8 + RG32UI,
+    // uploaded grid (the CT, R16; its central differences, RGB16_SNORM; the label texture, R16UI;
+    // the smooth-boundary words, RG32UI, built on the first smooth frame), per block of the occupancy grid (visibility
+    // R8, importance bounds R32F), per pixel of the last targets (entry and exit RGBA32F, the ID map RGBA8 + RG32UI,
     // the reduced-resolution colour RGBA8), and the TF table.
     struct GpuMemory {
         std::uint64_t voxels = 0; // of the uploaded (possibly downsampled) grid
-        std::uint64_t ctBytes = 0, labelBytes = 0, smoothBoundaryBytes = 0;
+        std::uint64_t ctBytes = 0, gradientBytes = 0, labelBytes = 0, smoothBoundaryBytes = 0;
         std::uint64_t blockBytes = 0, pixelBytes = 0, tfBytes = 0;
         std::uint64_t totalBytes() const
         {
-            return ctBytes + labelBytes + smoothBoundaryBytes + blockBytes + pixelBytes + tfBytes;
+            return ctBytes + gradientBytes + labelBytes + smoothBoundaryBytes + blockBytes + pixelBytes + tfBytes;
         }
     };
     GpuMemory gpuMemory() const;
@@ -129,6 +131,7 @@ private:
     bool m_segmented = false;
 
     gl::Texture m_intensity, m_labels, m_tf, m_entry, m_exit;
+    gl::Texture m_gradient; // RGB16_SNORM per voxel: packCentralDifferences of the CT texture
     gl::Texture m_segmentImportance, m_idColor, m_id, m_occupancy;
     gl::Texture m_tfSegments;                                // buffer texture over m_tfSegmentBuffer
     gl::Buffer m_tfSegmentBuffer, m_segmentImportanceBuffer; // RGBA32F entries, R32F importances

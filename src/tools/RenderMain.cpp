@@ -619,14 +619,14 @@ int main(int argc, char** argv)
             const ves::VolumeRenderer::GpuMemory memory = renderer.gpuMemory();
             const double voxels = static_cast<double>(std::max<std::uint64_t>(memory.voxels, 1));
             const double pixels = static_cast<double>(options.width) * options.height;
-            std::printf("gpu_memory_mb: %.1f (per voxel: ct %.2f, labels %.2f, smooth boundaries %.2f, blocks %.3f B; "
-                        "per pixel %.1f B; TF table %.3f MB)\n",
-                        static_cast<double>(memory.totalBytes()) / 1048576.0,
-                        static_cast<double>(memory.ctBytes) / voxels, static_cast<double>(memory.labelBytes) / voxels,
-                        static_cast<double>(memory.smoothBoundaryBytes) / voxels,
-                        static_cast<double>(memory.blockBytes) / voxels,
-                        static_cast<double>(memory.pixelBytes) / pixels,
-                        static_cast<double>(memory.tfBytes) / 1048576.0);
+            std::printf(
+                "gpu_memory_mb: %.1f (per voxel: ct %.2f, gradient %.2f, labels %.2f, smooth boundaries %.2f, "
+                "blocks %.3f B; per pixel %.1f B; TF table %.3f MB)\n",
+                static_cast<double>(memory.totalBytes()) / 1048576.0, static_cast<double>(memory.ctBytes) / voxels,
+                static_cast<double>(memory.gradientBytes) / voxels, static_cast<double>(memory.labelBytes) / voxels,
+                static_cast<double>(memory.smoothBoundaryBytes) / voxels,
+                static_cast<double>(memory.blockBytes) / voxels, static_cast<double>(memory.pixelBytes) / pixels,
+                static_cast<double>(memory.tfBytes) / 1048576.0);
             std::printf("ms_per_frame_median: %.3f\n", ms[ms.size() / 2]);
             return 0;
         }

@@ -56,7 +56,7 @@ options:
                             displacement per degree with and without the previous layout (L3)
   --out FILE.png            output image (default vesalius.png)
   --frames N                render N frames orbiting the camera; prints gpu_memory_mb (the GPU's
-                            textures: bytes per voxel of the CT, labels, smooth-boundary words and
+                            textures: bytes per voxel of the CT, its gradient, labels, smooth-boundary words and
                             empty-space blocks, per pixel of the targets, the TF table) and then
                             ms_per_frame_median
 

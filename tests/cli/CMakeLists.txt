@@ -36,7 +36,7 @@ $<TARGET_FILE:vesalius-render> --phantom --phantom-voxel-mm 4 --size 96x80 --out
 $<TARGET_FILE:ves_cli_image_check> ${_out}/cli-phantom.png 96 80")
 ves_cli_test(NAME cli.frames_prints_median LABELS gpu
              COMMAND vesalius-render --phantom --phantom-voxel-mm 4 --size 64x64 --frames 3 --out ${_out}/cli-frames.png
-             PASS_REGULAR_EXPRESSION "gpu_memory_mb: [0-9.]+ \\(per voxel: ct 2.00, labels 2.00, smooth boundaries 8.00, blocks [0-9.]+ B; per pixel [0-9.]+ B; TF table [0-9.]+ MB\\)\nms_per_frame_median: [0-9.]+\n$")
+             PASS_REGULAR_EXPRESSION "gpu_memory_mb: [0-9.]+ \\(per voxel: ct 2.00, gradient 6.00, labels 2.00, smooth boundaries 8.00, blocks [0-9.]+ B; per pixel [0-9.]+ B; TF table [0-9.]+ MB\\)\nms_per_frame_median: [0-9.]+\n$")
 ves_cli_test(NAME cli.bad_input_fails_with_message COMMAND vesalius-render --ct ${_out}/missing.nii WILL_FAIL)
 ves_cli_test(NAME cli.bad_input_message
              COMMAND sh -c "$<TARGET_FILE:vesalius-render> --ct /nonexistent/ct.nii 2>&1 | grep -q 'ct.nii: file or folder not found'")

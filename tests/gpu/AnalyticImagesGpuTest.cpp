@@ -162,7 +162,7 @@ TEST(AnalyticImages, DownsampledUploadRendersTheSameSlab)
     VolumeRenderer full, reduced;
     full.setData(ct, nullptr);
     VolumeRenderer::Limits limits;
-    limits.gpuBudgetBytes = ct.grid.voxelCount() * 2 / 4; // a quarter of the 16-bit intensities
+    limits.gpuBudgetBytes = ct.grid.voxelCount() * 8 / 4; // a quarter of the intensities and their gradient
     reduced.setData(ct, nullptr, limits);
     ASSERT_EQ(reduced.downsampleFactor(), 2);
     const Scene scene = slabScene(ct, constantTf(color, 0.05));

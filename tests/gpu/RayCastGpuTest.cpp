@@ -153,19 +153,19 @@ TEST(RayCast, GpuOutOfBudgetVolumesAreDownsampled)
     const Synthetic box = uniformBox();
     VolumeRenderer renderer;
     VolumeRenderer::Limits limits;
-    limits.gpuBudgetBytes = 1000; // 16x10x12 x 4 bytes = 7680 > 1000
+    limits.gpuBudgetBytes = 1000; // 16x10x12 x 18 bytes = 34560 > 1000
     renderer.setData(box.ct, &box.labels, limits);
     EXPECT_GE(renderer.downsampleFactor(), 2);
 }
 
-// The budget counts what a labelled volume takes on the GPU: the CT (2 bytes per voxel), the label
-// texture (2) and the smooth-boundary words (8); an unlabelled CT only its 2 bytes.
+// The budget counts what a labelled volume takes on the GPU: the CT (2 bytes per voxel), its
+// gradient (6), the label texture (2) and the smooth-boundary words (8); an unlabelled CT 8.
 TEST(RayCast, TheGpuBudgetCountsTheSmoothBoundaryWords)
 {
     context();
     const Synthetic box = uniformBox();
     VolumeRenderer::Limits limits;
-    limits.gpuBudgetBytes = 20000; // 16x10x12 voxels: 23040 bytes with labels, 3840 without
+    limits.gpuBudgetBytes = 20000; // 16x10x12 voxels: 34560 bytes with labels, 15360 without
     VolumeRenderer labelled;
     labelled.setData(box.ct, &box.labels, limits);
     EXPECT_GE(labelled.downsampleFactor(), 2);
@@ -191,6 +191,7 @@ TEST(RayCast, GpuMemoryCountsEachTextureOfTheFrame)
     VolumeRenderer::GpuMemory m = renderer.gpuMemory();
     EXPECT_EQ(m.voxels, 1920u);
     EXPECT_EQ(m.ctBytes, 2u * 1920);
+    EXPECT_EQ(m.gradientBytes, 6u * 1920);
     EXPECT_EQ(m.labelBytes, 2u * 1920);
     EXPECT_EQ(m.smoothBoundaryBytes, 0u);       // built on the first smooth frame only
     EXPECT_GE(m.blockBytes, 2u * 2 * 2);        // the visibility byte per block, and importance bounds when used
@@ -200,8 +201,8 @@ TEST(RayCast, GpuMemoryCountsEachTextureOfTheFrame)
     renderer.render(scene, target.target());
     m = renderer.gpuMemory();
     EXPECT_EQ(m.smoothBoundaryBytes, 8u * 1920);
-    EXPECT_EQ(m.totalBytes(),
-              m.ctBytes + m.labelBytes + m.smoothBoundaryBytes + m.blockBytes + m.pixelBytes + m.tfBytes);
+    EXPECT_EQ(m.totalBytes(), m.ctBytes + m.gradientBytes + m.labelBytes + m.smoothBoundaryBytes + m.blockBytes +
+                                  m.pixelBytes + m.tfBytes);
     VolumeRenderer unlabelled;
     unlabelled.setData(box.ct, nullptr);
     EXPECT_EQ(unlabelled.gpuMemory().labelBytes, 0u);

@@ -13,6 +13,7 @@
 
 #include "core/raycast/Composition.hpp"
 #include "core/raycast/CutClipping.hpp"
+#include "core/raycast/GradientField.hpp"
 #include "core/raycast/LabelSmoothing.hpp"
 
 namespace ves {
@@ -27,10 +28,16 @@ class IntensityTexture {
 public:
     explicit IntensityTexture(const Volume& ct) : m_dims(ct.grid.dims), m_values(ct.values.size())
     {
+        std::vector<std::uint16_t> normalized(ct.values.size());
         for (std::size_t i = 0; i < ct.values.size(); ++i) {
             const double t = std::clamp((static_cast<double>(ct.values[i]) - kTfMinHu) / kTfRangeHu, 0.0, 1.0);
-            m_values[i] = static_cast<double>(std::lround(t * 65535.0)) / 65535.0;
+            normalized[i] = static_cast<std::uint16_t>(std::lround(t * 65535.0));
+            m_values[i] = static_cast<double>(normalized[i]) / 65535.0;
         }
+        const std::vector<std::int16_t> packed = packCentralDifferences(normalized, m_dims);
+        m_differences.resize(packed.size());
+        for (std::size_t i = 0; i < packed.size(); ++i)
+            m_differences[i] = centralDifferenceValue(packed[i]);
     }
 
     // texture(u_intensity, p).r with GL_LINEAR and GL_CLAMP_TO_EDGE.
@@ -44,7 +51,31 @@ public:
         return lerp(front, back, z.weight);
     }
 
+    // texture(u_gradient, p).xyz: the voxels' packed central differences, filtered like the CT.
+    glm::dvec3 differences(const glm::dvec3& p) const
+    {
+        const LinearTaps x = linearTaps(p.x, m_dims.x), y = linearTaps(p.y, m_dims.y), z = linearTaps(p.z, m_dims.z);
+        const auto lerp = [](const glm::dvec3& a, const glm::dvec3& b, double w) { return a + (b - a) * w; };
+        const auto row = [&](int j, int k) {
+            return lerp(differenceAt(x.i0, j, k), differenceAt(x.i1, j, k), x.weight);
+        };
+        const glm::dvec3 front = lerp(row(y.i0, z.i0), row(y.i1, z.i0), y.weight);
+        const glm::dvec3 back = lerp(row(y.i0, z.i1), row(y.i1, z.i1), y.weight);
+        return lerp(front, back, z.weight);
+    }
+
 private:
+    std::size_t indexOf(int i, int j, int k) const
+    {
+        return static_cast<std::size_t>(i) +
+               static_cast<std::size_t>(m_dims.x) *
+                   (static_cast<std::size_t>(j) + static_cast<std::size_t>(m_dims.y) * static_cast<std::size_t>(k));
+    }
+    glm::dvec3 differenceAt(int i, int j, int k) const
+    {
+        const std::size_t v = 3 * indexOf(i, j, k);
+        return {m_differences[v], m_differences[v + 1], m_differences[v + 2]};
+    }
     double at(int i, int j, int k) const
     {
         return m_values[static_cast<std::size_t>(i) +
@@ -55,6 +86,7 @@ private:
 
     glm::ivec3 m_dims;
     std::vector<double> m_values;
+    std::vector<double> m_differences; // three per voxel: packCentralDifferences as the GPU reads them
 };
 
 // GLSL smoothstep.
@@ -216,13 +248,10 @@ double focusWeight(const Frame& f, double x, double y)
     return 1.0 - smoothstep(f.lens.z - 0.5 * soft, f.lens.z + 0.5 * soft, d);
 }
 
+// worldGradient() of the shader: the filtered central differences over two voxels (GradientField.hpp).
 glm::dvec3 worldGradient(const Frame& f, const IntensityTexture& intensity, const glm::dvec3& p)
 {
-    const glm::dvec3 h = 1.0 / glm::dvec3(f.dims);
-    const glm::dvec3 g(intensity.sample(p + glm::dvec3(h.x, 0, 0)) - intensity.sample(p - glm::dvec3(h.x, 0, 0)),
-                       intensity.sample(p + glm::dvec3(0, h.y, 0)) - intensity.sample(p - glm::dvec3(0, h.y, 0)),
-                       intensity.sample(p + glm::dvec3(0, 0, h.z)) - intensity.sample(p - glm::dvec3(0, 0, h.z)));
-    return f.gradientToWorld * (g / (2.0 * h));
+    return f.gradientToWorld * (intensity.differences(p) * (0.5 * glm::dvec3(f.dims)));
 }
 
 // The entry and exit points of the pixel's ray in texture space, as the entry/exit pass
