@@ -7,7 +7,8 @@
 #   make package       the Debian package vesalius_<version>_amd64.deb, here, from a Release build
 #                      (build-release/: -O2 as Debian builds, no tests; cmake/Packaging.cmake says
 #                      what goes in: the programs, their man pages, the desktop files and, when
-#                      ../shared/data has it, the abdominal CT sample), checked by scripts/check-package.sh
+#                      ../shared/data has it, the abdominal CT sample; the doc files of vesalius-changelog),
+#                      checked by scripts/check-package.sh (lintian included)
 PRESET ?= strict
 BUILD_DIR := $(if $(filter sanitize,$(PRESET)),build-sanitize,build)
 JOBS ?= $(shell nproc)
@@ -46,7 +47,7 @@ test-fuzz: deps
 
 package: deps
 	@cmake --preset release >/dev/null
-	@cmake --build --preset release -j $(JOBS) --target vesalius vesalius-render vesalius-probe vesalius-man vesalius-render-man
+	@cmake --build --preset release -j $(JOBS) --target vesalius vesalius-render vesalius-probe vesalius-man vesalius-render-man vesalius-changelog
 	@cd build-release && cpack -G DEB >/dev/null
 	@cp build-release/$(DEB) .
 	@./scripts/check-package.sh $(DEB)
