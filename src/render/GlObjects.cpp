@@ -21,6 +21,17 @@ Texture createNearestTexture3D(GLenum internalFormat, int width, int height, int
     return t;
 }
 
+Texture createLinearTexture3D(GLenum internalFormat, int width, int height, int depth)
+{
+    Texture t = createTexture(GL_TEXTURE_3D);
+    glTextureStorage3D(t.id(), 1, internalFormat, width, height, depth);
+    glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
+        glTextureParameteri(t.id(), wrap, GL_CLAMP_TO_EDGE);
+    return t;
+}
+
 Framebuffer createFramebuffer()
 {
     GLuint id = 0;

@@ -73,6 +73,8 @@ Texture createTexture(GLenum target);
 // A 3D texture of one level with nearest filtering: per-voxel or per-block lookup tables
 // (labels, occupancy, importance bounds) that must never be interpolated.
 Texture createNearestTexture3D(GLenum internalFormat, int width, int height, int depth);
+// Trilinear filtering, clamped to the edge: what the CT and its gradient are sampled with.
+Texture createLinearTexture3D(GLenum internalFormat, int width, int height, int depth);
 Framebuffer createFramebuffer();
 Buffer createBuffer();
 VertexArray createVertexArray();

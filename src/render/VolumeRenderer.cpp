@@ -18,6 +18,12 @@ namespace ves {
 
 namespace {
 
+// What the volume textures take per voxel of the uploaded grid (the budget and gpuMemory): the CT
+// (R16), its central differences (RGB16_SNORM), the label texture (R16UI) and the smooth-boundary
+// words (RG32UI).
+constexpr std::uint64_t kCtBytesPerVoxel = 2, kGradientBytesPerVoxel = 6, kLabelBytesPerVoxel = 2,
+                        kSmoothBoundaryBytesPerVoxel = 8;
+
 std::uint16_t normalizedHu(float hu)
 {
     const double t = std::clamp((static_cast<double>(hu) - kTfMinHu) / (kTfMaxHu - kTfMinHu), 0.0, 1.0);
@@ -73,9 +79,8 @@ void VolumeRenderer::setData(const Volume& ct, const LabelMap* labels, const Lim
     glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max3d);
     glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxBufferTexels);
     const glm::ivec3 full = ct.grid.dims;
-    // The CT 2 bytes and its central differences 6 (the gradient); with labels, the label texture 2
-    // and the smooth-boundary words 8 (labelShare).
-    const std::uint64_t bytesPerVoxel = labels ? 18 : 8;
+    const std::uint64_t bytesPerVoxel =
+        kCtBytesPerVoxel + kGradientBytesPerVoxel + (labels ? kLabelBytesPerVoxel + kSmoothBoundaryBytesPerVoxel : 0);
     int f = 1;
     const auto fits = [&](int factor) {
         const glm::ivec3 d = (full + factor - 1) / factor;
@@ -123,31 +128,17 @@ void VolumeRenderer::setData(const Volume& ct, const LabelMap* labels, const Lim
     });
     while (glGetError() != GL_NO_ERROR) {
     }
-    m_intensity = gl::createTexture(GL_TEXTURE_3D);
-    glTextureStorage3D(m_intensity.id(), 1, GL_R16, dims.x, dims.y, dims.z);
+    m_intensity = gl::createLinearTexture3D(GL_R16, dims.x, dims.y, dims.z);
     gl::checkGlError("allocating the CT texture");
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1); // rows of 2 and 6 bytes per voxel, unpadded
     glTextureSubImage3D(m_intensity.id(), 0, 0, 0, 0, dims.x, dims.y, dims.z, GL_RED, GL_UNSIGNED_SHORT,
                         intensity.data());
-    glTextureParameteri(m_intensity.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTextureParameteri(m_intensity.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
-        glTextureParameteri(m_intensity.id(), wrap, GL_CLAMP_TO_EDGE);
     gl::checkGlError("uploading the CT texture");
-    {
-        const std::vector<std::int16_t> differences = packCentralDifferences(intensity, dims);
-        m_gradient = gl::createTexture(GL_TEXTURE_3D);
-        glTextureStorage3D(m_gradient.id(), 1, GL_RGB16_SNORM, dims.x, dims.y, dims.z);
-        gl::checkGlError("allocating the gradient texture");
-        glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
-        glTextureSubImage3D(m_gradient.id(), 0, 0, 0, 0, dims.x, dims.y, dims.z, GL_RGB, GL_SHORT, differences.data());
-        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-        glTextureParameteri(m_gradient.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-        glTextureParameteri(m_gradient.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
-            glTextureParameteri(m_gradient.id(), wrap, GL_CLAMP_TO_EDGE);
-        gl::checkGlError("uploading the gradient texture");
-    }
+    m_gradient = gl::createLinearTexture3D(GL_RGB16_SNORM, dims.x, dims.y, dims.z);
+    gl::checkGlError("allocating the gradient texture");
+    glTextureSubImage3D(m_gradient.id(), 0, 0, 0, 0, dims.x, dims.y, dims.z, GL_RGB, GL_SHORT,
+                        packCentralDifferences(intensity, dims).data());
+    gl::checkGlError("uploading the gradient texture");
     m_occupancyGrid.build(intensity, labels ? &segments : nullptr, dims);
     m_segmented = labels != nullptr;
     m_labelShare.reset();
@@ -287,10 +278,10 @@ VolumeRenderer::GpuMemory VolumeRenderer::gpuMemory() const
 {
     GpuMemory m;
     m.voxels = std::uint64_t(m_dims.x) * std::uint64_t(m_dims.y) * std::uint64_t(m_dims.z);
-    m.ctBytes = m_intensity ? 2 * m.voxels : 0;
-    m.gradientBytes = m_gradient ? 6 * m.voxels : 0;
-    m.labelBytes = m_labels ? 2 * m.voxels : 0;
-    m.smoothBoundaryBytes = m_labelShare ? 8 * m.voxels : 0;
+    m.ctBytes = m_intensity ? kCtBytesPerVoxel * m.voxels : 0;
+    m.gradientBytes = m_gradient ? kGradientBytesPerVoxel * m.voxels : 0;
+    m.labelBytes = m_labels ? kLabelBytesPerVoxel * m.voxels : 0;
+    m.smoothBoundaryBytes = m_labelShare ? kSmoothBoundaryBytesPerVoxel * m.voxels : 0;
     const glm::ivec3 blocks = m_occupancyGrid.blockDims();
     const std::uint64_t blockCount = std::uint64_t(blocks.x) * std::uint64_t(blocks.y) * std::uint64_t(blocks.z);
     m.blockBytes = (m_occupancy ? blockCount : 0) + (m_blockImportance ? 4 * blockCount : 0);

@@ -8,6 +8,7 @@
 #include <limits>
 #include <optional>
 #include <stdexcept>
+#include <type_traits>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -43,45 +44,34 @@ public:
     // texture(u_intensity, p).r with GL_LINEAR and GL_CLAMP_TO_EDGE.
     double sample(const glm::dvec3& p) const
     {
-        const LinearTaps x = linearTaps(p.x, m_dims.x), y = linearTaps(p.y, m_dims.y), z = linearTaps(p.z, m_dims.z);
-        const auto lerp = [](double a, double b, double w) { return a + (b - a) * w; };
-        const auto row = [&](int j, int k) { return lerp(at(x.i0, j, k), at(x.i1, j, k), x.weight); };
-        const double front = lerp(row(y.i0, z.i0), row(y.i1, z.i0), y.weight);
-        const double back = lerp(row(y.i0, z.i1), row(y.i1, z.i1), y.weight);
-        return lerp(front, back, z.weight);
+        return trilinear(p, [this](std::size_t v) { return m_values[v]; });
     }
 
     // texture(u_gradient, p).xyz: the voxels' packed central differences, filtered like the CT.
     glm::dvec3 differences(const glm::dvec3& p) const
     {
-        const LinearTaps x = linearTaps(p.x, m_dims.x), y = linearTaps(p.y, m_dims.y), z = linearTaps(p.z, m_dims.z);
-        const auto lerp = [](const glm::dvec3& a, const glm::dvec3& b, double w) { return a + (b - a) * w; };
-        const auto row = [&](int j, int k) {
-            return lerp(differenceAt(x.i0, j, k), differenceAt(x.i1, j, k), x.weight);
-        };
-        const glm::dvec3 front = lerp(row(y.i0, z.i0), row(y.i1, z.i0), y.weight);
-        const glm::dvec3 back = lerp(row(y.i0, z.i1), row(y.i1, z.i1), y.weight);
-        return lerp(front, back, z.weight);
+        return trilinear(p, [this](std::size_t v) {
+            return glm::dvec3(m_differences[3 * v], m_differences[3 * v + 1], m_differences[3 * v + 2]);
+        });
     }
 
 private:
-    std::size_t indexOf(int i, int j, int k) const
+    // GL's trilinear filter with clamp-to-edge of the per-voxel values valueAt(voxel index).
+    template <typename ValueAt>
+    std::invoke_result_t<ValueAt, std::size_t> trilinear(const glm::dvec3& p, ValueAt valueAt) const
     {
-        return static_cast<std::size_t>(i) +
-               static_cast<std::size_t>(m_dims.x) *
-                   (static_cast<std::size_t>(j) + static_cast<std::size_t>(m_dims.y) * static_cast<std::size_t>(k));
-    }
-    glm::dvec3 differenceAt(int i, int j, int k) const
-    {
-        const std::size_t v = 3 * indexOf(i, j, k);
-        return {m_differences[v], m_differences[v + 1], m_differences[v + 2]};
-    }
-    double at(int i, int j, int k) const
-    {
-        return m_values[static_cast<std::size_t>(i) +
-                        static_cast<std::size_t>(m_dims.x) *
-                            (static_cast<std::size_t>(j) +
-                             static_cast<std::size_t>(m_dims.y) * static_cast<std::size_t>(k))];
+        const LinearTaps x = linearTaps(p.x, m_dims.x), y = linearTaps(p.y, m_dims.y), z = linearTaps(p.z, m_dims.z);
+        const auto at = [&](int i, int j, int k) {
+            return valueAt(
+                static_cast<std::size_t>(i) +
+                static_cast<std::size_t>(m_dims.x) *
+                    (static_cast<std::size_t>(j) + static_cast<std::size_t>(m_dims.y) * static_cast<std::size_t>(k)));
+        };
+        const auto lerp = [](const auto& a, const auto& b, double w) { return a + (b - a) * w; };
+        const auto row = [&](int j, int k) { return lerp(at(x.i0, j, k), at(x.i1, j, k), x.weight); };
+        const auto front = lerp(row(y.i0, z.i0), row(y.i1, z.i0), y.weight);
+        const auto back = lerp(row(y.i0, z.i1), row(y.i1, z.i1), y.weight);
+        return lerp(front, back, z.weight);
     }
 
     glm::ivec3 m_dims;
