@@ -1186,6 +1186,14 @@ Es wurde nichts geändert.</translation>
         <source>System language</source>
         <translation>Systemsprache</translation>
     </message>
+    <message>
+        <source>Focus lens: %1 shows through what covers it. Drag inside the lens to move it, its rim to resize it.</source>
+        <translation>Fokuslinse: %1 ist durch das Verdeckende hindurch zu sehen. Innen ziehen verschiebt die Linse, am Rand ziehen ändert ihre Größe.</translation>
+    </message>
+    <message>
+        <source>Focus lens: organs and vessels show through skin, muscle and bone. Select a structure (click it or its label) to see it through the organs in front.</source>
+        <translation>Fokuslinse: Organe und Gefäße sind durch Haut, Muskeln und Knochen hindurch zu sehen. Wählen Sie eine Struktur (klicken Sie sie oder ihre Beschriftung an), um sie durch die davor liegenden Organe zu sehen.</translation>
+    </message>
 </context>
 <context>
     <name>ves::OpenDatasetDialog</name>

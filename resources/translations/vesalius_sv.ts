@@ -1186,6 +1186,14 @@ Ingenting ändrades.</translation>
         <source>System language</source>
         <translation>Systemets språk</translation>
     </message>
+    <message>
+        <source>Focus lens: %1 shows through what covers it. Drag inside the lens to move it, its rim to resize it.</source>
+        <translation>Fokuslins: %1 syns genom det som täcker den. Dra inuti linsen för att flytta den, i kanten för att ändra storlek.</translation>
+    </message>
+    <message>
+        <source>Focus lens: organs and vessels show through skin, muscle and bone. Select a structure (click it or its label) to see it through the organs in front.</source>
+        <translation>Fokuslins: organ och kärl syns genom hud, muskler och skelett. Välj en struktur (klicka på den eller dess etikett) för att se den genom organen framför.</translation>
+    </message>
 </context>
 <context>
     <name>ves::OpenDatasetDialog</name>

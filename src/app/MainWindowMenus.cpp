@@ -40,6 +40,7 @@
 #include "app/QuizPanel.hpp"
 #include "app/RenderSettingsPanel.hpp"
 #include "app/SceneCanvas.hpp"
+#include "app/SegmentCaption.hpp"
 #include "app/SliceView.hpp"
 #include "core/io/DatasetCompanions.hpp"
 #include "core/io/SessionFile.hpp"
@@ -130,6 +131,22 @@ void MainWindow::buildMenus()
     m_lensAction->setToolTip(tr("A lens that shows important structures through what covers them; drag inside to "
                                 "move it, drag its rim or Ctrl+wheel to resize (Ctrl+L)"));
     connect(m_lensAction, &QAction::toggled, m_canvas, &SceneCanvas::setLensEnabled);
+    // Turned on by the user: say what the lens shows. Without a selection every organ is focus, so
+    // where an organ lies in front the lens changes little until one behind it is selected.
+    connect(m_lensAction, &QAction::triggered, this, [this](bool on) {
+        if (!on)
+            return;
+        if (m_data && m_scene.selectedSegment > 0)
+            statusBar()->showMessage(
+                tr("Focus lens: %1 shows through what covers it. Drag inside the lens to move it, its rim to resize "
+                   "it.")
+                    .arg(segmentCaption(m_data.get(), m_scene, m_scene.selectedSegment, m_language)),
+                10000);
+        else
+            statusBar()->showMessage(tr("Focus lens: organs and vessels show through skin, muscle and bone. Select a "
+                                        "structure (click it or its label) to see it through the organs in front."),
+                                     10000);
+    });
     toolbar->addAction(m_lensAction);
     m_labelsAction = view->addAction(tr("&Labels"));
     m_labelsAction->setObjectName("labelsAction");

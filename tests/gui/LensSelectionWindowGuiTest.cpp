@@ -8,6 +8,7 @@
 #include <QComboBox>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QStatusBar>
 
 #include <QSortFilterProxyModel>
 #include <QTreeView>
@@ -103,6 +104,22 @@ private slots:
         // Off again: the plain image comes back exactly (no composition setting was left behind).
         m_window->findChild<QAction*>("lensAction")->trigger();
         QCOMPARE(canvas()->renderImage(), without);
+    }
+
+    // Turned on from the toolbar the lens says what it shows: without a selection, how to see a
+    // structure through the organs in front; with one, that this structure shows through.
+    void turningTheLensOnSaysWhatItShows()
+    {
+        QAction* lens = m_window->findChild<QAction*>("lensAction");
+        lens->trigger();
+        QVERIFY2(m_window->statusBar()->currentMessage().contains("Select a structure"),
+                 qPrintable(m_window->statusBar()->currentMessage()));
+        lens->trigger();
+        QVERIFY(!m_window->scene().lens.enabled);
+        m_window->selectSegment(segmentOf("Liver"));
+        lens->trigger();
+        const QString message = m_window->statusBar()->currentMessage();
+        QVERIFY2(message.startsWith("Focus lens: Liver shows through"), qPrintable(message));
     }
 
     void doubleClickSelectsAndFramesTheOrgan()
