@@ -133,12 +133,31 @@ vec3 worldGradient(vec3 p)
 // share of its own label (0..255) in bits 16-23, and in bit 24 the interior flag (the 5x5x5
 // neighbourhood is one label). The second: the central differences of the own share along x, y, z
 // (after - before, 1/255 units), 9 bits each, stored + 255. One fetch gives all of it.
-// A buffer texture in x-fastest voxel order, not a 3D texture: on a software rasterizer a 3D
-// texel fetch costs several times a buffer fetch at a computed index, and the 8 corners' indices
-// share their rows (docs/BENCHMARKS.md, "Smooth boundaries").
+// A buffer texture, not a 3D texture: on a software rasterizer a 3D texel fetch costs several
+// times a buffer fetch at a computed index. The voxels lie in bricks of 8^3 (x fastest inside a
+// brick, then the bricks x fastest; core/raycast/LabelSmoothing.hpp, smoothBrickedIndex), so that a
+// sample's 8 corners mostly share one brick; an index is a sum of one term per axis, and the 8
+// corners' indices share their x terms and their (y, z) sums (docs/BENCHMARKS.md, "Smooth boundaries").
 layout(binding = VES_UNIT_LABEL_SHARE) uniform usamplerBuffer u_labelShare;
 const uint kLabelMask = 0xffffu;
 const uint kInteriorBit = 1u << 24;
+const int kBrickShift = 3; // kSmoothBrickShift
+const int kBrickMask = (1 << kBrickShift) - 1;
+
+// The terms of voxel coordinates lo and hi (per axis) in the bricked index: per axis the
+// brick's stride times the brick, plus the in-brick stride times the voxel in the brick.
+void brickTerms(ivec3 lo, ivec3 hi, out ivec2 xs, out ivec2 ys, out ivec2 zs)
+{
+    ivec3 bricks = (u_dims + kBrickMask) >> kBrickShift;
+    int brickVoxels = 1 << (3 * kBrickShift);
+    ivec3 brickStride = brickVoxels * ivec3(1, bricks.x, bricks.x * bricks.y);
+    ivec3 voxelStride = ivec3(1, 1 << kBrickShift, 1 << (2 * kBrickShift));
+    ivec3 tLo = (lo >> kBrickShift) * brickStride + (lo & kBrickMask) * voxelStride;
+    ivec3 tHi = (hi >> kBrickShift) * brickStride + (hi & kBrickMask) * voxelStride;
+    xs = ivec2(tLo.x, tHi.x);
+    ys = ivec2(tLo.y, tHi.y);
+    zs = ivec2(tLo.z, tHi.z);
+}
 
 // A voxel's share of `segment`: its own share when it has that label, else 1 - its own share
 // (exact where two labels meet).
@@ -171,12 +190,13 @@ LabelSample sampleLabels(vec3 p)
     vec3 c = p * vec3(u_dims) - 0.5;
     ivec3 base = ivec3(floor(c));
     vec3 f = c - vec3(base);
-    // The 8 corners' buffer indices: x of the low and high corners plus the 4 rows' offsets,
-    // clamped to the volume as a 3D texture's edge would be.
+    // The 8 corners' buffer indices: the x terms of the low and high corners plus the 4 rows'
+    // (y, z) terms, clamped to the volume as a 3D texture's edge would be.
     ivec3 lo = clamp(base, ivec3(0), u_dims - 1);
     ivec3 hi = clamp(base + 1, ivec3(0), u_dims - 1);
-    ivec2 xs = ivec2(lo.x, hi.x);
-    ivec4 rows = u_dims.x * (ivec4(lo.y, hi.y, lo.y, hi.y) + u_dims.y * ivec4(lo.z, lo.z, hi.z, hi.z));
+    ivec2 xs, ys, zs;
+    brickTerms(lo, hi, xs, ys, zs);
+    ivec4 rows = ivec4(ys.x, ys.y, ys.x, ys.y) + ivec4(zs.x, zs.x, zs.y, zs.y);
     uvec2 word[8];
     word[0] = texelFetch(u_labelShare, xs.x + rows.x).rg;
     // Inside a structure (the interior bit of the low corner: its 5x5x5 neighbourhood, which holds

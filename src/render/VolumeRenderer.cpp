@@ -20,7 +20,7 @@ namespace {
 
 // What the volume textures take per voxel of the uploaded grid (the budget and gpuMemory): the CT
 // (R16), its central differences (RGB16_SNORM), the label texture (R16UI) and the smooth-boundary
-// words (RG32UI).
+// words (RG32UI, per voxel of the grid padded to whole bricks: smoothBrickedVoxelCount).
 constexpr std::uint64_t kCtBytesPerVoxel = 2, kGradientBytesPerVoxel = 6, kLabelBytesPerVoxel = 2,
                         kSmoothBoundaryBytesPerVoxel = 8;
 
@@ -79,18 +79,18 @@ void VolumeRenderer::setData(const Volume& ct, const LabelMap* labels, const Lim
     glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max3d);
     glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxBufferTexels);
     const glm::ivec3 full = ct.grid.dims;
-    const std::uint64_t bytesPerVoxel =
-        kCtBytesPerVoxel + kGradientBytesPerVoxel + (labels ? kLabelBytesPerVoxel + kSmoothBoundaryBytesPerVoxel : 0);
+    const std::uint64_t bytesPerVoxel = kCtBytesPerVoxel + kGradientBytesPerVoxel + (labels ? kLabelBytesPerVoxel : 0);
     int f = 1;
     const auto fits = [&](int factor) {
         const glm::ivec3 d = (full + factor - 1) / factor;
         const std::uint64_t voxels = std::uint64_t(d.x) * std::uint64_t(d.y) * std::uint64_t(d.z);
-        // The smooth-boundary words are one buffer texel per voxel.
-        const bool bufferFits = !labels || voxels <= std::uint64_t(maxBufferTexels);
-        return d.x <= max3d && d.y <= max3d && d.z <= max3d && bufferFits &&
-               voxels * bytesPerVoxel <= limits.gpuBudgetBytes;
+        // The smooth-boundary words are one buffer texel per voxel of the bricked grid.
+        const std::uint64_t wordTexels = labels ? smoothBrickedVoxelCount(d) : 0;
+        return d.x <= max3d && d.y <= max3d && d.z <= max3d && wordTexels <= std::uint64_t(maxBufferTexels) &&
+               voxels * bytesPerVoxel + wordTexels * kSmoothBoundaryBytesPerVoxel <= limits.gpuBudgetBytes;
     };
-    while (!fits(f))
+    // Downsampled until it fits, or as far as it goes (one voxel: a budget below a brick of words).
+    while (!fits(f) && glm::any(glm::greaterThan(full, glm::ivec3(f))))
         ++f;
     const glm::ivec3 dims = (full + f - 1) / f;
     std::vector<std::uint16_t> intensity(static_cast<std::size_t>(dims.x) * dims.y * dims.z);
@@ -281,7 +281,7 @@ VolumeRenderer::GpuMemory VolumeRenderer::gpuMemory() const
     m.ctBytes = m_intensity ? kCtBytesPerVoxel * m.voxels : 0;
     m.gradientBytes = m_gradient ? kGradientBytesPerVoxel * m.voxels : 0;
     m.labelBytes = m_labels ? kLabelBytesPerVoxel * m.voxels : 0;
-    m.smoothBoundaryBytes = m_labelShare ? kSmoothBoundaryBytesPerVoxel * m.voxels : 0;
+    m.smoothBoundaryBytes = m_labelShare ? kSmoothBoundaryBytesPerVoxel * smoothBrickedVoxelCount(m_dims) : 0;
     const glm::ivec3 blocks = m_occupancyGrid.blockDims();
     const std::uint64_t blockCount = std::uint64_t(blocks.x) * std::uint64_t(blocks.y) * std::uint64_t(blocks.z);
     m.blockBytes = (m_occupancy ? blockCount : 0) + (m_blockImportance ? 4 * blockCount : 0);
@@ -318,7 +318,7 @@ const RayCastProgram& VolumeRenderer::program(const ShaderVariant& variant, bool
 GLuint VolumeRenderer::labelShare()
 {
     if (!m_labelShare) {
-        const std::vector<std::uint32_t> packed = packSmoothLabels(m_labelVoxels, m_dims);
+        const std::vector<std::uint32_t> packed = brickSmoothWords(packSmoothLabels(m_labelVoxels, m_dims), m_dims);
         m_labelShareBuffer = gl::createBuffer();
         glNamedBufferStorage(m_labelShareBuffer.id(), static_cast<GLsizeiptr>(packed.size() * sizeof(std::uint32_t)),
                              packed.data(), 0);

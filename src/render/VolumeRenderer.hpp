@@ -136,7 +136,7 @@ private:
     gl::Texture m_tfSegments;                                // buffer texture over m_tfSegmentBuffer
     gl::Buffer m_tfSegmentBuffer, m_segmentImportanceBuffer; // RGBA32F entries, R32F importances
     std::size_t m_tfSegmentCount = 0, m_segmentImportanceCount = 0;
-    gl::Texture m_labelShare;                 // buffer texture, RG32UI per voxel (x fastest): packSmoothLabels words,
+    gl::Texture m_labelShare;                 // buffer texture, RG32UI per voxel in bricks: brickSmoothWords,
     gl::Buffer m_labelShareBuffer;            // smooth boundaries only; m_labelShareBuffer holds them
     std::vector<std::uint16_t> m_labelVoxels; // the uploaded dense labels
     OccupancyGrid m_occupancyGrid;

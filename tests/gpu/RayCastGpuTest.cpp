@@ -153,19 +153,20 @@ TEST(RayCast, GpuOutOfBudgetVolumesAreDownsampled)
     const Synthetic box = uniformBox();
     VolumeRenderer renderer;
     VolumeRenderer::Limits limits;
-    limits.gpuBudgetBytes = 1000; // 16x10x12 x 18 bytes = 34560 > 1000
+    limits.gpuBudgetBytes = 1000; // 16x10x12 voxels: 51968 bytes (see below) > 1000
     renderer.setData(box.ct, &box.labels, limits);
     EXPECT_GE(renderer.downsampleFactor(), 2);
 }
 
 // The budget counts what a labelled volume takes on the GPU: the CT (2 bytes per voxel), its
-// gradient (6), the label texture (2) and the smooth-boundary words (8); an unlabelled CT 8.
+// gradient (6), the label texture (2) and the smooth-boundary words (8 per voxel of the grid padded
+// to whole 8^3 bricks); an unlabelled CT 8.
 TEST(RayCast, TheGpuBudgetCountsTheSmoothBoundaryWords)
 {
     context();
     const Synthetic box = uniformBox();
     VolumeRenderer::Limits limits;
-    limits.gpuBudgetBytes = 20000; // 16x10x12 voxels: 34560 bytes with labels, 15360 without
+    limits.gpuBudgetBytes = 20000; // 16x10x12 voxels: 1920 x 10 + 16x16x16 x 8 = 51968 bytes with labels, 15360 without
     VolumeRenderer labelled;
     labelled.setData(box.ct, &box.labels, limits);
     EXPECT_GE(labelled.downsampleFactor(), 2);
@@ -175,7 +176,7 @@ TEST(RayCast, TheGpuBudgetCountsTheSmoothBoundaryWords)
 }
 
 // gpuMemory() against the sizes worked out by hand for a 16x10x12 box (1920 voxels, 2x2x2 blocks of
-// 8 voxels) rendered into 32x32 pixels.
+// 8 voxels; the smooth-boundary words padded to 2x2x2 bricks of 8^3 voxels) rendered into 32x32 pixels.
 TEST(RayCast, GpuMemoryCountsEachTextureOfTheFrame)
 {
     context();
@@ -200,7 +201,7 @@ TEST(RayCast, GpuMemoryCountsEachTextureOfTheFrame)
     scene.settings.smoothBoundaries = true;
     renderer.render(scene, target.target());
     m = renderer.gpuMemory();
-    EXPECT_EQ(m.smoothBoundaryBytes, 8u * 1920);
+    EXPECT_EQ(m.smoothBoundaryBytes, 8u * 16 * 16 * 16);
     EXPECT_EQ(m.totalBytes(), m.ctBytes + m.gradientBytes + m.labelBytes + m.smoothBoundaryBytes + m.blockBytes +
                                   m.pixelBytes + m.tfBytes);
     VolumeRenderer unlabelled;

@@ -141,4 +141,54 @@ std::vector<std::uint32_t> packSmoothLabels(const std::vector<std::uint16_t>& la
     return packed;
 }
 
+glm::ivec3 smoothBrickCounts(const glm::ivec3& dims)
+{
+    return (dims + (kSmoothBrickVoxels - 1)) / kSmoothBrickVoxels;
+}
+
+std::uint64_t smoothBrickedVoxelCount(const glm::ivec3& dims)
+{
+    const glm::ivec3 bricks = smoothBrickCounts(dims);
+    return std::uint64_t(bricks.x) * std::uint64_t(bricks.y) * std::uint64_t(bricks.z) *
+           std::uint64_t(kSmoothBrickVoxels * kSmoothBrickVoxels * kSmoothBrickVoxels);
+}
+
+std::uint64_t smoothBrickTerm(int axis, int v, const glm::ivec3& dims)
+{
+    constexpr std::uint64_t brickVoxels = kSmoothBrickVoxels * kSmoothBrickVoxels * kSmoothBrickVoxels;
+    const glm::ivec3 bricks = smoothBrickCounts(dims);
+    // Per axis: the stride of a whole brick and of one voxel inside a brick.
+    const std::uint64_t brickStride[3] = {brickVoxels, brickVoxels * std::uint64_t(bricks.x),
+                                          brickVoxels * std::uint64_t(bricks.x) * std::uint64_t(bricks.y)};
+    const std::uint64_t voxelStride[3] = {1, kSmoothBrickVoxels, kSmoothBrickVoxels * kSmoothBrickVoxels};
+    return std::uint64_t(v >> kSmoothBrickShift) * brickStride[axis] +
+           std::uint64_t(v & (kSmoothBrickVoxels - 1)) * voxelStride[axis];
+}
+
+std::uint64_t smoothBrickedIndex(const glm::ivec3& v, const glm::ivec3& dims)
+{
+    return smoothBrickTerm(0, v.x, dims) + smoothBrickTerm(1, v.y, dims) + smoothBrickTerm(2, v.z, dims);
+}
+
+std::vector<std::uint32_t> brickSmoothWords(const std::vector<std::uint32_t>& words, const glm::ivec3& dims)
+{
+    if (dims.x <= 0 || dims.y <= 0 || dims.z <= 0 ||
+        words.size() != 2 * static_cast<std::size_t>(dims.x) * static_cast<std::size_t>(dims.y) * dims.z)
+        throw std::invalid_argument("brickSmoothWords: word count does not match the dimensions");
+    std::vector<std::uint32_t> bricked(2 * smoothBrickedVoxelCount(dims), 0u);
+    parallelFor(0, dims.z, [&](int z0, int z1) {
+        for (int z = z0; z < z1; ++z)
+            for (int y = 0; y < dims.y; ++y) {
+                const std::uint64_t yz = smoothBrickTerm(1, y, dims) + smoothBrickTerm(2, z, dims);
+                const std::size_t row = static_cast<std::size_t>(dims.x) * (y + static_cast<std::size_t>(dims.y) * z);
+                for (int x = 0; x < dims.x; ++x) {
+                    const std::size_t to = static_cast<std::size_t>(smoothBrickTerm(0, x, dims) + yz);
+                    bricked[2 * to] = words[2 * (row + x)];
+                    bricked[2 * to + 1] = words[2 * (row + x) + 1];
+                }
+            }
+    });
+    return bricked;
+}
+
 } // namespace ves

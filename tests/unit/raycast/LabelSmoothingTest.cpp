@@ -208,3 +208,53 @@ TEST(LabelSmoothing, SecondWordHoldsOwnShareDifferences)
         EXPECT_EQ(smoothShareDifference(word, 0), -kSmoothDifferenceOffset);
     }
 }
+
+// The GPU's bricked order against indices worked out by hand: a 10x9x17 grid is 2x2x3 bricks of
+// 8^3 voxels (6144 slots); voxel (9, 8, 16) is voxel (1, 0, 0) of brick (1, 1, 2), the 11th brick.
+TEST(LabelSmoothing, BrickedIndexMatchesHandWorkedIndices)
+{
+    const glm::ivec3 dims(10, 9, 17);
+    EXPECT_EQ(smoothBrickCounts(dims), glm::ivec3(2, 2, 3));
+    EXPECT_EQ(smoothBrickedVoxelCount(dims), 6144u);
+    EXPECT_EQ(smoothBrickedIndex({0, 0, 0}, dims), 0u);
+    EXPECT_EQ(smoothBrickedIndex({3, 5, 7}, dims), 3u + 8 * 5 + 64 * 7);
+    EXPECT_EQ(smoothBrickedIndex({8, 0, 0}, dims), 512u);
+    EXPECT_EQ(smoothBrickedIndex({0, 8, 0}, dims), 2u * 512);
+    EXPECT_EQ(smoothBrickedIndex({0, 0, 8}, dims), 4u * 512);
+    EXPECT_EQ(smoothBrickedIndex({9, 8, 16}, dims), (1u + 2 * (1 + 2 * 2)) * 512 + 1);
+    EXPECT_EQ(smoothBrickedVoxelCount({16, 16, 8}), 16u * 16 * 8); // whole bricks: no padding
+    EXPECT_EQ(smoothBrickedVoxelCount({1, 1, 1}), 512u);
+}
+
+// brickSmoothWords moves each voxel's two words to its bricked slot, fills the padding with 0 and
+// refuses a word count that does not match the grid.
+TEST(LabelSmoothing, BrickedWordsArePackedWordsPermuted)
+{
+    const glm::ivec3 dims(10, 9, 17);
+    std::vector<std::uint16_t> labels(static_cast<std::size_t>(dims.x) * dims.y * dims.z);
+    for (std::size_t i = 0; i < labels.size(); ++i)
+        labels[i] = static_cast<std::uint16_t>((i * 7919u) % 5u); // many boundaries, every word different
+    const std::vector<std::uint32_t> words = packSmoothLabels(labels, dims);
+    const std::vector<std::uint32_t> bricked = brickSmoothWords(words, dims);
+    ASSERT_EQ(bricked.size(), 2 * smoothBrickedVoxelCount(dims));
+    std::vector<bool> used(smoothBrickedVoxelCount(dims), false);
+    for (int z = 0; z < dims.z; ++z)
+        for (int y = 0; y < dims.y; ++y)
+            for (int x = 0; x < dims.x; ++x) {
+                const std::size_t from = static_cast<std::size_t>(x + dims.x * (y + dims.y * z));
+                const std::uint64_t to = smoothBrickedIndex({x, y, z}, dims);
+                ASSERT_LT(to, used.size());
+                EXPECT_FALSE(used[to]) << "two voxels in one slot at " << x << "," << y << "," << z;
+                used[to] = true;
+                EXPECT_EQ(bricked[2 * to], words[2 * from]);
+                EXPECT_EQ(bricked[2 * to + 1], words[2 * from + 1]);
+            }
+    for (std::size_t slot = 0; slot < used.size(); ++slot)
+        if (!used[slot]) {
+            EXPECT_EQ(bricked[2 * slot], 0u);
+            EXPECT_EQ(bricked[2 * slot + 1], 0u);
+        }
+    EXPECT_THROW(brickSmoothWords(std::vector<std::uint32_t>(words.begin() + 2, words.end()), dims),
+                 std::invalid_argument);
+    EXPECT_THROW(brickSmoothWords({}, {0, 1, 1}), std::invalid_argument);
+}
