@@ -115,7 +115,7 @@ public:
     void classification(GLuint tf, int rowsPerLayer, GLuint tfSegments);
     // SEGMENTED without SMOOTH_BOUNDARIES: the dense segment index per voxel (R16UI, 3D).
     void nearestLabels(GLuint labels);
-    // SMOOTH_BOUNDARIES: the packSmoothLabels words per voxel, in bricks (brickSmoothWords; RG32UI buffer texture).
+    // SMOOTH_BOUNDARIES: the packSmoothLabels words per voxel, in bricks (SmoothWordOrder::Bricked; RG32UI buffer texture).
     void smoothBoundaries(GLuint labelShare);
     // NEEDS_GRADIENT: the CT's central differences per voxel (RGB16_SNORM, core/raycast/GradientField),
     // texture-space gradient to world gradient (inverse transpose of the direction matrix) and the

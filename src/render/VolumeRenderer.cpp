@@ -86,7 +86,8 @@ void VolumeRenderer::setData(const Volume& ct, const LabelMap* labels, const Lim
         const std::uint64_t voxels = std::uint64_t(d.x) * std::uint64_t(d.y) * std::uint64_t(d.z);
         // The smooth-boundary words are one buffer texel per voxel of the bricked grid.
         const std::uint64_t wordTexels = labels ? smoothBrickedVoxelCount(d) : 0;
-        return d.x <= max3d && d.y <= max3d && d.z <= max3d && wordTexels <= std::uint64_t(maxBufferTexels) &&
+        return d.x <= max3d && d.y <= max3d && d.z <= max3d &&
+               wordTexels <= std::uint64_t(std::max<GLint>(maxBufferTexels, 0)) &&
                voxels * bytesPerVoxel + wordTexels * kSmoothBoundaryBytesPerVoxel <= limits.gpuBudgetBytes;
     };
     // Downsampled until it fits, or as far as it goes (one voxel: a budget below a brick of words).
@@ -318,7 +319,7 @@ const RayCastProgram& VolumeRenderer::program(const ShaderVariant& variant, bool
 GLuint VolumeRenderer::labelShare()
 {
     if (!m_labelShare) {
-        const std::vector<std::uint32_t> packed = brickSmoothWords(packSmoothLabels(m_labelVoxels, m_dims), m_dims);
+        const std::vector<std::uint32_t> packed = packSmoothLabels(m_labelVoxels, m_dims, SmoothWordOrder::Bricked);
         m_labelShareBuffer = gl::createBuffer();
         glNamedBufferStorage(m_labelShareBuffer.id(), static_cast<GLsizeiptr>(packed.size() * sizeof(std::uint32_t)),
                              packed.data(), 0);

@@ -54,7 +54,9 @@ class VolumeRenderer {
 public:
     struct Limits {
         // Volume textures together (the CT, its gradient, labels, smooth-boundary words): 2 GiB
-        // holds a 512 x 512 x 400 CT with its labels at full resolution (18 bytes per voxel).
+        // holds a 512 x 512 x 400 CT with its labels at full resolution (18 bytes per voxel). A
+        // volume is downsampled until it fits, or to one voxel: a labelled one never fits below
+        // 4106 bytes (one 8^3 brick of smooth-boundary words and one voxel's 10 bytes).
         std::uint64_t gpuBudgetBytes = std::uint64_t(2048) << 20;
     };
 
@@ -136,7 +138,7 @@ private:
     gl::Texture m_tfSegments;                                // buffer texture over m_tfSegmentBuffer
     gl::Buffer m_tfSegmentBuffer, m_segmentImportanceBuffer; // RGBA32F entries, R32F importances
     std::size_t m_tfSegmentCount = 0, m_segmentImportanceCount = 0;
-    gl::Texture m_labelShare;                 // buffer texture, RG32UI per voxel in bricks: brickSmoothWords,
+    gl::Texture m_labelShare;                 // buffer texture, RG32UI per voxel in bricks (SmoothWordOrder::Bricked),
     gl::Buffer m_labelShareBuffer;            // smooth boundaries only; m_labelShareBuffer holds them
     std::vector<std::uint16_t> m_labelVoxels; // the uploaded dense labels
     OccupancyGrid m_occupancyGrid;

@@ -151,11 +151,18 @@ TEST(RayCast, GpuOutOfBudgetVolumesAreDownsampled)
 {
     context();
     const Synthetic box = uniformBox();
-    VolumeRenderer renderer;
     VolumeRenderer::Limits limits;
-    limits.gpuBudgetBytes = 1000; // 16x10x12 voxels: 51968 bytes (see below) > 1000
-    renderer.setData(box.ct, &box.labels, limits);
-    EXPECT_GE(renderer.downsampleFactor(), 2);
+    // 16x10x12 voxels take 51968 bytes (see below); halved, 8x5x6 take 240 x 10 + one brick of
+    // words, 512 x 8: 6496.
+    limits.gpuBudgetBytes = 8000;
+    VolumeRenderer halved;
+    halved.setData(box.ct, &box.labels, limits);
+    EXPECT_EQ(halved.downsampleFactor(), 2);
+    // Below one brick of words nothing fits: downsampled as far as it goes, to one voxel.
+    limits.gpuBudgetBytes = 1000;
+    VolumeRenderer smallest;
+    smallest.setData(box.ct, &box.labels, limits);
+    EXPECT_EQ(smallest.downsampleFactor(), 16);
 }
 
 // The budget counts what a labelled volume takes on the GPU: the CT (2 bytes per voxel), its
@@ -173,6 +180,11 @@ TEST(RayCast, TheGpuBudgetCountsTheSmoothBoundaryWords)
     VolumeRenderer unlabelled;
     unlabelled.setData(box.ct, nullptr, limits);
     EXPECT_EQ(unlabelled.downsampleFactor(), 1);
+    // The padding counts: unpadded, the words would take 1920 x 8 and the box 34560 bytes.
+    limits.gpuBudgetBytes = 40000;
+    VolumeRenderer padded;
+    padded.setData(box.ct, &box.labels, limits);
+    EXPECT_EQ(padded.downsampleFactor(), 2);
 }
 
 // gpuMemory() against the sizes worked out by hand for a 16x10x12 box (1920 voxels, 2x2x2 blocks of

@@ -1,6 +1,7 @@
 #include "core/raycast/LabelSmoothing.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <stdexcept>
 
@@ -103,7 +104,8 @@ std::vector<std::uint8_t> ownLabelShare(const std::vector<std::uint16_t>& labels
     return ownLabelShare(labels, dims, uniformMasks(labels, dims, false));
 }
 
-std::vector<std::uint32_t> packSmoothLabels(const std::vector<std::uint16_t>& labels, const glm::ivec3& dims)
+std::vector<std::uint32_t> packSmoothLabels(const std::vector<std::uint16_t>& labels, const glm::ivec3& dims,
+                                            SmoothWordOrder order)
 {
     checkGrid(labels, dims, "packSmoothLabels");
     // Radius 2: the 3x3x3 neighbours' own 3x3x3 neighbourhoods all lie in the 5x5x5 box.
@@ -113,15 +115,23 @@ std::vector<std::uint32_t> packSmoothLabels(const std::vector<std::uint16_t>& la
         return static_cast<std::size_t>(x) +
                static_cast<std::size_t>(dims.x) * (static_cast<std::size_t>(y) + static_cast<std::size_t>(dims.y) * z);
     };
-    std::vector<std::uint32_t> packed(2 * labels.size());
+    const bool bricked = order == SmoothWordOrder::Bricked;
+    std::vector<std::uint32_t> packed(bricked ? 2 * smoothBrickedVoxelCount(dims) : 2 * labels.size(), 0u);
+    // The bricked index's x terms, once (its y and z terms once per row).
+    std::vector<std::size_t> xTerms(static_cast<std::size_t>(dims.x));
+    for (int x = 0; x < dims.x; ++x)
+        xTerms[static_cast<std::size_t>(x)] = bricked ? static_cast<std::size_t>(smoothBrickTerm(0, x, dims)) : 0;
     parallelFor(0, dims.z, [&](int z0, int z1) {
         for (int z = z0; z < z1; ++z)
-            for (int y = 0; y < dims.y; ++y)
+            for (int y = 0; y < dims.y; ++y) {
+                const std::size_t yzTerm =
+                    bricked ? static_cast<std::size_t>(smoothBrickTerm(1, y, dims) + smoothBrickTerm(2, z, dims)) : 0;
                 for (int x = 0; x < dims.x; ++x) {
                     const std::size_t i = index(x, y, z);
+                    const std::size_t to = bricked ? xTerms[static_cast<std::size_t>(x)] + yzTerm : i;
                     const std::uint16_t own = labels[i];
-                    packed[2 * i] = own | (static_cast<std::uint32_t>(share[i]) << kSmoothShareShift) |
-                                    ((masks[i] & kUniform2) ? kSmoothInteriorBit : 0u);
+                    packed[2 * to] = own | (static_cast<std::uint32_t>(share[i]) << kSmoothShareShift) |
+                                     ((masks[i] & kUniform2) ? kSmoothInteriorBit : 0u);
                     // The share of this voxel's label at a neighbour (clamped at the faces), 0..255.
                     const auto ownShareAt = [&](int xn, int yn, int zn) {
                         const std::size_t n = index(std::clamp(xn, 0, dims.x - 1), std::clamp(yn, 0, dims.y - 1),
@@ -135,8 +145,9 @@ std::vector<std::uint32_t> packSmoothLabels(const std::vector<std::uint16_t>& la
                     for (int a = 0; a < 3; ++a)
                         word |= static_cast<std::uint32_t>(difference[a] + kSmoothDifferenceOffset)
                                 << (kSmoothDifferenceBits * a);
-                    packed[2 * i + 1] = word;
+                    packed[2 * to + 1] = word;
                 }
+            }
     });
     return packed;
 }
@@ -155,6 +166,7 @@ std::uint64_t smoothBrickedVoxelCount(const glm::ivec3& dims)
 
 std::uint64_t smoothBrickTerm(int axis, int v, const glm::ivec3& dims)
 {
+    assert(axis >= 0 && axis < 3);
     constexpr std::uint64_t brickVoxels = kSmoothBrickVoxels * kSmoothBrickVoxels * kSmoothBrickVoxels;
     const glm::ivec3 bricks = smoothBrickCounts(dims);
     // Per axis: the stride of a whole brick and of one voxel inside a brick.
@@ -168,27 +180,6 @@ std::uint64_t smoothBrickTerm(int axis, int v, const glm::ivec3& dims)
 std::uint64_t smoothBrickedIndex(const glm::ivec3& v, const glm::ivec3& dims)
 {
     return smoothBrickTerm(0, v.x, dims) + smoothBrickTerm(1, v.y, dims) + smoothBrickTerm(2, v.z, dims);
-}
-
-std::vector<std::uint32_t> brickSmoothWords(const std::vector<std::uint32_t>& words, const glm::ivec3& dims)
-{
-    if (dims.x <= 0 || dims.y <= 0 || dims.z <= 0 ||
-        words.size() != 2 * static_cast<std::size_t>(dims.x) * static_cast<std::size_t>(dims.y) * dims.z)
-        throw std::invalid_argument("brickSmoothWords: word count does not match the dimensions");
-    std::vector<std::uint32_t> bricked(2 * smoothBrickedVoxelCount(dims), 0u);
-    parallelFor(0, dims.z, [&](int z0, int z1) {
-        for (int z = z0; z < z1; ++z)
-            for (int y = 0; y < dims.y; ++y) {
-                const std::uint64_t yz = smoothBrickTerm(1, y, dims) + smoothBrickTerm(2, z, dims);
-                const std::size_t row = static_cast<std::size_t>(dims.x) * (y + static_cast<std::size_t>(dims.y) * z);
-                for (int x = 0; x < dims.x; ++x) {
-                    const std::size_t to = static_cast<std::size_t>(smoothBrickTerm(0, x, dims) + yz);
-                    bricked[2 * to] = words[2 * (row + x)];
-                    bricked[2 * to + 1] = words[2 * (row + x) + 1];
-                }
-            }
-    });
-    return bricked;
 }
 
 } // namespace ves

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 
@@ -209,33 +210,36 @@ TEST(LabelSmoothing, SecondWordHoldsOwnShareDifferences)
     }
 }
 
-// The GPU's bricked order against indices worked out by hand: a 10x9x17 grid is 2x2x3 bricks of
-// 8^3 voxels (6144 slots); voxel (9, 8, 16) is voxel (1, 0, 0) of brick (1, 1, 2), the 11th brick.
+// The GPU's bricked order against indices worked out by hand: a 20x9x17 grid is 3x2x3 bricks of
+// 8^3 voxels (9216 slots; different brick counts along x and y, so that a stride taken from the
+// wrong axis shows); voxel (19, 8, 16) is voxel (3, 0, 0) of brick (2, 1, 2), brick 17.
 TEST(LabelSmoothing, BrickedIndexMatchesHandWorkedIndices)
 {
-    const glm::ivec3 dims(10, 9, 17);
-    EXPECT_EQ(smoothBrickCounts(dims), glm::ivec3(2, 2, 3));
-    EXPECT_EQ(smoothBrickedVoxelCount(dims), 6144u);
+    const glm::ivec3 dims(20, 9, 17);
+    EXPECT_EQ(smoothBrickCounts(dims), glm::ivec3(3, 2, 3));
+    EXPECT_EQ(smoothBrickedVoxelCount(dims), 9216u);
     EXPECT_EQ(smoothBrickedIndex({0, 0, 0}, dims), 0u);
     EXPECT_EQ(smoothBrickedIndex({3, 5, 7}, dims), 3u + 8 * 5 + 64 * 7);
     EXPECT_EQ(smoothBrickedIndex({8, 0, 0}, dims), 512u);
-    EXPECT_EQ(smoothBrickedIndex({0, 8, 0}, dims), 2u * 512);
-    EXPECT_EQ(smoothBrickedIndex({0, 0, 8}, dims), 4u * 512);
-    EXPECT_EQ(smoothBrickedIndex({9, 8, 16}, dims), (1u + 2 * (1 + 2 * 2)) * 512 + 1);
+    EXPECT_EQ(smoothBrickedIndex({0, 8, 0}, dims), 3u * 512);
+    EXPECT_EQ(smoothBrickedIndex({0, 0, 8}, dims), 6u * 512);
+    EXPECT_EQ(smoothBrickedIndex({19, 8, 16}, dims), (2u + 3 * (1 + 2 * 2)) * 512 + 3);
+    EXPECT_EQ(smoothBrickedIndex({12, 3, 9}, dims), (1u + 3 * (0 + 2 * 1)) * 512 + 4 + 8 * 3 + 64 * 1);
     EXPECT_EQ(smoothBrickedVoxelCount({16, 16, 8}), 16u * 16 * 8); // whole bricks: no padding
     EXPECT_EQ(smoothBrickedVoxelCount({1, 1, 1}), 512u);
 }
 
-// brickSmoothWords moves each voxel's two words to its bricked slot, fills the padding with 0 and
-// refuses a word count that does not match the grid.
-TEST(LabelSmoothing, BrickedWordsArePackedWordsPermuted)
+// The bricked words are the x-fastest words, each voxel's two moved to its bricked slot, the
+// padding 0; both orders refuse a label count that does not match the grid.
+TEST(LabelSmoothing, BrickedWordsAreTheXFastestWordsPermuted)
 {
-    const glm::ivec3 dims(10, 9, 17);
+    const glm::ivec3 dims(20, 9, 17);
     std::vector<std::uint16_t> labels(static_cast<std::size_t>(dims.x) * dims.y * dims.z);
     for (std::size_t i = 0; i < labels.size(); ++i)
         labels[i] = static_cast<std::uint16_t>((i * 7919u) % 5u); // many boundaries, every word different
     const std::vector<std::uint32_t> words = packSmoothLabels(labels, dims);
-    const std::vector<std::uint32_t> bricked = brickSmoothWords(words, dims);
+    const std::vector<std::uint32_t> bricked = packSmoothLabels(labels, dims, SmoothWordOrder::Bricked);
+    ASSERT_EQ(words.size(), 2 * labels.size());
     ASSERT_EQ(bricked.size(), 2 * smoothBrickedVoxelCount(dims));
     std::vector<bool> used(smoothBrickedVoxelCount(dims), false);
     for (int z = 0; z < dims.z; ++z)
@@ -254,7 +258,7 @@ TEST(LabelSmoothing, BrickedWordsArePackedWordsPermuted)
             EXPECT_EQ(bricked[2 * slot], 0u);
             EXPECT_EQ(bricked[2 * slot + 1], 0u);
         }
-    EXPECT_THROW(brickSmoothWords(std::vector<std::uint32_t>(words.begin() + 2, words.end()), dims),
-                 std::invalid_argument);
-    EXPECT_THROW(brickSmoothWords({}, {0, 1, 1}), std::invalid_argument);
+    labels.pop_back();
+    EXPECT_THROW(packSmoothLabels(labels, dims, SmoothWordOrder::Bricked), std::invalid_argument);
+    EXPECT_THROW(packSmoothLabels({}, {0, 1, 1}, SmoothWordOrder::Bricked), std::invalid_argument);
 }
