@@ -129,20 +129,75 @@ vec3 worldGradient(vec3 p)
 // the surface normal) ---
 
 #if defined(SMOOTH_BOUNDARIES)
-// Per voxel (core/LabelSmoothing.hpp), two words. The first: dense label in bits 0-15, its blurred
-// share of its own label (0..255) in bits 16-23, and in bit 24 the interior flag (the 5x5x5
-// neighbourhood is one label). The second: the central differences of the own share along x, y, z
-// (after - before, 1/255 units), 9 bits each, stored + 255. One fetch gives all of it.
+// Per voxel (core/raycast/LabelSmoothing.hpp): the dense label, its blurred share of its own label, the interior flag
+// (the 5x5x5 neighbourhood is one label) and the central differences of the own share along x, y, z, in one of two
+// formats. Compact (the default; dense labels below 512): one word per voxel, and a texel holds the voxel's word and
+// its +x neighbour's, so that 4 fetches give the 8 corners. SMOOTH_WIDE_WORDS (more labels): a texel holds the
+// voxel's two words, 8 fetches for the 8 corners. SmoothWord is one voxel's words; smoothLabel, smoothOwnShare,
+// smoothInterior and smoothDifferences read them.
 // A buffer texture, not a 3D texture: on a software rasterizer a 3D texel fetch costs several
 // times a buffer fetch at a computed index. The voxels lie in bricks of 8^3 (x fastest inside a
 // brick, then the bricks x fastest; core/raycast/LabelSmoothing.hpp, smoothBrickedIndex), so that a
 // sample's 8 corners mostly share one brick; an index is a sum of one term per axis, and the 8
 // corners' indices share their x terms and their (y, z) sums (docs/BENCHMARKS.md, "Smooth boundaries").
 layout(binding = VES_UNIT_LABEL_SHARE) uniform usamplerBuffer u_labelShare;
-const uint kLabelMask = 0xffffu;
-const uint kInteriorBit = 1u << 24;
 const int kBrickShift = 3; // kSmoothBrickShift
 const int kBrickMask = (1 << kBrickShift) - 1;
+
+#if defined(SMOOTH_WIDE_WORDS)
+#define SmoothWord uvec2
+const uint kLabelMask = 0xffffu;   // kSmoothLabelMask
+const uint kInteriorBit = 1u << 24; // kSmoothInteriorBit
+
+uint smoothLabel(uvec2 word)
+{
+    return word.x & kLabelMask;
+}
+
+float smoothOwnShare(uvec2 word)
+{
+    return float((word.x >> 16u) & 0xffu) / 255.0;
+}
+
+bool smoothInterior(uvec2 word)
+{
+    return (word.x & kInteriorBit) != 0u;
+}
+
+// In 1/255 units: 9 bits per axis, stored + 255.
+vec3 smoothDifferences(uvec2 word)
+{
+    return vec3(uvec3(word.y, word.y >> 9u, word.y >> 18u) & uvec3(0x1ffu)) - 255.0;
+}
+#else
+#define SmoothWord uint
+const uint kLabelMask = 0x1ffu;  // kCompactLabelMask
+const uint kInteriorCode = 31u;  // kCompactInteriorCode
+
+uint smoothLabel(uint word)
+{
+    return word & kLabelMask;
+}
+
+// The share code (bits 9-13) back to the share: round((code + 35) * 255 / 64), within 140..255 (compactShare).
+float smoothOwnShare(uint word)
+{
+    int code = int((word >> 9u) & 31u);
+    return float(clamp(((code + 35) * 255 + 32) >> 6, 140, 255)) / 255.0;
+}
+
+bool smoothInterior(uint word)
+{
+    return ((word >> 9u) & 31u) == kInteriorCode;
+}
+
+// In 1/255 units: 6 bits per axis from bit 14, two's complement, in steps of 255/31 (each field shifted to the top,
+// then arithmetically down).
+vec3 smoothDifferences(uint word)
+{
+    return vec3(ivec3(int(word << 12u), int(word << 6u), int(word)) >> 26) * (255.0 / 31.0);
+}
+#endif
 
 // The terms of voxel coordinates lo and hi (per axis) in the bricked index: per axis the
 // brick's stride times the brick, plus the in-brick stride times the voxel in the brick.
@@ -159,17 +214,18 @@ void brickTerms(ivec3 lo, ivec3 hi, out ivec2 xs, out ivec2 ys, out ivec2 zs)
     zs = ivec2(tLo.z, tHi.z);
 }
 
-// A voxel's share of `segment`: its own share when it has that label, else 1 - its own share
-// (exact where two labels meet).
-float shareOf(uint labelWord, uint segment)
+// The two corners of row `row` (0..3: y then z low or high) around a sample, low x then high x. Compact: one texel
+// holds both, except left of the volume (base x -1), where both corners are voxel 0 (clamped, as a 3D texture's edge).
+void fetchCornerRow(ivec2 xs, int row, bool leftOfVolume, out SmoothWord low, out SmoothWord high)
 {
-    float own = float((labelWord >> 16u) & 0xffu) / 255.0;
-    return (labelWord & kLabelMask) == segment ? own : 1.0 - own;
-}
-
-vec3 shareDifferences(uint differenceWord)
-{
-    return vec3(uvec3(differenceWord, differenceWord >> 9u, differenceWord >> 18u) & uvec3(0x1ffu)) - 255.0;
+#if defined(SMOOTH_WIDE_WORDS)
+    low = texelFetch(u_labelShare, xs.x + row).rg;
+    high = texelFetch(u_labelShare, xs.y + row).rg;
+#else
+    uvec2 pair = texelFetch(u_labelShare, xs.x + row).rg;
+    low = pair.x;
+    high = leftOfVolume ? pair.x : pair.y;
+#endif
 }
 
 // The label field around a sample: the segment with the largest trilinear weight among the 8
@@ -197,22 +253,23 @@ LabelSample sampleLabels(vec3 p)
     ivec2 xs, ys, zs;
     brickTerms(lo, hi, xs, ys, zs);
     ivec4 rows = ivec4(ys.x, ys.y, ys.x, ys.y) + ivec4(zs.x, zs.x, zs.y, zs.y);
-    uvec2 word[8];
-    word[0] = texelFetch(u_labelShare, xs.x + rows.x).rg;
-    // Inside a structure (the interior bit of the low corner: its 5x5x5 neighbourhood, which holds
+    bool leftOfVolume = base.x < 0;
+    SmoothWord word[8];
+    fetchCornerRow(xs, rows.x, leftOfVolume, word[0], word[1]);
+    // Inside a structure (the interior flag of the low corner: its 5x5x5 neighbourhood, which holds
     // the 3x3x3 neighbourhood of every corner, is one label) the 8 corners all have its label with
-    // share 1 and share differences 0: one fetch gives what the 8 would.
-    if ((word[0].x & kInteriorBit) != 0u) {
-        s.segment = int(word[0].x & kLabelMask);
+    // share 1 and share differences 0: the first row gives what the 4 would.
+    if (smoothInterior(word[0])) {
+        s.segment = int(smoothLabel(word[0]));
         s.membership = 1.0;
         s.gradient = vec3(0.0);
         return s;
     }
+    for (int r = 1; r < 4; ++r)
+        fetchCornerRow(xs, rows[r], leftOfVolume, word[2 * r], word[2 * r + 1]);
     float weights[8];
     for (int i = 0; i < 8; ++i) {
         ivec3 o = ivec3(i & 1, (i >> 1) & 1, (i >> 2) & 1);
-        if (i > 0)
-            word[i] = texelFetch(u_labelShare, xs[i & 1] + rows[i >> 1]).rg;
         vec3 w = mix(1.0 - f, f, vec3(o));
         weights[i] = w.x * w.y * w.z;
     }
@@ -221,20 +278,23 @@ LabelSample sampleLabels(vec3 p)
     for (int i = 0; i < 8; ++i) {
         float weight = 0.0;
         for (int j = 0; j < 8; ++j)
-            weight += (word[j].x & kLabelMask) == (word[i].x & kLabelMask) ? weights[j] : 0.0;
+            weight += smoothLabel(word[j]) == smoothLabel(word[i]) ? weights[j] : 0.0;
         if (weight > bestWeight) {
             bestWeight = weight;
-            best = word[i].x & kLabelMask;
+            best = smoothLabel(word[i]);
         }
     }
     s.segment = int(best);
-    s.membership = 0.0;
+    // A corner's share of `best` is 0.5 + (own - 0.5) at a corner of that label, 0.5 - (own - 0.5) elsewhere; its
+    // difference is negated likewise: one signed weight per corner serves both.
+    float excess = 0.0;
     vec3 g = vec3(0.0);
     for (int i = 0; i < 8; ++i) {
-        s.membership += weights[i] * shareOf(word[i].x, best);
-        float sign = (word[i].x & kLabelMask) == best ? 1.0 : -1.0;
-        g += (weights[i] * sign) * shareDifferences(word[i].y);
+        float signedWeight = smoothLabel(word[i]) == best ? weights[i] : -weights[i];
+        excess += signedWeight * (smoothOwnShare(word[i]) - 0.5);
+        g += signedWeight * smoothDifferences(word[i]);
     }
+    s.membership = 0.5 + excess;
     s.gradient = g * (0.5 / 255.0) * vec3(u_dims);
     return s;
 }

@@ -190,15 +190,19 @@ constexpr UnitSpec kImages[] = {
     {VES_IMAGE_ID, "u_idImage", computeWithId},
 };
 
-gl::Program linkVariant(const ShaderVariant& variant, bool compute, GLuint fullscreenVertex)
+gl::Program linkVariant(const ShaderVariant& variant, bool compute, GLuint fullscreenVertex,
+                        SmoothWordFormat smoothWords)
 {
     if (const std::string why = variant.invalidReason(); !why.empty())
         throw std::runtime_error("invalid shader variant " + variant.name() + ": " + why);
+    std::vector<std::string> defines = variant.defines();
+    if (variant.has(kSmoothBoundaries) && smoothWords == SmoothWordFormat::Wide)
+        defines.emplace_back("SMOOTH_WIDE_WORDS");
     if (compute) {
-        const gl::Shader stage = compileShader(GL_COMPUTE_SHADER, "raycast.comp", variant.defines());
+        const gl::Shader stage = compileShader(GL_COMPUTE_SHADER, "raycast.comp", defines);
         return linkProgram({stage.id()}, "raycast.comp (variant " + variant.name() + ")");
     }
-    const gl::Shader stage = compileShader(GL_FRAGMENT_SHADER, "raycast.frag", variant.defines());
+    const gl::Shader stage = compileShader(GL_FRAGMENT_SHADER, "raycast.frag", defines);
     return linkProgram({fullscreenVertex, stage.id()},
                        "fullscreen.vert + raycast.frag (variant " + variant.name() + ")");
 }
@@ -228,8 +232,9 @@ std::string join(const std::vector<std::string>& items)
 
 } // namespace
 
-RayCastProgram::RayCastProgram(const ShaderVariant& variant, bool compute, GLuint fullscreenVertex)
-    : m_variant(variant), m_compute(compute), m_program(linkVariant(variant, compute, fullscreenVertex))
+RayCastProgram::RayCastProgram(const ShaderVariant& variant, bool compute, GLuint fullscreenVertex,
+                               SmoothWordFormat smoothWords)
+    : m_variant(variant), m_compute(compute), m_program(linkVariant(variant, compute, fullscreenVertex, smoothWords))
 {
     const GLuint p = m_program.id();
     std::vector<std::string> problems;

@@ -14,6 +14,7 @@
 
 #include "core/model/Scene.hpp"
 #include "core/raycast/CutClipping.hpp"
+#include "core/raycast/LabelSmoothing.hpp"
 #include "core/raycast/ShaderVariant.hpp"
 #include "render/GlObjects.hpp"
 
@@ -69,7 +70,10 @@ public:
     // table says the variant does not read is not looked up and never set; where a driver keeps
     // one active all the same (dead code it did not remove, harmless), activeOutsideCondition
     // lists it, and on llvmpipe that list is empty for every variant (Variants test).
-    RayCastProgram(const ShaderVariant& variant, bool compute, GLuint fullscreenVertex);
+    // `smoothWords`: the format of the smooth-boundary words (SMOOTH_WIDE_WORDS for Wide; read only with
+    // SMOOTH_BOUNDARIES).
+    RayCastProgram(const ShaderVariant& variant, bool compute, GLuint fullscreenVertex,
+                   SmoothWordFormat smoothWords = SmoothWordFormat::Compact);
 
     GLuint id() const { return m_program.id(); }
     const ShaderVariant& variant() const { return m_variant; }
@@ -115,7 +119,8 @@ public:
     void classification(GLuint tf, int rowsPerLayer, GLuint tfSegments);
     // SEGMENTED without SMOOTH_BOUNDARIES: the dense segment index per voxel (R16UI, 3D).
     void nearestLabels(GLuint labels);
-    // SMOOTH_BOUNDARIES: the packSmoothLabels words per voxel, in bricks (SmoothWordOrder::Bricked; RG32UI buffer texture).
+    // SMOOTH_BOUNDARIES: the packSmoothLabels words per voxel, in bricks (SmoothWordOrder::Bricked; RG32UI buffer
+    // texture), in the format the program was built for.
     void smoothBoundaries(GLuint labelShare);
     // NEEDS_GRADIENT: the CT's central differences per voxel (RGB16_SNORM, core/raycast/GradientField),
     // texture-space gradient to world gradient (inverse transpose of the direction matrix) and the

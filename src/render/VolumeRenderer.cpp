@@ -150,6 +150,7 @@ void VolumeRenderer::setData(const Volume& ct, const LabelMap* labels, const Lim
         glTextureSubImage3D(m_labels.id(), 0, 0, 0, 0, dims.x, dims.y, dims.z, GL_RED_INTEGER, GL_UNSIGNED_SHORT,
                             segments.data());
         gl::checkGlError("uploading the label texture");
+        m_smoothWords = smoothWordFormat(segments);
         m_labelVoxels = std::move(segments); // for the smooth-boundary shares, built on first use
     } else {
         m_labels.reset();
@@ -309,17 +310,20 @@ std::string toString(RayMarchPath path)
 
 const RayCastProgram& VolumeRenderer::program(const ShaderVariant& variant, bool compute)
 {
-    const std::uint64_t key = variant.flags | (compute ? std::uint64_t(1) << 32 : 0);
+    const bool wideWords = variant.has(kSmoothBoundaries) && m_smoothWords == SmoothWordFormat::Wide;
+    const std::uint64_t key =
+        variant.flags | (compute ? std::uint64_t(1) << 32 : 0) | (wideWords ? std::uint64_t(1) << 33 : 0);
     auto it = m_programs.find(key);
     if (it == m_programs.end())
-        it = m_programs.try_emplace(key, variant, compute, m_fullscreenVertex.id()).first;
+        it = m_programs.try_emplace(key, variant, compute, m_fullscreenVertex.id(), m_smoothWords).first;
     return it->second;
 }
 
 GLuint VolumeRenderer::labelShare()
 {
     if (!m_labelShare) {
-        const std::vector<std::uint32_t> packed = packSmoothLabels(m_labelVoxels, m_dims, SmoothWordOrder::Bricked);
+        const std::vector<std::uint32_t> packed =
+            packSmoothLabels(m_labelVoxels, m_dims, SmoothWordOrder::Bricked, m_smoothWords);
         m_labelShareBuffer = gl::createBuffer();
         glNamedBufferStorage(m_labelShareBuffer.id(), static_cast<GLsizeiptr>(packed.size() * sizeof(std::uint32_t)),
                              packed.data(), 0);

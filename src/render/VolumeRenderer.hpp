@@ -138,9 +138,10 @@ private:
     gl::Texture m_tfSegments;                                // buffer texture over m_tfSegmentBuffer
     gl::Buffer m_tfSegmentBuffer, m_segmentImportanceBuffer; // RGBA32F entries, R32F importances
     std::size_t m_tfSegmentCount = 0, m_segmentImportanceCount = 0;
-    gl::Texture m_labelShare;                 // buffer texture, RG32UI per voxel in bricks (SmoothWordOrder::Bricked),
-    gl::Buffer m_labelShareBuffer;            // smooth boundaries only; m_labelShareBuffer holds them
+    gl::Texture m_labelShare;      // buffer texture, RG32UI per voxel in bricks (SmoothWordOrder::Bricked, m_smoothWords),
+    gl::Buffer m_labelShareBuffer; // smooth boundaries only; m_labelShareBuffer holds them
     std::vector<std::uint16_t> m_labelVoxels; // the uploaded dense labels
+    SmoothWordFormat m_smoothWords = SmoothWordFormat::Compact; // of m_labelShare: Wide for labels from 512
     OccupancyGrid m_occupancyGrid;
     double m_emptyBlockFraction = 0.0;
     // Per-block importance bounds (importance-aware early exit), redone when the TFs, the
@@ -158,7 +159,8 @@ private:
     gl::Program m_proxyProgram;
     GLint m_proxyTextureToClip = -1;                    // its one uniform, looked up once
     gl::Shader m_fullscreenVertex;                      // the vertex stage of every fragment-path variant
-    std::map<std::uint64_t, RayCastProgram> m_programs; // key: variant flags, bit 32 = compute path
+    // key: variant flags, bit 32 = compute path, bit 33 = wide smooth-boundary words
+    std::map<std::uint64_t, RayCastProgram> m_programs;
     std::uint32_t m_lastTextureUnits = 0;
     RayMarchPath m_autoPath = RayMarchPath::Fragment;
     RayMarchPath m_lastPath = RayMarchPath::Fragment;

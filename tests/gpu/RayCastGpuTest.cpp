@@ -268,13 +268,13 @@ TEST(RayCast, AShaderCompileFailureNamesTheVariantFileAndLine)
     // A define that turns an identifier of the smooth-boundary code into a reserved word breaks
     // the compile at a known place: the message must say which variant, file and line.
     try {
-        buildProgram("fullscreen.vert", "raycast.frag", {"SEGMENTED", "SMOOTH_BOUNDARIES", "labelWord packed"});
+        buildProgram("fullscreen.vert", "raycast.frag", {"SEGMENTED", "SMOOTH_BOUNDARIES", "leftOfVolume packed"});
         FAIL() << "the broken variant compiled";
     } catch (const std::runtime_error& e) {
         const std::string what = e.what();
         EXPECT_NE(what.find("shader compile failed in lib/raymarch.glsl:"), std::string::npos) << what;
         EXPECT_NE(what.find("SMOOTH_BOUNDARIES"), std::string::npos) << what;
-        EXPECT_NE(what.find("labelWord packed"), std::string::npos) << what;
+        EXPECT_NE(what.find("leftOfVolume packed"), std::string::npos) << what;
     }
 }
 

@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 
 #include "GpuTestSupport.hpp"
+#include "ReferenceCompare.hpp"
 #include "core/model/Scene.hpp"
+#include "core/raycast/ReferenceRenderer.hpp"
 #include "core/raycast/ShaderVariant.hpp"
 #include "render/VolumeRenderer.hpp"
 #include "tools/OffscreenTarget.hpp"
@@ -88,4 +90,51 @@ TEST(SmoothBoundaries, ShadeALabelledSphereLikeTheRealSphere)
     std::cout << "[smooth boundaries] mean error: staircase " << staircase << ", smooth " << smooth << "\n";
     EXPECT_LT(smooth, 0.7 * staircase) << "mean error against the ideal sphere: staircase " << staircase << ", smooth "
                                        << smooth;
+}
+
+// Structures on the volume's x faces, seen edge-on from either side, against the CPU reference. A
+// sample within half a voxel of the x = 0 face has both x corners at voxel 0 (clamped, as a 3D
+// texture's edge), where the compact texel of voxel 0 also holds voxel 1: the shader must not blend
+// that one in. Thin slabs of two labels on the two faces, the rest hidden, shaded.
+TEST(SmoothBoundaries, StructuresOnTheVolumesFacesMatchTheReference)
+{
+    context();
+    Volume ct;
+    ct.grid.dims = {12, 10, 9};
+    ct.grid.voxelToWorld = glm::dmat4(2.0);
+    ct.grid.voxelToWorld[3][3] = 1.0;
+    ct.values.assign(ct.grid.voxelCount(), 40.0f);
+    std::vector<std::int64_t> raw(ct.grid.voxelCount(), 0);
+    for (int k = 0; k < 9; ++k)
+        for (int j = 0; j < 10; ++j) {
+            raw[ct.index(0, j, k)] = 1;  // one voxel thin on the low face
+            raw[ct.index(11, j, k)] = 2; // and on the high face, its neighbour inside as well
+            raw[ct.index(10, j, k)] = 2;
+        }
+    const LabelMap labels = makeLabelMap(ct.grid, ScalarType::UInt8, raw, "face slabs");
+    Scene scene = Scene::forData(&labels, Anatomy{});
+    scene.segments[0].visibility = SegmentVisibility::Hidden;
+    scene.segments[1].opacityPerMm = 0.4;
+    scene.segments[1].color = {0.9f, 0.2f, 0.1f};
+    scene.segments[2].opacityPerMm = 0.4;
+    scene.segments[2].color = {0.1f, 0.7f, 0.9f};
+    scene.settings.jitter = false;
+    scene.settings.smoothBoundaries = true;
+    scene.settings.background = {0.0f, 0.0f, 0.0f};
+    VolumeRenderer renderer;
+    renderer.setData(ct, &labels);
+    for (const StandardView view : {StandardView::Left, StandardView::Right}) {
+        scene.camera = viewCamera(ct.grid, view);
+        scene.camera.orbit({0, 0, 1}, 25.0); // oblique: the faces and the slabs' edges both in view
+        const int size = 48;
+        OffscreenTarget target(size, size);
+        renderer.render(scene, target.target());
+        ASSERT_TRUE(renderer.lastVariant().has(kSmoothBoundaries));
+        const test::ReferenceError e = test::compareWithReference(
+            target.readPixels(), renderReference(ct, &labels, scene, size, size, renderer.lastVariant()));
+        std::cout << "[smooth boundaries] faces, " << toString(view) << ": mean " << e.mean << "/255, p99 "
+                  << e.percentile << "/255\n";
+        EXPECT_LE(e.mean, 0.45) << toString(view);
+        EXPECT_LE(e.percentile, 2.0) << toString(view);
+    }
 }

@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "core/raycast/BoxFilter.hpp"
 #include "core/util/ParallelFor.hpp"
@@ -104,10 +105,53 @@ std::vector<std::uint8_t> ownLabelShare(const std::vector<std::uint16_t>& labels
     return ownLabelShare(labels, dims, uniformMasks(labels, dims, false));
 }
 
+SmoothWordFormat smoothWordFormat(const std::vector<std::uint16_t>& labels)
+{
+    const auto highest = std::max_element(labels.begin(), labels.end());
+    return highest == labels.end() || *highest < kCompactSmoothLabels ? SmoothWordFormat::Compact
+                                                                        : SmoothWordFormat::Wide;
+}
+
+std::uint32_t compactShareCode(int share)
+{
+    for (std::uint32_t code = 0; code < 30; ++code)
+        if (compactShare(code) == share)
+            return code;
+    throw std::invalid_argument("compactShareCode: " + std::to_string(share) + " is not a share ownLabelShare gives");
+}
+
+SmoothVoxel decodeSmoothVoxel(const std::uint32_t* words, SmoothWordFormat format)
+{
+    SmoothVoxel v;
+    if (format == SmoothWordFormat::Wide) {
+        v.label = static_cast<int>(words[0] & kSmoothLabelMask);
+        v.share = static_cast<int>((words[0] >> kSmoothShareShift) & 0xffu);
+        v.interior = (words[0] & kSmoothInteriorBit) != 0;
+        for (int a = 0; a < 3; ++a)
+            v.difference[a] = smoothShareDifference(words[1], a);
+        return v;
+    }
+    const std::uint32_t code = (words[0] >> kCompactShareShift) & 31u;
+    v.label = static_cast<int>(words[0] & kCompactLabelMask);
+    v.share = compactShare(code);
+    v.interior = code == kCompactInteriorCode;
+    for (int a = 0; a < 3; ++a) {
+        // The 6-bit field sign-extended: shifted to the top, then arithmetically back down.
+        const int top = 32 - kCompactDifferenceShift - kCompactDifferenceBits * (a + 1);
+        const int steps = static_cast<std::int32_t>(words[0] << top) >> (32 - kCompactDifferenceBits);
+        v.difference[a] = steps * (255.0 / kCompactDifferenceSteps);
+    }
+    return v;
+}
+
 std::vector<std::uint32_t> packSmoothLabels(const std::vector<std::uint16_t>& labels, const glm::ivec3& dims,
-                                            SmoothWordOrder order)
+                                            SmoothWordOrder order, SmoothWordFormat format)
 {
     checkGrid(labels, dims, "packSmoothLabels");
+    const bool compact = format == SmoothWordFormat::Compact;
+    if (compact && smoothWordFormat(labels) != SmoothWordFormat::Compact)
+        throw std::invalid_argument("packSmoothLabels: a label of " + std::to_string(kCompactSmoothLabels) +
+                                    " or more needs the wide words");
     // Radius 2: the 3x3x3 neighbours' own 3x3x3 neighbourhoods all lie in the 5x5x5 box.
     const std::vector<std::uint8_t> masks = uniformMasks(labels, dims, true);
     const std::vector<std::uint8_t> share = ownLabelShare(labels, dims, masks);
@@ -116,7 +160,9 @@ std::vector<std::uint32_t> packSmoothLabels(const std::vector<std::uint16_t>& la
                static_cast<std::size_t>(dims.x) * (static_cast<std::size_t>(y) + static_cast<std::size_t>(dims.y) * z);
     };
     const bool bricked = order == SmoothWordOrder::Bricked;
-    std::vector<std::uint32_t> packed(bricked ? 2 * smoothBrickedVoxelCount(dims) : 2 * labels.size(), 0u);
+    // Words per slot: two, except the compact x-fastest order's one.
+    const std::size_t perSlot = compact && !bricked ? 1 : 2;
+    std::vector<std::uint32_t> packed(perSlot * (bricked ? smoothBrickedVoxelCount(dims) : labels.size()), 0u);
     // The bricked index's x terms, once (its y and z terms once per row).
     std::vector<std::size_t> xTerms(static_cast<std::size_t>(dims.x));
     for (int x = 0; x < dims.x; ++x)
@@ -130,8 +176,7 @@ std::vector<std::uint32_t> packSmoothLabels(const std::vector<std::uint16_t>& la
                     const std::size_t i = index(x, y, z);
                     const std::size_t to = bricked ? xTerms[static_cast<std::size_t>(x)] + yzTerm : i;
                     const std::uint16_t own = labels[i];
-                    packed[2 * to] = own | (static_cast<std::uint32_t>(share[i]) << kSmoothShareShift) |
-                                     ((masks[i] & kUniform2) ? kSmoothInteriorBit : 0u);
+                    const bool interior = (masks[i] & kUniform2) != 0;
                     // The share of this voxel's label at a neighbour (clamped at the faces), 0..255.
                     const auto ownShareAt = [&](int xn, int yn, int zn) {
                         const std::size_t n = index(std::clamp(xn, 0, dims.x - 1), std::clamp(yn, 0, dims.y - 1),
@@ -141,11 +186,33 @@ std::vector<std::uint32_t> packSmoothLabels(const std::vector<std::uint16_t>& la
                     const int difference[3] = {ownShareAt(x + 1, y, z) - ownShareAt(x - 1, y, z),
                                                ownShareAt(x, y + 1, z) - ownShareAt(x, y - 1, z),
                                                ownShareAt(x, y, z + 1) - ownShareAt(x, y, z - 1)};
-                    std::uint32_t word = 0;
-                    for (int a = 0; a < 3; ++a)
-                        word |= static_cast<std::uint32_t>(difference[a] + kSmoothDifferenceOffset)
-                                << (kSmoothDifferenceBits * a);
-                    packed[2 * to + 1] = word;
+                    if (!compact) {
+                        packed[2 * to] = own | (static_cast<std::uint32_t>(share[i]) << kSmoothShareShift) |
+                                         (interior ? kSmoothInteriorBit : 0u);
+                        std::uint32_t word = 0;
+                        for (int a = 0; a < 3; ++a)
+                            word |= static_cast<std::uint32_t>(difference[a] + kSmoothDifferenceOffset)
+                                    << (kSmoothDifferenceBits * a);
+                        packed[2 * to + 1] = word;
+                        continue;
+                    }
+                    std::uint32_t word =
+                        own | (interior ? kCompactInteriorCode : compactShareCode(share[i])) << kCompactShareShift;
+                    for (int a = 0; a < 3; ++a) {
+                        const long steps = std::lround(difference[a] * double(kCompactDifferenceSteps) / 255.0);
+                        word |= (static_cast<std::uint32_t>(steps) & ((1u << kCompactDifferenceBits) - 1u))
+                                << (kCompactDifferenceShift + kCompactDifferenceBits * a);
+                    }
+                    if (!bricked) {
+                        packed[to] = word;
+                        continue;
+                    }
+                    // Slot v: v's word, then its +x neighbour's (v's own again at the last x).
+                    packed[2 * to] = word;
+                    if (x > 0)
+                        packed[2 * (xTerms[static_cast<std::size_t>(x - 1)] + yzTerm) + 1] = word;
+                    if (x == dims.x - 1)
+                        packed[2 * to + 1] = word;
                 }
             }
     });

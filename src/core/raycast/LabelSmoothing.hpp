@@ -6,17 +6,25 @@
 // smooth across voxel faces: the surface at membership 0.5 no longer follows the voxel staircase or its terraces. Where
 // exactly two labels meet, a voxel's share of the other label is 1 - own share.
 //
-// The GPU reads two 32-bit words per voxel (packSmoothLabels, an RG32UI texel of a buffer texture, in
-// bricks: SmoothWordOrder::Bricked). The first: the dense label in bits 0-15, the own share in bits 16-23 and, in bit
-// 24, an interior flag: the voxel's 5x5x5 neighbourhood carries one label, so every voxel of its 3x3x3 neighbourhood
+// The GPU reads one texel of two 32-bit words per voxel (packSmoothLabels, an RG32UI texel of a buffer texture, in
+// bricks: SmoothWordOrder::Bricked), in one of two formats (SmoothWordFormat):
+// - Compact, for label maps whose dense labels are all below kCompactSmoothLabels (512; every anatomy map we know):
+//   one word per voxel, and a texel holds the voxel's word and its +x neighbour's, so that a sample reads its 8
+//   corners in 4 fetches (docs/BENCHMARKS.md, section 6). The word: the dense label in bits 0-8; in bits 9-13 a code of
+//   the own share, lossless (the share takes 30 values, compactShareCode) with code 31 for the interior flag; in bits
+//   14-31 the share differences along x, y, z, 6 bits each, two's complement, in steps of 255/31 (lossy: at most half a
+//   step off).
+// - Wide, for maps with more labels: two words per voxel. The first: the dense label in bits 0-15, the own share in
+//   bits 16-23 and, in bit 24, the interior flag. The second: the share differences, 9 bits each stored + 255 (exact).
+// The interior flag: the voxel's 5x5x5 neighbourhood carries one label, so every voxel of its 3x3x3 neighbourhood
 // has share 255 and any sample in a cell whose low corner it is has membership exactly 1 in that label (the cell's 8
 // corners and their neighbours lie in that 5x5x5). Such samples need one fetch instead of the 8 of the trilinear blend,
-// with the same result (on hardware that branches; llvmpipe runs both sides of a branch under a mask, so there the
-// saving is the second word's). The second word: the central differences, along x, y and z, of the share of the voxel's
-// own label over its two axis neighbours (after - before, in 1/255 units: exact integers in -255..255), 9 bits each
-// stored + 255. A sample's membership gradient for a segment is the trilinear blend of the 8 corners' differences,
-// negated at corners of another label (where two labels meet, a voxel's share of the other label is 1 - its own share,
-// so its difference is the negative): the 8 fetches of the membership give the surface normal too, instead of 24 more.
+// with the same result (on hardware that branches; llvmpipe runs both sides of a branch under a mask). The share
+// differences: the central differences, along x, y and z, of the share of the voxel's own label over its two axis
+// neighbours (after - before, in 1/255 units: integers in -255..255). A sample's membership gradient for a segment is
+// the trilinear blend of the 8 corners' differences, negated at corners of another label (where two labels meet, a
+// voxel's share of the other label is 1 - its own share, so its difference is the negative): the 8 corner words give the
+// surface normal too, instead of 24 more fetches.
 #include <cstdint>
 #include <vector>
 
@@ -32,6 +40,18 @@ inline constexpr int kSmoothShareShift = 16;
 inline constexpr std::uint32_t kSmoothInteriorBit = 1u << 24;
 inline constexpr int kSmoothDifferenceBits = 9;     // per axis in the second word, x lowest
 inline constexpr int kSmoothDifferenceOffset = 255; // stored value = difference + offset
+// The compact word (shared with shaders/lib/raymarch.glsl).
+inline constexpr int kCompactSmoothLabels = 512; // dense labels 0..511
+inline constexpr std::uint32_t kCompactLabelMask = 0x1ffu;
+inline constexpr int kCompactShareShift = 9; // 5-bit share code
+inline constexpr std::uint32_t kCompactInteriorCode = 31;
+inline constexpr int kCompactDifferenceShift = 14; // then 6 bits per axis, x lowest, two's complement
+inline constexpr int kCompactDifferenceBits = 6;
+inline constexpr int kCompactDifferenceSteps = 31; // stored = round(difference * 31 / 255), -31..31
+
+// The words' format for a map of dense labels: Compact when every label is below kCompactSmoothLabels.
+enum class SmoothWordFormat { Compact, Wide };
+SmoothWordFormat smoothWordFormat(const std::vector<std::uint16_t>& labels);
 
 // labels: dense segment index per voxel, x fastest. Result: kMinOwnShare..255 per voxel (255 =
 // all own).
@@ -57,15 +77,42 @@ std::uint64_t smoothBrickedVoxelCount(const glm::ivec3& dims);
 std::uint64_t smoothBrickTerm(int axis, int v, const glm::ivec3& dims);
 // The bricked index of voxel `v` (0 <= v < dims): the sum of its three terms.
 std::uint64_t smoothBrickedIndex(const glm::ivec3& v, const glm::ivec3& dims);
-// The order of packSmoothLabels' words: x fastest (voxel i at 2i and 2i + 1; the CPU reference) or
-// the GPU's bricks (voxel v at 2 smoothBrickedIndex(v) and the next; padding words 0).
+// The order of packSmoothLabels' words: x fastest (the CPU reference: voxel i's words at 2i and 2i + 1 when wide, at i
+// when compact) or the GPU's bricks (one RG32UI texel per voxel, at smoothBrickedIndex(v): its two words when wide,
+// its word and that of its +x neighbour, clamped at the last x, when compact; padding 0).
 enum class SmoothWordOrder { XFastest, Bricked };
 
-// The words the smooth-boundary ray march reads, two per voxel, interleaved: label | share << 16 |
-// interior bit, then the own-share differences. Written straight into `order`, so that the GPU's
-// bricked words need no x-fastest copy beside them (8 bytes per voxel less at the peak).
+// The words the smooth-boundary ray march reads, in `format` and `order`. Written straight into `order`, so that the
+// GPU's bricked words need no x-fastest copy beside them (8 bytes per voxel less at the peak).
 std::vector<std::uint32_t> packSmoothLabels(const std::vector<std::uint16_t>& labels, const glm::ivec3& dims,
-                                            SmoothWordOrder order = SmoothWordOrder::XFastest);
+                                            SmoothWordOrder order = SmoothWordOrder::XFastest,
+                                            SmoothWordFormat format = SmoothWordFormat::Wide);
+
+// Words per voxel in the x-fastest order.
+inline int smoothWordsPerVoxel(SmoothWordFormat format)
+{
+    return format == SmoothWordFormat::Compact ? 1 : 2;
+}
+
+// The compact share code of a share that ownLabelShare gives (kMinOwnShare..255), 0..29: lossless. Throws
+// std::invalid_argument for any other value.
+std::uint32_t compactShareCode(int share);
+// The share (kMinOwnShare..255) of a code; the interior code gives 255. Integer arithmetic the shader repeats.
+inline int compactShare(std::uint32_t code)
+{
+    const int share = ((static_cast<int>(code) + 35) * 255 + 32) >> 6; // round((code + 35) * 255 / 64)
+    return share < kMinOwnShare ? kMinOwnShare : (share > 255 ? 255 : share);
+}
+
+// One voxel's words decoded, whichever the format: what the shader's accessors give.
+struct SmoothVoxel {
+    int label = 0;
+    int share = 255; // kMinOwnShare..255
+    bool interior = false;
+    glm::dvec3 difference{0.0}; // own-share differences, 1/255 units
+};
+// `words` points at the voxel's smoothWordsPerVoxel(format) words.
+SmoothVoxel decodeSmoothVoxel(const std::uint32_t* words, SmoothWordFormat format);
 
 // The own-share difference along `axis` (0..2) held in a second word, in 1/255 units.
 inline int smoothShareDifference(std::uint32_t differenceWord, int axis)

@@ -89,20 +89,22 @@ double smoothstep(double edge0, double edge1, double x)
 // Smooth segment boundaries (R9) from their definition (core/raycast/LabelSmoothing.hpp), without the
 // GPU's shortcut (the one-fetch interior path): a segment's membership at p is the trilinear blend of
 // the 8 nearest voxels' shares of it, and its gradient the blend of their own-share differences
-// (negated at voxels of another label). Reads the words the GPU reads (packSmoothLabels).
+// (negated at voxels of another label). Reads the words the GPU reads (packSmoothLabels, in the format the GPU picks
+// for these labels: the compact words' differences are rounded).
 class SmoothLabels {
 public:
     SmoothLabels(const LabelMap& labels)
-        : m_dims(labels.grid.dims), m_words(packSmoothLabels(labels.segmentIndex, m_dims))
+        : m_dims(labels.grid.dims), m_format(smoothWordFormat(labels.segmentIndex)),
+          m_words(packSmoothLabels(labels.segmentIndex, m_dims, SmoothWordOrder::XFastest, m_format))
     {
     }
 
     // A voxel's share of `segment` (clamped to the volume): its own share, or 1 - that for another label.
     double share(glm::ivec3 v, int segment) const
     {
-        const std::uint32_t word = m_words[2 * indexOf(v)];
-        const double own = static_cast<double>((word >> kSmoothShareShift) & 0xffu) / 255.0;
-        return static_cast<int>(word & kSmoothLabelMask) == segment ? own : 1.0 - own;
+        const SmoothVoxel voxel = voxelAt(v);
+        const double own = voxel.share / 255.0;
+        return voxel.label == segment ? own : 1.0 - own;
     }
 
     double membership(const glm::dvec3& p, int segment) const
@@ -142,10 +144,9 @@ public:
         const Corners c = corners(p);
         glm::dvec3 g(0.0);
         for (int i = 0; i < 8; ++i) {
-            const std::size_t v = indexOf(c.voxel[i]);
-            const double sign = static_cast<int>(m_words[2 * v] & kSmoothLabelMask) == segment ? 1.0 : -1.0;
-            for (int a = 0; a < 3; ++a)
-                g[a] += c.weight[i] * sign * smoothShareDifference(m_words[2 * v + 1], a);
+            const SmoothVoxel voxel = voxelAt(c.voxel[i]);
+            const double sign = voxel.label == segment ? 1.0 : -1.0;
+            g += c.weight[i] * sign * voxel.difference;
         }
         // Differences span two voxels and are in 1/255 units.
         return g * (0.5 / 255.0) * glm::dvec3(m_dims);
@@ -176,10 +177,20 @@ private:
                static_cast<std::size_t>(m_dims.x) *
                    (static_cast<std::size_t>(v.y) + static_cast<std::size_t>(m_dims.y) * v.z);
     }
-    int labelAt(glm::ivec3 v) const { return static_cast<int>(m_words[2 * indexOf(v)] & kSmoothLabelMask); }
+    SmoothVoxel voxelAt(glm::ivec3 v) const
+    {
+        return decodeSmoothVoxel(&m_words[static_cast<std::size_t>(smoothWordsPerVoxel(m_format)) * indexOf(v)],
+                                 m_format);
+    }
+    int labelAt(glm::ivec3 v) const // the label alone: the argmax reads it 72 times per sample
+    {
+        const std::uint32_t word = m_words[static_cast<std::size_t>(smoothWordsPerVoxel(m_format)) * indexOf(v)];
+        return static_cast<int>(word & (m_format == SmoothWordFormat::Compact ? kCompactLabelMask : kSmoothLabelMask));
+    }
 
     glm::ivec3 m_dims;
-    std::vector<std::uint32_t> m_words; // packSmoothLabels: two per voxel
+    SmoothWordFormat m_format;
+    std::vector<std::uint32_t> m_words; // packSmoothLabels, x fastest
 };
 
 // Per-frame constants: what VolumeRenderer::render sets as uniforms, in double.

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
@@ -261,4 +262,116 @@ TEST(LabelSmoothing, BrickedWordsAreTheXFastestWordsPermuted)
     labels.pop_back();
     EXPECT_THROW(packSmoothLabels(labels, dims, SmoothWordOrder::Bricked), std::invalid_argument);
     EXPECT_THROW(packSmoothLabels({}, {0, 1, 1}, SmoothWordOrder::Bricked), std::invalid_argument);
+}
+
+// The format rule: compact while every dense label fits its 9 bits.
+TEST(LabelSmoothing, CompactWordsWhileEveryLabelIsBelow512)
+{
+    EXPECT_EQ(smoothWordFormat({0, 3, 511}), SmoothWordFormat::Compact);
+    EXPECT_EQ(smoothWordFormat({0, 512, 3}), SmoothWordFormat::Wide);
+    EXPECT_EQ(smoothWordFormat({}), SmoothWordFormat::Compact);
+    const std::vector<std::uint16_t> tooMany = {512, 0};
+    EXPECT_THROW(packSmoothLabels(tooMany, {2, 1, 1}, SmoothWordOrder::XFastest, SmoothWordFormat::Compact),
+                 std::invalid_argument);
+    EXPECT_NO_THROW(packSmoothLabels(tooMany, {2, 1, 1}, SmoothWordOrder::XFastest, SmoothWordFormat::Wide));
+}
+
+// Every share ownLabelShare can give (round(n * 255 / 64) for n own weights of 64, at least
+// kMinOwnShare) has its own code, and the code gives it back; nothing else has a code.
+TEST(LabelSmoothing, CompactShareCodesAreLossless)
+{
+    std::vector<int> shares;
+    for (int n = 0; n <= 64; ++n)
+        shares.push_back(std::max(static_cast<int>(std::lround(n * 255.0 / 64.0)), kMinOwnShare));
+    std::sort(shares.begin(), shares.end());
+    shares.erase(std::unique(shares.begin(), shares.end()), shares.end());
+    ASSERT_EQ(shares.size(), 30u);
+    std::vector<std::uint32_t> codes;
+    for (const int share : shares) {
+        const std::uint32_t code = compactShareCode(share);
+        EXPECT_LT(code, kCompactInteriorCode);
+        EXPECT_EQ(compactShare(code), share) << "code " << code;
+        codes.push_back(code);
+    }
+    EXPECT_EQ(std::set<std::uint32_t>(codes.begin(), codes.end()).size(), shares.size());
+    EXPECT_EQ(compactShare(kCompactInteriorCode), 255);
+    for (const int other : {0, 139, 141, 142, 144, 254, 256})
+        EXPECT_THROW(compactShareCode(other), std::invalid_argument) << other;
+}
+
+// A compact word assembled by hand from the layout: label, share code, then the three 6-bit
+// differences in two's complement, x lowest.
+TEST(LabelSmoothing, CompactWordDecodesByItsLayout)
+{
+    const std::uint32_t word = 300u | (5u << 9) | ((64u - 31u) << 14) | (17u << 20) | (31u << 26);
+    const SmoothVoxel v = decodeSmoothVoxel(&word, SmoothWordFormat::Compact);
+    EXPECT_EQ(v.label, 300);
+    EXPECT_EQ(v.share, 159); // round(40 * 255 / 64) = round(159.375)
+    EXPECT_FALSE(v.interior);
+    EXPECT_DOUBLE_EQ(v.difference.x, -255.0);
+    EXPECT_DOUBLE_EQ(v.difference.y, 17.0 * 255.0 / 31.0);
+    EXPECT_DOUBLE_EQ(v.difference.z, 255.0);
+    const std::uint32_t interior = 511u | (31u << 9);
+    const SmoothVoxel inside = decodeSmoothVoxel(&interior, SmoothWordFormat::Compact);
+    EXPECT_EQ(inside.label, 511);
+    EXPECT_EQ(inside.share, 255);
+    EXPECT_TRUE(inside.interior);
+    EXPECT_EQ(inside.difference, glm::dvec3(0.0));
+}
+
+// The compact words say what the wide ones say (the wide ones are checked against the definition
+// above): the same label, share and interior flag, the differences within half a step of 255/31.
+TEST(LabelSmoothing, CompactWordsAreTheWideWordsRounded)
+{
+    const glm::ivec3 dims(19, 14, 11);
+    std::vector<std::uint16_t> labels = randomLabels(dims, 7u);
+    labels[5] = 511; // the largest compact label, next to others
+    const std::vector<std::uint32_t> wide = packSmoothLabels(labels, dims);
+    const std::vector<std::uint32_t> compact =
+        packSmoothLabels(labels, dims, SmoothWordOrder::XFastest, SmoothWordFormat::Compact);
+    ASSERT_EQ(compact.size(), labels.size());
+    int rounded = 0;
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+        const SmoothVoxel a = decodeSmoothVoxel(&wide[2 * i], SmoothWordFormat::Wide);
+        const SmoothVoxel b = decodeSmoothVoxel(&compact[i], SmoothWordFormat::Compact);
+        ASSERT_EQ(a.label, labels[i]);
+        EXPECT_EQ(b.label, a.label) << i;
+        EXPECT_EQ(b.share, a.share) << i;
+        EXPECT_EQ(b.interior, a.interior) << i;
+        for (int axis = 0; axis < 3; ++axis) {
+            EXPECT_LE(std::abs(b.difference[axis] - a.difference[axis]), 0.5 * 255.0 / 31.0 + 1e-9) << i;
+            rounded += b.difference[axis] != a.difference[axis];
+        }
+    }
+    EXPECT_GT(rounded, 0); // the grid has boundaries whose differences are not multiples of 255/31
+}
+
+// The GPU's compact texels: at each voxel's bricked slot its word and its +x neighbour's (its own
+// again at the last x), so that one fetch gives a sample's two x corners; the padding is 0.
+TEST(LabelSmoothing, CompactBrickedTexelsHoldAVoxelAndItsXNeighbour)
+{
+    const glm::ivec3 dims(20, 9, 17);
+    std::vector<std::uint16_t> labels(static_cast<std::size_t>(dims.x) * dims.y * dims.z);
+    for (std::size_t i = 0; i < labels.size(); ++i)
+        labels[i] = static_cast<std::uint16_t>((i * 7919u) % 5u);
+    const std::vector<std::uint32_t> words =
+        packSmoothLabels(labels, dims, SmoothWordOrder::XFastest, SmoothWordFormat::Compact);
+    const std::vector<std::uint32_t> bricked =
+        packSmoothLabels(labels, dims, SmoothWordOrder::Bricked, SmoothWordFormat::Compact);
+    ASSERT_EQ(bricked.size(), 2 * smoothBrickedVoxelCount(dims));
+    std::vector<bool> used(smoothBrickedVoxelCount(dims), false);
+    for (int z = 0; z < dims.z; ++z)
+        for (int y = 0; y < dims.y; ++y)
+            for (int x = 0; x < dims.x; ++x) {
+                const auto at = [&](int xi) { return words[static_cast<std::size_t>(xi + dims.x * (y + dims.y * z))]; };
+                const std::uint64_t slot = smoothBrickedIndex({x, y, z}, dims);
+                used[slot] = true;
+                EXPECT_EQ(bricked[2 * slot], at(x)) << x << "," << y << "," << z;
+                EXPECT_EQ(bricked[2 * slot + 1], at(std::min(x + 1, dims.x - 1))) << x << "," << y << "," << z;
+            }
+    for (std::size_t slot = 0; slot < used.size(); ++slot)
+        if (!used[slot]) {
+            EXPECT_EQ(bricked[2 * slot], 0u);
+            EXPECT_EQ(bricked[2 * slot + 1], 0u);
+        }
 }
