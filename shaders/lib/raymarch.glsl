@@ -246,8 +246,9 @@ LabelSample sampleLabels(vec3 p)
     vec3 c = p * vec3(u_dims) - 0.5;
     ivec3 base = ivec3(floor(c));
     vec3 f = c - vec3(base);
-    // The 8 corners' buffer indices: the x terms of the low and high corners plus the 4 rows'
-    // (y, z) terms, clamped to the volume as a 3D texture's edge would be.
+    // The 8 corners' buffer indices: the x terms of the low and high corners (compact: the low
+    // corner's texel holds both) plus the 4 rows' (y, z) terms, clamped to the volume as a 3D
+    // texture's edge would be.
     ivec3 lo = clamp(base, ivec3(0), u_dims - 1);
     ivec3 hi = clamp(base + 1, ivec3(0), u_dims - 1);
     ivec2 xs, ys, zs;

@@ -99,6 +99,8 @@ public:
     // Fraction of occupancy blocks the current TFs and visibility leave empty.
     double emptyBlockFraction() const { return m_emptyBlockFraction; }
     // The variant the last frame used (for tests and benchmarks).
+    // The format of the smooth-boundary words of the data set (Compact unless a label is 512 or more).
+    SmoothWordFormat smoothWords() const { return m_smoothWords; }
     ShaderVariant lastVariant() const { return m_lastVariant; }
     // Compiles (or takes from the cache) a variant, checked against its uniform table
     // (render/RayCastProgram.hpp); throws for invalid ones naming the reason.

@@ -160,6 +160,43 @@ TEST(ManyLabels, NamedValuesAmongTwentyThousandLabelsShowTheirColours)
     }
 }
 
+// `count` distinct labels seen face on from the front: the voxels of a 32 x 4 x 16 box take
+// 1 + (x + 32 z) mod count, the same along y (the view's direction). Soft tissue everywhere.
+Data columnsOfLabels(int count)
+{
+    Data d;
+    d.ct.grid = gridOf({32, 4, 16}, 1.0);
+    d.ct.values.assign(d.ct.grid.voxelCount(), 60.0f);
+    std::vector<std::int64_t> raw(d.ct.grid.voxelCount(), 0);
+    for (int k = 0; k < 16; ++k)
+        for (int j = 0; j < 4; ++j)
+            for (int i = 0; i < 32; ++i)
+                raw[d.ct.index(i, j, k)] = 1 + (i + 32 * k) % count;
+    d.labels = makeLabelMap(d.ct.grid, ScalarType::UInt16, raw, "columns of labels");
+    return d;
+}
+
+// The compact smooth-boundary words hold dense labels up to 511 in 9 bits: 511 labels take them,
+// 512 the wide words, and one renderer switching between the two maps builds a program for each
+// (the wide words are a define); every frame matches the reference, whose labels above 255 would
+// show another label's colour if the shader read fewer bits.
+TEST(ManyLabels, UpTo511LabelsTakeTheCompactWordsAndMoreTheWide)
+{
+    context();
+    const Data compact = columnsOfLabels(511), wide = columnsOfLabels(512);
+    ASSERT_EQ(compact.labels.segmentCount(), 512u);
+    ASSERT_EQ(wide.labels.segmentCount(), 513u);
+    VolumeRenderer renderer;
+    for (const Data* d : {&compact, &wide, &compact}) {
+        Scene scene = sceneOf(*d);
+        scene.settings.smoothBoundaries = true;
+        renderer.setData(d->ct, &d->labels);
+        expectMatchesReference(renderer, *d, scene, d == &wide ? "512 labels, wide words" : "511 labels, compact words");
+        EXPECT_EQ(renderer.smoothWords(), d == &wide ? SmoothWordFormat::Wide : SmoothWordFormat::Compact);
+        EXPECT_TRUE(renderer.lastVariant().has(kSmoothBoundaries));
+    }
+}
+
 // 65535 distinct labels (the most a map may hold) with their default distinct colours, one per
 // voxel, against the reference. Times the first frame (upload and TFs included) for the record.
 TEST(ManyLabels, SixtyFiveThousandFiveHundredThirtyFiveLabelsRender)

@@ -18,8 +18,9 @@
 //   bits 16-23 and, in bit 24, the interior flag. The second: the share differences, 9 bits each stored + 255 (exact).
 // The interior flag: the voxel's 5x5x5 neighbourhood carries one label, so every voxel of its 3x3x3 neighbourhood
 // has share 255 and any sample in a cell whose low corner it is has membership exactly 1 in that label (the cell's 8
-// corners and their neighbours lie in that 5x5x5). Such samples need one fetch instead of the 8 of the trilinear blend,
-// with the same result (on hardware that branches; llvmpipe runs both sides of a branch under a mask). The share
+// corners and their neighbours lie in that 5x5x5). Such samples need one fetch instead of the 4 (compact) or 8 (wide)
+// of the trilinear blend, with the same result (on hardware that branches; llvmpipe runs both sides of a branch under
+// a mask). The share
 // differences: the central differences, along x, y and z, of the share of the voxel's own label over its two axis
 // neighbours (after - before, in 1/255 units: integers in -255..255). A sample's membership gradient for a segment is
 // the trilinear blend of the 8 corners' differences, negated at corners of another label (where two labels meet, a
@@ -83,10 +84,10 @@ std::uint64_t smoothBrickedIndex(const glm::ivec3& v, const glm::ivec3& dims);
 enum class SmoothWordOrder { XFastest, Bricked };
 
 // The words the smooth-boundary ray march reads, in `format` and `order`. Written straight into `order`, so that the
-// GPU's bricked words need no x-fastest copy beside them (8 bytes per voxel less at the peak).
+// GPU's bricked words need no x-fastest copy beside them (8 bytes per voxel less at the peak). Throws
+// std::invalid_argument when the counts disagree or a label does not fit `format`.
 std::vector<std::uint32_t> packSmoothLabels(const std::vector<std::uint16_t>& labels, const glm::ivec3& dims,
-                                            SmoothWordOrder order = SmoothWordOrder::XFastest,
-                                            SmoothWordFormat format = SmoothWordFormat::Wide);
+                                            SmoothWordOrder order, SmoothWordFormat format);
 
 // Words per voxel in the x-fastest order.
 inline int smoothWordsPerVoxel(SmoothWordFormat format)

@@ -90,7 +90,7 @@ double smoothstep(double edge0, double edge1, double x)
 // GPU's shortcut (the one-fetch interior path): a segment's membership at p is the trilinear blend of
 // the 8 nearest voxels' shares of it, and its gradient the blend of their own-share differences
 // (negated at voxels of another label). Reads the words the GPU reads (packSmoothLabels, in the format the GPU picks
-// for these labels: the compact words' differences are rounded).
+// for these labels when it does not downsample them: the compact words' differences are rounded).
 class SmoothLabels {
 public:
     SmoothLabels(const LabelMap& labels)
