@@ -140,9 +140,9 @@ private:
     gl::Texture m_tfSegments;                                // buffer texture over m_tfSegmentBuffer
     gl::Buffer m_tfSegmentBuffer, m_segmentImportanceBuffer; // RGBA32F entries, R32F importances
     std::size_t m_tfSegmentCount = 0, m_segmentImportanceCount = 0;
-    gl::Texture m_labelShare;      // buffer texture, RG32UI per voxel in bricks (SmoothWordOrder::Bricked, m_smoothWords),
-    gl::Buffer m_labelShareBuffer; // smooth boundaries only; m_labelShareBuffer holds them
-    std::vector<std::uint16_t> m_labelVoxels; // the uploaded dense labels
+    gl::Texture m_labelShare; // buffer texture, RG32UI per voxel in bricks (SmoothWordOrder::Bricked, m_smoothWords),
+    gl::Buffer m_labelShareBuffer;                              // smooth boundaries only; m_labelShareBuffer holds them
+    std::vector<std::uint16_t> m_labelVoxels;                   // the uploaded dense labels
     SmoothWordFormat m_smoothWords = SmoothWordFormat::Compact; // of m_labelShare: Wide for labels from 512
     OccupancyGrid m_occupancyGrid;
     double m_emptyBlockFraction = 0.0;
@@ -159,8 +159,8 @@ private:
     gl::Buffer m_boxVertices, m_boxIndices;
     gl::VertexArray m_boxVao, m_emptyVao;
     gl::Program m_proxyProgram;
-    GLint m_proxyTextureToClip = -1;                    // its one uniform, looked up once
-    gl::Shader m_fullscreenVertex;                      // the vertex stage of every fragment-path variant
+    GLint m_proxyTextureToClip = -1; // its one uniform, looked up once
+    gl::Shader m_fullscreenVertex;   // the vertex stage of every fragment-path variant
     // key: variant flags, bit 32 = compute path, bit 33 = wide smooth-boundary words
     std::map<std::uint64_t, RayCastProgram> m_programs;
     std::uint32_t m_lastTextureUnits = 0;

@@ -191,7 +191,8 @@ TEST(ManyLabels, UpTo511LabelsTakeTheCompactWordsAndMoreTheWide)
         Scene scene = sceneOf(*d);
         scene.settings.smoothBoundaries = true;
         renderer.setData(d->ct, &d->labels);
-        expectMatchesReference(renderer, *d, scene, d == &wide ? "512 labels, wide words" : "511 labels, compact words");
+        expectMatchesReference(renderer, *d, scene,
+                               d == &wide ? "512 labels, wide words" : "511 labels, compact words");
         EXPECT_EQ(renderer.smoothWords(), d == &wide ? SmoothWordFormat::Wide : SmoothWordFormat::Compact);
         EXPECT_TRUE(renderer.lastVariant().has(kSmoothBoundaries));
     }

@@ -109,7 +109,7 @@ SmoothWordFormat smoothWordFormat(const std::vector<std::uint16_t>& labels)
 {
     const auto highest = std::max_element(labels.begin(), labels.end());
     return highest == labels.end() || *highest < kCompactSmoothLabels ? SmoothWordFormat::Compact
-                                                                        : SmoothWordFormat::Wide;
+                                                                      : SmoothWordFormat::Wide;
 }
 
 std::uint32_t compactShareCode(int share)
@@ -196,8 +196,8 @@ std::vector<std::uint32_t> packSmoothLabels(const std::vector<std::uint16_t>& la
                         packed[2 * to + 1] = word;
                         continue;
                     }
-                    std::uint32_t word =
-                        own | (interior ? kCompactInteriorCode : compactShareCode(share[i])) << kCompactShareShift;
+                    std::uint32_t word = own | (interior ? kCompactInteriorCode : compactShareCode(share[i]))
+                                                   << kCompactShareShift;
                     for (int a = 0; a < 3; ++a) {
                         const long steps = std::lround(difference[a] * double(kCompactDifferenceSteps) / 255.0);
                         word |= (static_cast<std::uint32_t>(steps) & ((1u << kCompactDifferenceBits) - 1u))

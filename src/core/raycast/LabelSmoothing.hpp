@@ -24,8 +24,8 @@
 // differences: the central differences, along x, y and z, of the share of the voxel's own label over its two axis
 // neighbours (after - before, in 1/255 units: integers in -255..255). A sample's membership gradient for a segment is
 // the trilinear blend of the 8 corners' differences, negated at corners of another label (where two labels meet, a
-// voxel's share of the other label is 1 - its own share, so its difference is the negative): the 8 corner words give the
-// surface normal too, instead of 24 more fetches.
+// voxel's share of the other label is 1 - its own share, so its difference is the negative): the 8 corner words give
+// the surface normal too, instead of 24 more fetches.
 #include <cstdint>
 #include <vector>
 

@@ -133,7 +133,8 @@ TEST(LabelSmoothing, InteriorBitOnlyWhereTheNeighbourhoodIsWhole)
 {
     const glm::ivec3 dims(16, 14, 12);
     const std::vector<std::uint16_t> labels = randomLabels(dims, 3);
-    const std::vector<std::uint32_t> packed = packSmoothLabels(labels, dims, SmoothWordOrder::XFastest, SmoothWordFormat::Wide);
+    const std::vector<std::uint32_t> packed =
+        packSmoothLabels(labels, dims, SmoothWordOrder::XFastest, SmoothWordFormat::Wide);
     const auto word = [&](int x, int y, int z) {
         return packed[2 * static_cast<std::size_t>(
                               std::clamp(x, 0, dims.x - 1) +
@@ -162,7 +163,8 @@ TEST(LabelSmoothing, InteriorBitOnlyWhereTheNeighbourhoodIsWhole)
     // A single voxel of another label removes the bit from its 5x5x5 box and nowhere else.
     std::vector<std::uint16_t> one(static_cast<std::size_t>(9 * 9 * 9), 2);
     one[static_cast<std::size_t>(4 + 9 * (4 + 9 * 4))] = 3;
-    const std::vector<std::uint32_t> p = packSmoothLabels(one, {9, 9, 9}, SmoothWordOrder::XFastest, SmoothWordFormat::Wide);
+    const std::vector<std::uint32_t> p =
+        packSmoothLabels(one, {9, 9, 9}, SmoothWordOrder::XFastest, SmoothWordFormat::Wide);
     EXPECT_FALSE(p[2 * static_cast<std::size_t>(2 + 9 * (2 + 9 * 2))] & kSmoothInteriorBit);
     EXPECT_FALSE(p[2 * static_cast<std::size_t>(6 + 9 * (4 + 9 * 3))] & kSmoothInteriorBit);
     EXPECT_TRUE(p[2 * static_cast<std::size_t>(1 + 9 * (4 + 9 * 4))] & kSmoothInteriorBit);
@@ -176,7 +178,8 @@ TEST(LabelSmoothing, SecondWordHoldsOwnShareDifferences)
     const glm::ivec3 dims(11, 9, 7);
     const std::vector<std::uint16_t> labels = randomLabels(dims, 4);
     const std::vector<std::uint8_t> share = ownLabelShare(labels, dims);
-    const std::vector<std::uint32_t> packed = packSmoothLabels(labels, dims, SmoothWordOrder::XFastest, SmoothWordFormat::Wide);
+    const std::vector<std::uint32_t> packed =
+        packSmoothLabels(labels, dims, SmoothWordOrder::XFastest, SmoothWordFormat::Wide);
     ASSERT_EQ(packed.size(), 2 * labels.size());
     const auto at = [&](int x, int y, int z) {
         return static_cast<std::size_t>(std::clamp(x, 0, dims.x - 1) +
@@ -238,8 +241,10 @@ TEST(LabelSmoothing, BrickedWordsAreTheXFastestWordsPermuted)
     std::vector<std::uint16_t> labels(static_cast<std::size_t>(dims.x) * dims.y * dims.z);
     for (std::size_t i = 0; i < labels.size(); ++i)
         labels[i] = static_cast<std::uint16_t>((i * 7919u) % 5u); // many boundaries, every word different
-    const std::vector<std::uint32_t> words = packSmoothLabels(labels, dims, SmoothWordOrder::XFastest, SmoothWordFormat::Wide);
-    const std::vector<std::uint32_t> bricked = packSmoothLabels(labels, dims, SmoothWordOrder::Bricked, SmoothWordFormat::Wide);
+    const std::vector<std::uint32_t> words =
+        packSmoothLabels(labels, dims, SmoothWordOrder::XFastest, SmoothWordFormat::Wide);
+    const std::vector<std::uint32_t> bricked =
+        packSmoothLabels(labels, dims, SmoothWordOrder::Bricked, SmoothWordFormat::Wide);
     ASSERT_EQ(words.size(), 2 * labels.size());
     ASSERT_EQ(bricked.size(), 2 * smoothBrickedVoxelCount(dims));
     std::vector<bool> used(smoothBrickedVoxelCount(dims), false);
@@ -260,8 +265,10 @@ TEST(LabelSmoothing, BrickedWordsAreTheXFastestWordsPermuted)
             EXPECT_EQ(bricked[2 * slot + 1], 0u);
         }
     labels.pop_back();
-    EXPECT_THROW(packSmoothLabels(labels, dims, SmoothWordOrder::Bricked, SmoothWordFormat::Wide), std::invalid_argument);
-    EXPECT_THROW(packSmoothLabels({}, {0, 1, 1}, SmoothWordOrder::Bricked, SmoothWordFormat::Compact), std::invalid_argument);
+    EXPECT_THROW(packSmoothLabels(labels, dims, SmoothWordOrder::Bricked, SmoothWordFormat::Wide),
+                 std::invalid_argument);
+    EXPECT_THROW(packSmoothLabels({}, {0, 1, 1}, SmoothWordOrder::Bricked, SmoothWordFormat::Compact),
+                 std::invalid_argument);
 }
 
 // The format rule: compact while every dense label fits its 9 bits.
@@ -326,7 +333,8 @@ TEST(LabelSmoothing, CompactWordsAreTheWideWordsRounded)
     const glm::ivec3 dims(19, 14, 11);
     std::vector<std::uint16_t> labels = randomLabels(dims, 7u);
     labels[5] = 511; // the largest compact label, next to others
-    const std::vector<std::uint32_t> wide = packSmoothLabels(labels, dims, SmoothWordOrder::XFastest, SmoothWordFormat::Wide);
+    const std::vector<std::uint32_t> wide =
+        packSmoothLabels(labels, dims, SmoothWordOrder::XFastest, SmoothWordFormat::Wide);
     const std::vector<std::uint32_t> compact =
         packSmoothLabels(labels, dims, SmoothWordOrder::XFastest, SmoothWordFormat::Compact);
     ASSERT_EQ(compact.size(), labels.size());
