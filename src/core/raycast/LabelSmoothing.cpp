@@ -1,6 +1,7 @@
 #include "core/raycast/LabelSmoothing.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <stdexcept>
@@ -114,17 +115,25 @@ SmoothWordFormat smoothWordFormat(const std::vector<std::uint16_t>& labels)
 
 std::uint32_t compactShareCode(int share)
 {
-    for (std::uint32_t code = 0; code < 30; ++code)
-        if (compactShare(code) == share)
-            return code;
-    throw std::invalid_argument("compactShareCode: " + std::to_string(share) + " is not a share ownLabelShare gives");
+    // The inverse of compactShare over its 30 codes, once: packing asks for every voxel off the interior.
+    static const std::array<std::int8_t, 256> kCodeOfShare = [] {
+        std::array<std::int8_t, 256> codes;
+        codes.fill(-1);
+        for (std::uint32_t code = 0; code < 30; ++code)
+            codes[static_cast<std::size_t>(compactShare(code))] = static_cast<std::int8_t>(code);
+        return codes;
+    }();
+    if (share < 0 || share > 255 || kCodeOfShare[static_cast<std::size_t>(share)] < 0)
+        throw std::invalid_argument("compactShareCode: " + std::to_string(share) +
+                                    " is not a share ownLabelShare gives");
+    return static_cast<std::uint32_t>(kCodeOfShare[static_cast<std::size_t>(share)]);
 }
 
 SmoothVoxel decodeSmoothVoxel(const std::uint32_t* words, SmoothWordFormat format)
 {
     SmoothVoxel v;
     if (format == SmoothWordFormat::Wide) {
-        v.label = static_cast<int>(words[0] & kSmoothLabelMask);
+        v.label = smoothWordLabel(words[0], format);
         v.share = static_cast<int>((words[0] >> kSmoothShareShift) & 0xffu);
         v.interior = (words[0] & kSmoothInteriorBit) != 0;
         for (int a = 0; a < 3; ++a)
@@ -132,7 +141,7 @@ SmoothVoxel decodeSmoothVoxel(const std::uint32_t* words, SmoothWordFormat forma
         return v;
     }
     const std::uint32_t code = (words[0] >> kCompactShareShift) & 31u;
-    v.label = static_cast<int>(words[0] & kCompactLabelMask);
+    v.label = smoothWordLabel(words[0], format);
     v.share = compactShare(code);
     v.interior = code == kCompactInteriorCode;
     for (int a = 0; a < 3; ++a) {

@@ -114,6 +114,11 @@ struct SmoothVoxel {
 };
 // `words` points at the voxel's smoothWordsPerVoxel(format) words.
 SmoothVoxel decodeSmoothVoxel(const std::uint32_t* words, SmoothWordFormat format);
+// The label alone, from a voxel's first word (what the segment choice reads, 64 times per sample).
+inline int smoothWordLabel(std::uint32_t firstWord, SmoothWordFormat format)
+{
+    return static_cast<int>(firstWord & (format == SmoothWordFormat::Compact ? kCompactLabelMask : kSmoothLabelMask));
+}
 
 // The own-share difference along `axis` (0..2) held in a second word, in 1/255 units.
 inline int smoothShareDifference(std::uint32_t differenceWord, int axis)

@@ -182,10 +182,9 @@ private:
         return decodeSmoothVoxel(&m_words[static_cast<std::size_t>(smoothWordsPerVoxel(m_format)) * indexOf(v)],
                                  m_format);
     }
-    int labelAt(glm::ivec3 v) const // the label alone: the argmax reads it 72 times per sample
+    int labelAt(glm::ivec3 v) const
     {
-        const std::uint32_t word = m_words[static_cast<std::size_t>(smoothWordsPerVoxel(m_format)) * indexOf(v)];
-        return static_cast<int>(word & (m_format == SmoothWordFormat::Compact ? kCompactLabelMask : kSmoothLabelMask));
+        return smoothWordLabel(m_words[static_cast<std::size_t>(smoothWordsPerVoxel(m_format)) * indexOf(v)], m_format);
     }
 
     glm::ivec3 m_dims;
