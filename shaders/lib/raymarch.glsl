@@ -103,11 +103,13 @@ bool rayThrough(vec2 fragCoord, out Ray ray)
 vec4 classify(float intensity, int segment)
 {
     vec4 entry = texelFetch(u_tfSegments, clamp(segment, 0, textureSize(u_tfSegments) - 1));
-    int row = int(entry.a);
-    int layer = row / u_tfRowsPerLayer;
+    // The row's layer and place in it in float: exact for rows far beyond the table's (a float holds integers to 2^24),
+    // and on a software rasterizer an integer division costs a scalar divide per lane, a tenth of the sample's time.
+    float rowsPerLayer = float(u_tfRowsPerLayer);
+    float layer = floor((entry.a + 0.5) / rowsPerLayer);
     float tfX = (intensity * float(u_tfWidth - 1) + 0.5) / float(u_tfWidth);
-    float tfY = (float(row - layer * u_tfRowsPerLayer) + 0.5) / float(u_tfRowsPerLayer);
-    vec4 classified = texture(u_tf, vec3(tfX, tfY, float(layer)));
+    float tfY = (entry.a - layer * rowsPerLayer + 0.5) / rowsPerLayer;
+    vec4 classified = texture(u_tf, vec3(tfX, tfY, layer));
     if (entry.r >= 0.0)
         classified.rgb = entry.rgb;
     return classified;
@@ -568,37 +570,40 @@ vec4 finishRay(RayState state)
 // --- Empty-space skipping: EMPTY_SPACE_SKIPPING ---
 
 #ifdef EMPTY_SPACE_SKIPPING
-layout(binding = VES_UNIT_OCCUPANCY) uniform sampler3D u_occupancy; // per block: 1 = may hold visible samples
+// Per block: 0 where it may hold visible samples, else the chessboard distance in blocks to the nearest such block
+// (at most 255; OccupancyGrid::emptyReach): every block closer than that is empty.
+layout(binding = VES_UNIT_OCCUPANCY) uniform usampler3D u_occupancy;
 uniform float u_blockVoxels;
 #ifdef IMPORTANCE
 layout(binding = VES_UNIT_BLOCK_IMPORTANCE) uniform sampler3D u_blockImportance; // per block: bound on any visible sample's measure
 #endif
 
-// Whether the block can add nothing to the ray: the occupancy grid marks it empty or, with
-// importance-aware composition, its samples are all at most delta more important than what is
-// accumulated, so it can only add what plain ERT would leave out (see composite).
-bool blockIsSkippable(ivec3 block, RayState state)
+// How far the ray may leap from `block`: 0 not at all; k >= 1 over the cube of 2k - 1 blocks per axis around it. The
+// occupancy's reach, or 1 with importance-aware composition where the block's samples are all at most delta more
+// important than what is accumulated, so that it can only add what plain ERT would leave out (see composite).
+int skippableReach(ivec3 block, RayState state)
 {
-    bool skipBlock = texelFetch(u_occupancy, block, 0).r == 0.0;
+    int reach = int(texelFetch(u_occupancy, block, 0).r);
 #ifdef IMPORTANCE
-    skipBlock = skipBlock || (state.accumulated.a >= u_ertThreshold &&
-                              state.importance + u_importanceSlack >=
-                                  state.importanceScale * texelFetch(u_blockImportance, block, 0).r);
+    if (reach == 0 && state.accumulated.a >= u_ertThreshold &&
+        state.importance + u_importanceSlack >= state.importanceScale * texelFetch(u_blockImportance, block, 0).r)
+        reach = 1;
 #endif
-    return skipBlock;
+    return reach;
 }
 
-// At the sample tMm (position p) in a skippable block: moves tMm to the last sample position still
-// inside the block, so that the loop's step lands on the first sample past it, on the same lattice
-// as without skipping, and returns true.
+// At the sample tMm (position p) in a skippable block: moves tMm to the last sample position still inside the cube of
+// blocks it may leap over, so that the loop's step lands on the first sample past it, on the same lattice as without
+// skipping, and returns true.
 bool skipEmptyBlock(Ray ray, vec3 p, RayState state, inout float tMm)
 {
     vec3 pVoxel = p * vec3(u_dims);
-    ivec3 block = ivec3(floor(pVoxel / u_blockVoxels));
-    if (!blockIsSkippable(block, state))
+    ivec3 block = clamp(ivec3(floor(pVoxel / u_blockVoxels)), ivec3(0), textureSize(u_occupancy, 0) - 1);
+    int reach = skippableReach(block, state);
+    if (reach == 0)
         return false;
     vec3 voxelsPerMm = ray.direction * vec3(u_dims) / ray.lengthMm;
-    vec3 exitFace = (vec3(block) + step(0.0, voxelsPerMm)) * u_blockVoxels;
+    vec3 exitFace = (vec3(block) + mix(vec3(float(1 - reach)), vec3(float(reach)), step(0.0, voxelsPerMm))) * u_blockVoxels;
     vec3 tFace = (exitFace - pVoxel) / voxelsPerMm;
     float dt = min(min(tFace.x, tFace.y), tFace.z);
     tMm += max(ceil(dt / u_stepMm) - 1.0, 0.0) * u_stepMm;

@@ -139,8 +139,8 @@ public:
     void segmentMeasure(GLuint segmentImportance);
     // LENS: centre x, y, radius and soft width, all in pixels.
     void lens(const glm::vec4& lensPx);
-    // EMPTY_SPACE_SKIPPING: the occupancy per block (3D) and, with IMPORTANCE, the bound on a
-    // visible sample's measure per block (3D; pass 0 without IMPORTANCE).
+    // EMPTY_SPACE_SKIPPING: the reach per block (3D R8UI, OccupancyGrid::emptyReach) and, with IMPORTANCE, the bound on
+    // a visible sample's measure per block (3D; pass 0 without IMPORTANCE).
     void emptySpaceSkipping(GLuint occupancy, GLuint blockImportance);
     // Every variant: the cuts' removed half-spaces (texture space, at most kMaxClipHalfSpaces;
     // none when the scene has no cuts) and the cap (core/raycast/CutClipping.hpp).

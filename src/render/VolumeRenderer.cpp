@@ -262,10 +262,11 @@ void VolumeRenderer::updateTf(const Scene& scene, double stepMm)
         m_occupancyGrid.visibleBlocks(table.texels, table.rows, kTfWidth, table.segmentRows());
     m_emptyBlockFraction = OccupancyGrid::emptyFraction(visible);
     const glm::ivec3 blocks = m_occupancyGrid.blockDims();
+    const std::vector<std::uint8_t> reach = OccupancyGrid::emptyReach(visible, blocks);
     if (!m_occupancy)
-        m_occupancy = gl::createNearestTexture3D(GL_R8, blocks.x, blocks.y, blocks.z);
-    glTextureSubImage3D(m_occupancy.id(), 0, 0, 0, 0, blocks.x, blocks.y, blocks.z, GL_RED, GL_UNSIGNED_BYTE,
-                        visible.data());
+        m_occupancy = gl::createNearestTexture3D(GL_R8UI, blocks.x, blocks.y, blocks.z);
+    glTextureSubImage3D(m_occupancy.id(), 0, 0, 0, 0, blocks.x, blocks.y, blocks.z, GL_RED_INTEGER, GL_UNSIGNED_BYTE,
+                        reach.data());
     gl::checkGlError(what);
     m_tfTable = std::move(table);
     ++m_tfUploads;

@@ -188,6 +188,48 @@ std::vector<float> OccupancyGrid::importanceBounds(const std::vector<float>& tfT
     return bounds;
 }
 
+std::vector<std::uint8_t> OccupancyGrid::emptyReach(const std::vector<std::uint8_t>& visible,
+                                                    const glm::ivec3& blockDims)
+{
+    // The chessboard distance transform in two raster passes (Rosenfeld and Pfaltz): forwards, each block takes one
+    // more than the least of its 13 neighbours already visited; backwards, likewise with the other 13. With unit
+    // steps to all 26 neighbours this is exact for the chessboard metric.
+    const int nx = blockDims.x, ny = blockDims.y, nz = blockDims.z;
+    std::vector<std::uint8_t> reach(visible.size());
+    for (std::size_t i = 0; i < visible.size(); ++i)
+        reach[i] = visible[i] ? 0 : kMaxReach;
+    const auto at = [&](int x, int y, int z) -> std::uint8_t& {
+        return reach[static_cast<std::size_t>(x) +
+                     static_cast<std::size_t>(nx) * (static_cast<std::size_t>(y) + static_cast<std::size_t>(ny) * z)];
+    };
+    const auto relax = [&](int x, int y, int z, int sign) {
+        std::uint8_t& r = at(x, y, z);
+        if (r == 0)
+            return;
+        int best = r;
+        // The 13 neighbours that precede (x, y, z) in the pass's order: the previous plane's 9, the previous row's 3
+        // and the previous block.
+        for (int dz = 0; dz <= 1; ++dz)
+            for (int dy = dz ? -1 : 0; dy <= 1; ++dy)
+                for (int dx = (dz || dy) ? -1 : 1; dx <= 1; ++dx) {
+                    const int qx = x - sign * dx, qy = y - sign * dy, qz = z - sign * dz;
+                    if (qx < 0 || qy < 0 || qz < 0 || qx >= nx || qy >= ny || qz >= nz)
+                        continue;
+                    best = std::min(best, at(qx, qy, qz) + 1);
+                }
+        r = static_cast<std::uint8_t>(std::min(best, kMaxReach));
+    };
+    for (int z = 0; z < nz; ++z)
+        for (int y = 0; y < ny; ++y)
+            for (int x = 0; x < nx; ++x)
+                relax(x, y, z, 1);
+    for (int z = nz - 1; z >= 0; --z)
+        for (int y = ny - 1; y >= 0; --y)
+            for (int x = nx - 1; x >= 0; --x)
+                relax(x, y, z, -1);
+    return reach;
+}
+
 double OccupancyGrid::emptyFraction(const std::vector<std::uint8_t>& visible)
 {
     if (visible.empty())

@@ -32,7 +32,7 @@ struct ImportanceMeasureBound {
 
 class OccupancyGrid {
 public:
-    static constexpr int kBlockVoxels = 8;
+    static constexpr int kBlockVoxels = 4;
 
     // intensity: normalized uint16 per voxel; segments: dense segment index per voxel or nullptr.
     void build(const std::vector<std::uint16_t>& intensity, const std::vector<std::uint16_t>* segments,
@@ -50,6 +50,12 @@ public:
     std::vector<float> importanceBounds(const std::vector<float>& tfTexels, int rows, int width,
                                         const ImportanceMeasureBound& measure,
                                         const std::vector<std::uint32_t>& segmentRows = {}) const;
+    // The reach of empty-space leaping, per block (x fastest) of the grid `blockDims`, from visibleBlocks' bytes: 0 at
+    // a block that may hold visible samples; elsewhere the chessboard distance in blocks to the nearest such block, at
+    // most kMaxReach (also where no block is visible). A ray in a block of reach k can leave the cube of 2k - 1 blocks
+    // per axis around it in one step: every block in it is empty.
+    static constexpr int kMaxReach = 255;
+    static std::vector<std::uint8_t> emptyReach(const std::vector<std::uint8_t>& visible, const glm::ivec3& blockDims);
     // Fraction of blocks that are empty under the given TFs (for reports and tests).
     static double emptyFraction(const std::vector<std::uint8_t>& visible);
 

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "core/raycast/OccupancyGrid.hpp"
 #include "core/raycast/TfTable.hpp"
@@ -22,20 +24,21 @@ std::vector<float> table(int rows, int width, const std::vector<std::pair<int, i
 
 TEST(OccupancyGrid, BlocksFollowSegmentsAndIntensityRangesWithABorder)
 {
-    const glm::ivec3 dims(16, 8, 8); // two blocks along x
-    std::vector<std::uint16_t> intensity(16 * 8 * 8, 1000), segments(intensity.size(), 0);
-    for (int z = 0; z < 8; ++z)
-        for (int y = 0; y < 8; ++y)
-            for (int x = 8; x < 16; ++x) {
-                segments[x + 16 * (y + 8 * z)] = 1;
-                intensity[x + 16 * (y + 8 * z)] = 60000;
+    constexpr int b = OccupancyGrid::kBlockVoxels;
+    const glm::ivec3 dims(2 * b, b, b); // two blocks along x
+    std::vector<std::uint16_t> intensity(static_cast<std::size_t>(2 * b * b * b), 1000), segments(intensity.size(), 0);
+    for (int z = 0; z < b; ++z)
+        for (int y = 0; y < b; ++y)
+            for (int x = b; x < 2 * b; ++x) {
+                segments[x + 2 * b * (y + b * z)] = 1;
+                intensity[x + 2 * b * (y + b * z)] = 60000;
             }
     OccupancyGrid grid;
     grid.build(intensity, &segments, dims);
     ASSERT_EQ(grid.blockDims(), glm::ivec3(2, 1, 1));
     // Segment 0 invisible, segment 1 visible at high intensities only.
     auto visible = grid.visibleBlocks(table(2, 64, {{0, 0}, {50, 64}}), 2, 64);
-    // Block 0 sees segment 1 in its one-voxel border (x = 8), so it is kept.
+    // Block 0 sees segment 1 in its one-voxel border (x = b), so it is kept.
     EXPECT_EQ(visible, (std::vector<std::uint8_t>{255, 255}));
     // Segment 1 visible only at intensities no block reaches: both blocks empty. (The range is
     // per block, not per segment, so it is conservative: here every voxel is bright.)
@@ -47,18 +50,68 @@ TEST(OccupancyGrid, BlocksFollowSegmentsAndIntensityRangesWithABorder)
     EXPECT_EQ(OccupancyGrid::emptyFraction(visible), 1.0);
     // Segment 1 hidden (all-zero row), segment 0 invisible: everything empty.
     EXPECT_EQ(grid.visibleBlocks(table(2, 64, {{0, 0}, {0, 0}}), 2, 64), (std::vector<std::uint8_t>{0, 0}));
-    // Only segment 0 visible: block 1 holds segment 0 only in its border (x = 7), so it stays.
+    // Only segment 0 visible: block 1 holds segment 0 only in its border (x = b - 1), so it stays.
     visible = grid.visibleBlocks(table(2, 64, {{0, 64}, {0, 0}}), 2, 64);
     EXPECT_EQ(visible, (std::vector<std::uint8_t>{255, 255}));
 }
 
 TEST(OccupancyGrid, UnsegmentedVolumeUsesRowZero)
 {
-    std::vector<std::uint16_t> intensity(8 * 8 * 8, 0);
+    constexpr int b = OccupancyGrid::kBlockVoxels;
+    std::vector<std::uint16_t> intensity(static_cast<std::size_t>(b * b * b), 0);
     OccupancyGrid grid;
-    grid.build(intensity, nullptr, {8, 8, 8});
+    grid.build(intensity, nullptr, {b, b, b});
     EXPECT_EQ(grid.visibleBlocks(table(1, 16, {{8, 16}}), 1, 16), (std::vector<std::uint8_t>{0}));
     EXPECT_EQ(grid.visibleBlocks(table(1, 16, {{0, 1}}), 1, 16), (std::vector<std::uint8_t>{255}));
+}
+
+namespace {
+// The reach by its definition: the least chessboard distance to a visible block, capped.
+std::vector<std::uint8_t> bruteForceReach(const std::vector<std::uint8_t>& visible, const glm::ivec3& n)
+{
+    std::vector<std::uint8_t> reach(visible.size());
+    for (int z = 0; z < n.z; ++z)
+        for (int y = 0; y < n.y; ++y)
+            for (int x = 0; x < n.x; ++x) {
+                int best = OccupancyGrid::kMaxReach;
+                for (int qz = 0; qz < n.z; ++qz)
+                    for (int qy = 0; qy < n.y; ++qy)
+                        for (int qx = 0; qx < n.x; ++qx)
+                            if (visible[static_cast<std::size_t>(qx + n.x * (qy + n.y * qz))])
+                                best = std::min(best, std::max({std::abs(x - qx), std::abs(y - qy), std::abs(z - qz)}));
+                reach[static_cast<std::size_t>(x + n.x * (y + n.y * z))] = static_cast<std::uint8_t>(best);
+            }
+    return reach;
+}
+} // namespace
+
+TEST(OccupancyGrid, EmptyReachIsTheChessboardDistanceToTheNearestVisibleBlock)
+{
+    std::uint32_t seed = 777;
+    const auto next = [&seed] { return seed = seed * 1664525u + 1013904223u; };
+    // Random grids from nearly empty to nearly full, odd sizes, one of them flat.
+    for (const glm::ivec3 n : {glm::ivec3(9, 7, 5), glm::ivec3(13, 1, 11), glm::ivec3(6, 10, 8)})
+        for (const std::uint32_t permille : {2u, 30u, 300u, 900u}) {
+            std::vector<std::uint8_t> visible(static_cast<std::size_t>(n.x) * n.y * n.z);
+            for (std::uint8_t& v : visible)
+                v = (next() >> 8) % 1000 < permille ? 255 : 0;
+            const std::vector<std::uint8_t> reach = OccupancyGrid::emptyReach(visible, n);
+            EXPECT_EQ(reach, bruteForceReach(visible, n)) << n.x << "x" << n.y << "x" << n.z << ", " << permille;
+            for (std::size_t i = 0; i < visible.size(); ++i)
+                EXPECT_EQ(reach[i] == 0, visible[i] != 0);
+        }
+    // Nothing visible: the cap everywhere, so that a ray leaves the volume at once.
+    const glm::ivec3 n(4, 3, 2);
+    EXPECT_EQ(OccupancyGrid::emptyReach(std::vector<std::uint8_t>(24, 0), n), std::vector<std::uint8_t>(24, 255));
+    // A distance past the cap is the cap: a ray leaps 255 blocks and looks again.
+    std::vector<std::uint8_t> row(300, 0);
+    row[0] = 255;
+    const std::vector<std::uint8_t> reach = OccupancyGrid::emptyReach(row, {300, 1, 1});
+    EXPECT_EQ(reach[0], 0);
+    EXPECT_EQ(reach[1], 1);
+    EXPECT_EQ(reach[254], 254);
+    EXPECT_EQ(reach[255], 255);
+    EXPECT_EQ(reach[299], 255);
 }
 
 namespace {

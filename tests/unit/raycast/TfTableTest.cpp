@@ -141,12 +141,13 @@ TEST(TfTable, SixtyFiveThousandSegmentsShareTheirRows)
 TEST(TfTable, EmptySpaceSkippingFollowsSharedRows)
 {
     // Four blocks along x of segments 1..4 (bright), the rest unlabelled; segment 3 hidden.
-    const glm::ivec3 dims(32, 8, 8);
-    std::vector<std::uint16_t> intensity(32 * 8 * 8, 40000), segments(intensity.size(), 0);
-    for (int z = 0; z < 8; ++z)
-        for (int y = 0; y < 8; ++y)
-            for (int x = 1; x < 31; ++x) // block faces keep unlabelled borders
-                segments[x + 32 * (y + 8 * z)] = static_cast<std::uint16_t>(1 + x / 8);
+    constexpr int b = OccupancyGrid::kBlockVoxels;
+    const glm::ivec3 dims(4 * b, b, b);
+    std::vector<std::uint16_t> intensity(static_cast<std::size_t>(4 * b * b * b), 40000), segments(intensity.size(), 0);
+    for (int z = 0; z < b; ++z)
+        for (int y = 0; y < b; ++y)
+            for (int x = 1; x < 4 * b - 1; ++x) // the volume's faces keep unlabelled borders
+                segments[x + 4 * b * (y + b * z)] = static_cast<std::uint16_t>(1 + x / b);
     OccupancyGrid grid;
     grid.build(intensity, &segments, dims);
     Scene scene = fiveSegments();
