@@ -172,9 +172,9 @@ std::vector<float> OccupancyGrid::importanceBounds(const std::vector<float>& tfT
                 std::isfinite(measure.gradientPerDifference)
                     ? std::min(1.0, measure.gradientPerDifference * (m_segmentMaxDifference[k] / 65535.0))
                     : 1.0;
-            double segmentBound = measure.intensityWeight * (m_segmentMaxIntensity[k] / 65535.0) +
-                                  measure.gradientWeight * gradient +
-                                  measure.silhouetteWeight * std::pow(gradient, measure.silhouetteP);
+            double segmentBound =
+                measure.intensityWeight * (m_segmentMaxIntensity[k] / 65535.0) + measure.gradientWeight * gradient +
+                measure.silhouetteWeight * measure.silhouetteViewFactor * std::pow(gradient, measure.silhouetteP);
             if (measure.segmentWeight > 0.0)
                 segmentBound += measure.segmentWeight *
                                 (segment < measure.segmentImportance.size() ? measure.segmentImportance[segment] : 0.0);

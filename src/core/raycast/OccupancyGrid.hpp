@@ -22,6 +22,9 @@ namespace ves {
 struct ImportanceMeasureBound {
     double intensityWeight = 0.0, gradientWeight = 0.0, silhouetteWeight = 0.0, segmentWeight = 0.0;
     double silhouetteP = 1.0;
+    // The largest view factor of the silhouetteness, smoothstep(s1, s2, 1 - |V.N|) over every V and N: its value at
+    // V.N = 0 (silhouetteViewFactor in core/raycast/TfTable.hpp); 1 bounds it for any s1, s2.
+    double silhouetteViewFactor = 1.0;
     std::vector<double> segmentImportance; // per segment; hidden segments 0
     // Normalized gradient magnitude |g| (clamped to 1 in the shader) per normalized-intensity unit
     // of central difference along a voxel axis: |g| <= gradientPerDifference * |(dx, dy, dz)|.

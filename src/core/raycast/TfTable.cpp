@@ -6,6 +6,8 @@
 #include <optional>
 #include <utility>
 
+#include "core/raycast/Composition.hpp"
+
 namespace ves {
 
 namespace {
@@ -136,12 +138,18 @@ double importanceBound(const Scene& scene, const ShaderVariant& variant)
     double maxSegment = 0.0;
     for (const double importance : scene.effectiveImportances())
         maxSegment = std::max(maxSegment, importance);
-    double bound = w.intensity + w.gradient + w.silhouette;
+    double bound = w.intensity + w.gradient + w.silhouette * silhouetteViewFactor(scene.settings);
     if (variant.has(kMeasureSegment))
         bound += w.segment * maxSegment;
     if (variant.has(kMeasureBackground))
         bound = std::max(bound, w.background);
     return bound;
+}
+
+double silhouetteViewFactor(const RenderSettings& settings)
+{
+    // smoothstep(s1, s2, x) never falls as x = 1 - |V.N| grows, and x <= 1.
+    return silhouetteness(1.0, 0.0, settings.silhouetteS1, settings.silhouetteS2, 1.0);
 }
 
 double importanceExitSlack(const RenderSettings& settings)
@@ -171,6 +179,7 @@ ImportanceMeasureBound importanceMeasureBound(const Scene& scene, const ShaderVa
     m.silhouetteWeight = variant.has(kMeasureSilhouette) ? w.silhouette : 0.0;
     m.segmentWeight = variant.has(kMeasureSegment) ? w.segment : 0.0;
     m.silhouetteP = scene.settings.silhouetteP;
+    m.silhouetteViewFactor = silhouetteViewFactor(scene.settings);
     m.segmentImportance = scene.effectiveImportances();
     // With smooth boundaries normals come from the label membership: only |g| <= 1 holds.
     m.gradientPerDifference = variant.has(kSmoothBoundaries) ? HUGE_VAL : gradientPerDifference;

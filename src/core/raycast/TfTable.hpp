@@ -70,9 +70,14 @@ LinearTaps linearTaps(double u, int n);
 glm::dvec4 classifySample(const TfTable& table, double intensity, int segment);
 
 // The largest importance any sample (or the background sample) can have in a frame of this
-// variant: every measure is <= 1 except the segment importance. Early exit in importance-aware
-// mode is exact to the ERT tolerance once the accumulated importance reaches global * focus * this.
+// variant: every measure is <= 1 except the segment importance, and the silhouetteness is at most
+// silhouetteViewFactor. Early exit in importance-aware mode is exact to the ERT tolerance once the
+// accumulated importance reaches global * focus * this.
 double importanceBound(const Scene& scene, const ShaderVariant& variant);
+
+// The largest value of the silhouetteness's view factor smoothstep(s1, s2, 1 - |V.N|) (docs/RENDERING.md): its value
+// at V.N = 0. With the thesis's s1 = 0.4, s2 = 3 it is 0.135: a silhouette never weighs more than that.
+double silhouetteViewFactor(const RenderSettings& settings);
 
 // Delta of the importance-aware early exit: samples at most this much more important than the
 // accumulated importance may be left out once the opacity reaches the ERT threshold, for an error

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "core/raycast/Composition.hpp"
 #include "core/raycast/OccupancyGrid.hpp"
 #include "core/raycast/TfTable.hpp"
 
@@ -164,6 +165,11 @@ TEST(OccupancyGrid, ImportanceBoundsHoldForEverySampleOfAVisibleSegment)
     measure.silhouetteWeight = 0.3;
     measure.segmentWeight = 1.5;
     measure.silhouetteP = 0.5;
+    // The thesis's s1 = 0.4, s2 = 3: a silhouette weighs at most 0.135 (at V.N = 0, where the samples below are taken).
+    RenderSettings silhouetteSettings;
+    silhouetteSettings.silhouetteS1 = 0.4;
+    silhouetteSettings.silhouetteS2 = 3.0;
+    measure.silhouetteViewFactor = silhouetteViewFactor(silhouetteSettings);
     measure.segmentImportance = {0.2, 3.0, 50.0};
     // Large enough that |g| stays below its clamp at 1 on most samples, so the bound is tested.
     const double gradientScale = fullScaleHuPerMm / 4095.0 * 40.0;
@@ -185,7 +191,7 @@ TEST(OccupancyGrid, ImportanceBoundsHoldForEverySampleOfAVisibleSegment)
                 (sampleIntensity(intensity, dims, p + h) - sampleIntensity(intensity, dims, p - h)) / (2 * h[a]);
         }
         const double g = std::min(glm::length(gradientToWorld * gTexture) / gradientScale, 1.0);
-        const double sil = std::pow(g, measure.silhouetteP); // smoothstep factor <= 1
+        const double sil = silhouetteness(g, 0.0, 0.4, 3.0, measure.silhouetteP); // the worst view, V.N = 0
         const double value = measure.intensityWeight * sampleIntensity(intensity, dims, p) +
                              measure.gradientWeight * g + measure.silhouetteWeight * sil +
                              measure.segmentWeight * measure.segmentImportance[static_cast<std::size_t>(segment)];

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "core/raycast/Composition.hpp"
 #include "core/raycast/OccupancyGrid.hpp"
 #include "core/raycast/TfTable.hpp"
 
@@ -168,4 +169,21 @@ TEST(TfTable, EmptySpaceSkippingFollowsSharedRows)
     measure.segmentImportance = {0.0, 2.0, 3.0, 4.0, 5.0};
     EXPECT_EQ(grid.importanceBounds(own.texels, own.rows, kTfWidth, measure, own.segmentRows()),
               grid.importanceBounds(compact.texels, compact.rows, kTfWidth, measure, compact.segmentRows()));
+}
+
+TEST(TfTable, SilhouetteViewFactorIsTheLargestOverEveryView)
+{
+    // A sweep over V.N against the factor, for the thesis's edges, a step (s2 <= s1), edges beyond 1 and a narrow ramp.
+    for (const auto& [s1, s2] : std::vector<std::pair<double, double>>{
+             {0.4, 3.0}, {0.0, 1.0}, {0.5, 0.5}, {0.7, 0.2}, {1.2, 2.0}, {0.2, 0.6}, {0.0, 0.0}}) {
+        RenderSettings settings;
+        settings.silhouetteS1 = s1;
+        settings.silhouetteS2 = s2;
+        double largest = 0.0;
+        for (int i = -1000; i <= 1000; ++i)
+            largest = std::max(largest, silhouetteness(1.0, i / 1000.0, s1, s2, 0.5));
+        EXPECT_DOUBLE_EQ(silhouetteViewFactor(settings), largest) << s1 << ", " << s2;
+    }
+    RenderSettings thesis;
+    EXPECT_NEAR(silhouetteViewFactor(thesis), 0.1352, 1e-4); // defaults s1 = 0.4, s2 = 3: t = 0.6 / 2.6, t^2 (3 - 2t)
 }
