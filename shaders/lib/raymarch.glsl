@@ -598,7 +598,12 @@ int skippableReach(ivec3 block, RayState state)
 bool skipEmptyBlock(Ray ray, vec3 p, RayState state, inout float tMm)
 {
     vec3 pVoxel = p * vec3(u_dims);
-    ivec3 block = clamp(ivec3(floor(pVoxel / u_blockVoxels)), ivec3(0), textureSize(u_occupancy, 0) - 1);
+    ivec3 block = ivec3(floor(pVoxel / u_blockVoxels));
+    // On the volume's faces (p exactly 0 or 1, where a block index can fall outside the grid) the sample is taken.
+    // Inside the grid the exit face along an axis the ray does not move along lies strictly above p, so its distance
+    // below is +infinity, never 0 / 0.
+    if (any(lessThan(block, ivec3(0))) || any(greaterThanEqual(block, textureSize(u_occupancy, 0))))
+        return false;
     int reach = skippableReach(block, state);
     if (reach == 0)
         return false;
