@@ -26,9 +26,10 @@
 
 layout(binding = VES_UNIT_ENTRY) uniform sampler2D u_entry;     // texture-space entry points (a = covered)
 layout(binding = VES_UNIT_EXIT) uniform sampler2D u_exit;      // texture-space exit points
-layout(binding = VES_UNIT_INTENSITY) uniform sampler3D u_intensity; // CT normalized to [0,1] over the TF domain
-// Per voxel, v[i+1] - v[i-1] of that CT along x, y, z (core/raycast/GradientField.hpp; RGB16_SNORM).
-layout(binding = VES_UNIT_GRADIENT) uniform sampler3D u_gradient;
+// Per voxel (RGBA16): in w the CT normalized to [0,1] over the TF domain; in x, y, z its central differences
+// v[i+1] - v[i-1] along x, y, z (core/raycast/GradientField.hpp, snorm16 values stored + 32768). One filtered fetch
+// gives a sample both.
+layout(binding = VES_UNIT_INTENSITY) uniform sampler3D u_intensity;
 uniform mat4 u_clipToTexture;     // inverse of texture-to-clip, for entry points on the near plane
 uniform mat3 u_textureToWorldDir; // texture-space direction to world mm
 uniform ivec3 u_dims;             // voxels per axis (labels, gradients and blocks)
@@ -121,7 +122,9 @@ vec4 classify(float intensity, int segment)
 // C++ twin: worldGradient in core/raycast/ReferenceRenderer.cpp.
 vec3 worldGradient(vec3 p)
 {
-    return u_gradientToWorld * (texture(u_gradient, p).xyz * (0.5 * vec3(u_dims)));
+    // The stored differences back to snorm16 (an affine map, so it commutes with the filter).
+    vec3 differences = texture(u_intensity, p).xyz * (65535.0 / 32767.0) - 32768.0 / 32767.0;
+    return u_gradientToWorld * (differences * (0.5 * vec3(u_dims)));
 }
 
 // --- The label field: SMOOTH_BOUNDARIES (R9: a trilinear membership with its own gradient),
@@ -373,7 +376,7 @@ struct Sample {
 Sample sampleAt(vec3 p)
 {
     Sample s;
-    s.intensity = texture(u_intensity, p).r;
+    s.intensity = texture(u_intensity, p).w;
     s.labels = sampleLabels(p);
     s.classified = classify(s.intensity, s.labels.segment);
     s.classified.a *= boundaryOpacity(s.labels);

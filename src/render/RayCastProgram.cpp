@@ -174,7 +174,6 @@ constexpr UnitSpec kSamplers[] = {
     {VES_UNIT_BLOCK_IMPORTANCE, "u_blockImportance", importanceSkipping},
     {VES_UNIT_LABEL_SHARE, "u_labelShare", smoothBoundaries},
     {VES_UNIT_TF_SEGMENTS, "u_tfSegments", always},
-    {VES_UNIT_GRADIENT, "u_gradient", gradient},
 };
 static_assert(
     [] {
@@ -461,11 +460,9 @@ void RayCastBindings::smoothBoundaries(GLuint labelShare)
     bindTexture(VES_UNIT_LABEL_SHARE, labelShare);
 }
 
-void RayCastBindings::gradient(GLuint centralDifferences, const glm::mat3& gradientToWorld,
-                               const RenderSettings& settings)
+void RayCastBindings::gradient(const glm::mat3& gradientToWorld, const RenderSettings& settings)
 {
     begin(kGradientHelper);
-    bindTexture(VES_UNIT_GRADIENT, centralDifferences);
     const Setter set{m_program};
     set(RayUniform::GradientToWorld, gradientToWorld);
     // The CT texture holds HU normalized over the TF domain.

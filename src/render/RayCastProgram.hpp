@@ -122,10 +122,9 @@ public:
     // SMOOTH_BOUNDARIES: the packSmoothLabels words per voxel, in bricks (SmoothWordOrder::Bricked; RG32UI buffer
     // texture), in the format the program was built for.
     void smoothBoundaries(GLuint labelShare);
-    // NEEDS_GRADIENT: the CT's central differences per voxel (RGB16_SNORM, core/raycast/GradientField),
-    // texture-space gradient to world gradient (inverse transpose of the direction matrix) and the
-    // settings' full-scale gradient.
-    void gradient(GLuint centralDifferences, const glm::mat3& gradientToWorld, const RenderSettings& settings);
+    // NEEDS_GRADIENT: texture-space gradient to world gradient (inverse transpose of the direction matrix) and the
+    // settings' full-scale gradient. (The CT's central differences are in the CT texture that ray() binds.)
+    void gradient(const glm::mat3& gradientToWorld, const RenderSettings& settings);
     // SHADING_BLINN_PHONG or SHADING_TONE: the lighting, and the tone's colours.
     void shading(const RenderSettings& settings);
     // MEASURE_SILHOUETTE or SILHOUETTE_DARKENING: s1, s2 and p.

@@ -129,17 +129,29 @@ void VolumeRenderer::setData(const Volume& ct, const LabelMap* labels, const Lim
     });
     while (glGetError() != GL_NO_ERROR) {
     }
-    m_intensity = gl::createLinearTexture3D(GL_R16, dims.x, dims.y, dims.z);
+    // One RGBA16 texel per voxel: the CT's central differences in x, y, z (stored + 32768, unsigned) and the CT in w,
+    // so that a sample reads both with one filtered fetch (docs/BENCHMARKS.md, section 5).
+    m_intensity = gl::createLinearTexture3D(GL_RGBA16, dims.x, dims.y, dims.z);
     gl::checkGlError("allocating the CT texture");
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1); // rows of 2 and 6 bytes per voxel, unpadded
-    glTextureSubImage3D(m_intensity.id(), 0, 0, 0, 0, dims.x, dims.y, dims.z, GL_RED, GL_UNSIGNED_SHORT,
-                        intensity.data());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1); // rows of 2 bytes per voxel (the labels below), unpadded
+    {
+        const std::vector<std::int16_t> differences = packCentralDifferences(intensity, dims);
+        const std::size_t plane = static_cast<std::size_t>(dims.x) * static_cast<std::size_t>(dims.y);
+        constexpr int kSlab = 16; // planes packed and uploaded at a time, to keep the copy small
+        std::vector<std::uint16_t> texels(plane * kSlab * 4);
+        for (int z0 = 0; z0 < dims.z; z0 += kSlab) {
+            const int planes = std::min(kSlab, dims.z - z0);
+            const std::size_t first = plane * static_cast<std::size_t>(z0);
+            for (std::size_t i = 0; i < plane * static_cast<std::size_t>(planes); ++i) {
+                for (int c = 0; c < 3; ++c)
+                    texels[4 * i + c] = static_cast<std::uint16_t>(differences[3 * (first + i) + c] + 32768);
+                texels[4 * i + 3] = intensity[first + i];
+            }
+            glTextureSubImage3D(m_intensity.id(), 0, 0, 0, z0, dims.x, dims.y, planes, GL_RGBA, GL_UNSIGNED_SHORT,
+                                texels.data());
+        }
+    }
     gl::checkGlError("uploading the CT texture");
-    m_gradient = gl::createLinearTexture3D(GL_RGB16_SNORM, dims.x, dims.y, dims.z);
-    gl::checkGlError("allocating the gradient texture");
-    glTextureSubImage3D(m_gradient.id(), 0, 0, 0, 0, dims.x, dims.y, dims.z, GL_RGB, GL_SHORT,
-                        packCentralDifferences(intensity, dims).data());
-    gl::checkGlError("uploading the gradient texture");
     m_occupancyGrid.build(intensity, labels ? &segments : nullptr, dims);
     m_segmented = labels != nullptr;
     m_labelShare.reset();
@@ -282,7 +294,7 @@ VolumeRenderer::GpuMemory VolumeRenderer::gpuMemory() const
     GpuMemory m;
     m.voxels = std::uint64_t(m_dims.x) * std::uint64_t(m_dims.y) * std::uint64_t(m_dims.z);
     m.ctBytes = m_intensity ? kCtBytesPerVoxel * m.voxels : 0;
-    m.gradientBytes = m_gradient ? kGradientBytesPerVoxel * m.voxels : 0;
+    m.gradientBytes = m_intensity ? kGradientBytesPerVoxel * m.voxels : 0; // the CT texture's x, y, z
     m.labelBytes = m_labels ? kLabelBytesPerVoxel * m.voxels : 0;
     m.smoothBoundaryBytes = m_labelShare ? kSmoothBoundaryBytesPerVoxel * smoothBrickedVoxelCount(m_dims) : 0;
     const glm::ivec3 blocks = m_occupancyGrid.blockDims();
@@ -509,7 +521,7 @@ void VolumeRenderer::renderDirect(const Scene& scene, const RenderTarget& target
         else if (variant.has(kSegmented))
             bind.nearestLabels(m_labels.id());
         if (variant.needsGradient())
-            bind.gradient(m_gradient.id(), glm::mat3(glm::transpose(glm::inverse(texToWorldDir))), rs);
+            bind.gradient(glm::mat3(glm::transpose(glm::inverse(texToWorldDir))), rs);
         if (variant.has(kShadingBlinnPhong) || variant.has(kShadingTone))
             bind.shading(rs);
         if (variant.has(kMeasureSilhouette) || variant.has(kSilhouetteDarkening))

@@ -135,7 +135,6 @@ private:
     bool m_segmented = false;
 
     gl::Texture m_intensity, m_labels, m_tf, m_entry, m_exit;
-    gl::Texture m_gradient; // RGB16_SNORM per voxel: packCentralDifferences of the CT texture
     gl::Texture m_segmentImportance, m_idColor, m_id, m_occupancy;
     gl::Texture m_tfSegments;                                // buffer texture over m_tfSegmentBuffer
     gl::Buffer m_tfSegmentBuffer, m_segmentImportanceBuffer; // RGBA32F entries, R32F importances

@@ -230,7 +230,6 @@ TEST(RayCastProgram, BindingsBindEachEffectsUnitsAndUnbindEveryOneAfterwards)
     const gl::Texture tfSegments = texture(GL_TEXTURE_BUFFER), labels = texture(GL_TEXTURE_3D);
     const gl::Texture labelShare = texture(GL_TEXTURE_3D), segmentImportance = texture(GL_TEXTURE_BUFFER);
     const gl::Texture occupancy = texture(GL_TEXTURE_3D), blockImportance = texture(GL_TEXTURE_3D);
-    const gl::Texture gradient = texture(GL_TEXTURE_3D);
     gl::Texture id = gl::createTexture(GL_TEXTURE_2D);
     glTextureStorage2D(id.id(), 1, GL_RG32UI, 1, 1);
     const RenderSettings settings;
@@ -248,7 +247,7 @@ TEST(RayCastProgram, BindingsBindEachEffectsUnitsAndUnbindEveryOneAfterwards)
         bind.classification(tf.id(), 1, tfSegments.id());
         EXPECT_THROW(bind.nearestLabels(labels.id()), std::logic_error); // smooth boundaries read no nearest label
         bind.smoothBoundaries(labelShare.id());
-        bind.gradient(gradient.id(), glm::mat3(1.0f), settings);
+        bind.gradient(glm::mat3(1.0f), settings);
         bind.shading(settings);
         bind.silhouette(settings);
         bind.darkening(settings);
@@ -266,7 +265,6 @@ TEST(RayCastProgram, BindingsBindEachEffectsUnitsAndUnbindEveryOneAfterwards)
         EXPECT_EQ(boundOn(VES_UNIT_BLOCK_IMPORTANCE), static_cast<GLint>(blockImportance.id()));
         EXPECT_EQ(boundOn(VES_UNIT_LABEL_SHARE), static_cast<GLint>(labelShare.id()));
         EXPECT_EQ(boundOn(VES_UNIT_TF_SEGMENTS), static_cast<GLint>(tfSegments.id()));
-        EXPECT_EQ(boundOn(VES_UNIT_GRADIENT), static_cast<GLint>(gradient.id()));
         EXPECT_EQ(imageOn(VES_IMAGE_COLOR), static_cast<GLint>(color.id()));
         EXPECT_EQ(imageOn(VES_IMAGE_ID), static_cast<GLint>(id.id()));
         units |= bind.textureUnits();
@@ -290,7 +288,7 @@ TEST(RayCastProgram, BindingsBindEachEffectsUnitsAndUnbindEveryOneAfterwards)
         EXPECT_EQ(boundOn(VES_UNIT_LABELS), static_cast<GLint>(labels.id()));
         units |= bind.textureUnits();
     }
-    EXPECT_EQ(units, (1u << VES_UNIT_COUNT) - 1); // every unit of units.glsl, 7 to 10 included
+    EXPECT_EQ(units, (1u << VES_UNIT_COUNT) - 1); // every unit of units.glsl, 7 to 9 included
     for (GLuint unit = 0; unit < 16; ++unit)
         EXPECT_EQ(boundOn(unit), 0) << "unit " << unit << " still bound";
     EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));

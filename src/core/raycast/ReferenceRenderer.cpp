@@ -41,13 +41,13 @@ public:
             m_differences[i] = centralDifferenceValue(packed[i]);
     }
 
-    // texture(u_intensity, p).r with GL_LINEAR and GL_CLAMP_TO_EDGE.
+    // texture(u_intensity, p).w with GL_LINEAR and GL_CLAMP_TO_EDGE.
     double sample(const glm::dvec3& p) const
     {
         return trilinear(p, [this](std::size_t v) { return m_values[v]; });
     }
 
-    // texture(u_gradient, p).xyz: the voxels' packed central differences, filtered like the CT.
+    // The decoded texture(u_intensity, p).xyz: the voxels' packed central differences, filtered like the CT.
     glm::dvec3 differences(const glm::dvec3& p) const
     {
         return trilinear(p, [this](std::size_t v) {
