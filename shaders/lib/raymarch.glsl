@@ -27,8 +27,8 @@
 layout(binding = VES_UNIT_ENTRY) uniform sampler2D u_entry;     // texture-space entry points (a = covered)
 layout(binding = VES_UNIT_EXIT) uniform sampler2D u_exit;      // texture-space exit points
 // Per voxel (RGBA16): in w the CT normalized to [0,1] over the TF domain; in x, y, z its central differences
-// v[i+1] - v[i-1] along x, y, z (core/raycast/GradientField.hpp, snorm16 values stored + 32768). One filtered fetch
-// gives a sample both.
+// v[i+1] - v[i-1] along x, y, z (core/raycast/GradientField.hpp, packCtTexels: snorm16 values stored +
+// kCtTexelDifferenceOffset). One filtered fetch gives a sample both.
 layout(binding = VES_UNIT_INTENSITY) uniform sampler3D u_intensity;
 uniform mat4 u_clipToTexture;     // inverse of texture-to-clip, for entry points on the near plane
 uniform mat3 u_textureToWorldDir; // texture-space direction to world mm
@@ -122,7 +122,8 @@ vec4 classify(float intensity, int segment)
 // C++ twin: worldGradient in core/raycast/ReferenceRenderer.cpp.
 vec3 worldGradient(vec3 p)
 {
-    // The stored differences back to snorm16 (an affine map, so it commutes with the filter).
+    // The stored differences back to snorm16 (an affine map, so it commutes with the filter); 32768 is
+    // kCtTexelDifferenceOffset.
     vec3 differences = texture(u_intensity, p).xyz * (65535.0 / 32767.0) - 32768.0 / 32767.0;
     return u_gradientToWorld * (differences * (0.5 * vec3(u_dims)));
 }

@@ -129,24 +129,18 @@ void VolumeRenderer::setData(const Volume& ct, const LabelMap* labels, const Lim
     });
     while (glGetError() != GL_NO_ERROR) {
     }
-    // One RGBA16 texel per voxel: the CT's central differences in x, y, z (stored + 32768, unsigned) and the CT in w,
-    // so that a sample reads both with one filtered fetch (docs/BENCHMARKS.md, section 5).
+    // One RGBA16 texel per voxel: the CT and its central differences (packCtTexels), read by one filtered fetch.
     m_intensity = gl::createLinearTexture3D(GL_RGBA16, dims.x, dims.y, dims.z);
     gl::checkGlError("allocating the CT texture");
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1); // rows of 2 bytes per voxel (the labels below), unpadded
     {
         const std::vector<std::int16_t> differences = packCentralDifferences(intensity, dims);
-        const std::size_t plane = static_cast<std::size_t>(dims.x) * static_cast<std::size_t>(dims.y);
         constexpr int kSlab = 16; // planes packed and uploaded at a time, to keep the copy small
-        std::vector<std::uint16_t> texels(plane * kSlab * 4);
+        std::vector<std::uint16_t> texels(static_cast<std::size_t>(dims.x) * static_cast<std::size_t>(dims.y) * kSlab *
+                                          4);
         for (int z0 = 0; z0 < dims.z; z0 += kSlab) {
             const int planes = std::min(kSlab, dims.z - z0);
-            const std::size_t first = plane * static_cast<std::size_t>(z0);
-            for (std::size_t i = 0; i < plane * static_cast<std::size_t>(planes); ++i) {
-                for (int c = 0; c < 3; ++c)
-                    texels[4 * i + c] = static_cast<std::uint16_t>(differences[3 * (first + i) + c] + 32768);
-                texels[4 * i + 3] = intensity[first + i];
-            }
+            packCtTexels(intensity, differences, dims, z0, planes, texels);
             glTextureSubImage3D(m_intensity.id(), 0, 0, 0, z0, dims.x, dims.y, planes, GL_RGBA, GL_UNSIGNED_SHORT,
                                 texels.data());
         }

@@ -40,4 +40,16 @@ std::vector<std::int16_t> packCentralDifferences(const std::vector<std::uint16_t
     return packed;
 }
 
+void packCtTexels(const std::vector<std::uint16_t>& intensity, const std::vector<std::int16_t>& differences,
+                  const glm::ivec3& dims, int firstPlane, int planes, std::vector<std::uint16_t>& texels)
+{
+    const std::size_t plane = static_cast<std::size_t>(dims.x) * static_cast<std::size_t>(dims.y);
+    const std::size_t first = plane * static_cast<std::size_t>(firstPlane);
+    for (std::size_t i = 0; i < plane * static_cast<std::size_t>(planes); ++i) {
+        for (std::size_t c = 0; c < 3; ++c)
+            texels[4 * i + c] = static_cast<std::uint16_t>(differences[3 * (first + i) + c] + kCtTexelDifferenceOffset);
+        texels[4 * i + 3] = intensity[first + i];
+    }
+}
+
 } // namespace ves

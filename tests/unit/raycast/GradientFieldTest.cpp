@@ -4,10 +4,12 @@
 // with a trilinear interpolation written out here (not the renderer's).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "core/raycast/GradientField.hpp"
@@ -88,6 +90,34 @@ TEST(GradientField, FilteredDifferencesAreTheCentralDifferenceOfTheTrilinearFiel
             // Equal up to the 16-bit rounding of each voxel's difference (half a step of 1/32767).
             EXPECT_NEAR(trilinear(packed, x, y, z), central, 0.5 / 32767.0 + 1e-12)
                 << "axis " << axis << " at " << x << ", " << y << ", " << z;
+        }
+    }
+}
+
+TEST(GradientField, CtTexelsHoldTheCtAndDifferencesTheShaderDecodes)
+{
+    // A random CT of odd size, packed in two slabs as the renderer uploads it; each texel decoded by the shader's
+    // formula (worldGradient, sampleAt) gives the CT exactly and the difference the GPU read before as snorm16.
+    const glm::ivec3 dims(5, 4, 3);
+    std::vector<std::uint16_t> intensity(60);
+    std::uint32_t seed = 5;
+    for (std::uint16_t& v : intensity)
+        v = static_cast<std::uint16_t>((seed = seed * 1664525u + 1013904223u) >> 16);
+    intensity[7] = 0;
+    intensity[8] = 65535; // the full range: differences of -32767 and 32767 near it
+    const std::vector<std::int16_t> differences = packCentralDifferences(intensity, dims);
+    std::vector<std::uint16_t> texels(240), slab(4 * 20 * 2);
+    for (const auto& [first, planes] : {std::pair{0, 2}, std::pair{2, 1}}) {
+        packCtTexels(intensity, differences, dims, first, planes, slab);
+        std::copy_n(slab.begin(), 4 * 20 * planes, texels.begin() + 4 * 20 * first);
+    }
+    for (std::size_t v = 0; v < intensity.size(); ++v) {
+        EXPECT_EQ(texels[4 * v + 3], intensity[v]) << v;
+        for (std::size_t c = 0; c < 3; ++c) {
+            const double t = texels[4 * v + c] / 65535.0;
+            EXPECT_NEAR(t * (65535.0 / 32767.0) - 32768.0 / 32767.0, centralDifferenceValue(differences[3 * v + c]),
+                        1e-12)
+                << v << ", axis " << c;
         }
     }
 }
